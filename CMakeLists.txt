@@ -18,6 +18,11 @@ option(KANEGEN_WERROR "Treat warnings as errors" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(KanegenPython)
+# The generator, run at build time on every bundled model (runtime/CMakeLists.txt) and the tests' models.
+set(KANEGEN_GENERATOR_DIR ${CMAKE_CURRENT_SOURCE_DIR}/generator)
+set(KANEGEN_TEMPLATE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/templates)
+set(KANEGEN_EXPORT_COMMAND kanegen-export)
+include(KanegenGenerate)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

@@ -17,13 +17,28 @@ target_link_libraries(kanegen_runtime
 target_include_directories(kanegen_runtime SYSTEM PUBLIC ${Boost_INCLUDE_DIRS})
 target_compile_definitions(kanegen_runtime PUBLIC KANEGEN_VERSION="${PROJECT_VERSION}")
 
-file(GLOB KANEGEN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
-add_executable(kanegen ${KANEGEN_CLI_SOURCES})
-target_link_libraries(kanegen PRIVATE kanegen_runtime CLI11::CLI11 kanegen_warnings)
-target_compile_definitions(kanegen PRIVATE
-  KANEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  KANEGEN_PYTHON="${KANEGEN_PYTHON}")
-
 # kanegen-export: the model as JSON for the code generator (generator/README.md: one loader).
 add_executable(kanegen-export ${PROJECT_SOURCE_DIR}/tools/export/kanegen_export.cpp)
 target_link_libraries(kanegen-export PRIVATE kanegen_runtime kanegen_warnings)
+
+# Generated code of every bundled model (models/*.yaml), generated into the build tree and linked
+# (as objects, so that each registers itself) into the CLI, the tests and the benchmarks:
+# `--engine generated` finds a model's code by the file's content hash.
+file(GLOB KANEGEN_BUNDLED_MODELS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/*.yaml)
+set(KANEGEN_BUNDLED_MODEL_NAMES)
+add_library(kanegen_models OBJECT)
+foreach(_model ${KANEGEN_BUNDLED_MODELS})
+  get_filename_component(_name ${_model} NAME_WE)
+  kanegen_generate_model(kanegen_models NAME ${_name} MODEL ${_model} OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated)
+  list(APPEND KANEGEN_BUNDLED_MODEL_NAMES ${_name})
+endforeach()
+set(KANEGEN_BUNDLED_MODEL_NAMES ${KANEGEN_BUNDLED_MODEL_NAMES} PARENT_SCOPE)
+target_link_libraries(kanegen_models PUBLIC kanegen_runtime PRIVATE kanegen_warnings)
+target_include_directories(kanegen_models PUBLIC ${CMAKE_BINARY_DIR}/generated)
+
+file(GLOB KANEGEN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(kanegen ${KANEGEN_CLI_SOURCES})
+target_link_libraries(kanegen PRIVATE kanegen_runtime kanegen_models CLI11::CLI11 kanegen_warnings)
+target_compile_definitions(kanegen PRIVATE
+  KANEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  KANEGEN_PYTHON="${KANEGEN_PYTHON}")

@@ -16,7 +16,7 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
     if (!ok) throw std::invalid_argument(std::string("generated code for model 'flexible_tree': ") + what + " differs");
   };
   require(static_cast<int>(mb.bodies.size()) == 4, "number of bodies");
-  require(mb.loads.empty(), "applied loads");
+  require(static_cast<int>(mb.loads.size()) == 0, "number of applied loads");
   require(mb.gravity == Vec3(0.0, 0.0, -9.81), "gravity");
   require(mb.geometric_stiffening == true, "geometric_stiffening option");
   require(mb.nq == 14, "nq");

@@ -24,7 +24,7 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
   const Kinematics& kin = out.kin;
   out.B.setZero();
   out.F.setZero();
-  out.kinetic = out.strain = out.potential = out.power_damping = 0.0;
+  out.kinetic = out.strain = out.potential = out.power_damping = out.power_loads = 0.0;
   const Eigen::Map<const Eigen::VectorXd> no_modes(nullptr, 0);
   (void)opt;
   (void)no_modes;

@@ -46,7 +46,7 @@ struct Dynamics {
   Eigen::Matrix<double, kNu, 1> F;
   Eigen::Matrix<double, kNy, kNy> b;
   Eigen::Matrix<double, kNy, 1> f;
-  double kinetic = 0, strain = 0, potential = 0, power_damping = 0;
+  double kinetic = 0, strain = 0, potential = 0, power_damping = 0, power_loads = 0;
   std::vector<BodyInertiaTerms> terms;  // per body, from the runtime's body_inertia()
 };
 

@@ -42,7 +42,7 @@ GeneratedEvaluator make_evaluator(const MultibodyModel& mb) {
     d.strain = w.strain;
     d.potential = w.potential;
     d.power_damping = w.power_damping;
-    d.power_loads = 0.0;  // models with loads are not generated yet
+    d.power_loads = w.power_loads;
   };
 }
 

@@ -8,8 +8,10 @@ from sympy.printing.cxx import CXX17CodePrinter
 
 from . import VERSION
 
-# The templates live in the project's top-level templates/ folder (fixed layout).
-TEMPLATES = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "templates")
+# The templates live in the project's top-level templates/ folder (fixed layout); an installed
+# generator is told where they are by $KANEGEN_TEMPLATES.
+TEMPLATES = os.environ.get("KANEGEN_TEMPLATES") or os.path.join(
+    os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "templates")
 
 
 class Printer(CXX17CodePrinter):

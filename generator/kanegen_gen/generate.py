@@ -28,12 +28,18 @@ def _fingerprint(model):
     """Run-time checks (C++ boolean expressions, message) that the MultibodyModel has the structure
     the code was generated for."""
     checks = [("static_cast<int>(mb.bodies.size()) == %d" % len(model["bodies"]), "number of bodies"),
-              ("mb.loads.empty()", "applied loads"),
+              ("static_cast<int>(mb.loads.size()) == %d" % len(model["loads"]), "number of applied loads"),
               ("mb.gravity == Vec3(%s)" % ", ".join(repr(float(x)) for x in model["gravity"]), "gravity"),
               ("mb.geometric_stiffening == %s" % ("true" if model["options"]["geometric_stiffening"] else "false"),
                "geometric_stiffening option")]
     for key in ("nq", "nu", "ny", "np"):
         checks.append(("mb.%s == %d" % (key, model[key]), key))
+    for i, l in enumerate(model["loads"]):
+        ld = "mb.loads[%d]" % i
+        checks.append(("%s.body == %d && %s.kind == LoadKind::%s && %s.frame == LoadFrame::%s && (%s.profile != nullptr) == %s" % (
+            ld, l["body"], ld, "Force" if l["kind"] == "force" else "Torque", ld,
+            "World" if l["frame"] == "world" else "Body", ld, "true" if l["has_profile"] else "false"),
+            "applied load %d (body, force or torque, frame, profile)" % (i + 1)))
     for k, b in enumerate(model["bodies"]):
         bb = "mb.bodies[%d]" % k
         what = "body %d (%s)" % (k + 1, b["name"])
@@ -130,8 +136,6 @@ def kinematics_context(model):
 
 def dynamics_context(model, topo, outs, syms):
     """Per body: the Kane assembly (P, acc, w_B, g_B symbolic; M_k, h_k from body_inertia numerically)."""
-    if model["loads"]:
-        raise NotImplementedError("applied loads are not generated yet (model '%s' has %d)" % (model["name"], len(model["loads"])))
     gravity_on = not model["gravity_zero"]
     bodies = []
     used = set()
@@ -163,7 +167,13 @@ def dynamics_context(model, topo, outs, syms):
                    key=lambda x: [int(t) if t.isdigit() else t for t in re.split(r"(\d+)", x[0])])
     free = [s["index"] for s in model["speeds"] if not s["prescribed"]]
     pres = [s["index"] for s in model["speeds"] if s["prescribed"]]
-    return dict(bodies=bodies, reads=reads, gravity_on=gravity_on, gravity=[repr(float(x)) for x in model["gravity"]],
+    loads = []
+    for i, l in enumerate(model["loads"]):
+        b = topo.body(l["body"])
+        loads.append(dict(index=i, k=l["body"], ki=l["body"] - 1, body=b["name"], force=l["kind"] == "force",
+                          world=l["frame"] == "world", profile=l["has_profile"], M=b["n_modes"],
+                          modal_coord=b["modal_coord"], modal_speed=b["modal_speed"]))
+    return dict(bodies=bodies, reads=reads, gravity_on=gravity_on, loads=loads, gravity=[repr(float(x)) for x in model["gravity"]],
                 free=free, pres=pres, ops=total)
 
 

@@ -9,6 +9,7 @@
 
 #include "cli_common.hpp"
 #include "kanegen/engine/multibody.hpp"
+#include "kanegen/engine/simulation.hpp"
 #include "kanegen/model/errors.hpp"
 
 namespace kanegen::cli {
@@ -63,7 +64,7 @@ void print_json_vector(const Eigen::VectorXd& v) {
 }
 
 int run_eval(const std::string& model_path, const std::string& state_path, const std::string& scenario, bool json,
-             bool no_stiffening) {
+             bool no_stiffening, const std::string& engine) {
   const Model m = load(model_path, scenario);
   const MultibodyModel mb = build_multibody(m);
   YAML::Node st;
@@ -100,7 +101,10 @@ int run_eval(const std::string& model_path, const std::string& state_path, const
   EvalOptions opt;
   opt.geometric_stiffening = m.options.geometric_stiffening && !no_stiffening;
   opt.membrane = m.options.membrane;
-  evaluate(mb, d, t, q, y, opt);
+  if (engine == "generated")
+    generated_evaluator(mb)(t, q, y, opt, d);
+  else
+    evaluate(mb, d, t, q, y, opt);
   if (json) {
     std::printf("{\n  \"t\": %.17g,\n  \"speeds\": [", t);
     for (int i = 0; i < mb.ny; ++i) std::printf("%s\"%s\"", i ? ", " : "", ynames[i].c_str());
@@ -140,6 +144,7 @@ void add_eval(CLI::App& app, std::function<int()>& run) {
   auto scenario = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   auto nostiff = std::make_shared<bool>(false);
+  auto engine = std::make_shared<std::string>("generic");
   cmd->add_option("model", *path, "Model file (YAML)")->required();
   cmd->add_option("--state", *state,
                   "State file (JSON): {\"t\": s, \"q\": {name: value} or [..], \"y\": {name: value} or [..]}; "
@@ -148,8 +153,10 @@ void add_eval(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--scenario", *scenario, "Apply this scenario (its profiles) first");
   cmd->add_flag("--json", *json, "Print JSON");
   cmd->add_flag("--no-stiffening", *nostiff, "Leave out geometric stiffening");
-  cmd->callback([&run, path, state, scenario, json, nostiff] {
-    run = [=] { return run_eval(*path, *state, *scenario, *json, *nostiff); };
+  cmd->add_option("--engine", *engine, "generic (default) or generated (the code generated for this model file)")
+      ->check(CLI::IsMember({"generic", "generated"}));
+  cmd->callback([&run, path, state, scenario, json, nostiff, engine] {
+    run = [=] { return run_eval(*path, *state, *scenario, *json, *nostiff, *engine); };
   });
 }
 

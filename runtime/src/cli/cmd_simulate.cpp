@@ -12,7 +12,7 @@ namespace kanegen::cli {
 namespace {
 
 struct SimulateArgs {
-  std::string model, scenario, out, integrator, membrane;
+  std::string model, scenario, out, integrator, membrane, engine = "generic";
   bool no_stiffening = false, quiet = false;
   double rtol = 0, atol = 0, t_end = 0, output_dt = 0, max_step = 0, fixed_step = 0;
   double deflection_limit = 0.1;
@@ -40,15 +40,16 @@ int run_simulate(const SimulateArgs& a) {
   if (a.membrane == "cubic") opt.eval.membrane = MembraneEnergy::Cubic;
   if (a.membrane == "full") opt.eval.membrane = MembraneEnergy::Full;
   if (a.membrane == "condensed") opt.eval.membrane = MembraneEnergy::Condensed;
+  opt.engine = a.engine == "generated" ? Engine::Generated : Engine::Generic;
   opt.deflection_limit = a.deflection_limit;
   opt.csv_path = a.out;
   opt.progress = !a.quiet && isatty(fileno(stderr));
   const SimulationSummary s = simulate(mb, opt);
   const IntegrationStats& st = s.result.stats;
   const bool ok = s.result.status == IntegrationStatus::Completed;
-  std::printf("%s: %s, %s, stiffening %s; %s at t = %.6g s; steps %ld, rejected %ld, evaluations %ld, wall %.3f s; "
+  std::printf("%s: %s, %s engine, %s, stiffening %s; %s at t = %.6g s; steps %ld, rejected %ld, evaluations %ld, wall %.3f s; "
               "energy balance error %.3e J (%.2e of %.3e J); max cond(b) %.3e; max deflection/length %.3e",
-              m.name.c_str(), a.scenario.empty() ? "(no scenario)" : a.scenario.c_str(),
+              m.name.c_str(), a.scenario.empty() ? "(no scenario)" : a.scenario.c_str(), to_string(opt.engine),
               opt.integrator.method.c_str(), opt.eval.geometric_stiffening ? "on" : "off",
               ok ? "completed" : "STOPPED", s.result.t_reached, st.steps, st.rejected, st.rhs_evals, st.wall_seconds,
               s.energy_error, s.energy_scale > 0 ? s.energy_error / s.energy_scale : 0.0, s.energy_scale,
@@ -69,6 +70,9 @@ void add_simulate(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("model", a->model, "Model file (YAML)")->required();
   cmd->add_option("--scenario", a->scenario, "Scenario of the model file (profiles, end time, tolerances)");
   cmd->add_option("--out", a->out, "CSV file to write (a failed run leaves <stem>.partial.csv)")->required();
+  cmd->add_option("--engine", a->engine, "Equations of motion from the generic engine (default) or the code generated for "
+                                         "this model file")
+      ->check(CLI::IsMember({"generic", "generated"}));
   cmd->add_flag("--no-stiffening", a->no_stiffening, "Leave out geometric stiffening");
   cmd->add_option("--membrane", a->membrane, "Membrane energy behind stiffening: condensed (default), full or cubic (the paper's U^G)")
       ->check(CLI::IsMember({"condensed", "full", "cubic"}));

@@ -6,14 +6,37 @@
 #include <cstdio>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
+#include <utility>
 
 #include "kanegen/output/csv_writer.hpp"
 #include "kanegen/output/interrupt.hpp"
 
 namespace kanegen {
 
-MultibodySystem::MultibodySystem(const MultibodyModel& model, EvalOptions opt)
-    : model_(model), opt_(opt), data_(model), llt_(model.ny), ydot_(Eigen::VectorXd::Zero(model.ny)) {}
+const char* to_string(Engine e) { return e == Engine::Generated ? "generated" : "generic"; }
+
+GeneratedEvaluator generated_evaluator(const MultibodyModel& model) {
+  const GeneratedRegistry& reg = GeneratedRegistry::instance();
+  const std::string hash = model.source ? model.source->content_hash : std::string();
+  const GeneratedEntry* entry = reg.find_by_hash(hash);
+  if (!entry) {
+    std::ostringstream s;
+    s << "no generated code for model '" << model.name << "' (file content hash " << hash.substr(0, 12)
+      << "...): generate and build it (README, 'Your own model'), or use the generic engine";
+    const GeneratedEntry* same_name = reg.find_by_name(model.name);
+    if (same_name) s << "; code generated for a different version of '" << model.name << "' is linked";
+    std::string names;
+    for (const std::string& n : reg.model_names()) names += (names.empty() ? "" : ", ") + n;
+    s << "; models with generated code: " << (names.empty() ? "none" : names);
+    throw std::invalid_argument(s.str());
+  }
+  return entry->make(model);
+}
+
+MultibodySystem::MultibodySystem(const MultibodyModel& model, EvalOptions opt, GeneratedEvaluator generated)
+    : model_(model), opt_(opt), generated_(std::move(generated)), data_(model), llt_(model.ny),
+      ydot_(Eigen::VectorXd::Zero(model.ny)) {}
 
 Eigen::VectorXd MultibodySystem::initial_state() const {
   Eigen::VectorXd x(state_size());
@@ -29,7 +52,10 @@ bool MultibodySystem::rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, 
   }
   const auto q = x.head(nq);
   const auto y = x.segment(nq, ny);
-  evaluate(model_, data_, t, q, y, opt_);
+  if (generated_)
+    generated_(t, q, y, opt_, data_);
+  else
+    evaluate(model_, data_, t, q, y, opt_);
   if (ny > 0) {
     llt_.compute(data_.b);
     if (llt_.info() != Eigen::Success) {
@@ -108,7 +134,8 @@ void draw_progress(double t, double t_end, double wall) {
 
 SimulationSummary simulate(const MultibodyModel& model, const SimulationOptions& opt) {
   SimulationSummary sum;
-  MultibodySystem sys(model, opt.eval);
+  MultibodySystem sys(model, opt.eval,
+                      opt.engine == Engine::Generated ? generated_evaluator(model) : GeneratedEvaluator());
   const int nq = model.nq, ny = model.ny;
   const std::vector<std::string> cols = output_columns(model);
   std::unique_ptr<CsvRunWriter> csv;

@@ -8,15 +8,26 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include "kanegen/engine/generated_registry.hpp"
 #include "kanegen/engine/multibody.hpp"
 #include "kanegen/integrate/integrator.hpp"
 
 namespace kanegen {
 
+// Which code forms b and f: the generic tree engine (kanegen::evaluate) or the code generated for
+// the model file (found in GeneratedRegistry by the file's content hash).
+enum class Engine { Generic, Generated };
+const char* to_string(Engine e);
+
+// The generated evaluator of `model` (set-up: allocates). Throws std::invalid_argument, naming the
+// models that have generated code, if none was generated and linked for this model file.
+GeneratedEvaluator generated_evaluator(const MultibodyModel& model);
+
 // Right-hand side of the equations of motion. Owns its workspace; rhs() allocates nothing.
 class MultibodySystem {
  public:
-  MultibodySystem(const MultibodyModel& model, EvalOptions opt);
+  // `generated` empty: the generic engine; else the generated evaluator of the same model.
+  MultibodySystem(const MultibodyModel& model, EvalOptions opt, GeneratedEvaluator generated = {});
   int state_size() const { return model_.nq + model_.ny + 1; }
   Eigen::VectorXd initial_state() const;
   // x' = F(t, x); false (with failure()) if b is not positive definite or the state is not finite.
@@ -31,6 +42,7 @@ class MultibodySystem {
  private:
   const MultibodyModel& model_;
   EvalOptions opt_;
+  GeneratedEvaluator generated_;
   MultibodyData data_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
   Eigen::VectorXd ydot_;
@@ -43,6 +55,7 @@ struct SimulationOptions {
   double output_dt = 0.01;
   IntegratorOptions integrator;
   EvalOptions eval;
+  Engine engine = Engine::Generic;
   std::string csv_path;           // empty: no file
   bool progress = false;          // progress bar on stderr
   double deflection_limit = 0.1;  // largest |u| / beam length before the small-deformation assumption fails

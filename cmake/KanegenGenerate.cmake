@@ -1,0 +1,48 @@
+# kanegen_generate_model(<target> NAME <name> MODEL <model.yaml> [OUTPUT_DIR <dir>])
+#
+# Runs the code generator (generator/, python3 -m kanegen_gen) on a model file at build time and
+# compiles the generated sources (kinematics.cpp, dynamics.cpp, registry.cpp) into <target>. The
+# generated headers are found as "<name>/kinematics.hpp" (OUTPUT_DIR is on the include path).
+# The generation depends on the model file, the generator's sources, the templates and the export
+# tool, so any of them changing regenerates. The registry.cpp registers the model at static
+# initialisation, so <target> must link the objects directly (an executable or OBJECT library).
+#
+# Needs: KANEGEN_PYTHON (cmake/KanegenPython.cmake), KANEGEN_GENERATOR_DIR (the folder holding the
+# kanegen_gen package), KANEGEN_TEMPLATE_DIR, and KANEGEN_EXPORT_COMMAND (kanegen-export: a target
+# name or a path).
+set(KANEGEN_GENERATED_FILES kinematics.hpp kinematics.cpp dynamics.cpp registry.cpp)
+
+function(kanegen_generate_model target)
+  cmake_parse_arguments(G "" "NAME;MODEL;OUTPUT_DIR" "" ${ARGN})
+  if(NOT G_NAME OR NOT G_MODEL)
+    message(FATAL_ERROR "kanegen_generate_model(${target}): NAME and MODEL are required")
+  endif()
+  if(NOT G_OUTPUT_DIR)
+    set(G_OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated)
+  endif()
+  get_filename_component(G_MODEL ${G_MODEL} ABSOLUTE)
+  file(GLOB _gen_sources CONFIGURE_DEPENDS ${KANEGEN_GENERATOR_DIR}/kanegen_gen/*.py ${KANEGEN_TEMPLATE_DIR}/*.j2)
+  if(TARGET ${KANEGEN_EXPORT_COMMAND})
+    set(_export $<TARGET_FILE:${KANEGEN_EXPORT_COMMAND}>)
+    set(_export_dep ${KANEGEN_EXPORT_COMMAND})
+  else()
+    set(_export ${KANEGEN_EXPORT_COMMAND})
+    set(_export_dep ${KANEGEN_EXPORT_COMMAND})
+  endif()
+  set(_outputs)
+  foreach(_f ${KANEGEN_GENERATED_FILES})
+    list(APPEND _outputs ${G_OUTPUT_DIR}/${G_NAME}/${_f})
+  endforeach()
+  add_custom_command(
+    OUTPUT ${_outputs}
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${KANEGEN_GENERATOR_DIR} PYTHONHASHSEED=0
+            KANEGEN_TEMPLATES=${KANEGEN_TEMPLATE_DIR}
+            ${KANEGEN_PYTHON} -m kanegen_gen generate ${G_MODEL} --out ${G_OUTPUT_DIR}/${G_NAME}
+            --export-tool ${_export}
+    DEPENDS ${_export_dep} ${G_MODEL} ${_gen_sources}
+    COMMENT "kanegen_gen: generating ${G_NAME}"
+    VERBATIM)
+  target_sources(${target} PRIVATE ${G_OUTPUT_DIR}/${G_NAME}/kinematics.cpp ${G_OUTPUT_DIR}/${G_NAME}/dynamics.cpp
+                 ${G_OUTPUT_DIR}/${G_NAME}/registry.cpp)
+  target_include_directories(${target} PRIVATE ${G_OUTPUT_DIR})
+endfunction()

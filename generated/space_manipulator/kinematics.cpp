@@ -1,0 +1,248 @@
+// GENERATED FILE: do not edit. Regenerate with `python3 -m kanegen_gen generate` (generator/README.md).
+// Model: space_manipulator
+// Model content hash (SHA-256): 2b1b0102d19b054fe57209066b386e14f2c62da25f58afd9661d88124fd39995
+// Generator: kanegen_gen 0.1.0, sympy 1.11.1
+// Operations (sympy.count_ops after CSE): kinematics 107 (before CSE 176), dynamics 128
+#include "space_manipulator/kinematics.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace kanegen::generated::space_manipulator {
+
+GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
+  const auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("generated code for model 'space_manipulator': ") + what + " differs");
+  };
+  require(static_cast<int>(mb.bodies.size()) == 3, "number of bodies");
+  require(static_cast<int>(mb.loads.size()) == 0, "number of applied loads");
+  require(mb.gravity == Vec3(0.0, 0.0, 0.0), "gravity");
+  require(mb.geometric_stiffening == true, "geometric_stiffening option");
+  require(mb.nq == 9, "nq");
+  require(mb.nu == 12, "nu");
+  require(mb.ny == 9, "ny");
+  require(mb.np == 3, "np");
+  require(mb.bodies[0].parent == 0 && mb.bodies[0].n_modes == 0 && mb.bodies[0].flexible == false && mb.bodies[0].quaternion == false, "body 1 (link1): parent, modes, kind, quaternion");
+  require(mb.bodies[0].joint_on_beam == false && mb.bodies[0].angles.size() == 1 && mb.bodies[0].translations.size() == 0, "body 1 (link1): joint structure");
+  require(mb.bodies[0].angles[0].axis == 1 && mb.bodies[0].angles[0].mode == DofMode::Prescribed && mb.bodies[0].angles[0].coord == -1 && mb.bodies[0].angles[0].speed == 0, "body 1 (link1): joint1.r2");
+  require(mb.bodies[1].parent == 1 && mb.bodies[1].n_modes == 0 && mb.bodies[1].flexible == false && mb.bodies[1].quaternion == false, "body 2 (link2): parent, modes, kind, quaternion");
+  require(mb.bodies[1].joint_on_beam == false && mb.bodies[1].angles.size() == 1 && mb.bodies[1].translations.size() == 0, "body 2 (link2): joint structure");
+  require(mb.bodies[1].angles[0].axis == 2 && mb.bodies[1].angles[0].mode == DofMode::Prescribed && mb.bodies[1].angles[0].coord == -1 && mb.bodies[1].angles[0].speed == 1, "body 2 (link2): joint2.r3");
+  require(mb.bodies[2].parent == 2 && mb.bodies[2].n_modes == 9 && mb.bodies[2].flexible == true && mb.bodies[2].quaternion == false, "body 3 (flex): parent, modes, kind, quaternion");
+  require(mb.bodies[2].joint_on_beam == false && mb.bodies[2].angles.size() == 1 && mb.bodies[2].translations.size() == 0, "body 3 (flex): joint structure");
+  require(mb.bodies[2].modal_coord == 0 && mb.bodies[2].modal_speed == 3, "body 3 (flex): modal coordinates");
+  require(mb.bodies[2].membrane.size() == 12 && (mb.bodies[2].modal->damping.size() == 9) == true, "body 3 (flex): membrane elements, damping");
+  require(mb.bodies[2].angles[0].axis == 2 && mb.bodies[2].angles[0].mode == DofMode::Prescribed && mb.bodies[2].angles[0].coord == -1 && mb.bodies[2].angles[0].speed == 2, "body 3 (flex): joint3.r3");
+}
+
+void GeneratedModel::kinematics(double t, const double* q, const double* y, Kinematics& out) const {
+  const ProfileSample ps_ang1_0 = kanegen::evaluate(*mb_.bodies[0].angles[0].profile, t);
+  const ProfileSample ps_ang2_0 = kanegen::evaluate(*mb_.bodies[1].angles[0].profile, t);
+  const ProfileSample ps_ang3_0 = kanegen::evaluate(*mb_.bodies[2].angles[0].profile, t);
+  out.ud_p[0] = ps_ang1_0.qdd;
+  out.ud_p[1] = ps_ang2_0.qdd;
+  out.ud_p[2] = ps_ang3_0.qdd;
+  out.u[0] = ps_ang1_0.qd;
+  out.u[1] = ps_ang2_0.qd;
+  out.u[2] = ps_ang3_0.qd;
+  out.u[3] = y[0];
+  out.u[4] = y[1];
+  out.u[5] = y[2];
+  out.u[6] = y[3];
+  out.u[7] = y[4];
+  out.u[8] = y[5];
+  out.u[9] = y[6];
+  out.u[10] = y[7];
+  out.u[11] = y[8];
+  const double u_0 = out.u[0];
+  const double u_1 = out.u[1];
+  const double u_2 = out.u[2];
+  const double pq_ang1_0 = ps_ang1_0.q;
+  const double pq_ang2_0 = ps_ang2_0.q;
+  const double pq_ang3_0 = ps_ang3_0.q;
+  (void)q;
+
+  // Body 1 (link1): 3 operations.
+  const double tb0_0 = std::cos(pq_ang1_0);
+  const double tb0_1 = std::sin(pq_ang1_0);
+  const double R0_00 = tb0_0;
+  const double R0_02 = tb0_1;
+  const double R0_20 = -tb0_1;
+  const double R0_22 = tb0_0;
+  const double w0_1 = u_0;
+  out.R_WB[0](0, 0) = R0_00;
+  out.R_WB[0](0, 1) = 0;
+  out.R_WB[0](0, 2) = R0_02;
+  out.R_WB[0](1, 0) = 0;
+  out.R_WB[0](1, 1) = 1.0;
+  out.R_WB[0](1, 2) = 0;
+  out.R_WB[0](2, 0) = R0_20;
+  out.R_WB[0](2, 1) = 0;
+  out.R_WB[0](2, 2) = R0_22;
+  out.p_WBo[0][0] = 0;
+  out.p_WBo[0][1] = 0;
+  out.p_WBo[0][2] = 0;
+  out.w_WB[0][0] = 0;
+  out.w_WB[0][1] = w0_1;
+  out.w_WB[0][2] = 0;
+  out.v_WBo[0][0] = 0;
+  out.v_WBo[0][1] = 0;
+  out.v_WBo[0][2] = 0;
+  out.a_bias[0][0] = 0;
+  out.a_bias[0][1] = 0;
+  out.a_bias[0][2] = 0;
+  out.alpha_bias[0][0] = 0;
+  out.alpha_bias[0][1] = 0;
+  out.alpha_bias[0][2] = 0;
+  out.W[0].setZero();
+  out.V[0].setZero();
+  out.W[0](1, 0) = 1.0;
+
+  // Body 2 (link2): 24 operations.
+  const double tb1_0 = std::cos(pq_ang2_0);
+  const double tb1_1 = std::sin(pq_ang2_0);
+  const double tb1_2 = 8.0*R0_00;
+  const double tb1_3 = 8.0*R0_20;
+  const double tb1_4 = R0_02*u_1;
+  const double tb1_5 = R0_22*u_1;
+  const double tb1_6 = (w0_1)*(w0_1);
+  const double R1_00 = R0_00*tb1_0;
+  const double R1_01 = -R0_00*tb1_1;
+  const double R1_02 = R0_02;
+  const double R1_10 = tb1_1;
+  const double R1_11 = tb1_0;
+  const double R1_20 = R0_20*tb1_0;
+  const double R1_21 = -R0_20*tb1_1;
+  const double R1_22 = R0_22;
+  const double p1_0 = tb1_2;
+  const double p1_2 = tb1_3;
+  const double w1_0 = tb1_4;
+  const double w1_1 = w0_1;
+  const double w1_2 = tb1_5;
+  const double v1_0 = tb1_3*w0_1;
+  const double v1_2 = -tb1_2*w0_1;
+  const double al1_0 = tb1_5*w0_1;
+  const double al1_2 = -tb1_4*w0_1;
+  const double a1_0 = -tb1_2*tb1_6;
+  const double a1_2 = -tb1_3*tb1_6;
+  const double W1_1_0 = R0_02;
+  const double W1_1_2 = R0_22;
+  const double V1_0_0 = tb1_3;
+  const double V1_0_2 = -tb1_2;
+  out.R_WB[1](0, 0) = R1_00;
+  out.R_WB[1](0, 1) = R1_01;
+  out.R_WB[1](0, 2) = R1_02;
+  out.R_WB[1](1, 0) = R1_10;
+  out.R_WB[1](1, 1) = R1_11;
+  out.R_WB[1](1, 2) = 0;
+  out.R_WB[1](2, 0) = R1_20;
+  out.R_WB[1](2, 1) = R1_21;
+  out.R_WB[1](2, 2) = R1_22;
+  out.p_WBo[1][0] = p1_0;
+  out.p_WBo[1][1] = 0;
+  out.p_WBo[1][2] = p1_2;
+  out.w_WB[1][0] = w1_0;
+  out.w_WB[1][1] = w1_1;
+  out.w_WB[1][2] = w1_2;
+  out.v_WBo[1][0] = v1_0;
+  out.v_WBo[1][1] = 0;
+  out.v_WBo[1][2] = v1_2;
+  out.a_bias[1][0] = a1_0;
+  out.a_bias[1][1] = 0;
+  out.a_bias[1][2] = a1_2;
+  out.alpha_bias[1][0] = al1_0;
+  out.alpha_bias[1][1] = 0;
+  out.alpha_bias[1][2] = al1_2;
+  out.W[1].setZero();
+  out.V[1].setZero();
+  out.W[1](1, 0) = 1.0;
+  out.W[1](0, 1) = W1_1_0;
+  out.W[1](2, 1) = W1_1_2;
+  out.V[1](0, 0) = V1_0_0;
+  out.V[1](2, 0) = V1_0_2;
+
+  // Body 3 (flex): 80 operations.
+  const double tb2_0 = std::cos(pq_ang3_0);
+  const double tb2_1 = std::sin(pq_ang3_0);
+  const double tb2_2 = 8.0*R1_00;
+  const double tb2_3 = 8.0*R1_10;
+  const double tb2_4 = 8.0*R1_20;
+  const double tb2_5 = R1_02*u_2;
+  const double tb2_6 = R1_22*u_2;
+  const double tb2_7 = tb2_3*w1_2;
+  const double tb2_8 = tb2_2*w1_2 - tb2_4*w1_0;
+  const double tb2_9 = tb2_2*w1_1;
+  const double tb2_10 = 8.0*R1_10*w1_0 - tb2_9;
+  const double tb2_11 = 8.0*R1_20*w1_1 - tb2_7;
+  const double R2_00 = R1_00*tb2_0 + R1_01*tb2_1;
+  const double R2_01 = -R1_00*tb2_1 + R1_01*tb2_0;
+  const double R2_02 = R1_02;
+  const double R2_10 = R1_10*tb2_0 + R1_11*tb2_1;
+  const double R2_11 = -R1_10*tb2_1 + R1_11*tb2_0;
+  const double R2_20 = R1_20*tb2_0 + R1_21*tb2_1;
+  const double R2_21 = -R1_20*tb2_1 + R1_21*tb2_0;
+  const double R2_22 = R1_22;
+  const double p2_0 = p1_0 + tb2_2;
+  const double p2_1 = tb2_3;
+  const double p2_2 = p1_2 + tb2_4;
+  const double w2_0 = tb2_5 + w1_0;
+  const double w2_1 = w1_1;
+  const double w2_2 = tb2_6 + w1_2;
+  const double v2_0 = tb2_4*w1_1 - tb2_7 + v1_0;
+  const double v2_1 = tb2_8;
+  const double v2_2 = tb2_3*w1_0 - tb2_9 + v1_2;
+  const double al2_0 = al1_0 + tb2_6*w1_1;
+  const double al2_1 = tb2_5*w1_2 - tb2_6*w1_0;
+  const double al2_2 = al1_2 - tb2_5*w1_1;
+  const double a2_0 = a1_0 - al1_2*tb2_3 + tb2_10*w1_1 - tb2_8*w1_2;
+  const double a2_1 = -al1_0*tb2_4 + al1_2*tb2_2 - tb2_10*w1_0 + tb2_11*w1_2;
+  const double a2_2 = a1_2 + al1_0*tb2_3 - tb2_11*w1_1 + tb2_8*w1_0;
+  const double W2_1_0 = W1_1_0;
+  const double W2_1_2 = W1_1_2;
+  const double W2_2_0 = R1_02;
+  const double W2_2_2 = R1_22;
+  const double V2_0_0 = V1_0_0 + tb2_4;
+  const double V2_0_2 = V1_0_2 - tb2_2;
+  const double V2_1_0 = -W1_1_2*tb2_3;
+  const double V2_1_1 = -W1_1_0*tb2_4 + W1_1_2*tb2_2;
+  const double V2_1_2 = W1_1_0*tb2_3;
+  out.R_WB[2](0, 0) = R2_00;
+  out.R_WB[2](0, 1) = R2_01;
+  out.R_WB[2](0, 2) = R2_02;
+  out.R_WB[2](1, 0) = R2_10;
+  out.R_WB[2](1, 1) = R2_11;
+  out.R_WB[2](1, 2) = 0;
+  out.R_WB[2](2, 0) = R2_20;
+  out.R_WB[2](2, 1) = R2_21;
+  out.R_WB[2](2, 2) = R2_22;
+  out.p_WBo[2][0] = p2_0;
+  out.p_WBo[2][1] = p2_1;
+  out.p_WBo[2][2] = p2_2;
+  out.w_WB[2][0] = w2_0;
+  out.w_WB[2][1] = w2_1;
+  out.w_WB[2][2] = w2_2;
+  out.v_WBo[2][0] = v2_0;
+  out.v_WBo[2][1] = v2_1;
+  out.v_WBo[2][2] = v2_2;
+  out.a_bias[2][0] = a2_0;
+  out.a_bias[2][1] = a2_1;
+  out.a_bias[2][2] = a2_2;
+  out.alpha_bias[2][0] = al2_0;
+  out.alpha_bias[2][1] = al2_1;
+  out.alpha_bias[2][2] = al2_2;
+  out.W[2].setZero();
+  out.V[2].setZero();
+  out.W[2](1, 0) = 1.0;
+  out.W[2](0, 1) = W2_1_0;
+  out.W[2](2, 1) = W2_1_2;
+  out.W[2](0, 2) = W2_2_0;
+  out.W[2](2, 2) = W2_2_2;
+  out.V[2](0, 0) = V2_0_0;
+  out.V[2](2, 0) = V2_0_2;
+  out.V[2](0, 1) = V2_1_0;
+  out.V[2](1, 1) = V2_1_1;
+  out.V[2](2, 1) = V2_1_2;
+}
+
+}  // namespace kanegen::generated::space_manipulator

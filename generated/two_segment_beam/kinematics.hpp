@@ -1,0 +1,72 @@
+// GENERATED FILE: do not edit. Regenerate with `python3 -m kanegen_gen generate` (generator/README.md).
+// Model: two_segment_beam
+// Model content hash (SHA-256): 0e51961569186d3cbc34ce84d67cff7f4865f0d08ed14765f8bc5fd90b126eef
+// Generator: kanegen_gen 0.1.0, sympy 1.11.1
+// Operations (sympy.count_ops after CSE): kinematics 0 (before CSE 0), dynamics 0
+//
+// Kinematics and partial velocities of every body, specialised for this model: the recursion of
+// runtime/src/engine/multibody_eval.cpp unrolled at generation time (same conventions, world
+// components). Numeric model data (connection-point shapes, profiles) is read at run time from the
+// MultibodyModel given to the constructor, which checks that it has the structure generated for.
+#pragma once
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "kanegen/engine/multibody.hpp"
+
+namespace kanegen::generated::two_segment_beam {
+
+constexpr int kBodies = 1;
+constexpr int kNq = 12;
+constexpr int kNu = 12;
+constexpr int kNy = 12;
+constexpr int kNp = 0;
+constexpr const char* kModelName = "two_segment_beam";
+constexpr const char* kContentHash = "0e51961569186d3cbc34ce84d67cff7f4865f0d08ed14765f8bc5fd90b126eef";
+
+// Per body (index k-1), as in MultibodyData.
+struct Kinematics {
+  Eigen::Matrix<double, kNu, 1> u;  // extended speeds (free from y, prescribed from profiles)
+  Eigen::Matrix<double, kNp, 1> ud_p;  // prescribed accelerations
+  std::array<Eigen::Matrix3d, kBodies> R_WB;
+  std::array<Eigen::Vector3d, kBodies> p_WBo, w_WB, v_WBo, a_bias, alpha_bias;
+  std::array<Eigen::Matrix<double, 3, kNu>, kBodies> W, V;
+};
+
+class GeneratedModel;
+
+// Kane's equations over the extended speeds and the reduced system, as in MultibodyData.
+struct Dynamics {
+  explicit Dynamics(const GeneratedModel& model);  // sizes the per-body inertia workspaces
+  Kinematics kin;
+  Eigen::Matrix<double, kNu, kNu> B;
+  Eigen::Matrix<double, kNu, 1> F;
+  Eigen::Matrix<double, kNy, kNy> b;
+  Eigen::Matrix<double, kNy, 1> f;
+  double kinetic = 0, strain = 0, potential = 0, power_damping = 0, power_loads = 0;
+  std::vector<BodyInertiaTerms> terms;  // per body, from the runtime's body_inertia()
+};
+
+class GeneratedModel {
+ public:
+  // Throws std::invalid_argument if `mb` does not have the structure this code was generated for.
+  // `mb` must outlive this object.
+  explicit GeneratedModel(const MultibodyModel& mb);
+
+  // R_WB, p_WBo, w_WB, v_WBo, bias accelerations, W, V of every body at (t, q, y). Allocates nothing.
+  void kinematics(double t, const double* q, const double* y, Kinematics& out) const;
+
+  // Kinematics, then B, F, the reduced b, f and the energies, as kanegen::evaluate (invariants
+  // method) with the same options. Allocates nothing.
+  void evaluate(double t, const double* q, const double* y, const EvalOptions& opt, Dynamics& out) const;
+
+  const MultibodyModel& model() const { return mb_; }
+
+ private:
+  const MultibodyModel& mb_;
+};
+
+}  // namespace kanegen::generated::two_segment_beam
