@@ -1,11 +1,16 @@
-// Generic engine: one evaluation of B, F (and the reduced b, f) per bundled model and method, and a
-// full right-hand side (b, f, the solve for y' and the coordinate rates).
+// One evaluation of B, F (and the reduced b, f) per bundled model: the generic engine (both Kane
+// methods) and the model's generated code; and a full right-hand side (b, f, the solve for y' and
+// the coordinate rates) with either engine. Generated/generic ratios: bench/report.
 #include <benchmark/benchmark.h>
 
 #include <random>
 #include <string>
 
+#include "double_pendulum/kinematics.hpp"
 #include "engine_test_models.hpp"
+#include "kane_beam/kinematics.hpp"
+#include "space_manipulator/kinematics.hpp"
+#include "two_segment_beam/kinematics.hpp"
 #include "kanegen/engine/simulation.hpp"
 #include "kanegen/model/loader.hpp"
 
@@ -13,7 +18,7 @@ using namespace kanegen;
 
 namespace {
 
-const char* kModels[] = {"double_pendulum", "kane_beam", "two_segment_beam"};
+const char* kModels[] = {"double_pendulum", "kane_beam", "two_segment_beam", "space_manipulator"};
 
 struct Fixture {
   Model model;
@@ -39,9 +44,22 @@ void BM_Evaluate(benchmark::State& state, const char* name, KaneMethod method) {
   state.counters["nu"] = fx.mb.nu;
 }
 
-void BM_RightHandSide(benchmark::State& state, const char* name) {
+template <class Generated, class Dynamics>
+void BM_EvaluateGenerated(benchmark::State& state, const char* name) {
   Fixture fx(name);
-  MultibodySystem sys(fx.mb, {});
+  const Generated gen(fx.mb);
+  Dynamics out(gen);
+  EvalOptions opt;
+  for (auto _ : state) {
+    gen.evaluate(0.3, fx.q.data(), fx.y.data(), opt, out);
+    benchmark::DoNotOptimize(out.f.data());
+  }
+  state.counters["nu"] = fx.mb.nu;
+}
+
+void BM_RightHandSide(benchmark::State& state, const char* name, Engine engine) {
+  Fixture fx(name);
+  MultibodySystem sys(fx.mb, {}, engine == Engine::Generated ? generated_evaluator(fx.mb) : GeneratedEvaluator());
   Eigen::VectorXd x = sys.initial_state(), xd(sys.state_size());
   x.head(fx.mb.nq) = fx.q;
   for (auto _ : state) {
@@ -56,8 +74,18 @@ int main(int argc, char** argv) {
   for (const char* m : kModels) {
     benchmark::RegisterBenchmark((std::string("evaluate/element_sums/") + m).c_str(), BM_Evaluate, m, KaneMethod::ElementSums);
     benchmark::RegisterBenchmark((std::string("evaluate/invariants/") + m).c_str(), BM_Evaluate, m, KaneMethod::Invariants);
-    benchmark::RegisterBenchmark((std::string("rhs/") + m).c_str(), BM_RightHandSide, m);
+    benchmark::RegisterBenchmark((std::string("rhs/generic/") + m).c_str(), BM_RightHandSide, m, Engine::Generic);
+    benchmark::RegisterBenchmark((std::string("rhs/generated/") + m).c_str(), BM_RightHandSide, m, Engine::Generated);
   }
+#define KANEGEN_BENCH_GENERATED(model)                                                                   \
+  benchmark::RegisterBenchmark("evaluate/generated/" #model,                                            \
+                               BM_EvaluateGenerated<generated::model::GeneratedModel, generated::model::Dynamics>, \
+                               #model)
+  KANEGEN_BENCH_GENERATED(double_pendulum);
+  KANEGEN_BENCH_GENERATED(kane_beam);
+  KANEGEN_BENCH_GENERATED(two_segment_beam);
+  KANEGEN_BENCH_GENERATED(space_manipulator);
+#undef KANEGEN_BENCH_GENERATED
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -19,6 +19,14 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 catch_discover_tests(kanegen_tests TEST_SPEC "~[slow]" TEST_PREFIX "unit:" PROPERTIES TIMEOUT 600)
 catch_discover_tests(kanegen_tests TEST_SPEC "[slow]" TEST_PREFIX "slow:" PROPERTIES TIMEOUT 900 LABELS slow)
 
+# The evaluation hot path allocates nothing (counts malloc; sanitizers replace malloc, so not there).
+if(NOT KANEGEN_SANITIZE)
+  add_executable(kanegen_no_allocation alloc/no_allocation.cpp)
+  target_link_libraries(kanegen_no_allocation PRIVATE kanegen_runtime kanegen_models kanegen_warnings)
+  target_compile_definitions(kanegen_no_allocation PRIVATE KANEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME unit:no-allocation COMMAND kanegen_no_allocation)
+endif()
+
 # Command-line tests (exit status, messages, no partial output) live in tests/cli/.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
@@ -27,3 +35,11 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()
+# The embedding example: installs this build into a prefix under the build tree, builds
+# examples/embed against the installed package only, runs it and checks its output (slow: it
+# compiles a project; the sanitizer run leaves it out).
+add_test(NAME embed:example
+         COMMAND ${CMAKE_COMMAND} -DKANEGEN_BUILD_DIR=${PROJECT_BINARY_DIR} -DKANEGEN_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/embed-example -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -DGENERATOR=${CMAKE_GENERATOR} -P ${PROJECT_SOURCE_DIR}/examples/embed/run_example.cmake)
+set_tests_properties(embed:example PROPERTIES LABELS slow TIMEOUT 900)

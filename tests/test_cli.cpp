@@ -126,3 +126,25 @@ TEST_CASE("every bad model file: kanegen check exits 2 and names the file and li
   }
   CHECK(files >= 70);
 }
+
+TEST_CASE("--engine generated: eval and simulate use the generated code, or refuse with exit 2", "[cli]") {
+  const std::string state = kOut + "state_engine.json";
+  {
+    std::ofstream s(state);
+    s << R"({"t": 2.0, "q": {"beam.bending12_1": 0.01}, "y": {"beam.bending12_1": 0.1}})";
+  }
+  const Run gen = run("eval " + kModels + "kane_beam.yaml --scenario spin_up_6 --state " + state + " --engine generated");
+  CHECK(gen.status == 0);
+  CHECK(gen.out.find("b =") != std::string::npos);
+  const Run sim = run("simulate " + kModels + "double_pendulum.yaml --scenario swing --t-end 0.5 --quiet --engine generated --out " +
+                      kOut + "engine_pendulum.csv");
+  CHECK(sim.status == 0);
+  CHECK(sim.out.find("generated engine") != std::string::npos);
+  const std::string out = kOut + "engine_refused.csv";
+  std::filesystem::remove(out);
+  const Run refused = run("simulate " + std::string(KANEGEN_TEST_DATA) + "/models/good/minimal.yaml --engine generated --quiet --out " + out);
+  CHECK(refused.status == 2);
+  CHECK(refused.out.find("no generated code for model") != std::string::npos);
+  CHECK_FALSE(exists(out));
+  CHECK_FALSE(exists(kOut + "engine_refused.partial.csv"));
+}

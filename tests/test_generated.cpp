@@ -2,7 +2,9 @@
 // reproduce runtime/src/engine/multibody_eval.cpp to rounding at random states. Checked in stages
 // as Drake does: positions and rotations, then velocities and partial velocities, then the bias
 // accelerations, so a failure says which level of the recursion is wrong.
+#include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include <catch2/catch.hpp>
@@ -14,7 +16,10 @@
 #include "kane_beam/kinematics.hpp"
 #include "kanegen/engine/generated_registry.hpp"
 #include "kanegen/engine/multibody.hpp"
+#include "kanegen/engine/simulation.hpp"
 #include "kanegen/model/loader.hpp"
+#include "space_manipulator/kinematics.hpp"
+#include "two_segment_beam/kinematics.hpp"
 
 namespace {
 
@@ -105,6 +110,8 @@ void compare_dynamics(const std::string& path, const EvalOptions& opt, double t_
     CHECK(std::abs(out.strain - d.strain) <= kTol * e_scale);
     CHECK(std::abs(out.potential - d.potential) <= kTol * e_scale);
     CHECK(std::abs(out.power_damping - d.power_damping) <= kTol * std::max(1.0, e_scale));
+    // The loads' power is |value| |velocity of the point|: the same arithmetic in another order.
+    CHECK(std::abs(out.power_loads - d.power_loads) <= kTol * std::max(1.0, std::abs(d.power_loads) + force_scale));
   }
 }
 
@@ -112,6 +119,8 @@ const std::string kPendulum = std::string(KANEGEN_SOURCE_DIR) + "/models/double_
 const std::string kKaneBeam = std::string(KANEGEN_SOURCE_DIR) + "/models/kane_beam.yaml";
 const std::string kFlexibleTree = std::string(KANEGEN_TEST_DATA) + "/models/generated/flexible_tree.yaml";
 const std::string kFloating = std::string(KANEGEN_TEST_DATA) + "/models/generated/free_floating_tree.yaml";
+const std::string kManipulator = std::string(KANEGEN_SOURCE_DIR) + "/models/space_manipulator.yaml";
+const std::string kTwoSegment = std::string(KANEGEN_SOURCE_DIR) + "/models/two_segment_beam.yaml";
 
 }  // namespace
 
@@ -144,6 +153,20 @@ TEST_CASE("generated kinematics: free-floating tree (Euler parameters, locked an
   SECTION("full") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kFloating, Stage::Full, 10.0); }
 }
 
+TEST_CASE("generated kinematics: space manipulator (three prescribed joints, two beams)", "[generated]") {
+  namespace g = kanegen::generated::space_manipulator;
+  SECTION("static") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kManipulator, Stage::Static, 30.0); }
+  SECTION("velocity") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kManipulator, Stage::Velocity, 30.0); }
+  SECTION("full") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kManipulator, Stage::Full, 30.0); }
+}
+
+TEST_CASE("generated kinematics: two-segment beam (clamped, applied tip load)", "[generated]") {
+  namespace g = kanegen::generated::two_segment_beam;
+  SECTION("static") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kTwoSegment, Stage::Static, 5.0); }
+  SECTION("velocity") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kTwoSegment, Stage::Velocity, 5.0); }
+  SECTION("full") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kTwoSegment, Stage::Full, 5.0); }
+}
+
 TEST_CASE("generated code refuses a model of another structure", "[generated]") {
   const Model beam = load_model(kKaneBeam);
   const MultibodyModel mb = build_multibody(beam);
@@ -169,6 +192,16 @@ TEST_CASE("generated Kane's equations: B, F, b, f, energies", "[generated]") {
   SECTION("free-floating tree") {
     namespace g = kanegen::generated::free_floating_tree;
     compare_dynamics<g::GeneratedModel, g::Dynamics>(kFloating, with, 10.0);
+  }
+  SECTION("space manipulator") {
+    namespace g = kanegen::generated::space_manipulator;
+    compare_dynamics<g::GeneratedModel, g::Dynamics>(kManipulator, with, 30.0);
+    compare_dynamics<g::GeneratedModel, g::Dynamics>(kManipulator, without, 30.0);
+  }
+  SECTION("two-segment beam (applied load)") {
+    namespace g = kanegen::generated::two_segment_beam;
+    compare_dynamics<g::GeneratedModel, g::Dynamics>(kTwoSegment, with, 5.0);
+    compare_dynamics<g::GeneratedModel, g::Dynamics>(kTwoSegment, without, 5.0);
   }
   SECTION("flexible tree") {
     namespace g = kanegen::generated::flexible_tree;
@@ -206,4 +239,65 @@ TEST_CASE("generated code through the registry fills MultibodyData like evaluate
   // A model of another structure is refused at set-up.
   const MultibodyModel other = build_multibody(load_model(kKaneBeam));
   CHECK_THROWS_AS(entry->make(other), std::invalid_argument);
+}
+
+// Both engines give the same b and f to rounding (tests above), so an adaptive integrator takes the
+// same steps with either and the runs differ by rounding amplified along the run: far below the
+// integrator's own error, which is bounded by a small multiple of rtol times the solution's size.
+TEST_CASE("simulations with the generic and the generated engine agree to the integrator tolerance", "[generated]") {
+  struct Case {
+    std::string path, scenario;
+    double t_end;
+  };
+  const std::vector<Case> cases = {{kPendulum, "swing", 2.0},
+                                   {kKaneBeam, "spin_up_6", 2.0},
+                                   {kTwoSegment, "tip_push", 1.0},
+                                   {kManipulator, "deployment", 1.0},
+                                   {kManipulator, "deployment_no_stiffening", 1.0}};
+  for (const Case& c : cases) {
+    const Model m = with_scenario(load_model(c.path), c.scenario);
+    const MultibodyModel mb = build_multibody(m);
+    SimulationOptions opt;
+    opt.t_end = c.t_end;
+    opt.output_dt = 0.1;
+    opt.integrator.method = "dopri5";
+    opt.integrator.rtol = 1e-8;
+    opt.integrator.atol = 1e-10;
+    opt.eval.geometric_stiffening = m.options.geometric_stiffening;
+    std::vector<Eigen::VectorXd> runs;
+    for (Engine e : {Engine::Generic, Engine::Generated}) {
+      opt.engine = e;
+      opt.csv_path = std::string(KANEGEN_TEST_OUTPUT) + "/engines_" + m.name + "_" + to_string(e) + ".csv";
+      const SimulationSummary s = simulate(mb, opt);
+      INFO(m.name << " " << c.scenario << " with the " << to_string(e) << " engine: " << s.diagnosis());
+      REQUIRE(s.result.status == IntegrationStatus::Completed);
+      // The final state, read back from the last row of the CSV.
+      std::ifstream in(opt.csv_path);
+      std::string line, last;
+      while (std::getline(in, line))
+        if (!line.empty()) last = line;
+      std::stringstream ss(last);
+      std::vector<double> row;
+      for (std::string cell; std::getline(ss, cell, ',');) row.push_back(std::stod(cell));
+      runs.push_back(Eigen::Map<Eigen::VectorXd>(row.data(), static_cast<Eigen::Index>(row.size())));
+    }
+    REQUIRE(runs[0].size() == runs[1].size());
+    const Eigen::VectorXd state0 = runs[0].segment(1, mb.nq + mb.ny), state1 = runs[1].segment(1, mb.nq + mb.ny);
+    INFO(m.name << " " << c.scenario << ": |x_generated - x_generic| = " << (state1 - state0).norm() << ", |x| = "
+                << state0.norm());
+    CHECK((state1 - state0).norm() <= 10 * opt.integrator.rtol * std::max(1.0, state0.norm()));
+  }
+}
+
+TEST_CASE("the generated engine is refused for a model without generated code", "[generated]") {
+  const Model m = load_model(std::string(KANEGEN_TEST_DATA) + "/models/good/minimal.yaml");
+  const MultibodyModel mb = build_multibody(m);
+  try {
+    generated_evaluator(mb);
+    FAIL("expected std::invalid_argument");
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    CHECK(what.find("no generated code for model") != std::string::npos);
+    CHECK(what.find("kane_beam") != std::string::npos);  // the models that have it are named
+  }
 }

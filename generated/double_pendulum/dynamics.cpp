@@ -2,11 +2,12 @@
 // Model: double_pendulum
 // Model content hash (SHA-256): 939673d6fce1e2d09117d64f92e59cddd914e2ab4e516b67e42ec8a723055430
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 27 (before CSE 36), dynamics 20
+// Operations (sympy.count_ops after CSE): kinematics 27 (before CSE 36), dynamics 128
 //
 // Kane's equations by body (invariants method of runtime/src/engine/multibody_eval.cpp): P_k (body
-// frame partials on the columns that can be non-zero), acc_k, w_B, g_B unrolled; M_k(eta), h_k from
-// the runtime's body_inertia(); stiffness, membrane and damping from the model's numeric data.
+// frame partials on the columns that can be non-zero), acc_k, w_B, g_B unrolled; M_k(eta), h_k
+// unrolled over the inertia invariants' possibly non-zero entries (read from the model at run time,
+// as body_inertia() computes them); stiffness, membrane and damping from the model's numeric data.
 #include "double_pendulum/kinematics.hpp"
 
 #include <cmath>
@@ -15,9 +16,7 @@
 
 namespace kanegen::generated::double_pendulum {
 
-Dynamics::Dynamics(const GeneratedModel& model) {
-  for (const BodyModel& bm : model.model().bodies) terms.emplace_back(bm.n_modes);
-}
+Dynamics::Dynamics(const GeneratedModel& model) { (void)model; }
 
 void GeneratedModel::evaluate(double t, const double* q, const double* y, const EvalOptions& opt, Dynamics& out) const {
   kinematics(t, q, y, out.kin);
@@ -26,9 +25,7 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
   out.F.setZero();
   out.kinetic = out.strain = out.potential = out.power_damping = out.power_loads = 0.0;
   const Vec3 gravity(0.0, 0.0, -9.81);
-  const Eigen::Map<const Eigen::VectorXd> no_modes(nullptr, 0);
   (void)opt;
-  (void)no_modes;
   const double R0_20 = kin.R_WB[0](2, 0);
   const double R0_22 = kin.R_WB[0](2, 2);
   const double R1_00 = kin.R_WB[1](0, 0);
@@ -43,44 +40,60 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
   const double w1_1 = kin.w_WB[1][1];
 
   {  // Body 1 (link1): 4 operations for P, acc, w_B, g_B.
-    constexpr int kCols[1] = {0};
     const BodyModel& bm = mb_.bodies[0];
     const BodyInvariants& inv = *bm.invariants;
+    (void)inv;
     const double wB0_1_0 = w0_1;
     const double gB0_0_0 = -9.81*R0_20;
     const double gB0_2_0 = -9.81*R0_22;
-    Eigen::Matrix<double, 6, 1> P;
-    P.setZero();
-    Eigen::Matrix<double, 6, 1> acc;
-    acc.setZero();
-    P(4, 0) = 1.0;
     const Vec3 w_B(0, wB0_1_0, 0);
-    BodyInertiaTerms& bt = out.terms[0];
-    body_inertia(inv, no_modes, no_modes, w_B, bt);
-    const Eigen::Map<const Eigen::Matrix<double, 6, 6>> Mk(bt.M.data());
-    Eigen::Matrix<double, 6, 1> gen = -Eigen::Map<const Eigen::Matrix<double, 6, 1>>(bt.h.data());
-    gen.noalias() -= Mk * acc;
+    // M_k(eta) and h_k over the invariants' possibly non-zero entries: 25 operations.
+    const double wB_0 = w_B[0];
+    const double wB_1 = w_B[1];
+    const double wB_2 = w_B[2];
+    const double i0_Js_0_0 = inv.J_slab(0, 0);
+    const double i0_Js_1_1 = inv.J_slab(1, 1);
+    const double i0_Js_2_2 = inv.J_slab(2, 2);
+    const double i0_X0_0_0 = inv.X0(0, 0);
+    const double i0_c0_0_0 = inv.c0[0];
+    const double tm0_0 = i0_Js_1_1 + i0_X0_0_0;
+    const double tm0_1 = i0_c0_0_0*wB_0;
+    const double tm0_2 = i0_Js_2_2 + i0_X0_0_0;
+    const double tm0_3 = wB_0*wB_2;
+    const double c_0 = i0_c0_0_0;
+    const double J_11 = tm0_0;
+    const double h_0 = -i0_c0_0_0*(wB_1)*(wB_1) - i0_c0_0_0*(wB_2)*(wB_2);
+    const double h_1 = tm0_1*wB_1;
+    const double h_2 = tm0_1*wB_2;
+    const double h_3 = -tm0_0*wB_1*wB_2 + tm0_2*wB_1*wB_2;
+    const double h_4 = i0_Js_0_0*tm0_3 - tm0_2*tm0_3;
+    const double h_5 = -i0_Js_0_0*wB_0*wB_1 + tm0_0*wB_0*wB_1;
+    const Vec3 c_B(c_0, 0.0, 0.0);
+    (void)c_B;
+    // Kane's sums over the non-zero entries of P (the body's path speeds to (v, omega, eta') in body
+    // components), M_k and acc only; B gets its upper triangle here.
+    Eigen::Matrix<double, 6, 1> gen;
+    gen[0] = -h_0;
+    gen[1] = -h_1;
+    gen[2] = -h_2;
+    gen[3] = -h_3;
+    gen[4] = -h_4;
+    gen[5] = -h_5;
+    const double ptm0_4 = J_11;
+    out.B(0, 0) += ptm0_4;
     const Vec3 g_B(gB0_0_0, 0, gB0_2_0);
     gen.head<3>() += inv.mass * g_B;
-    gen.segment<3>(3) += bt.c.cross(g_B);
-    const Eigen::Matrix<double, 1, 6> PtM = P.transpose() * Mk;
-    const Eigen::Matrix<double, 1, 1> Bk = PtM * P;
-    const Eigen::Matrix<double, 1, 1> Fk = P.transpose() * gen;
-    Eigen::Matrix<double, 1, 1> u_cols;
-    for (int a = 0; a < 1; ++a) {
-      u_cols[a] = kin.u[kCols[a]];
-      out.F[kCols[a]] += Fk[a];
-      for (int c = 0; c < 1; ++c) out.B(kCols[a], kCols[c]) += Bk(a, c);
-    }
-    const Eigen::Matrix<double, 6, 1> nu = P * u_cols;
-    out.kinetic += 0.5 * nu.dot(Mk * nu);
-    out.potential -= gravity.dot(inv.mass * kin.p_WBo[0] + kin.R_WB[0] * bt.c);
+    gen.segment<3>(3) += c_B.cross(g_B);
+    out.F[0] += gen[4];
+    const double nu4 = kin.u[0];
+    out.kinetic += 0.5 * (nu4 * J_11 * nu4);
+    out.potential -= gravity.dot(inv.mass * kin.p_WBo[0] + kin.R_WB[0] * c_B);
   }
 
   {  // Body 2 (link2): 16 operations for P, acc, w_B, g_B.
-    constexpr int kCols[2] = {0, 1};
     const BodyModel& bm = mb_.bodies[1];
     const BodyInvariants& inv = *bm.invariants;
+    (void)inv;
     const double P1_0_0 = R1_00*V1_0_0 + R1_20*V1_0_2;
     const double P1_2_0 = R1_02*V1_0_0 + R1_22*V1_0_2;
     const double acc1_0_0 = R1_00*a1_0 + R1_20*a1_2;
@@ -88,38 +101,63 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     const double wB1_1_0 = w1_1;
     const double gB1_0_0 = -9.81*R1_20;
     const double gB1_2_0 = -9.81*R1_22;
-    Eigen::Matrix<double, 6, 2> P;
-    P.setZero();
-    Eigen::Matrix<double, 6, 1> acc;
-    acc.setZero();
-    P(0, 0) = P1_0_0;
-    P(2, 0) = P1_2_0;
-    P(4, 0) = 1.0;
-    P(4, 1) = 1.0;
-    acc[0] = acc1_0_0;
-    acc[2] = acc1_2_0;
     const Vec3 w_B(0, wB1_1_0, 0);
-    BodyInertiaTerms& bt = out.terms[1];
-    body_inertia(inv, no_modes, no_modes, w_B, bt);
-    const Eigen::Map<const Eigen::Matrix<double, 6, 6>> Mk(bt.M.data());
-    Eigen::Matrix<double, 6, 1> gen = -Eigen::Map<const Eigen::Matrix<double, 6, 1>>(bt.h.data());
-    gen.noalias() -= Mk * acc;
+    // M_k(eta) and h_k over the invariants' possibly non-zero entries: 25 operations.
+    const double wB_0 = w_B[0];
+    const double wB_1 = w_B[1];
+    const double wB_2 = w_B[2];
+    const double i1_Js_0_0 = inv.J_slab(0, 0);
+    const double i1_Js_1_1 = inv.J_slab(1, 1);
+    const double i1_Js_2_2 = inv.J_slab(2, 2);
+    const double i1_X0_0_0 = inv.X0(0, 0);
+    const double i1_c0_0_0 = inv.c0[0];
+    const double tm1_0 = i1_Js_1_1 + i1_X0_0_0;
+    const double tm1_1 = i1_c0_0_0*wB_0;
+    const double tm1_2 = i1_Js_2_2 + i1_X0_0_0;
+    const double tm1_3 = wB_0*wB_2;
+    const double c_0 = i1_c0_0_0;
+    const double J_11 = tm1_0;
+    const double h_0 = -i1_c0_0_0*(wB_1)*(wB_1) - i1_c0_0_0*(wB_2)*(wB_2);
+    const double h_1 = tm1_1*wB_1;
+    const double h_2 = tm1_1*wB_2;
+    const double h_3 = -tm1_0*wB_1*wB_2 + tm1_2*wB_1*wB_2;
+    const double h_4 = i1_Js_0_0*tm1_3 - tm1_2*tm1_3;
+    const double h_5 = -i1_Js_0_0*wB_0*wB_1 + tm1_0*wB_0*wB_1;
+    const Vec3 c_B(c_0, 0.0, 0.0);
+    (void)c_B;
+    // Kane's sums over the non-zero entries of P (the body's path speeds to (v, omega, eta') in body
+    // components), M_k and acc only; B gets its upper triangle here.
+    const double p0_0 = P1_0_0;
+    const double p2_0 = P1_2_0;
+    const double a0 = acc1_0_0;
+    const double a2 = acc1_2_0;
+    Eigen::Matrix<double, 6, 1> gen;
+    gen[0] = -h_0 - inv.mass * a0;
+    gen[1] = -h_1;
+    gen[2] = -h_2 - inv.mass * a2;
+    gen[3] = -h_3;
+    gen[4] = -h_4 - (-c_0) * a2;
+    gen[5] = -h_5;
+    const double ptm0_0 = p0_0 * inv.mass;
+    const double ptm0_2 = p2_0 * inv.mass + (-c_0);
+    const double ptm0_4 = p2_0 * (-c_0) + J_11;
+    const double ptm1_4 = J_11;
+    out.B(0, 0) += ptm0_0 * p0_0 + ptm0_2 * p2_0 + ptm0_4;
+    out.B(0, 1) += ptm0_4;
+    out.B(1, 1) += ptm1_4;
     const Vec3 g_B(gB1_0_0, 0, gB1_2_0);
     gen.head<3>() += inv.mass * g_B;
-    gen.segment<3>(3) += bt.c.cross(g_B);
-    const Eigen::Matrix<double, 2, 6> PtM = P.transpose() * Mk;
-    const Eigen::Matrix<double, 2, 2> Bk = PtM * P;
-    const Eigen::Matrix<double, 2, 1> Fk = P.transpose() * gen;
-    Eigen::Matrix<double, 2, 1> u_cols;
-    for (int a = 0; a < 2; ++a) {
-      u_cols[a] = kin.u[kCols[a]];
-      out.F[kCols[a]] += Fk[a];
-      for (int c = 0; c < 2; ++c) out.B(kCols[a], kCols[c]) += Bk(a, c);
-    }
-    const Eigen::Matrix<double, 6, 1> nu = P * u_cols;
-    out.kinetic += 0.5 * nu.dot(Mk * nu);
-    out.potential -= gravity.dot(inv.mass * kin.p_WBo[1] + kin.R_WB[1] * bt.c);
+    gen.segment<3>(3) += c_B.cross(g_B);
+    out.F[0] += p0_0 * gen[0] + p2_0 * gen[2] + gen[4];
+    out.F[1] += gen[4];
+    const double nu0 = p0_0 * kin.u[0];
+    const double nu2 = p2_0 * kin.u[0];
+    const double nu4 = kin.u[0] + kin.u[1];
+    out.kinetic += 0.5 * (nu0 * inv.mass * nu0 + nu2 * inv.mass * nu2 + 2.0 * nu2 * (-c_0) * nu4 + nu4 * J_11 * nu4);
+    out.potential -= gravity.dot(inv.mass * kin.p_WBo[1] + kin.R_WB[1] * c_B);
   }
+
+  out.B.triangularView<Eigen::StrictlyLower>() = out.B.transpose();
 
   // Reduced system: b y' = f with the prescribed accelerations on the right-hand side.
   out.f[0] = out.F[0];

@@ -2,7 +2,7 @@
 // Model: double_pendulum
 // Model content hash (SHA-256): 939673d6fce1e2d09117d64f92e59cddd914e2ab4e516b67e42ec8a723055430
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 27 (before CSE 36), dynamics 20
+// Operations (sympy.count_ops after CSE): kinematics 27 (before CSE 36), dynamics 128
 #include "double_pendulum/kinematics.hpp"
 
 #include <cmath>
@@ -18,11 +18,12 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(static_cast<int>(mb.bodies.size()) == 2, "number of bodies");
   require(static_cast<int>(mb.loads.size()) == 0, "number of applied loads");
   require(mb.gravity == Vec3(0.0, 0.0, -9.81), "gravity");
-  require(mb.geometric_stiffening == true, "geometric_stiffening option");
   require(mb.nq == 2, "nq");
   require(mb.nu == 2, "nu");
   require(mb.ny == 2, "ny");
   require(mb.np == 0, "np");
+  require(mb.bodies[0].invariants && invariant_pattern_within(*mb.bodies[0].invariants, "100100000000100010001"), "body 1 (link1): inertia invariants non-zero where the generated code leaves them out");
+  require(mb.bodies[1].invariants && invariant_pattern_within(*mb.bodies[1].invariants, "100100000000100010001"), "body 2 (link2): inertia invariants non-zero where the generated code leaves them out");
   require(mb.bodies[0].parent == 0 && mb.bodies[0].n_modes == 0 && mb.bodies[0].flexible == false && mb.bodies[0].quaternion == false, "body 1 (link1): parent, modes, kind, quaternion");
   require(mb.bodies[0].joint_on_beam == false && mb.bodies[0].angles.size() == 1 && mb.bodies[0].translations.size() == 0, "body 1 (link1): joint structure");
   require(mb.bodies[0].angles[0].axis == 1 && mb.bodies[0].angles[0].mode == DofMode::Free && mb.bodies[0].angles[0].coord == 0 && mb.bodies[0].angles[0].speed == 0, "body 1 (link1): shoulder.r2");

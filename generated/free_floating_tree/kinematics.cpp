@@ -2,7 +2,7 @@
 // Model: free_floating_tree
 // Model content hash (SHA-256): f14156c00e3c377c60ae67640875dd999a9c734937a241183fe1a76b1756bc46
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 475 (before CSE 1221), dynamics 321
+// Operations (sympy.count_ops after CSE): kinematics 475 (before CSE 1221), dynamics 2363
 #include "free_floating_tree/kinematics.hpp"
 
 #include <cmath>
@@ -18,11 +18,14 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(static_cast<int>(mb.bodies.size()) == 4, "number of bodies");
   require(static_cast<int>(mb.loads.size()) == 0, "number of applied loads");
   require(mb.gravity == Vec3(0.0, 0.0, 0.0), "gravity");
-  require(mb.geometric_stiffening == true, "geometric_stiffening option");
   require(mb.nq == 11, "nq");
   require(mb.nu == 10, "nu");
   require(mb.ny == 10, "ny");
   require(mb.np == 0, "np");
+  require(mb.bodies[0].invariants && invariant_pattern_within(*mb.bodies[0].invariants, "111111111111100010001"), "body 1 (base): inertia invariants non-zero where the generated code leaves them out");
+  require(mb.bodies[1].invariants && invariant_pattern_within(*mb.bodies[1].invariants, "100100000000100010001"), "body 2 (arm1): inertia invariants non-zero where the generated code leaves them out");
+  require(mb.bodies[2].invariants && invariant_pattern_within(*mb.bodies[2].invariants, "110110110000100010001"), "body 3 (arm2): inertia invariants non-zero where the generated code leaves them out");
+  require(mb.bodies[3].invariants && invariant_pattern_within(*mb.bodies[3].invariants, "101101000101100010001"), "body 4 (arm3): inertia invariants non-zero where the generated code leaves them out");
   require(mb.bodies[0].parent == 0 && mb.bodies[0].n_modes == 0 && mb.bodies[0].flexible == false && mb.bodies[0].quaternion == true, "body 1 (base): parent, modes, kind, quaternion");
   require(mb.bodies[0].joint_on_beam == false && mb.bodies[0].angles.size() == 0 && mb.bodies[0].translations.size() == 3, "body 1 (base): joint structure");
   require(mb.bodies[0].quat_coord == 0 && mb.bodies[0].quat_speed == 0, "body 1 (base): Euler parameters");

@@ -2,7 +2,7 @@
 // Model: free_floating_tree
 // Model content hash (SHA-256): f14156c00e3c377c60ae67640875dd999a9c734937a241183fe1a76b1756bc46
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 475 (before CSE 1221), dynamics 321
+// Operations (sympy.count_ops after CSE): kinematics 475 (before CSE 1221), dynamics 2363
 //
 // Kinematics and partial velocities of every body, specialised for this model: the recursion of
 // runtime/src/engine/multibody_eval.cpp unrolled at generation time (same conventions, world
@@ -40,14 +40,13 @@ class GeneratedModel;
 
 // Kane's equations over the extended speeds and the reduced system, as in MultibodyData.
 struct Dynamics {
-  explicit Dynamics(const GeneratedModel& model);  // sizes the per-body inertia workspaces
+  explicit Dynamics(const GeneratedModel& model);  // fixed-size: nothing to size
   Kinematics kin;
   Eigen::Matrix<double, kNu, kNu> B;
   Eigen::Matrix<double, kNu, 1> F;
   Eigen::Matrix<double, kNy, kNy> b;
   Eigen::Matrix<double, kNy, 1> f;
   double kinetic = 0, strain = 0, potential = 0, power_damping = 0, power_loads = 0;
-  std::vector<BodyInertiaTerms> terms;  // per body, from the runtime's body_inertia()
 };
 
 class GeneratedModel {

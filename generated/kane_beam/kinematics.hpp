@@ -2,7 +2,7 @@
 // Model: kane_beam
 // Model content hash (SHA-256): ca83ad7f541b13a7e43b2843afda21dcdf9ce3f6f08f50e2d122fbb507168c7b
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 3 (before CSE 5), dynamics 0
+// Operations (sympy.count_ops after CSE): kinematics 3 (before CSE 5), dynamics 997
 //
 // Kinematics and partial velocities of every body, specialised for this model: the recursion of
 // runtime/src/engine/multibody_eval.cpp unrolled at generation time (same conventions, world
@@ -40,14 +40,13 @@ class GeneratedModel;
 
 // Kane's equations over the extended speeds and the reduced system, as in MultibodyData.
 struct Dynamics {
-  explicit Dynamics(const GeneratedModel& model);  // sizes the per-body inertia workspaces
+  explicit Dynamics(const GeneratedModel& model);  // fixed-size: nothing to size
   Kinematics kin;
   Eigen::Matrix<double, kNu, kNu> B;
   Eigen::Matrix<double, kNu, 1> F;
   Eigen::Matrix<double, kNy, kNy> b;
   Eigen::Matrix<double, kNy, 1> f;
   double kinetic = 0, strain = 0, potential = 0, power_damping = 0, power_loads = 0;
-  std::vector<BodyInertiaTerms> terms;  // per body, from the runtime's body_inertia()
 };
 
 class GeneratedModel {

@@ -3,7 +3,9 @@
 import os
 import re
 
-from . import emit
+import sympy as sp
+
+from . import emit, inertia
 from .kinematics import body_frame_terms, tree_kinematics
 from .topology import Topology
 
@@ -29,11 +31,17 @@ def _fingerprint(model):
     the code was generated for."""
     checks = [("static_cast<int>(mb.bodies.size()) == %d" % len(model["bodies"]), "number of bodies"),
               ("static_cast<int>(mb.loads.size()) == %d" % len(model["loads"]), "number of applied loads"),
-              ("mb.gravity == Vec3(%s)" % ", ".join(repr(float(x)) for x in model["gravity"]), "gravity"),
-              ("mb.geometric_stiffening == %s" % ("true" if model["options"]["geometric_stiffening"] else "false"),
-               "geometric_stiffening option")]
+              ("mb.gravity == Vec3(%s)" % ", ".join(repr(float(x)) for x in model["gravity"]), "gravity")]
+    # Code generated with the stiffening terms switches them off at run time (a scenario may); code
+    # generated without them cannot switch them on.
+    if not model["options"]["geometric_stiffening"]:
+        checks.append(("!mb.geometric_stiffening", "geometric_stiffening option (generated without it)"))
     for key in ("nq", "nu", "ny", "np"):
         checks.append(("mb.%s == %d" % (key, model[key]), key))
+    for k, b in enumerate(model["bodies"]):
+        checks.append(("mb.bodies[%d].invariants && invariant_pattern_within(*mb.bodies[%d].invariants, \"%s\")"
+                       % (k, k, b["invariant_pattern"]),
+                       "body %d (%s): inertia invariants non-zero where the generated code leaves them out" % (k + 1, b["name"])))
     for i, l in enumerate(model["loads"]):
         ld = "mb.loads[%d]" % i
         checks.append(("%s.body == %d && %s.kind == LoadKind::%s && %s.frame == LoadFrame::%s && (%s.profile != nullptr) == %s" % (
@@ -135,7 +143,8 @@ def kinematics_context(model):
 
 
 def dynamics_context(model, topo, outs, syms):
-    """Per body: the Kane assembly (P, acc, w_B, g_B symbolic; M_k, h_k from body_inertia numerically)."""
+    """Per body: the Kane assembly (P, acc, w_B, g_B symbolic; M_k, h_k unrolled over the inertia
+    invariants' non-zero pattern; the products over the non-zero entries only)."""
     gravity_on = not model["gravity_zero"]
     bodies = []
     used = set()
@@ -148,18 +157,15 @@ def dynamics_context(model, topo, outs, syms):
         used |= u
         M = b["n_modes"]
         P = terms["P"]
-        fills = []
-        for i in range(P.rows):
-            for c in range(P.cols):
-                if P[i, c] != 0:
-                    fills.append("P(%d, %d) = %s;" % (i, c, emit.cxx(P[i, c])))
-        for i in range(6):
-            if terms["acc"][i] != 0:
-                fills.append("acc[%d] = %s;" % (i, emit.cxx(terms["acc"][i])))
         w_B = ", ".join(emit.cxx(terms["w_B"][i]) for i in range(3))
         g_B = None if terms["g_B"] is None else ", ".join(emit.cxx(terms["g_B"][i]) for i in range(3))
-        bodies.append(dict(k=o.k, ki=o.k - 1, name=b["name"], M=M, NB=6 + M, NC=len(cols), cols=cols,
-                           temps=temps, assigned=assigned, fills=fills, w_B=w_B, g_B=g_B, ops=after,
+        inert = inertia_context(b, o.k - 1)
+        assembly, ops_a = assembly_statements(P, terms["acc"], inert, cols, 6 + M)
+        forces, ops_f = force_statements(P, cols, 6 + M, inert)
+        ops_i = inertia_cse(inert, assembly + forces, terms["g_B"] is not None)
+        total += ops_i + ops_a + ops_f
+        bodies.append(dict(k=o.k, ki=o.k - 1, name=b["name"], M=M, NB=6 + M, NC=len(cols), cols=cols, inertia=inert,
+                           temps=temps, assigned=assigned, assembly=assembly, forces=forces, w_B=w_B, g_B=g_B, ops=after,
                            modal_coord=b["modal_coord"], modal_speed=b["modal_speed"],
                            membrane=b["n_membrane_elements"] > 0 and model["options"]["geometric_stiffening"],
                            damping=b["has_damping"]))
@@ -175,6 +181,158 @@ def dynamics_context(model, topo, outs, syms):
                           modal_coord=b["modal_coord"], modal_speed=b["modal_speed"]))
     return dict(bodies=bodies, reads=reads, gravity_on=gravity_on, loads=loads, gravity=[repr(float(x)) for x in model["gravity"]],
                 free=free, pres=pres, ops=total)
+
+
+def inertia_context(b, ki):
+    """M_k(eta) and h_k of one body unrolled over its invariants' possibly non-zero entries
+    (inertia.py): reads of the invariants, CSE temporaries, and the statements that fill Mk, gen
+    (= -h_k) and the first moment c."""
+    M = b["n_modes"]
+    inv = inertia.Invariants(M, b["invariant_pattern"], "i%d" % ki)
+    eta = [sp.Symbol("e_%d" % r, real=True) for r in range(M)]
+    etad = [sp.Symbol("ed_%d" % r, real=True) for r in range(M)]
+    w = [sp.Symbol("wB_%d" % i, real=True) for i in range(3)]
+    c, J, G, h = inertia.body_inertia_terms(inv, eta, etad, w)
+    defs = [("c_%d" % i, c[i]) for i in range(3) if c[i] != 0]
+    defs += [("J_%d%d" % (i, j), J[i, j]) for i in range(3) for j in range(i, 3) if J[i, j] != 0]
+    defs += [("G_%d_%d" % (i, r), G[i, r]) for r in range(M) for i in range(3) if G[i, r] != 0]
+    defs += [("h_%d" % i, h[i]) for i in range(6 + M) if h[i] != 0]
+    # The non-zero entries of M_k (symmetric): mass, [c x], J, C1, Gamma, Me.
+    mk = {}
+
+    def put(i, j, v):
+        mk[(i, j)] = v
+        mk[(j, i)] = v
+
+    for i in range(3):
+        put(i, i, "inv.mass")
+    skew = {(0, 1): (2, "-"), (0, 2): (1, ""), (1, 0): (2, ""), (1, 2): (0, "-"), (2, 0): (1, "-"), (2, 1): (0, "")}
+    for (i, j), (k, sign) in skew.items():
+        if c[k] != 0:
+            put(3 + i, j, "(-c_%d)" % k if sign else "c_%d" % k)  # (omega, v) block: [c x]
+    for i in range(3):
+        for j in range(i, 3):
+            if J[i, j] != 0:
+                put(3 + i, 3 + j, "J_%d%d" % (i, j))
+    for r in range(M):
+        for i in range(3):
+            if inv["C1"][i, r] != 0:
+                put(i, 6 + r, "inv.C1(%d, %d)" % (i, r))
+            if G[i, r] != 0:
+                put(3 + i, 6 + r, "G_%d_%d" % (i, r))
+        for s_ in range(M):
+            if inv["Me"][r, s_] != 0:
+                mk[(6 + r, 6 + s_)] = "inv.Me(%d, %d)" % (r, s_)
+    h_nz = {i: "h_%d" % i for i in range(6 + M) if h[i] != 0}
+    return dict(defs=defs, inv=inv, M=M, ki=ki, mk=mk, h=h_nz, c_zero=[c[i] == 0 for i in range(3)])
+
+
+def inertia_cse(inert, lines, uses_c):
+    """CSE of the inertia terms the assembly `lines` consume (and c when gravity needs it)."""
+    consumed = set(re.findall(r"[A-Za-z_][A-Za-z_0-9]*", " ".join(lines)))
+    if uses_c:
+        consumed |= {"c_0", "c_1", "c_2"}
+    defs = [(n, e) for n, e in inert["defs"] if n in consumed]
+    temps, assigned, before, after, used = emit.cse_block(defs, "m%d" % inert["ki"])
+    inv, M = inert["inv"], inert["M"]
+    inert["reads"] = [(n, inv.accessors[n]) for n in sorted(used) if n in inv.accessors]
+    inert["locals"] = [("e_%d" % r, "eta[%d]" % r) for r in range(M) if "e_%d" % r in used]
+    inert["locals"] += [("ed_%d" % r, "etad[%d]" % r) for r in range(M) if "ed_%d" % r in used]
+    inert["locals"] += [("wB_%d" % i, "w_B[%d]" % i) for i in range(3) if "wB_%d" % i in used]
+    inert.update(temps=temps, assigned=assigned, ops=after, ops_before=before)
+    inert["c_zero"] = [z or ("c_%d" % i) not in {n for n, _ in defs} for i, z in enumerate(inert["c_zero"])]
+    return after
+
+
+def _sum(terms):
+    return " + ".join(terms) if terms else "0.0"
+
+
+def _mul(a, b):
+    """a * b for C++ factors where "1" stands for a structural one."""
+    if a == "1":
+        return b
+    if b == "1":
+        return a
+    return "%s * %s" % (a, b)
+
+
+def assembly_statements(P, acc, inert, cols, NB):
+    """Kane's sums of one body over the non-zero entries only: gen = -h - M acc, P^T M P into B (upper
+    triangle, mirrored once after all bodies), P^T gen into F, and the kinetic energy. Returns the C++
+    statements and their multiply/add count."""
+    mk, h = inert["mk"], inert["h"]
+    NC = len(cols)
+    lines, ops = [], 0
+    pn = {}
+    for a in range(NC):
+        for i in range(NB):
+            if P[i, a] == 1:
+                pn[(i, a)] = "1"
+            elif P[i, a] != 0:
+                pn[(i, a)] = "p%d_%d" % (i, a)
+                lines.append("const double p%d_%d = %s;" % (i, a, emit.cxx(P[i, a])))
+    an = {}
+    for i in range(NB):
+        if acc[i] != 0:
+            an[i] = "a%d" % i
+            lines.append("const double a%d = %s;" % (i, emit.cxx(acc[i])))
+    lines.append("Eigen::Matrix<double, %d, 1> gen;" % NB)
+    for i in range(NB):
+        terms = [_mul(mk[(i, j)], an[j]) for j in sorted(an) if (i, j) in mk]
+        ops += 2 * len(terms)
+        rhs = ("-" + h[i]) if i in h else "0.0"
+        lines.append("gen[%d] = %s%s;" % (i, rhs, "".join(" - " + t for t in terms)))
+    ptm = {}
+    for a in range(NC):
+        for j in range(NB):
+            if not any((j, c) in pn for c in range(a, NC)):
+                continue  # consumed by no entry of the upper triangle
+            terms = [_mul(pn[(i, a)], mk[(i, j)]) for i in range(NB) if (i, a) in pn and (i, j) in mk]
+            if terms:
+                ptm[(a, j)] = "ptm%d_%d" % (a, j)
+                ops += 2 * len(terms) - 1
+                lines.append("const double ptm%d_%d = %s;" % (a, j, _sum(terms)))
+    for a in range(NC):
+        for c in range(a, NC):
+            terms = [_mul(ptm[(a, j)], pn[(j, c)]) for j in range(NB) if (a, j) in ptm and (j, c) in pn]
+            if terms:
+                ops += 2 * len(terms)
+                lines.append("out.B(%d, %d) += %s;" % (min(cols[a], cols[c]), max(cols[a], cols[c]), _sum(terms)))
+    return lines, ops
+
+
+def force_statements(P, cols, NB, inert):
+    """P^T gen into F and the kinetic energy nu^T M nu / 2 with nu = P u (after gravity is in gen)."""
+    mk = inert["mk"]
+    NC = len(cols)
+    lines, ops = [], 0
+    pn = {}
+    for a in range(NC):
+        for i in range(NB):
+            if P[i, a] == 1:
+                pn[(i, a)] = "1"
+            elif P[i, a] != 0:
+                pn[(i, a)] = "p%d_%d" % (i, a)
+    for a in range(NC):
+        terms = [_mul(pn[(i, a)], "gen[%d]" % i) for i in range(NB) if (i, a) in pn]
+        if terms:
+            ops += 2 * len(terms)
+            lines.append("out.F[%d] += %s;" % (cols[a], _sum(terms)))
+    nu = {}
+    for i in range(NB):
+        terms = [_mul(pn[(i, a)], "kin.u[%d]" % cols[a]) for a in range(NC) if (i, a) in pn]
+        if terms:
+            nu[i] = "nu%d" % i
+            ops += 2 * len(terms) - 1
+            lines.append("const double nu%d = %s;" % (i, _sum(terms)))
+    terms = []
+    for (i, j), v in sorted(mk.items()):
+        if i <= j and i in nu and j in nu:
+            terms.append(("%s * %s * %s" if i == j else "2.0 * %s * %s * %s") % (nu[i], v, nu[j]))
+    ops += 3 * len(terms)
+    lines.append("out.kinetic += 0.5 * (%s);" % _sum(terms))
+    return lines, ops
 
 
 def everything_present(model):

@@ -112,6 +112,7 @@ void print(const Model& m, const MultibodyModel& mb, std::ostream& out) {
       out << "     \"joint_shape_mask\": {\"phi\": " << mask(b.joint_shape.phi) << ", \"psi\": " << mask(b.joint_shape.psi)
           << "},\n";
     out << "     \"R_PJ\": " << mat3(b.R_PJ) << ",\n";
+    out << "     \"invariant_pattern\": " << str(invariant_pattern(*b.invariants)) << ",\n";
     out << "     \"n_membrane_elements\": " << b.membrane.size() << ", \"has_damping\": "
         << (b.modal && b.modal->damping.size() == b.n_modes ? "true" : "false") << "}"
         << (i + 1 < mb.bodies.size() ? "," : "") << "\n";

@@ -117,4 +117,44 @@ void body_inertia(const BodyInvariants& inv, const Eigen::Ref<const Eigen::Vecto
   t.h.segment<3>(3) = hw;
 }
 
+namespace {
+
+template <class Visit>
+void visit_invariants(const BodyInvariants& inv, Visit&& visit) {
+  auto all = [&](const auto& m) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j)
+      for (Eigen::Index i = 0; i < m.rows(); ++i) visit(m(i, j));
+  };
+  all(inv.c0);
+  all(inv.C1);
+  all(inv.X0);
+  for (const Mat3& m : inv.X1) all(m);
+  for (const Mat3& m : inv.X2) all(m);
+  all(inv.J_slab);
+  all(inv.Jpsi);
+  all(inv.Gamma0);
+  for (const Matrix3X& m : inv.Gamma1) all(m);
+  all(inv.Me);
+  for (const Vec3& v : inv.w) all(v);
+  for (const Mat3& m : inv.A) all(m);
+  for (const Vec3& v : inv.beta) all(v);
+}
+
+}  // namespace
+
+std::string invariant_pattern(const BodyInvariants& inv) {
+  std::string p;
+  visit_invariants(inv, [&](double v) { p += v != 0.0 ? '1' : '0'; });
+  return p;
+}
+
+bool invariant_pattern_within(const BodyInvariants& inv, const char* pattern) {
+  const std::string actual = invariant_pattern(inv);
+  const std::string allowed(pattern);
+  if (actual.size() != allowed.size()) return false;
+  for (size_t i = 0; i < actual.size(); ++i)
+    if (actual[i] == '1' && allowed[i] != '1') return false;
+  return true;
+}
+
 }  // namespace kanegen

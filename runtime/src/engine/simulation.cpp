@@ -62,10 +62,14 @@ bool MultibodySystem::rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, 
       failure_ = "generalized mass matrix b is not positive definite (singular configuration or non-physical inertia)";
       return false;
     }
-    rcond_ = llt_.rcond();
-    if (!(rcond_ > 1e-15)) {
+    // Eigen's rcond() estimate allocates, so the hot path uses the ratio of the Cholesky factor's
+    // diagonal: its square is a lower bound of cond_2(b) and exposes a b singular to working precision.
+    const auto L_diag = llt_.matrixLLT().diagonal();
+    const double ratio = L_diag.maxCoeff() / L_diag.minCoeff();
+    if (!(ratio * ratio < 1e15)) {
       std::ostringstream s;
-      s << "generalized mass matrix b is singular to working precision (condition estimate " << 1.0 / rcond_ << ")";
+      s << "generalized mass matrix b is singular to working precision (condition number at least " << ratio * ratio
+        << ")";
       failure_ = s.str();
       return false;
     }
@@ -177,7 +181,7 @@ SimulationSummary simulate(const MultibodyModel& model, const SimulationOptions&
     }
     sum.energy_error = std::max(sum.energy_error, std::abs(E - E0));
     sum.energy_scale = std::max({sum.energy_scale, std::abs(d.kinetic), std::abs(d.strain + d.potential), std::abs(W)});
-    if (ny > 0) sum.max_condition = std::max(sum.max_condition, 1.0 / sys.last_rcond());
+    if (ny > 0) sum.max_condition = std::max(sum.max_condition, sys.condition_estimate());
     for (const BodyModel& bm : model.bodies)
       if (bm.quaternion) {
         const double n = x.segment<4>(bm.quat_coord).norm();
@@ -207,6 +211,7 @@ SimulationSummary simulate(const MultibodyModel& model, const SimulationOptions&
       csv->row(row.data(), row.size());
       ++sum.rows;
     }
+    if (opt.on_output) opt.on_output(t, x, d);
     if (opt.progress) {
       draw_progress(t, opt.t_end, std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
     }

@@ -12,6 +12,7 @@
 //
 // The element rotary inertia is the pseudo-rigid slab of multibody.hpp (torque J Omega' -
 // Omega x Q omega), so these terms equal the element sums exactly; tests check it to rounding.
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -53,5 +54,14 @@ struct BodyInertiaTerms {
 // (body components). Allocates nothing.
 void body_inertia(const BodyInvariants& inv, const Eigen::Ref<const Eigen::VectorXd>& eta,
                   const Eigen::Ref<const Eigen::VectorXd>& etad, const Vec3& omega, BodyInertiaTerms& terms);
+
+// Zero pattern of the invariants, for generated code that reads only the entries that can be non-zero:
+// one character per entry, '1' non-zero or '0' exactly zero, in the order c0, C1, X0, X1[r], X2[k],
+// J_slab, Jpsi, Gamma0, Gamma1[r], Me, w[k], A[r], beta[k] (each matrix column by column).
+std::string invariant_pattern(const BodyInvariants& inv);
+
+// True if every non-zero entry of `inv` is marked '1' in `pattern` (and the sizes agree): the check
+// that generated code, which leaves out the entries marked '0', may be used with these invariants.
+bool invariant_pattern_within(const BodyInvariants& inv, const char* pattern);
 
 }  // namespace kanegen

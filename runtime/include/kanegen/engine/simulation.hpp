@@ -36,7 +36,9 @@ class MultibodySystem {
   const MultibodyModel& model() const { return model_; }
   MultibodyData& data() { return data_; }
   const Eigen::VectorXd& ydot() const { return ydot_; }
-  double last_rcond() const { return rcond_; }  // reciprocal condition estimate of b (1-norm)
+  // Condition estimate (1-norm) of b at the last rhs() call: Eigen's LLT rcond(), which allocates,
+  // so for output times, not for the integration's own evaluations.
+  double condition_estimate() const { return model_.ny > 0 ? 1.0 / llt_.rcond() : 1.0; }
   OdeSystem ode();
 
  private:
@@ -46,7 +48,6 @@ class MultibodySystem {
   MultibodyData data_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
   Eigen::VectorXd ydot_;
-  double rcond_ = 1.0;
   std::string failure_;
 };
 
@@ -59,6 +60,9 @@ struct SimulationOptions {
   std::string csv_path;           // empty: no file
   bool progress = false;          // progress bar on stderr
   double deflection_limit = 0.1;  // largest |u| / beam length before the small-deformation assumption fails
+  // Optional: called at every output time after the monitors, with the state and the evaluation at it
+  // (sensor_value() reads the sensors from them), so callers need no CSV to get the time series.
+  std::function<void(double t, const Eigen::Ref<const Eigen::VectorXd>& x, const MultibodyData& data)> on_output;
 };
 
 struct SimulationSummary {

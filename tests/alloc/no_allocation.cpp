@@ -1,0 +1,94 @@
+// The evaluation hot path allocates nothing: every call to malloc (Eigen's dynamic matrices,
+// std::vector, operator new all end there) is counted while evaluate(), the generated evaluators and
+// MultibodySystem::rhs() run on every bundled model, after one warm-up call. Built without
+// sanitizers only (they replace malloc themselves); exits non-zero on any allocation.
+#include <cstddef>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <string>
+
+#include "kanegen/engine/simulation.hpp"
+#include "kanegen/model/loader.hpp"
+
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+}
+
+namespace {
+bool g_counting = false;
+long g_allocations = 0;
+}  // namespace
+
+extern "C" {
+void* malloc(std::size_t n) {
+  if (g_counting) ++g_allocations;
+  return __libc_malloc(n);
+}
+void* calloc(std::size_t n, std::size_t size) {
+  if (g_counting) ++g_allocations;
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t n) {
+  if (g_counting) ++g_allocations;
+  return __libc_realloc(p, n);
+}
+}
+
+namespace {
+
+template <class F>
+long allocations_of(F&& f) {
+  f();  // warm-up: lazily sized workspaces may allocate once
+  g_allocations = 0;
+  g_counting = true;
+  for (int i = 0; i < 10; ++i) f();
+  g_counting = false;
+  return g_allocations;
+}
+
+}  // namespace
+
+int main() {
+  using namespace kanegen;
+  int failures = 0;
+  for (const char* name : {"double_pendulum", "kane_beam", "two_segment_beam", "space_manipulator"}) {
+    const Model m = load_model(std::string(KANEGEN_SOURCE_DIR) + "/models/" + name + ".yaml");
+    const MultibodyModel mb = build_multibody(m);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> U(-0.1, 0.1);
+    Eigen::VectorXd q = mb.q0, y = mb.y0;
+    for (int i = 0; i < mb.nq; ++i) q[i] += U(rng);
+    for (int i = 0; i < mb.ny; ++i) y[i] += U(rng);
+    MultibodyData d(mb);
+    EvalOptions opt;
+    const GeneratedEvaluator gen = generated_evaluator(mb);
+    MultibodySystem generic_sys(mb, opt), generated_sys(mb, opt, generated_evaluator(mb));
+    Eigen::VectorXd x = generic_sys.initial_state(), xd(generic_sys.state_size());
+    x.head(mb.nq) = q;
+    x.segment(mb.nq, mb.ny) = y;
+    struct Check {
+      const char* what;
+      long n;
+    };
+    const Check checks[] = {
+        {"evaluate (invariants)", allocations_of([&] { evaluate(mb, d, 0.7, q, y, opt); })},
+        {"evaluate (element sums)", allocations_of([&] {
+           EvalOptions es = opt;
+           es.method = KaneMethod::ElementSums;
+           evaluate(mb, d, 0.7, q, y, es);
+         })},
+        {"generated evaluator", allocations_of([&] { gen(0.7, q, y, opt, d); })},
+        {"rhs, generic engine", allocations_of([&] { generic_sys.rhs(0.7, x, xd); })},
+        {"rhs, generated engine", allocations_of([&] { generated_sys.rhs(0.7, x, xd); })},
+    };
+    for (const Check& c : checks) {
+      std::printf("%-18s %-26s %ld allocations in 10 calls\n", name, c.what, c.n);
+      if (c.n != 0) ++failures;
+    }
+  }
+  if (failures) std::printf("FAILED: %d hot paths allocate\n", failures);
+  return failures ? 1 : 0;
+}
