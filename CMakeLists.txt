@@ -56,3 +56,6 @@ if(KANEGEN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Install rules and the package find_package(kanegen) reads (examples/embed/ uses it).
+include(KanegenInstall)
