@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "kanegen/engine/zero_pattern.hpp"
+
 namespace kanegen::generated::double_pendulum {
 
 GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {

@@ -2,7 +2,7 @@
 // Model: flexible_tree
 // Model content hash (SHA-256): 70870c4b44817587ea1ead64ba2cf469209391e5965450cd9750185581fdf8a7
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 680 (before CSE 4838), dynamics 5085
+// Operations (sympy.count_ops after CSE): kinematics 680 (before CSE 4838), dynamics 5197
 //
 // Kane's equations by body (invariants method of runtime/src/engine/multibody_eval.cpp): P_k (body
 // frame partials on the columns that can be non-zero), acc_k, w_B, g_B unrolled; M_k(eta), h_k
@@ -580,11 +580,36 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
 
     // Stiffness, geometric stiffening (gradient of the membrane energy), damping: numeric model data.
     const BeamModalData& md = *bm.modal;
-    Eigen::Matrix<double, 6, 1> g = Eigen::Map<const Eigen::Matrix<double, 6, 6>>(md.K.data()) * eta;
+    Eigen::Matrix<double, 6, 1> g;
+    g[0] = md.K(0, 0) * eta[0];
+    g[1] = md.K(1, 1) * eta[1];
+    g[2] = md.K(2, 2) * eta[2] + md.K(2, 3) * eta[3];
+    g[3] = md.K(3, 2) * eta[2] + md.K(3, 3) * eta[3];
+    g[4] = md.K(4, 4) * eta[4] + md.K(4, 5) * eta[5];
+    g[5] = md.K(5, 4) * eta[4] + md.K(5, 5) * eta[5];
     out.strain += 0.5 * eta.dot(g);
     if (opt.geometric_stiffening && mb_.geometric_stiffening) {
-      Eigen::Matrix<double, 6, 1> scratch;
-      add_membrane_forces(bm, opt.membrane, eta, g, out.strain, scratch);
+      if (opt.membrane == MembraneEnergy::Condensed) {
+        {  // axial mode 0: q = eta^T G_a eta, N = k eta_a + q / 2
+          const Eigen::MatrixXd& Ga = md.G_axial[0];
+          const double ge2 = Ga(2, 2) * eta[2] + Ga(2, 3) * eta[3];
+          const double ge3 = Ga(3, 2) * eta[2] + Ga(3, 3) * eta[3];
+          const double ge4 = Ga(4, 4) * eta[4] + Ga(4, 5) * eta[5];
+          const double ge5 = Ga(5, 4) * eta[4] + Ga(5, 5) * eta[5];
+          const double qa = eta[2] * ge2 + eta[3] * ge3 + eta[4] * ge4 + eta[5] * ge5;
+          const double ka = md.K(0, 0);
+          const double Nk = (ka * eta[0] + 0.5 * qa) / ka;
+          g[0] += 0.5 * qa;
+          g[2] += Nk * ge2;
+          g[3] += Nk * ge3;
+          g[4] += Nk * ge4;
+          g[5] += Nk * ge5;
+          out.strain += 0.5 * eta[0] * qa + qa * qa / (8.0 * ka);
+        }
+      } else {
+        Eigen::Matrix<double, 6, 1> scratch;
+        add_membrane_forces(bm, opt.membrane, eta, g, out.strain, scratch);
+      }
     }
     out.F.segment<6>(3) -= g;
     for (int r = 0; r < 6; ++r) {
@@ -1210,11 +1235,36 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
 
     // Stiffness, geometric stiffening (gradient of the membrane energy), damping: numeric model data.
     const BeamModalData& md = *bm.modal;
-    Eigen::Matrix<double, 6, 1> g = Eigen::Map<const Eigen::Matrix<double, 6, 6>>(md.K.data()) * eta;
+    Eigen::Matrix<double, 6, 1> g;
+    g[0] = md.K(0, 0) * eta[0];
+    g[1] = md.K(1, 1) * eta[1];
+    g[2] = md.K(2, 2) * eta[2] + md.K(2, 3) * eta[3];
+    g[3] = md.K(3, 2) * eta[2] + md.K(3, 3) * eta[3];
+    g[4] = md.K(4, 4) * eta[4] + md.K(4, 5) * eta[5];
+    g[5] = md.K(5, 4) * eta[4] + md.K(5, 5) * eta[5];
     out.strain += 0.5 * eta.dot(g);
     if (opt.geometric_stiffening && mb_.geometric_stiffening) {
-      Eigen::Matrix<double, 6, 1> scratch;
-      add_membrane_forces(bm, opt.membrane, eta, g, out.strain, scratch);
+      if (opt.membrane == MembraneEnergy::Condensed) {
+        {  // axial mode 0: q = eta^T G_a eta, N = k eta_a + q / 2
+          const Eigen::MatrixXd& Ga = md.G_axial[0];
+          const double ge2 = Ga(2, 2) * eta[2] + Ga(2, 3) * eta[3];
+          const double ge3 = Ga(3, 2) * eta[2] + Ga(3, 3) * eta[3];
+          const double ge4 = Ga(4, 4) * eta[4] + Ga(4, 5) * eta[5];
+          const double ge5 = Ga(5, 4) * eta[4] + Ga(5, 5) * eta[5];
+          const double qa = eta[2] * ge2 + eta[3] * ge3 + eta[4] * ge4 + eta[5] * ge5;
+          const double ka = md.K(0, 0);
+          const double Nk = (ka * eta[0] + 0.5 * qa) / ka;
+          g[0] += 0.5 * qa;
+          g[2] += Nk * ge2;
+          g[3] += Nk * ge3;
+          g[4] += Nk * ge4;
+          g[5] += Nk * ge5;
+          out.strain += 0.5 * eta[0] * qa + qa * qa / (8.0 * ka);
+        }
+      } else {
+        Eigen::Matrix<double, 6, 1> scratch;
+        add_membrane_forces(bm, opt.membrane, eta, g, out.strain, scratch);
+      }
     }
     out.F.segment<6>(9) -= g;
     for (int r = 0; r < 6; ++r) {

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "kanegen/engine/zero_pattern.hpp"
+
 namespace kanegen::generated::free_floating_tree {
 
 GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {

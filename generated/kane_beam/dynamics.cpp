@@ -2,7 +2,7 @@
 // Model: kane_beam
 // Model content hash (SHA-256): ca83ad7f541b13a7e43b2843afda21dcdf9ce3f6f08f50e2d122fbb507168c7b
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 3 (before CSE 5), dynamics 997
+// Operations (sympy.count_ops after CSE): kinematics 3 (before CSE 5), dynamics 1161
 //
 // Kane's equations by body (invariants method of runtime/src/engine/multibody_eval.cpp): P_k (body
 // frame partials on the columns that can be non-zero), acc_k, w_B, g_B unrolled; M_k(eta), h_k
@@ -487,11 +487,62 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
 
     // Stiffness, geometric stiffening (gradient of the membrane energy), damping: numeric model data.
     const BeamModalData& md = *bm.modal;
-    Eigen::Matrix<double, 8, 1> g = Eigen::Map<const Eigen::Matrix<double, 8, 8>>(md.K.data()) * eta;
+    Eigen::Matrix<double, 8, 1> g;
+    g[0] = md.K(0, 0) * eta[0] + md.K(0, 1) * eta[1];
+    g[1] = md.K(1, 0) * eta[0] + md.K(1, 1) * eta[1];
+    g[2] = md.K(2, 2) * eta[2] + md.K(2, 3) * eta[3] + md.K(2, 4) * eta[4];
+    g[3] = md.K(3, 2) * eta[2] + md.K(3, 3) * eta[3] + md.K(3, 4) * eta[4];
+    g[4] = md.K(4, 2) * eta[2] + md.K(4, 3) * eta[3] + md.K(4, 4) * eta[4];
+    g[5] = md.K(5, 5) * eta[5] + md.K(5, 6) * eta[6] + md.K(5, 7) * eta[7];
+    g[6] = md.K(6, 5) * eta[5] + md.K(6, 6) * eta[6] + md.K(6, 7) * eta[7];
+    g[7] = md.K(7, 5) * eta[5] + md.K(7, 6) * eta[6] + md.K(7, 7) * eta[7];
     out.strain += 0.5 * eta.dot(g);
     if (opt.geometric_stiffening && mb_.geometric_stiffening) {
-      Eigen::Matrix<double, 8, 1> scratch;
-      add_membrane_forces(bm, opt.membrane, eta, g, out.strain, scratch);
+      if (opt.membrane == MembraneEnergy::Condensed) {
+        {  // axial mode 0: q = eta^T G_a eta, N = k eta_a + q / 2
+          const Eigen::MatrixXd& Ga = md.G_axial[0];
+          const double ge2 = Ga(2, 2) * eta[2] + Ga(2, 3) * eta[3] + Ga(2, 4) * eta[4];
+          const double ge3 = Ga(3, 2) * eta[2] + Ga(3, 3) * eta[3] + Ga(3, 4) * eta[4];
+          const double ge4 = Ga(4, 2) * eta[2] + Ga(4, 3) * eta[3] + Ga(4, 4) * eta[4];
+          const double ge5 = Ga(5, 5) * eta[5] + Ga(5, 6) * eta[6] + Ga(5, 7) * eta[7];
+          const double ge6 = Ga(6, 5) * eta[5] + Ga(6, 6) * eta[6] + Ga(6, 7) * eta[7];
+          const double ge7 = Ga(7, 5) * eta[5] + Ga(7, 6) * eta[6] + Ga(7, 7) * eta[7];
+          const double qa = eta[2] * ge2 + eta[3] * ge3 + eta[4] * ge4 + eta[5] * ge5 + eta[6] * ge6 + eta[7] * ge7;
+          const double ka = md.K(0, 0);
+          const double Nk = (ka * eta[0] + 0.5 * qa) / ka;
+          g[0] += 0.5 * qa;
+          g[2] += Nk * ge2;
+          g[3] += Nk * ge3;
+          g[4] += Nk * ge4;
+          g[5] += Nk * ge5;
+          g[6] += Nk * ge6;
+          g[7] += Nk * ge7;
+          out.strain += 0.5 * eta[0] * qa + qa * qa / (8.0 * ka);
+        }
+        {  // axial mode 1: q = eta^T G_a eta, N = k eta_a + q / 2
+          const Eigen::MatrixXd& Ga = md.G_axial[1];
+          const double ge2 = Ga(2, 2) * eta[2] + Ga(2, 3) * eta[3] + Ga(2, 4) * eta[4];
+          const double ge3 = Ga(3, 2) * eta[2] + Ga(3, 3) * eta[3] + Ga(3, 4) * eta[4];
+          const double ge4 = Ga(4, 2) * eta[2] + Ga(4, 3) * eta[3] + Ga(4, 4) * eta[4];
+          const double ge5 = Ga(5, 5) * eta[5] + Ga(5, 6) * eta[6] + Ga(5, 7) * eta[7];
+          const double ge6 = Ga(6, 5) * eta[5] + Ga(6, 6) * eta[6] + Ga(6, 7) * eta[7];
+          const double ge7 = Ga(7, 5) * eta[5] + Ga(7, 6) * eta[6] + Ga(7, 7) * eta[7];
+          const double qa = eta[2] * ge2 + eta[3] * ge3 + eta[4] * ge4 + eta[5] * ge5 + eta[6] * ge6 + eta[7] * ge7;
+          const double ka = md.K(1, 1);
+          const double Nk = (ka * eta[1] + 0.5 * qa) / ka;
+          g[1] += 0.5 * qa;
+          g[2] += Nk * ge2;
+          g[3] += Nk * ge3;
+          g[4] += Nk * ge4;
+          g[5] += Nk * ge5;
+          g[6] += Nk * ge6;
+          g[7] += Nk * ge7;
+          out.strain += 0.5 * eta[1] * qa + qa * qa / (8.0 * ka);
+        }
+      } else {
+        Eigen::Matrix<double, 8, 1> scratch;
+        add_membrane_forces(bm, opt.membrane, eta, g, out.strain, scratch);
+      }
     }
     out.F.segment<8>(1) -= g;
     for (int r = 0; r < 8; ++r) {

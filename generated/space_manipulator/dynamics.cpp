@@ -2,7 +2,7 @@
 // Model: space_manipulator
 // Model content hash (SHA-256): 2b1b0102d19b054fe57209066b386e14f2c62da25f58afd9661d88124fd39995
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 107 (before CSE 176), dynamics 1888
+// Operations (sympy.count_ops after CSE): kinematics 107 (before CSE 176), dynamics 2054
 //
 // Kane's equations by body (invariants method of runtime/src/engine/multibody_eval.cpp): P_k (body
 // frame partials on the columns that can be non-zero), acc_k, w_B, g_B unrolled; M_k(eta), h_k
@@ -831,11 +831,63 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
 
     // Stiffness, geometric stiffening (gradient of the membrane energy), damping: numeric model data.
     const BeamModalData& md = *bm.modal;
-    Eigen::Matrix<double, 9, 1> g = Eigen::Map<const Eigen::Matrix<double, 9, 9>>(md.K.data()) * eta;
+    Eigen::Matrix<double, 9, 1> g;
+    g[0] = md.K(0, 0) * eta[0] + md.K(0, 1) * eta[1];
+    g[1] = md.K(1, 0) * eta[0] + md.K(1, 1) * eta[1];
+    g[2] = md.K(2, 2) * eta[2];
+    g[3] = md.K(3, 3) * eta[3] + md.K(3, 4) * eta[4] + md.K(3, 5) * eta[5];
+    g[4] = md.K(4, 3) * eta[3] + md.K(4, 4) * eta[4] + md.K(4, 5) * eta[5];
+    g[5] = md.K(5, 3) * eta[3] + md.K(5, 4) * eta[4] + md.K(5, 5) * eta[5];
+    g[6] = md.K(6, 6) * eta[6] + md.K(6, 7) * eta[7] + md.K(6, 8) * eta[8];
+    g[7] = md.K(7, 6) * eta[6] + md.K(7, 7) * eta[7] + md.K(7, 8) * eta[8];
+    g[8] = md.K(8, 6) * eta[6] + md.K(8, 7) * eta[7] + md.K(8, 8) * eta[8];
     out.strain += 0.5 * eta.dot(g);
     if (opt.geometric_stiffening && mb_.geometric_stiffening) {
-      Eigen::Matrix<double, 9, 1> scratch;
-      add_membrane_forces(bm, opt.membrane, eta, g, out.strain, scratch);
+      if (opt.membrane == MembraneEnergy::Condensed) {
+        {  // axial mode 0: q = eta^T G_a eta, N = k eta_a + q / 2
+          const Eigen::MatrixXd& Ga = md.G_axial[0];
+          const double ge3 = Ga(3, 3) * eta[3] + Ga(3, 4) * eta[4] + Ga(3, 5) * eta[5];
+          const double ge4 = Ga(4, 3) * eta[3] + Ga(4, 4) * eta[4] + Ga(4, 5) * eta[5];
+          const double ge5 = Ga(5, 3) * eta[3] + Ga(5, 4) * eta[4] + Ga(5, 5) * eta[5];
+          const double ge6 = Ga(6, 6) * eta[6] + Ga(6, 7) * eta[7] + Ga(6, 8) * eta[8];
+          const double ge7 = Ga(7, 6) * eta[6] + Ga(7, 7) * eta[7] + Ga(7, 8) * eta[8];
+          const double ge8 = Ga(8, 6) * eta[6] + Ga(8, 7) * eta[7] + Ga(8, 8) * eta[8];
+          const double qa = eta[3] * ge3 + eta[4] * ge4 + eta[5] * ge5 + eta[6] * ge6 + eta[7] * ge7 + eta[8] * ge8;
+          const double ka = md.K(0, 0);
+          const double Nk = (ka * eta[0] + 0.5 * qa) / ka;
+          g[0] += 0.5 * qa;
+          g[3] += Nk * ge3;
+          g[4] += Nk * ge4;
+          g[5] += Nk * ge5;
+          g[6] += Nk * ge6;
+          g[7] += Nk * ge7;
+          g[8] += Nk * ge8;
+          out.strain += 0.5 * eta[0] * qa + qa * qa / (8.0 * ka);
+        }
+        {  // axial mode 1: q = eta^T G_a eta, N = k eta_a + q / 2
+          const Eigen::MatrixXd& Ga = md.G_axial[1];
+          const double ge3 = Ga(3, 3) * eta[3] + Ga(3, 4) * eta[4] + Ga(3, 5) * eta[5];
+          const double ge4 = Ga(4, 3) * eta[3] + Ga(4, 4) * eta[4] + Ga(4, 5) * eta[5];
+          const double ge5 = Ga(5, 3) * eta[3] + Ga(5, 4) * eta[4] + Ga(5, 5) * eta[5];
+          const double ge6 = Ga(6, 6) * eta[6] + Ga(6, 7) * eta[7] + Ga(6, 8) * eta[8];
+          const double ge7 = Ga(7, 6) * eta[6] + Ga(7, 7) * eta[7] + Ga(7, 8) * eta[8];
+          const double ge8 = Ga(8, 6) * eta[6] + Ga(8, 7) * eta[7] + Ga(8, 8) * eta[8];
+          const double qa = eta[3] * ge3 + eta[4] * ge4 + eta[5] * ge5 + eta[6] * ge6 + eta[7] * ge7 + eta[8] * ge8;
+          const double ka = md.K(1, 1);
+          const double Nk = (ka * eta[1] + 0.5 * qa) / ka;
+          g[1] += 0.5 * qa;
+          g[3] += Nk * ge3;
+          g[4] += Nk * ge4;
+          g[5] += Nk * ge5;
+          g[6] += Nk * ge6;
+          g[7] += Nk * ge7;
+          g[8] += Nk * ge8;
+          out.strain += 0.5 * eta[1] * qa + qa * qa / (8.0 * ka);
+        }
+      } else {
+        Eigen::Matrix<double, 9, 1> scratch;
+        add_membrane_forces(bm, opt.membrane, eta, g, out.strain, scratch);
+      }
     }
     out.F.segment<9>(3) -= g;
     for (int r = 0; r < 9; ++r) {

@@ -2,7 +2,7 @@
 // Model: two_segment_beam
 // Model content hash (SHA-256): 0e51961569186d3cbc34ce84d67cff7f4865f0d08ed14765f8bc5fd90b126eef
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 0 (before CSE 0), dynamics 1427
+// Operations (sympy.count_ops after CSE): kinematics 0 (before CSE 0), dynamics 1691
 //
 // Kane's equations by body (invariants method of runtime/src/engine/multibody_eval.cpp): P_k (body
 // frame partials on the columns that can be non-zero), acc_k, w_B, g_B unrolled; M_k(eta), h_k
@@ -615,11 +615,74 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
 
     // Stiffness, geometric stiffening (gradient of the membrane energy), damping: numeric model data.
     const BeamModalData& md = *bm.modal;
-    Eigen::Matrix<double, 12, 1> g = Eigen::Map<const Eigen::Matrix<double, 12, 12>>(md.K.data()) * eta;
+    Eigen::Matrix<double, 12, 1> g;
+    g[0] = md.K(0, 0) * eta[0] + md.K(0, 1) * eta[1];
+    g[1] = md.K(1, 0) * eta[0] + md.K(1, 1) * eta[1];
+    g[2] = md.K(2, 2) * eta[2] + md.K(2, 3) * eta[3];
+    g[3] = md.K(3, 2) * eta[2] + md.K(3, 3) * eta[3];
+    g[4] = md.K(4, 4) * eta[4] + md.K(4, 5) * eta[5] + md.K(4, 6) * eta[6] + md.K(4, 7) * eta[7];
+    g[5] = md.K(5, 4) * eta[4] + md.K(5, 5) * eta[5] + md.K(5, 6) * eta[6] + md.K(5, 7) * eta[7];
+    g[6] = md.K(6, 4) * eta[4] + md.K(6, 5) * eta[5] + md.K(6, 6) * eta[6] + md.K(6, 7) * eta[7];
+    g[7] = md.K(7, 4) * eta[4] + md.K(7, 5) * eta[5] + md.K(7, 6) * eta[6] + md.K(7, 7) * eta[7];
+    g[8] = md.K(8, 8) * eta[8] + md.K(8, 9) * eta[9] + md.K(8, 10) * eta[10] + md.K(8, 11) * eta[11];
+    g[9] = md.K(9, 8) * eta[8] + md.K(9, 9) * eta[9] + md.K(9, 10) * eta[10] + md.K(9, 11) * eta[11];
+    g[10] = md.K(10, 8) * eta[8] + md.K(10, 9) * eta[9] + md.K(10, 10) * eta[10] + md.K(10, 11) * eta[11];
+    g[11] = md.K(11, 8) * eta[8] + md.K(11, 9) * eta[9] + md.K(11, 10) * eta[10] + md.K(11, 11) * eta[11];
     out.strain += 0.5 * eta.dot(g);
     if (opt.geometric_stiffening && mb_.geometric_stiffening) {
-      Eigen::Matrix<double, 12, 1> scratch;
-      add_membrane_forces(bm, opt.membrane, eta, g, out.strain, scratch);
+      if (opt.membrane == MembraneEnergy::Condensed) {
+        {  // axial mode 0: q = eta^T G_a eta, N = k eta_a + q / 2
+          const Eigen::MatrixXd& Ga = md.G_axial[0];
+          const double ge4 = Ga(4, 4) * eta[4] + Ga(4, 5) * eta[5] + Ga(4, 6) * eta[6] + Ga(4, 7) * eta[7];
+          const double ge5 = Ga(5, 4) * eta[4] + Ga(5, 5) * eta[5] + Ga(5, 6) * eta[6] + Ga(5, 7) * eta[7];
+          const double ge6 = Ga(6, 4) * eta[4] + Ga(6, 5) * eta[5] + Ga(6, 6) * eta[6] + Ga(6, 7) * eta[7];
+          const double ge7 = Ga(7, 4) * eta[4] + Ga(7, 5) * eta[5] + Ga(7, 6) * eta[6] + Ga(7, 7) * eta[7];
+          const double ge8 = Ga(8, 8) * eta[8] + Ga(8, 9) * eta[9] + Ga(8, 10) * eta[10] + Ga(8, 11) * eta[11];
+          const double ge9 = Ga(9, 8) * eta[8] + Ga(9, 9) * eta[9] + Ga(9, 10) * eta[10] + Ga(9, 11) * eta[11];
+          const double ge10 = Ga(10, 8) * eta[8] + Ga(10, 9) * eta[9] + Ga(10, 10) * eta[10] + Ga(10, 11) * eta[11];
+          const double ge11 = Ga(11, 8) * eta[8] + Ga(11, 9) * eta[9] + Ga(11, 10) * eta[10] + Ga(11, 11) * eta[11];
+          const double qa = eta[4] * ge4 + eta[5] * ge5 + eta[6] * ge6 + eta[7] * ge7 + eta[8] * ge8 + eta[9] * ge9 + eta[10] * ge10 + eta[11] * ge11;
+          const double ka = md.K(0, 0);
+          const double Nk = (ka * eta[0] + 0.5 * qa) / ka;
+          g[0] += 0.5 * qa;
+          g[4] += Nk * ge4;
+          g[5] += Nk * ge5;
+          g[6] += Nk * ge6;
+          g[7] += Nk * ge7;
+          g[8] += Nk * ge8;
+          g[9] += Nk * ge9;
+          g[10] += Nk * ge10;
+          g[11] += Nk * ge11;
+          out.strain += 0.5 * eta[0] * qa + qa * qa / (8.0 * ka);
+        }
+        {  // axial mode 1: q = eta^T G_a eta, N = k eta_a + q / 2
+          const Eigen::MatrixXd& Ga = md.G_axial[1];
+          const double ge4 = Ga(4, 4) * eta[4] + Ga(4, 5) * eta[5] + Ga(4, 6) * eta[6] + Ga(4, 7) * eta[7];
+          const double ge5 = Ga(5, 4) * eta[4] + Ga(5, 5) * eta[5] + Ga(5, 6) * eta[6] + Ga(5, 7) * eta[7];
+          const double ge6 = Ga(6, 4) * eta[4] + Ga(6, 5) * eta[5] + Ga(6, 6) * eta[6] + Ga(6, 7) * eta[7];
+          const double ge7 = Ga(7, 4) * eta[4] + Ga(7, 5) * eta[5] + Ga(7, 6) * eta[6] + Ga(7, 7) * eta[7];
+          const double ge8 = Ga(8, 8) * eta[8] + Ga(8, 9) * eta[9] + Ga(8, 10) * eta[10] + Ga(8, 11) * eta[11];
+          const double ge9 = Ga(9, 8) * eta[8] + Ga(9, 9) * eta[9] + Ga(9, 10) * eta[10] + Ga(9, 11) * eta[11];
+          const double ge10 = Ga(10, 8) * eta[8] + Ga(10, 9) * eta[9] + Ga(10, 10) * eta[10] + Ga(10, 11) * eta[11];
+          const double ge11 = Ga(11, 8) * eta[8] + Ga(11, 9) * eta[9] + Ga(11, 10) * eta[10] + Ga(11, 11) * eta[11];
+          const double qa = eta[4] * ge4 + eta[5] * ge5 + eta[6] * ge6 + eta[7] * ge7 + eta[8] * ge8 + eta[9] * ge9 + eta[10] * ge10 + eta[11] * ge11;
+          const double ka = md.K(1, 1);
+          const double Nk = (ka * eta[1] + 0.5 * qa) / ka;
+          g[1] += 0.5 * qa;
+          g[4] += Nk * ge4;
+          g[5] += Nk * ge5;
+          g[6] += Nk * ge6;
+          g[7] += Nk * ge7;
+          g[8] += Nk * ge8;
+          g[9] += Nk * ge9;
+          g[10] += Nk * ge10;
+          g[11] += Nk * ge11;
+          out.strain += 0.5 * eta[1] * qa + qa * qa / (8.0 * ka);
+        }
+      } else {
+        Eigen::Matrix<double, 12, 1> scratch;
+        add_membrane_forces(bm, opt.membrane, eta, g, out.strain, scratch);
+      }
     }
     out.F.segment<12>(0) -= g;
     for (int r = 0; r < 12; ++r) {

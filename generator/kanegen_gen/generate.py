@@ -42,6 +42,17 @@ def _fingerprint(model):
         checks.append(("mb.bodies[%d].invariants && invariant_pattern_within(*mb.bodies[%d].invariants, \"%s\")"
                        % (k, k, b["invariant_pattern"]),
                        "body %d (%s): inertia invariants non-zero where the generated code leaves them out" % (k + 1, b["name"])))
+    for k, b in enumerate(model["bodies"]):
+        if b["n_modes"] == 0:
+            continue
+        what = "body %d (%s): " % (k + 1, b["name"])
+        checks.append(("mb.bodies[%d].modal && pattern_within(zero_pattern(mb.bodies[%d].modal->K), \"%s\")"
+                       % (k, k, b["K_pattern"]), what + "modal stiffness non-zero where the generated code leaves it out"))
+        checks.append(("mb.bodies[%d].modal->G_axial.size() == %d" % (k, len(b["G_axial_patterns"])),
+                       what + "number of axial G matrices"))
+        for j, pat in enumerate(b["G_axial_patterns"]):
+            checks.append(("pattern_within(zero_pattern(mb.bodies[%d].modal->G_axial[%d]), \"%s\")" % (k, j, pat),
+                           what + "axial G matrix %d non-zero where the generated code leaves it out" % j))
     for i, l in enumerate(model["loads"]):
         ld = "mb.loads[%d]" % i
         checks.append(("%s.body == %d && %s.kind == LoadKind::%s && %s.frame == LoadFrame::%s && (%s.profile != nullptr) == %s" % (
@@ -163,9 +174,10 @@ def dynamics_context(model, topo, outs, syms):
         assembly, ops_a = assembly_statements(P, terms["acc"], inert, cols, 6 + M)
         forces, ops_f = force_statements(P, cols, 6 + M, inert)
         ops_i = inertia_cse(inert, assembly + forces, terms["g_B"] is not None)
-        total += ops_i + ops_a + ops_f
+        stiff, condensed, ops_s = stiffness_statements(b) if M else ([], [], 0)
+        total += ops_i + ops_a + ops_f + ops_s
         bodies.append(dict(k=o.k, ki=o.k - 1, name=b["name"], M=M, NB=6 + M, NC=len(cols), cols=cols, inertia=inert,
-                           temps=temps, assigned=assigned, assembly=assembly, forces=forces, w_B=w_B, g_B=g_B, ops=after,
+                           temps=temps, assigned=assigned, assembly=assembly, forces=forces, stiffness=stiff, condensed=condensed, w_B=w_B, g_B=g_B, ops=after,
                            modal_coord=b["modal_coord"], modal_speed=b["modal_speed"],
                            membrane=b["n_membrane_elements"] > 0 and model["options"]["geometric_stiffening"],
                            damping=b["has_damping"]))
@@ -242,6 +254,45 @@ def inertia_cse(inert, lines, uses_c):
     inert.update(temps=temps, assigned=assigned, ops=after, ops_before=before)
     inert["c_zero"] = [z or ("c_%d" % i) not in {n for n, _ in defs} for i, z in enumerate(inert["c_zero"])]
     return after
+
+
+def stiffness_statements(b):
+    """g = K eta and, for the condensed membrane energy (the default), its forces and energy
+    (runtime/src/engine/membrane.cpp) over the non-zero entries of K and G_axial only. Returns
+    (stiffness lines, condensed-membrane lines, op count)."""
+    M = b["n_modes"]
+    K = b["K_pattern"]
+    lines, ops = [], 0
+    for r in range(M):
+        terms = ["md.K(%d, %d) * eta[%d]" % (r, s_, s_) for s_ in range(M) if K[r + M * s_] == "1"]
+        ops += 2 * len(terms)
+        lines.append("g[%d] = %s;" % (r, _sum(terms)))
+    mem = []
+    axial = [r for r, f in enumerate(b["families"]) if f == "axial"]
+    if len(axial) != len(b["G_axial_patterns"]):
+        raise ValueError("body %s: %d axial modes but %d G_axial matrices" % (b["name"], len(axial), len(b["G_axial_patterns"])))
+    for j, (r, pat) in enumerate(zip(axial, b["G_axial_patterns"])):
+        rows = []
+        mem.append("{  // axial mode %d: q = eta^T G_a eta, N = k eta_a + q / 2" % r)
+        for i in range(M):
+            terms = ["Ga(%d, %d) * eta[%d]" % (i, s_, s_) for s_ in range(M) if pat[i + M * s_] == "1"]
+            if terms:
+                rows.append(i)
+                ops += 2 * len(terms)
+                mem.append("  const double ge%d = %s;" % (i, _sum(terms)))
+        if not rows:
+            mem.append("}")
+            continue
+        mem.insert(len(mem) - len(rows), "  const Eigen::MatrixXd& Ga = md.G_axial[%d];" % j)
+        mem.append("  const double qa = %s;" % _sum(["eta[%d] * ge%d" % (i, i) for i in rows]))
+        mem.append("  const double ka = md.K(%d, %d);" % (r, r))
+        mem.append("  const double Nk = (ka * eta[%d] + 0.5 * qa) / ka;" % r)
+        mem.append("  g[%d] += 0.5 * qa;" % r)
+        mem += ["  g[%d] += Nk * ge%d;" % (i, i) for i in rows]
+        mem.append("  out.strain += 0.5 * eta[%d] * qa + qa * qa / (8.0 * ka);" % r)
+        mem.append("}")
+        ops += 2 * len(rows) + 12
+    return lines, mem, ops
 
 
 def _sum(terms):

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "kanegen/engine/multibody.hpp"
+#include "kanegen/engine/zero_pattern.hpp"
 #include "kanegen/model/loader.hpp"
 
 namespace {
@@ -87,7 +88,9 @@ void print(const Model& m, const MultibodyModel& mb, std::ostream& out) {
   out << "  \"gravity\": " << vec(mb.gravity) << ",\n";
   out << "  \"gravity_zero\": " << (mb.gravity.isZero(0.0) ? "true" : "false") << ",\n";
   out << "  \"options\": {\"geometric_stiffening\": " << (m.options.geometric_stiffening ? "true" : "false")
-      << ", \"membrane\": \"" << (m.options.membrane == MembraneEnergy::Full ? "full" : "cubic") << "\"},\n";
+      << ", \"membrane\": \"" << (m.options.membrane == MembraneEnergy::Full
+                                                   ? "full"
+                                                   : m.options.membrane == MembraneEnergy::Cubic ? "cubic" : "condensed") << "\"},\n";
   out << "  \"nq\": " << mb.nq << ", \"nu\": " << mb.nu << ", \"ny\": " << mb.ny << ", \"np\": " << mb.np << ",\n";
   out << "  \"bodies\": [\n";
   for (size_t i = 0; i < mb.bodies.size(); ++i) {
@@ -113,6 +116,12 @@ void print(const Model& m, const MultibodyModel& mb, std::ostream& out) {
           << "},\n";
     out << "     \"R_PJ\": " << mat3(b.R_PJ) << ",\n";
     out << "     \"invariant_pattern\": " << str(invariant_pattern(*b.invariants)) << ",\n";
+    if (b.modal) {
+      out << "     \"K_pattern\": " << str(zero_pattern(b.modal->K)) << ", \"G_axial_patterns\": [";
+      for (size_t j = 0; j < b.modal->G_axial.size(); ++j)
+        out << (j ? ", " : "") << str(zero_pattern(b.modal->G_axial[j]));
+      out << "],\n";
+    }
     out << "     \"n_membrane_elements\": " << b.membrane.size() << ", \"has_damping\": "
         << (b.modal && b.modal->damping.size() == b.n_modes ? "true" : "false") << "}"
         << (i + 1 < mb.bodies.size() ? "," : "") << "\n";

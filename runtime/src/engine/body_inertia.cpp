@@ -2,6 +2,7 @@
 // the derivation is in docs/formulation.md, "Per-body inertia invariants").
 #include "kanegen/engine/body_inertia.hpp"
 
+#include "kanegen/engine/zero_pattern.hpp"
 #include "rotations.hpp"
 
 namespace kanegen {
@@ -149,12 +150,7 @@ std::string invariant_pattern(const BodyInvariants& inv) {
 }
 
 bool invariant_pattern_within(const BodyInvariants& inv, const char* pattern) {
-  const std::string actual = invariant_pattern(inv);
-  const std::string allowed(pattern);
-  if (actual.size() != allowed.size()) return false;
-  for (size_t i = 0; i < actual.size(); ++i)
-    if (actual[i] == '1' && allowed[i] != '1') return false;
-  return true;
+  return pattern_within(invariant_pattern(inv), pattern);
 }
 
 }  // namespace kanegen
