@@ -1,0 +1,86 @@
+#pragma once
+// Our side of the chain comparison: the chain model file (made by tools/chain/make_chain.py at
+// configure time), its generated code (kanegen_generate_model) and the generic engine.
+//
+// Full forward dynamics, ours: b and f of Kane's equations, then y' from b y' = f by a Cholesky
+// factorisation (b is symmetric positive definite) -- the same output as mj_forward's qacc.
+// Speeds y are the joint angle rates, so b is the joint-space mass matrix the peers compute.
+#include <memory>
+#include <string>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "chain15/kinematics.hpp"
+#include "chain3/kinematics.hpp"
+#include "chain7/kinematics.hpp"
+#include "kanegen/engine/multibody.hpp"
+#include "kanegen/model/model.hpp"
+
+namespace kanegen::bench {
+
+// The chain's model file, loaded once; the engine model refers to it, so it is held in place.
+struct ChainModel {
+  explicit ChainModel(int links);
+  ChainModel(const ChainModel&) = delete;
+  ChainModel& operator=(const ChainModel&) = delete;
+  int links;
+  std::string path;
+  std::unique_ptr<Model> model;
+  std::unique_ptr<MultibodyModel> mb;
+};
+
+// The generated code of one chain, with fixed-size workspaces: nothing allocates per call.
+template <class Model_, class Dynamics_, int N>
+class GeneratedChain {
+ public:
+  static constexpr int kLinks = N;
+  explicit GeneratedChain(const ChainModel& chain) : model_(*chain.mb), dyn_(model_) {}
+  void bf(const double* q, const double* qd) { model_.evaluate(0.0, q, qd, opt_, dyn_); }
+  void forward(const double* q, const double* qd) {
+    bf(q, qd);
+    llt_.compute(dyn_.b);
+    qdd_ = llt_.solve(dyn_.f);
+  }
+  const Eigen::Matrix<double, N, N>& b() const { return dyn_.b; }
+  const Eigen::Matrix<double, N, 1>& f() const { return dyn_.f; }
+  const Eigen::Matrix<double, N, 1>& qdd() const { return qdd_; }
+
+ private:
+  Model_ model_;
+  Dynamics_ dyn_;
+  EvalOptions opt_;
+  Eigen::LLT<Eigen::Matrix<double, N, N>> llt_;
+  Eigen::Matrix<double, N, 1> qdd_ = Eigen::Matrix<double, N, 1>::Zero();
+};
+
+using GeneratedChain3 = GeneratedChain<generated::chain3::GeneratedModel, generated::chain3::Dynamics, 3>;
+using GeneratedChain7 = GeneratedChain<generated::chain7::GeneratedModel, generated::chain7::Dynamics, 7>;
+using GeneratedChain15 = GeneratedChain<generated::chain15::GeneratedModel, generated::chain15::Dynamics, 15>;
+
+// The generic engine on the same model; workspaces sized once (the factorisation in place).
+class GenericChain {
+ public:
+  explicit GenericChain(const ChainModel& chain);
+  void bf(const double* q, const double* qd);
+  void forward(const double* q, const double* qd);
+  const Eigen::MatrixXd& b() const { return data_.b; }
+  const Eigen::VectorXd& qdd() const { return qdd_; }
+
+ private:
+  const MultibodyModel& mb_;
+  MultibodyData data_;
+  EvalOptions opt_;
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+  Eigen::VectorXd qdd_;
+};
+
+// Ours at (q, qd) for any of the three chains: the generated mass matrix (row-major) and
+// accelerations, and the same from the generic engine. Throws std::invalid_argument for another N.
+struct OursResult {
+  Eigen::MatrixXd M_generated, M_generic;
+  Eigen::VectorXd qdd_generated, qdd_generic;
+};
+OursResult ours_at(const ChainModel& chain, const double* q, const double* qd);
+
+}  // namespace kanegen::bench
