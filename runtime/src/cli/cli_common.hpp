@@ -25,6 +25,7 @@ void add_modes(CLI::App& app, std::function<int()>& run);
 void add_eval(CLI::App& app, std::function<int()>& run);
 void add_simulate(CLI::App& app, std::function<int()>& run);
 void add_plot(CLI::App&, std::function<int()>&);
+void add_study(CLI::App& app, std::function<int()>& run);
 void add_generate(CLI::App& app, std::function<int()>& run);
 
 }  // namespace kanegen::cli

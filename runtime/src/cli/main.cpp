@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   kanegen::cli::add_eval(app, run);
   kanegen::cli::add_simulate(app, run);
   kanegen::cli::add_plot(app, run);
+  kanegen::cli::add_study(app, run);
   kanegen::cli::add_generate(app, run);
   try {
     app.parse(argc, argv);

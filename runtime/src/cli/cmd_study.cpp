@@ -1,0 +1,177 @@
+// kanegen study MODEL --scenario NAME -o DIR: work-precision study (error of the tip deflections against
+// wall time, every integrator over a range of tolerances) or, with --discretisation, the error against
+// the element and mode counts. Library: kanegen/study/study.hpp; figures: scripts/plot_study.py.
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli_common.hpp"
+#include "kanegen/engine/simulation.hpp"
+#include "kanegen/study/study.hpp"
+
+extern char** environ;
+
+namespace kanegen::cli {
+
+namespace {
+
+struct StudyArgs {
+  std::string model, scenario, out, engine = "generic";
+  std::vector<std::string> integrators;
+  std::vector<double> tolerances;
+  double t_end = 0, output_dt = 0;
+  int repeats = 3;
+  bool quick = false, discretisation = false, no_plot = false;
+  std::string disc_integrator = "dopri5";
+  double disc_rtol = 1e-9;
+};
+
+// Runs scripts/plot_study.py CSV -o PNG with the interpreter `kanegen plot` uses (no shell).
+int draw(const std::string& csv, const std::string& png, const std::string& title) {
+  const char* env_python = std::getenv("KANEGEN_PYTHON");
+  const std::string python = (env_python && *env_python) ? env_python : KANEGEN_PYTHON;
+  const std::string script = std::string(KANEGEN_SOURCE_DIR) + "/scripts/plot_study.py";
+  std::vector<std::string> args{python, script, csv, "--title", title, "-o", png};
+  std::vector<char*> argv;
+  for (std::string& s : args) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  std::fflush(stdout);
+  pid_t pid = 0;
+  const int err = posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ);
+  if (err != 0) {
+    std::fprintf(stderr, "error: cannot run %s: %s (set KANEGEN_PYTHON)\n", argv[0], std::strerror(err));
+    return kExitRunStopped;
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return kExitRunStopped;
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? kExitOk : kExitRunStopped;
+}
+
+void print_frequencies(const MultibodyModel& mb) {
+  const study::FrequencyRange f = study::kept_frequencies(mb);
+  if (f.highest > 0)
+    std::printf("kept natural frequencies %.4g .. %.4g rad/s: stiffness ratio %.4g\n", f.lowest, f.highest, f.ratio());
+}
+
+int run_study(const StudyArgs& a) {
+  // Everything that can be bad input is checked before DIR is created.
+  const Model m = load(a.model, a.scenario);
+  const Scenario* sc = m.scenario(a.scenario);
+  const MultibodyModel mb = build_multibody(m);
+  study::check_has_deflection_sensor(mb);
+  study::StudyOptions opt;
+  opt.t_end = a.t_end > 0 ? a.t_end : sc->t_end;
+  opt.output_dt = a.output_dt > 0 ? a.output_dt : sc->output_dt;
+  opt.repeats = a.quick ? 1 : a.repeats;
+  opt.atol_ratio = sc->atol / sc->rtol;
+  opt.eval.geometric_stiffening = m.options.geometric_stiffening;
+  opt.eval.membrane = m.options.membrane;
+  opt.engine = a.engine == "generated" ? Engine::Generated : Engine::Generic;
+  if (opt.engine == Engine::Generated) generated_evaluator(mb);  // throws (exit 2) if none is linked
+  if (opt.output_dt > opt.t_end) throw std::invalid_argument("--output-dt must not exceed the end time");
+  std::error_code ec;
+  std::filesystem::create_directories(a.out, ec);
+  if (ec) throw std::invalid_argument(a.out + ": cannot create the output directory: " + ec.message());
+  char title_buf[256];
+  std::snprintf(title_buf, sizeof title_buf, "%s %s, t_end %g s, %s engine", m.name.c_str(), a.scenario.c_str(),
+                opt.t_end, to_string(opt.engine));
+  const std::string title = title_buf;
+  std::printf("%s, scenario %s, t_end %g s, output every %g s, %s engine, stiffening %s\n", m.name.c_str(),
+              a.scenario.c_str(), opt.t_end, opt.output_dt, to_string(opt.engine),
+              opt.eval.geometric_stiffening ? "on" : "off");
+  print_frequencies(mb);
+
+  if (a.discretisation) {
+    const std::vector<study::Discretisation> cases = study::default_discretisations(m, a.quick);
+    const study::Discretisation fine = study::default_fine_discretisation(m, a.quick);
+    for (const study::Discretisation& d : cases) study::discretised(m, d);  // limits: bad input before running
+    study::discretised(m, fine);
+    study::DiscretisationRecord ref;
+    std::printf("reference: %s, %s at rtol %g\n", fine.label.c_str(), a.disc_integrator.c_str(), a.disc_rtol);
+    const auto rows = study::discretisation_study(
+        m, opt, cases, fine, {a.disc_integrator, a.disc_rtol}, &ref,
+        [](const study::DiscretisationRecord& r) { std::fprintf(stderr, "  %s: %.3f s\n", r.setup.label.c_str(), r.run.wall_seconds); });
+    std::printf("reference run: %d elements, %d modes, highest kept frequency %.4g rad/s, %.3f s\n", ref.elements,
+                ref.n_modes, ref.highest_frequency, ref.run.wall_seconds);
+    std::printf("%s", study::format_discretisation_table(rows).c_str());
+    const std::string csv = a.out + "/discretisation.csv";
+    study::write_discretisation_csv(csv, rows, ref);
+    std::printf("written: %s\n", csv.c_str());
+    if (!a.no_plot) {
+      if (draw(csv, a.out + "/discretisation.png", title) != kExitOk) return kExitRunStopped;
+      std::printf("written: %s/discretisation.png\n", a.out.c_str());
+    }
+    return kExitOk;
+  }
+
+  const std::vector<double> tolerances = a.tolerances.empty() ? study::default_tolerances(a.quick) : a.tolerances;
+  std::vector<study::RunSetup> plan = study::default_plan(mb, opt, tolerances, a.quick);
+  if (!a.integrators.empty()) {
+    std::vector<study::RunSetup> kept;
+    for (const study::RunSetup& s : plan)
+      for (const std::string& n : a.integrators)
+        if (s.method == n) kept.push_back(s);
+    plan = kept;
+  }
+  const study::Reference ref = study::reference(mb, opt);
+  std::printf("reference: %s rtol %g (%.2f s) against %s rtol %g: they differ by %.3e m (max), %.3e m (final); "
+              "errors below that are not resolved\n",
+              ref.a.setup.method.c_str(), ref.a.setup.tolerance, ref.a.wall_seconds, ref.b.setup.method.c_str(),
+              ref.b.setup.tolerance, ref.difference.max, ref.difference.final);
+  const std::vector<study::RunRecord> runs = study::work_precision(mb, opt, plan, ref, [](const study::RunRecord& r) {
+    std::fprintf(stderr, "  %s %g: %.3f s%s\n", r.setup.method.c_str(), r.setup.tolerance, r.wall_seconds,
+                 r.completed() ? "" : " (stopped)");
+  });
+  std::printf("%s", study::format_table(runs).c_str());
+  const std::string csv = a.out + "/study.csv";
+  study::write_study_csv(csv, runs, ref, opt);
+  std::printf("written: %s\n", csv.c_str());
+  if (!a.no_plot) {
+    if (draw(csv, a.out + "/study.png", title) != kExitOk) return kExitRunStopped;
+    std::printf("written: %s/study.png\n", a.out.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_study(CLI::App& app, std::function<int()>& run) {
+  auto* cmd = app.add_subcommand("study", "Work-precision study: tip-deflection error against wall time for every "
+                                          "integrator and tolerance (or, with --discretisation, element and mode "
+                                          "counts); writes DIR/study.csv and DIR/study.png");
+  auto a = std::make_shared<StudyArgs>();
+  cmd->add_option("model", a->model, "Model file (YAML)")->required();
+  cmd->add_option("--scenario", a->scenario, "Scenario of the model file")->required();
+  cmd->add_option("-o,--out", a->out, "Output directory")->required();
+  cmd->add_option("--engine", a->engine, "generic (default) or generated")->check(CLI::IsMember({"generic", "generated"}));
+  cmd->add_option("--t-end", a->t_end, "End time, s (default: the scenario's)")->check(CLI::PositiveNumber);
+  cmd->add_option("--output-dt", a->output_dt, "Output interval, s (default: the scenario's)")->check(CLI::PositiveNumber);
+  cmd->add_option("--repeats", a->repeats, "Runs per set-up; the wall time is the best (default 3)")->check(CLI::Range(1, 100));
+  cmd->add_option("--integrators", a->integrators, "Only these integrators")
+      ->delimiter(',')
+      ->check(CLI::IsMember(integrator_names()));
+  cmd->add_option("--tolerances", a->tolerances, "Relative tolerances of the adaptive methods (default 1e-4 .. 1e-10)")
+      ->delimiter(',')
+      ->check(CLI::Range(1e-14, 1e-1));
+  cmd->add_flag("--quick", a->quick, "Fewer integrators (dopri5, rkf78, cvode-bdf, rk4), tolerances 1e-4 .. 1e-8, one repeat");
+  cmd->add_flag("--discretisation", a->discretisation,
+                "Vary the element count and the bending modes per family instead (DIR/discretisation.csv, .png)");
+  cmd->add_option("--disc-integrator", a->disc_integrator, "Integrator of the discretisation study (default dopri5)")
+      ->check(CLI::IsMember(integrator_names()));
+  cmd->add_option("--disc-rtol", a->disc_rtol, "Its relative tolerance (default 1e-9)")->check(CLI::Range(1e-14, 1e-2));
+  cmd->add_flag("--no-plot", a->no_plot, "CSV only");
+  cmd->callback([&run, a] { run = [a] { return run_study(*a); }; });
+}
+
+}  // namespace kanegen::cli
