@@ -228,3 +228,33 @@ TEST_CASE("extreme: near-zero and no modal damping", "[extreme]") {
   const SimulationSummary n = simulate(none->mb, none->opt);
   check_completed_within_bound(n, none->opt.integrator.rtol);
 }
+
+TEST_CASE("extreme: an explicit step past its stability limit stops with a diagnosis, rows finite", "[extreme]") {
+  // The Kane beam of a 1000 times stiffer material: highest kept frequency 7.3e4 rad/s, so classical
+  // RK4 (stable for |h omega| <= 2.785 on the imaginary axis) is unstable at 1.5 times that step.
+  const Model m = with_scenario(load_model(std::string(KANEGEN_SOURCE_DIR) + "/models/stiff/kane_beam_stiff1000.yaml"),
+                                "spin_up_6");
+  const MultibodyModel mb = build_multibody(m);
+  double omega_max = 0;
+  for (const ModeInfo& mode : mb.bodies[1].modal->modes) omega_max = std::max(omega_max, mode.omega);
+  SimulationOptions opt;
+  opt.t_end = 0.05;
+  opt.output_dt = 0.001;
+  opt.integrator.method = "rk4";
+  opt.integrator.fixed_step = 1.5 * 2.785 / omega_max;
+  opt.csv_path = kOut + "extreme_unstable_rk4.csv";
+  fs::remove(opt.csv_path);
+  bool all_finite = true;
+  opt.on_output = [&](double, const Eigen::Ref<const Eigen::VectorXd>& x, const MultibodyData&) {
+    all_finite = all_finite && x.allFinite();
+  };
+  const SimulationSummary s = simulate(mb, opt);
+  INFO(s.diagnosis());
+  CHECK(s.result.status != IntegrationStatus::Completed);
+  const bool named = s.diagnosis().find("non-finite") != std::string::npos ||
+                     s.diagnosis().find("small-deformation assumption violated") != std::string::npos;
+  CHECK(named);
+  CHECK(s.diagnosis().find("nan") == std::string::npos);  // no NaN quoted as a condition number
+  CHECK(all_finite);
+  CHECK(fs::exists(kOut + "extreme_unstable_rk4.partial.csv"));
+}

@@ -57,6 +57,13 @@ bool MultibodySystem::rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, 
   else
     evaluate(model_, data_, t, q, y, opt_);
   if (ny > 0) {
+    // A finite state can still be out of range (an explicit step past its stability limit): say so
+    // rather than report the NaNs it makes in b as a singular matrix.
+    if (!data_.b.allFinite() || !data_.f.allFinite()) {
+      failure_ = "non-finite generalized mass matrix b or forces f: the state has grown out of range "
+                 "(an unstable step or a divergent motion)";
+      return false;
+    }
     llt_.compute(data_.b);
     if (llt_.info() != Eigen::Success) {
       failure_ = "generalized mass matrix b is not positive definite (singular configuration or non-physical inertia)";
