@@ -2,7 +2,7 @@
 """Draw a kanegen work-precision study (matplotlib, Agg backend, PNG output).
 
 Command line (what `kanegen study` runs):
-    plot_study.py DIR/study.csv [--title T] -o DIR/study.png
+    plot_study.py DIR/study.csv [--title T] [--time wall|cpu] -o DIR/study.png
     plot_study.py DIR/discretisation.csv [--title T] -o DIR/discretisation.png
 
 study.csv: maximum tip error against wall time, log-log, one line per integrator (rk4: one point per
@@ -34,7 +34,7 @@ def read_rows(path):
         return list(csv.DictReader(f))
 
 
-def plot_study(rows, title, out):
+def plot_study(rows, title, out, time_column="wall_s"):
     fig, ax = plt.subplots(figsize=(7.0, 4.8))
     refs = [r for r in rows if r["role"] == "reference"]
     study = [r for r in rows if r["role"] == "study"]
@@ -44,7 +44,7 @@ def plot_study(rows, title, out):
             methods.append(r["integrator"])
     markers = "osD^vP*X"
     for i, m in enumerate(methods):
-        pts = [(number(r["wall_s"]), number(r["max_error_m"]), r) for r in study if r["integrator"] == m]
+        pts = [(number(r[time_column]), number(r["max_error_m"]), r) for r in study if r["integrator"] == m]
         ok = [(w, e, r) for w, e, r in pts if r["status"] == "completed" and e > 0 and w > 0]
         stopped = len(pts) - len(ok)
         label = m + (f" ({stopped} stopped)" if stopped else "")
@@ -60,7 +60,8 @@ def plot_study(rows, title, out):
         if diff > 0:
             ax.axhline(diff, color="grey", linestyle=":", linewidth=1,
                        label=f"reference accuracy ({refs[0]['integrator']} vs {refs[1]['integrator']})")
-    ax.set_xlabel("wall time per run, s (best of repeats)")
+    ax.set_xlabel("wall time per run, s (best of repeats)" if time_column == "wall_s" else
+                  "CPU time per run, s (of the fastest repeat)")
     ax.set_ylabel("max tip deflection error, m")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7)
@@ -97,6 +98,8 @@ def main(argv=None):
     p.add_argument("csv")
     p.add_argument("--title", default="")
     p.add_argument("-o", "--out", required=True)
+    p.add_argument("--time", choices=("wall", "cpu"), default="wall",
+                   help="x axis: wall time (default) or CPU time (cpu_s column; steadier on a loaded machine)")
     a = p.parse_args(argv)
     try:
         rows = read_rows(a.csv)
@@ -108,7 +111,10 @@ def main(argv=None):
         return 2
     cols = set(rows[0].keys())
     if {"role", "integrator", "wall_s", "max_error_m", "status"} <= cols and "label" not in cols:
-        plot_study(rows, a.title, a.out)
+        if a.time == "cpu" and "cpu_s" not in cols:
+            print(f"error: {a.csv}: no cpu_s column for --time cpu", file=sys.stderr)
+            return 2
+        plot_study(rows, a.title, a.out, "cpu_s" if a.time == "cpu" else "wall_s")
     elif {"role", "label", "wall_s", "max_error_m", "status"} <= cols:
         plot_discretisation(rows, a.title, a.out)
     else:
