@@ -308,13 +308,8 @@ def _mul(a, b):
     return "%s * %s" % (a, b)
 
 
-def assembly_statements(P, acc, inert, cols, NB):
-    """Kane's sums of one body over the non-zero entries only: gen = -h - M acc, P^T M P into B (upper
-    triangle, mirrored once after all bodies), P^T gen into F, and the kinetic energy. Returns the C++
-    statements and their multiply/add count."""
-    mk, h = inert["mk"], inert["h"]
-    NC = len(cols)
-    lines, ops = [], 0
+def _p_names(P, NB, NC):
+    """The non-zero entries of P: "1" for a structural one, else the name of a local variable."""
     pn = {}
     for a in range(NC):
         for i in range(NB):
@@ -322,7 +317,19 @@ def assembly_statements(P, acc, inert, cols, NB):
                 pn[(i, a)] = "1"
             elif P[i, a] != 0:
                 pn[(i, a)] = "p%d_%d" % (i, a)
-                lines.append("const double p%d_%d = %s;" % (i, a, emit.cxx(P[i, a])))
+    return pn
+
+
+def assembly_statements(P, acc, inert, cols, NB):
+    """Kane's sums of one body over the non-zero entries only: gen = -h - M acc, P^T M P into B (upper
+    triangle, mirrored once after all bodies), P^T gen into F, and the kinetic energy. Returns the C++
+    statements and their multiply/add count."""
+    mk, h = inert["mk"], inert["h"]
+    NC = len(cols)
+    ops = 0
+    pn = _p_names(P, NB, NC)
+    lines = ["const double %s = %s;" % (pn[(i, a)], emit.cxx(P[i, a])) for a in range(NC) for i in range(NB)
+             if pn.get((i, a), "1") != "1"]
     an = {}
     for i in range(NB):
         if acc[i] != 0:
@@ -358,13 +365,7 @@ def force_statements(P, cols, NB, inert):
     mk = inert["mk"]
     NC = len(cols)
     lines, ops = [], 0
-    pn = {}
-    for a in range(NC):
-        for i in range(NB):
-            if P[i, a] == 1:
-                pn[(i, a)] = "1"
-            elif P[i, a] != 0:
-                pn[(i, a)] = "p%d_%d" % (i, a)
+    pn = _p_names(P, NB, NC)
     for a in range(NC):
         terms = [_mul(pn[(i, a)], "gen[%d]" % i) for i in range(NB) if (i, a) in pn]
         if terms:
