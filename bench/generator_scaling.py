@@ -139,19 +139,20 @@ def table(rows):
     lines = [head, "|---|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
     for r in rows:
         lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-            r["name"], r["n"], r["ops_kinematics"], r["ops_dynamics"], r["ops_total"], fmt(r["generate_wall_s"]),
+            r["name"], r["n"] if r["n"] else "-", r["ops_kinematics"], r["ops_dynamics"], r["ops_total"], fmt(r["generate_wall_s"]),
             fmt(r["generate_cpu_s"]), fmt(r.get("compile_wall_s")), fmt(r.get("compile_cpu_s")), r.get("note") or ""))
     return "\n".join(lines)
 
 
 def fits_table(rows):
-    lines = ["| chain | ops total | generation CPU time | compile CPU time | N used in the fit |",
-             "|---|---:|---:|---:|---|"]
+    def cell(fit):
+        if not fit:
+            return "-"
+        ns = fit[1]
+        return "N^%.2f (N = %s)" % (fit[0], ", ".join(map(str, ns)))
+    lines = ["| chain | ops total | generation CPU time | compile CPU time |", "|---|---:|---:|---:|"]
     for family, f in fits(rows).items():
-        used = next((v[1] for v in f.values() if v), [])
-        lines.append("| %s | %s | %s | %s | %s |" % (
-            family, *[("N^%.2f" % f[k][0]) if f[k] else "-" for k in ("ops_total", "generate_cpu_s", "compile_cpu_s")],
-            ", ".join(map(str, used))))
+        lines.append("| %s | %s | %s | %s |" % (family, cell(f["ops_total"]), cell(f["generate_cpu_s"]), cell(f["compile_cpu_s"])))
     return "\n".join(lines)
 
 
