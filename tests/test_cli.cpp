@@ -127,7 +127,7 @@ TEST_CASE("every bad model file: kanegen check exits 2 and names the file and li
   CHECK(files >= 70);
 }
 
-TEST_CASE("--engine generated: eval and simulate use the generated code, or refuse with exit 2", "[cli]") {
+TEST_CASE("kanegen eval and simulate with the generated engine, or a refusal with exit 2", "[cli]") {
   const std::string state = kOut + "state_engine.json";
   {
     std::ofstream s(state);
