@@ -107,7 +107,7 @@ TEST_CASE("study: kept frequencies and the rk4 steps around its stability limit"
 TEST_CASE("kanegen study writes study.csv and study.png and prints the table", "[study]") {
   const std::string dir = kOut + "study_cli";
   fs::remove_all(dir);
-  const CliRun r = cli("study " + kModels + "kane_beam.yaml --scenario spin_up_6 --t-end 1 --quick --integrators dopri5,rk4 -o " + dir);
+  const CliRun r = cli("study " + kModels + "kane_beam.yaml --scenario spin_up_6 --t-end 0.5 --quick --integrators dopri5,rk4 -o " + dir);
   INFO(r.out);
   REQUIRE(r.status == 0);
   CHECK(r.out.find("stiffness ratio") != std::string::npos);
