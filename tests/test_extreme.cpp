@@ -231,7 +231,7 @@ TEST_CASE("extreme: near-zero and no modal damping", "[extreme]") {
 
 TEST_CASE("extreme: an explicit step past its stability limit stops with a diagnosis, rows finite", "[extreme]") {
   // The Kane beam of a 1000 times stiffer material: highest kept frequency 7.3e4 rad/s, so classical
-  // RK4 (stable for |h omega| <= 2.785 on the imaginary axis) is unstable at 1.5 times that step.
+  // RK4 (stable for |h omega| <= 2.83 on the imaginary axis) is unstable at 1.5 x 2.785 / omega_max.
   const Model m = with_scenario(load_model(std::string(KANEGEN_SOURCE_DIR) + "/models/stiff/kane_beam_stiff1000.yaml"),
                                 "spin_up_6");
   const MultibodyModel mb = build_multibody(m);

@@ -160,8 +160,9 @@ std::vector<RunSetup> default_plan(const MultibodyModel& model, const StudyOptio
             : std::vector<std::string>{"dopri5", "cash-karp54", "rkf78", "cvode-bdf", "cvode-adams"};
   for (const std::string& m : adaptive)
     for (double tol : tolerances) plan.push_back({m, tol});
-  // Classical RK4 on y' = lambda y is stable for |h lambda| <= 2.785 on the imaginary axis: the highest
-  // kept frequency sets the largest usable step (a rigid model: the output interval).
+  // Classical RK4 on y' = lambda y is stable for |h lambda| <= 2.83 on the imaginary axis (undamped modes)
+  // and 2.785 on the negative real axis: the smaller over the highest kept frequency is the largest
+  // usable step (a rigid model: the output interval).
   const FrequencyRange f = kept_frequencies(model);
   const double h_limit = f.highest > 0 ? 2.785 / f.highest : opt.output_dt;
   for (double factor : {1.2, 0.8, 0.4, 0.2, 0.1}) {
