@@ -338,6 +338,18 @@ TEST_CASE("stiff linear system: cvode-bdf takes few steps, dopri5 is bound by st
   CHECK(jacobian_calls > 0);
   CHECK(bdf.result.stats.jac_evals == jacobian_calls);
 
+  SECTION("max_order limits CVODE's BDF order: order 1 needs many more steps than order 5") {
+    // Backward Euler's local error ~ h^2 against BDF5's ~ h^6 on the smooth slow mode: at tol 1e-8 order 1
+    // needs ~ tol^(-1/2) = 1e4 steps per unit time, far more than the few hundred of order 5.
+    IntegratorOptions order1 = with_method("cvode-bdf", tol);
+    order1.max_order = 1;
+    const StiffRun low = run_stiff(order1, false, nullptr, t_end);
+    REQUIRE(low.result.status == IntegrationStatus::Completed);
+    CAPTURE(low.result.stats.steps, bdf.result.stats.steps);
+    CHECK(low.result.stats.steps > 10 * bdf.result.stats.steps);
+    CHECK(low.max_error < low.result.stats.steps * std::sqrt(2.0) * 2 * tol);
+  }
+
   SECTION("CVODE with the user Jacobian equals CVODE with its finite-difference Jacobian to tolerance") {
     // Both approximate the same exact solution within their bounds above, so they differ by at most the sum.
     const StiffRun fd = run_stiff(with_method("cvode-bdf", tol), false, nullptr, t_end);

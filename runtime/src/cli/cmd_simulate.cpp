@@ -16,6 +16,7 @@ struct SimulateArgs {
   bool no_stiffening = false, quiet = false;
   double rtol = 0, atol = 0, t_end = 0, output_dt = 0, max_step = 0, fixed_step = 0;
   double deflection_limit = 0.1;
+  int max_order = 0;
 };
 
 int run_simulate(const SimulateArgs& a) {
@@ -35,6 +36,7 @@ int run_simulate(const SimulateArgs& a) {
   if (a.atol > 0) opt.integrator.atol = a.atol;
   if (a.max_step > 0) opt.integrator.max_step = a.max_step;
   if (a.fixed_step > 0) opt.integrator.fixed_step = a.fixed_step;
+  if (a.max_order > 0) opt.integrator.max_order = a.max_order;
   opt.eval.geometric_stiffening = m.options.geometric_stiffening && !a.no_stiffening;
   opt.eval.membrane = m.options.membrane;
   if (a.membrane == "cubic") opt.eval.membrane = MembraneEnergy::Cubic;
@@ -82,6 +84,8 @@ void add_simulate(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--t-end", a->t_end, "End time, s")->check(CLI::PositiveNumber);
   cmd->add_option("--output-dt", a->output_dt, "Output interval, s")->check(CLI::PositiveNumber);
   cmd->add_option("--max-step", a->max_step, "Largest step, s")->check(CLI::PositiveNumber);
+  cmd->add_option("--max-order", a->max_order, "Highest order of the CVODE methods (BDF: 1-5, Adams: 1-12)")
+      ->check(CLI::Range(1, 12));
   cmd->add_option("--fixed-step", a->fixed_step, "Step of the fixed-step method (rk4), s")->check(CLI::PositiveNumber);
   cmd->add_option("--deflection-limit", a->deflection_limit,
                   "Stop when a beam's tip deflection exceeds this fraction of its length (small-deformation limit)")

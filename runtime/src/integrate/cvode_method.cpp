@@ -150,6 +150,7 @@ void integrate_cvode(Run& run, const Eigen::VectorXd& x, bool bdf) {
   if (run.sys.jacobian) ok = ok && CVodeSetJacFn(s.mem, jacobian_callback) == CV_SUCCESS;
   ok = ok && CVodeSetStopTime(s.mem, run.t_end) == CV_SUCCESS;
   ok = ok && CVodeSetMaxNumSteps(s.mem, opt.max_steps) == CV_SUCCESS;
+  if (opt.max_order > 0) ok = ok && CVodeSetMaxOrd(s.mem, opt.max_order) == CV_SUCCESS;
   if (opt.max_step > 0) ok = ok && CVodeSetMaxStep(s.mem, opt.max_step) == CV_SUCCESS;
   if (opt.min_step > 0) ok = ok && CVodeSetMinStep(s.mem, opt.min_step) == CV_SUCCESS;
   if (opt.initial_step > 0) ok = ok && CVodeSetInitStep(s.mem, opt.initial_step) == CV_SUCCESS;

@@ -31,6 +31,10 @@ struct IntegratorOptions {
   // A step-size collapse below this is a failure; when 0, the limit is 1e-14 * max(|t|, |t_end - t0|).
   double min_step = 0;
   double fixed_step = 1e-3;  // rk4 only
+  // CVODE only; 0 = the method's own (BDF 5, Adams 12). BDF of order 3 to 5 is unstable near the
+  // imaginary axis, so stiff undamped oscillation (axial modes) forces tiny steps on it; BDF 1-2
+  // are A-stable and damp it instead.
+  int max_order = 0;
   long max_steps = 10'000'000;
 };
 
