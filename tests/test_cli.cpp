@@ -1,33 +1,18 @@
 // The command line as a user meets it: exit status, messages, and no partial output on bad input.
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "cli_run.hpp"
+
 namespace {
 
-struct Run {
-  int status = -1;
-  std::string out;  // stdout and stderr together
-};
-
-Run run(const std::string& args) {
-  Run r;
-  const std::string cmd = std::string(KANEGEN_CLI) + " " + args + " 2>&1";
-  std::FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using Run = kanegen::test::CliRun;
+Run run(const std::string& args) { return kanegen::test::run_cli(args); }
 
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 

@@ -2,37 +2,21 @@
 // input (exit 2, the loader's message, nothing written).
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "cli_run.hpp"
 #include "kanegen/model/loader.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using Run = kanegen::test::CliRun;
+Run run(const std::string& args) { return kanegen::test::run_cli(args); }
 
-struct Run {
-  int status = -1;
-  std::string out;  // stdout and stderr together
-};
-
-Run run(const std::string& args) {
-  Run r;
-  const std::string cmd = std::string(KANEGEN_CLI) + " " + args + " 2>&1";
-  std::FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
 
 std::string read(const fs::path& path) {
   std::ifstream in(path);

@@ -1,8 +1,6 @@
 // Work-precision study (kanegen/study/study.hpp and `kanegen study`) on short runs.
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "cli_run.hpp"
 #include "kanegen/model/loader.hpp"
 #include "kanegen/study/study.hpp"
 
@@ -20,24 +19,9 @@ using namespace kanegen;
 
 const std::string kModels = std::string(KANEGEN_SOURCE_DIR) + "/models/";
 const std::string kOut = std::string(KANEGEN_TEST_OUTPUT) + "/";
+using kanegen::test::CliRun;
+CliRun cli(const std::string& args) { return kanegen::test::run_cli(args); }
 
-struct CliRun {
-  int status = -1;
-  std::string out;
-};
-
-CliRun cli(const std::string& args) {
-  CliRun r;
-  const std::string cmd = std::string(KANEGEN_CLI) + " " + args + " 2>&1";
-  std::FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  char buf[4096];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
 
 std::vector<std::string> lines_of(const std::string& path) {
   std::ifstream f(path);
