@@ -2,6 +2,8 @@
 // Shared pieces of the command line: error handling and exit codes, model loading with a scenario.
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -16,6 +18,10 @@ inline constexpr int kExitBadInput = 2;
 
 // Runs `body`, mapping ModelError and other bad-input exceptions to a message on stderr and exit 2.
 int guarded(const std::function<int()>& body);
+
+// Runs argv[0] (a path, no shell) with argv and the extra environment entries, and waits; returns its exit
+// status (127 if it could not start, kExitRunStopped if a signal ended it).
+int run_child(const std::vector<std::string>& argv, const std::vector<std::pair<std::string, std::string>>& env = {});
 
 // Loads a model and applies a scenario when `scenario` is not empty.
 Model load(const std::string& path, const std::string& scenario);

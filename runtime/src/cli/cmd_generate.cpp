@@ -55,29 +55,6 @@ GeneratorLocation locate_generator(const fs::path& exe_dir) {
                            (source / "generator").string());
 }
 
-// Runs argv with the extra environment entries; returns its exit status (127 if it could not start).
-int run_child(const std::vector<std::string>& argv, const std::vector<std::pair<std::string, std::string>>& env) {
-  std::fflush(stdout);
-  std::fflush(stderr);
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
-  if (pid == 0) {
-    for (const auto& kv : env) setenv(kv.first.c_str(), kv.second.c_str(), 1);
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    execv(args[0], args.data());
-    std::fprintf(stderr, "error: cannot run %s: %s\n", args[0], std::strerror(errno));
-    _exit(127);
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw std::runtime_error(std::string("waitpid failed: ") + std::strerror(errno));
-  }
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  return kExitRunStopped;  // killed by a signal
-}
-
 int run_generate(const GenerateArgs& a) {
   (void)load(a.model, a.scenario);  // throws ModelError (exit 2) for a bad file or scenario
 

@@ -2,7 +2,6 @@
 // The figure code is Python (matplotlib); this subcommand only finds the interpreter and the script
 // (KANEGEN_PYTHON, KANEGEN_SOURCE_DIR: compile definitions of the kanegen target) and runs it
 // without a shell, so titles and paths need no quoting.
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -55,29 +54,8 @@ int run_plot(const PlotArgs& a) {
   if (!a.labels.empty()) args.insert(args.end(), {"--labels", a.labels});
   if (!a.title.empty()) args.insert(args.end(), {"--title", a.title});
   args.insert(args.end(), {"-o", a.out});
-  std::vector<char*> argv;
-  for (std::string& s : args) argv.push_back(s.data());
-  argv.push_back(nullptr);
-
-  std::fflush(stdout);
-  const pid_t pid = fork();
-  if (pid < 0) {
-    std::fprintf(stderr, "error: fork: %s\n", std::strerror(errno));
-    return kExitRunStopped;
-  }
-  if (pid == 0) {
-    execv(argv[0], argv.data());
-    std::fprintf(stderr, "error: cannot run %s: %s (set KANEGEN_PYTHON)\n", argv[0], std::strerror(errno));
-    _exit(127);
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) {
-      std::fprintf(stderr, "error: waitpid: %s\n", std::strerror(errno));
-      return kExitRunStopped;
-    }
-  if (!WIFEXITED(status)) return kExitRunStopped;
-  const int rc = WEXITSTATUS(status);
+  const int rc = run_child(args);
+  if (rc == 127) std::fprintf(stderr, "(set KANEGEN_PYTHON to a Python 3 with matplotlib)\n");
   // plot_run.py (argparse) exits 2 for bad arguments or an unknown column: bad input, as everywhere.
   if (rc == 0) return kExitOk;
   return rc == 2 ? kExitBadInput : kExitRunStopped;

@@ -1,9 +1,6 @@
 // kanegen study MODEL --scenario NAME -o DIR: work-precision study (error of the tip deflections against
 // wall time, every integrator over a range of tolerances) or, with --discretisation, the error against
 // the element and mode counts. Library: kanegen/study/study.hpp; figures: scripts/plot_study.py.
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
@@ -19,7 +16,6 @@
 #include "kanegen/engine/simulation.hpp"
 #include "kanegen/study/study.hpp"
 
-extern char** environ;
 
 namespace kanegen::cli {
 
@@ -36,26 +32,15 @@ struct StudyArgs {
   double disc_rtol = 1e-9;
 };
 
-// Runs scripts/plot_study.py CSV -o PNG with the interpreter `kanegen plot` uses (no shell).
+// Runs scripts/plot_study.py CSV -o PNG with the interpreter `kanegen plot` uses.
 int draw(const std::string& csv, const std::string& png, const std::string& title) {
   const char* env_python = std::getenv("KANEGEN_PYTHON");
   const std::string python = (env_python && *env_python) ? env_python : KANEGEN_PYTHON;
   const std::string script = std::string(KANEGEN_SOURCE_DIR) + "/scripts/plot_study.py";
   std::vector<std::string> args{python, script, csv, "--title", title, "-o", png};
-  std::vector<char*> argv;
-  for (std::string& s : args) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  std::fflush(stdout);
-  pid_t pid = 0;
-  const int err = posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ);
-  if (err != 0) {
-    std::fprintf(stderr, "error: cannot run %s: %s (set KANEGEN_PYTHON)\n", argv[0], std::strerror(err));
-    return kExitRunStopped;
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) return kExitRunStopped;
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? kExitOk : kExitRunStopped;
+  const int rc = run_child(args);
+  if (rc == 127) std::fprintf(stderr, "(set KANEGEN_PYTHON to a Python 3 with matplotlib)\n");
+  return rc == 0 ? kExitOk : kExitRunStopped;
 }
 
 void print_frequencies(const MultibodyModel& mb) {
