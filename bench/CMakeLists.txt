@@ -12,8 +12,12 @@ target_link_libraries(kanegen_bench PRIVATE kanegen_runtime kanegen_models bench
 target_include_directories(kanegen_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(kanegen_bench PRIVATE KANEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# Rigid chains against MuJoCo, DART and Simbody (each optional); ctest bench:peers-check.
-add_subdirectory(peers)
+# Rigid chains against MuJoCo, DART and Simbody (each optional); ctest bench:peers-check. Not in a
+# sanitizer build: the peers' headers do not compile warning-free under it (Simbody: -Warray-bounds)
+# and their libraries are not instrumented.
+if(NOT KANEGEN_SANITIZE)
+  add_subdirectory(peers)
+endif()
 
 # Not in a sanitizer build: its timings mean nothing, and the peers' libraries are not
 # instrumented (LeakSanitizer would report their static allocations as ours).
