@@ -109,7 +109,14 @@ void long_run(double t_end) {
   CHECK(s.rows == std::lround(t_end / c->opt.output_dt) + 1);
   // Rows go to the file as they are made: the run holds O(1) memory. Keeping the rows in memory
   // would take rows * 9 columns * 8 B (720 kB at 1000 s); allow 256 kB of allocator noise.
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer holds freed blocks in quarantine, so the RSS grows without any leak; there
+  // LeakSanitizer checks for leaks instead.
+  (void)rss0;
+  (void)rss1;
+#else
   CHECK(rss1 - rss0 < 256);
+#endif
 }
 
 }  // namespace
