@@ -59,7 +59,8 @@ void BM_EvaluateGenerated(benchmark::State& state, const char* name) {
 
 void BM_RightHandSide(benchmark::State& state, const char* name, Engine engine) {
   Fixture fx(name);
-  MultibodySystem sys(fx.mb, {}, engine == Engine::Generated ? generated_evaluator(fx.mb) : GeneratedEvaluator());
+  const std::unique_ptr<Evaluator> ev = make_evaluator(fx.mb, engine);
+  MultibodySystem sys(*ev, {});
   Eigen::VectorXd x = sys.initial_state(), xd(sys.state_size());
   x.head(fx.mb.nq) = fx.q;
   for (auto _ : state) {

@@ -1,8 +1,7 @@
-// CsvRunWriter: exact round trip, finish/fail/destructor file states, no stale results; the SIGINT flag.
+// CsvRunWriter: exact round trip, finish/fail/destructor file states, no stale results.
 #include <catch2/catch.hpp>
 
 #include "kanegen/output/csv_writer.hpp"
-#include "kanegen/output/interrupt.hpp"
 
 #include <unistd.h>
 
@@ -203,19 +202,4 @@ TEST_CASE("csv: a path without an extension and bad arguments", "[output]") {
   writer.finish();
   CHECK(dir.files() == std::set<std::string>{"run.csv"});
   CHECK(read_lines(dir.path / "run.csv").size() == 1);  // header only
-}
-
-TEST_CASE("interrupt: SIGINT sets the flag instead of killing the process", "[output]") {
-  kanegen::interrupt::clear();
-  kanegen::interrupt::install();
-  CHECK_FALSE(kanegen::interrupt::requested());
-  std::raise(SIGINT);
-  CHECK(kanegen::interrupt::requested());
-  kanegen::interrupt::clear();
-  CHECK_FALSE(kanegen::interrupt::requested());
-  kanegen::interrupt::install();  // re-armed after the first signal reset it to the default action
-  std::raise(SIGTERM);
-  CHECK(kanegen::interrupt::requested());
-  kanegen::interrupt::clear();
-  kanegen::interrupt::uninstall();
 }

@@ -92,7 +92,7 @@ TEST_CASE("b is symmetric positive definite and 1/2 u.B.u is the kinetic energy"
       CHECK(es.eigenvalues().minCoeff() > 0.0);
       // T from the element velocities directly (evaluate's kinetic) against the quadratic form of B.
       const double T_quad = 0.5 * d.u.dot(d.B * d.u);
-      CHECK(std::abs(T_quad - d.kinetic) <= 1e3 * kEps * std::max(1.0, d.kinetic + scale * d.u.squaredNorm()));
+      CHECK(std::abs(T_quad - d.energies.kinetic) <= 1e3 * kEps * std::max(1.0, d.energies.kinetic + scale * d.u.squaredNorm()));
     }
   }
 }
@@ -118,8 +118,8 @@ TEST_CASE("the paper's element sums and the per-body inertia invariants give the
       INFO(model.name << " trial " << trial);
       CHECK((sums.B - invariants.B).norm() <= 1e4 * kEps * sums.B.norm());
       CHECK((sums.F - invariants.F).norm() <= 1e4 * kEps * std::max(sums.F.norm(), 1.0));
-      CHECK(std::abs(sums.kinetic - invariants.kinetic) <= 1e4 * kEps * std::max(sums.kinetic, 1e-300));
-      CHECK(std::abs(sums.potential - invariants.potential) <= 1e4 * kEps * std::max(std::abs(sums.potential), 1.0));
+      CHECK(std::abs(sums.energies.kinetic - invariants.energies.kinetic) <= 1e4 * kEps * std::max(sums.energies.kinetic, 1e-300));
+      CHECK(std::abs(sums.energies.potential - invariants.energies.potential) <= 1e4 * kEps * std::max(std::abs(sums.energies.potential), 1.0));
     }
   }
 }
@@ -146,7 +146,7 @@ TEST_CASE("condensed membrane energy equals the full one when every axial mode i
     evaluate(mb, a, 0.0, q, y, full);
     evaluate(mb, b, 0.0, q, y, condensed);
     // K is diag(omega^2) up to 1e7 here: rounding of the projections is ~1e-12 of the force norm.
-    CHECK(std::abs(a.strain - b.strain) <= 1e-10 * std::abs(a.strain));
+    CHECK(std::abs(a.energies.strain - b.energies.strain) <= 1e-10 * std::abs(a.energies.strain));
     CHECK((a.F - b.F).norm() <= 1e-10 * a.F.norm());
   }
 }

@@ -22,7 +22,18 @@ SimulationSummary run(const MultibodyModel& mb, double t_end, double rtol, bool 
   opt.integrator.rtol = rtol;
   opt.integrator.atol = rtol * 1e-2;
   opt.eval.geometric_stiffening = stiffening;
-  return simulate(mb, opt);
+  GenericEvaluator ev(mb);
+  return simulate(ev, opt);
+}
+
+// Bound on the energy error of a run of a conservative system. Each accepted step commits a local
+// error |dx_i| <= atol + rtol |x_i| (the error test's weight; the runs use atol = rtol / 100 on
+// states of order one, so rtol |x_i| dominates). T is quadratic in the speeds and U at most quartic
+// in the modal coordinates (the condensed membrane energy), so by Euler's theorem on homogeneous
+// functions sum_i x_i dE/dx_i <= 4 E, and a step changes E by at most about 4 rtol E_scale. The
+// errors add up over the steps in the worst case.
+double energy_error_bound(const SimulationSummary& s, double rtol) {
+  return 4.0 * rtol * static_cast<double>(s.result.stats.steps) * s.energy_scale;
 }
 
 // The flexible tree with its prescribed translation made free: nothing does work on it.
@@ -46,9 +57,9 @@ TEST_CASE("an unforced flexible tree conserves T + U, with and without stiffenin
       const double rel = s.energy_error / s.energy_scale;
       std::printf("energy drift (stiffening %d, rtol %.0e): %.3e J of %.3e J (%.2e), %ld steps\n", stiffening, rtol,
                   s.energy_error, s.energy_scale, rel, s.result.stats.steps);
-      // A conservative system integrated to rtol drifts by about rtol times the energy scale per unit time and
-      // the drift falls with the tolerance (it would not if the equations were not energy-consistent).
-      CHECK(rel <= 50 * rtol);
+      // Within the bound of the integration error, and falling with the tolerance (it would not if the
+      // equations were not energy-consistent: the drift would then stay at the formulation's error).
+      CHECK(s.energy_error <= energy_error_bound(s, rtol));
       CHECK(s.energy_error < previous);
       previous = s.energy_error;
     }
@@ -65,18 +76,19 @@ TEST_CASE("with prescribed motion the change of T + U equals the work of the pre
     REQUIRE(s.result.status == IntegrationStatus::Completed);
     std::printf("energy balance with prescribed motion (mass model %d): %.3e J of %.3e J\n", static_cast<int>(mm),
                 s.energy_error, s.energy_scale);
-    CHECK(s.energy_error <= 50 * 1e-9 * s.energy_scale);
+    CHECK(s.energy_error <= energy_error_bound(s, 1e-9));
   }
 }
 
 TEST_CASE("a free-floating rigid tree conserves linear and angular momentum and energy", "[engine][energy]") {
   const Model model = free_floating_tree();
   const MultibodyModel mb = build_multibody(model);
-  MultibodySystem sys(mb, {});
+  GenericEvaluator ev(mb);
+  MultibodySystem sys(ev, {});
   auto momentum = [&](const Eigen::VectorXd& x, Vec3& P, Vec3& H) {
     Eigen::VectorXd xd(sys.state_size());
     REQUIRE(sys.rhs(0.0, x, xd));
-    const MultibodyData& d = sys.data();
+    const MultibodyData& d = ev.data();
     P.setZero();
     H.setZero();
     for (size_t k = 0; k < mb.bodies.size(); ++k) {

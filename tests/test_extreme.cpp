@@ -20,11 +20,14 @@
 #include "kanegen/beam/modal_data.hpp"
 #include "kanegen/engine/simulation.hpp"
 #include "kanegen/model/loader.hpp"
+#include "kanegen/output/csv_observer.hpp"
+#include "run_helpers.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace kanegen;
+using kanegen::test::run_simulation;
 
 const std::string kExtreme = std::string(KANEGEN_SOURCE_DIR) + "/models/extreme/";
 const std::string kOut = std::string(KANEGEN_TEST_OUTPUT) + "/";
@@ -41,14 +44,8 @@ std::unique_ptr<Case> load_case(const std::string& file, const std::string& scen
   auto c = std::make_unique<Case>();
   c->model = with_scenario(load_model(kExtreme + file), scenario);
   c->mb = build_multibody(c->model);
-  const Scenario* sc = c->model.scenario(scenario);
-  c->opt.t_end = t_end > 0 ? t_end : sc->t_end;
-  c->opt.output_dt = sc->output_dt;
-  c->opt.integrator.method = sc->integrator.empty() ? "dopri5" : sc->integrator;
-  c->opt.integrator.rtol = sc->rtol;
-  c->opt.integrator.atol = sc->atol;
-  c->opt.eval.geometric_stiffening = c->model.options.geometric_stiffening;
-  c->opt.eval.membrane = c->model.options.membrane;
+  c->opt = scenario_options(c->model, scenario);
+  if (t_end > 0) c->opt.t_end = t_end;
   return c;
 }
 
@@ -73,7 +70,7 @@ TEST_CASE("extreme: spin at 3 and 10 times the first bending frequency", "[extre
   for (const char* sc : {"spin_3x", "spin_10x"}) {
     auto c = load_case("overspin.yaml", sc, 2.0);  // 2 s at the full rate
     c->opt.integrator.method = "cvode-bdf";        // the axial modes are stiff at this tension
-    const SimulationSummary s = simulate(c->mb, c->opt);
+    const SimulationSummary s = run_simulation(c->mb, c->opt);
     INFO(sc << ": max deflection/length " << s.max_relative_deflection);
     check_completed_within_bound(s, c->opt.integrator.rtol);
     // Stiffening holds the beam: a 38 rad/s spin deflects it far less than the 0.1 L limit.
@@ -84,7 +81,7 @@ TEST_CASE("extreme: spin at 3 and 10 times the first bending frequency", "[extre
   // The growth rate sqrt(Omega^2 - omega_0^2) = 37.8 /s takes any disturbance to 1 m within 2 s.
   auto c = load_case("overspin.yaml", "spin_10x_no_stiffening", 2.0);
   c->opt.integrator.method = "cvode-bdf";
-  const SimulationSummary s = simulate(c->mb, c->opt);
+  const SimulationSummary s = run_simulation(c->mb, c->opt);
   CHECK(s.result.status == IntegrationStatus::StoppedByObserver);
   CHECK(s.diagnosis().find("small-deformation assumption violated at t = ") != std::string::npos);
 }
@@ -95,18 +92,19 @@ namespace {
 // that the run's memory does not grow.
 void long_run(double t_end) {
   auto c = load_case("long_run.yaml", "long", t_end);
-  c->opt.csv_path = kOut + "extreme_long_run.csv";
   // Warm-up: a first short run so that what is allocated once per process is in before measuring.
   SimulationOptions warm = c->opt;
   warm.t_end = 1;
-  simulate(c->mb, warm);
+  CsvObserver warm_csv(kOut + "extreme_long_run_warm.csv");
+  run_simulation(c->mb, warm, {&warm_csv});
+  CsvObserver csv(kOut + "extreme_long_run.csv");
   const long rss0 = max_rss_kb();
-  const SimulationSummary s = simulate(c->mb, c->opt);
+  const SimulationSummary s = run_simulation(c->mb, c->opt, {&csv});
   const long rss1 = max_rss_kb();
   WARN("long run of " << t_end << " s: max RSS " << rss0 << " kB before, " << rss1 << " kB after; energy error "
                       << s.energy_error << " J of " << s.energy_scale << " J; steps " << s.result.stats.steps);
   check_completed_within_bound(s, c->opt.integrator.rtol);
-  CHECK(s.rows == std::lround(t_end / c->opt.output_dt) + 1);
+  CHECK(csv.rows() == std::lround(t_end / c->opt.output_dt) + 1);
   // Rows go to the file as they are made: the run holds O(1) memory. Keeping the rows in memory
   // would take rows * 9 columns * 8 B (720 kB at 1000 s); allow 256 kB of allocator noise.
 #if defined(__SANITIZE_ADDRESS__)
@@ -131,9 +129,10 @@ TEST_CASE("extreme: a long run keeps its memory flat and its energy error bounde
 
 TEST_CASE("extreme: a very flexible beam stops at the small-deformation limit, rows kept", "[extreme]") {
   auto c = load_case("floppy_beam.yaml", "sag");
-  c->opt.csv_path = kOut + "extreme_floppy.csv";
-  fs::remove(c->opt.csv_path);
-  const SimulationSummary s = simulate(c->mb, c->opt);
+  const std::string csv_path = kOut + "extreme_floppy.csv";
+  fs::remove(csv_path);
+  CsvObserver csv(csv_path);
+  const SimulationSummary s = run_simulation(c->mb, c->opt, {&csv});
   INFO(s.diagnosis());
   REQUIRE(s.result.status == IntegrationStatus::StoppedByObserver);
   CHECK(s.diagnosis().find("small-deformation assumption violated at t = ") != std::string::npos);
@@ -142,7 +141,8 @@ TEST_CASE("extreme: a very flexible beam stops at the small-deformation limit, r
   // sum_i |phi_i(L) eta_i''(0)| and the tip cannot pass 0.1 L before sqrt(2 * 0.1 L / a_max).
   // The first mode alone reaches twice the static 0.47 m at half its period (pi / 5.66 rad/s), so
   // the limit is passed before 0.56 s.
-  MultibodySystem sys(c->mb, c->opt.eval);
+  GenericEvaluator ev(c->mb);
+  MultibodySystem sys(ev, c->opt.eval);
   Eigen::VectorXd xdot(sys.state_size());
   REQUIRE(sys.rhs(0.0, sys.initial_state(), xdot));
   const auto& phi_tip = c->mb.sensors[0].shape.phi;  // the beam's modal speeds are y: clamped to ground
@@ -152,21 +152,22 @@ TEST_CASE("extreme: a very flexible beam stops at the small-deformation limit, r
   INFO("a_max " << a_max << " m/s^2");
   CHECK(s.result.t_reached > std::sqrt(2 * 0.1 * L / a_max));
   CHECK(s.result.t_reached < 0.56);
-  CHECK(s.csv_path == kOut + "extreme_floppy.partial.csv");
-  CHECK(fs::exists(s.csv_path));
-  CHECK_FALSE(fs::exists(c->opt.csv_path));
-  CHECK(s.rows > 100);
+  CHECK(csv.written_path() == kOut + "extreme_floppy.partial.csv");
+  CHECK(fs::exists(csv.written_path()));
+  CHECK_FALSE(fs::exists(csv_path));
+  CHECK(csv.rows() > 100);
 }
 
 TEST_CASE("extreme: Euler parameters carry a tumbling body through pitch 90 deg", "[extreme]") {
   auto c = load_case("tumbling_body.yaml", "tumble", 20.0);
   double max_sin_pitch = 0;
   const double rtol = c->opt.integrator.rtol;
-  c->opt.on_output = [&](double, const Eigen::Ref<const Eigen::VectorXd>&, const MultibodyData& d) {
+  FunctionObserver pitch([&](const OutputSample& o) {
     // A 1-2-3 body-fixed sequence has R_WB(0,2) = sin(pitch): 1 at its singularity.
-    max_sin_pitch = std::max(max_sin_pitch, std::abs(d.R_WB[0](0, 2)));
-  };
-  const SimulationSummary s = simulate(c->mb, c->opt);
+    max_sin_pitch = std::max(max_sin_pitch, std::abs(o.eval.R_WB[0](0, 2)));
+    return true;
+  });
+  const SimulationSummary s = run_simulation(c->mb, c->opt, {&pitch});
   check_completed_within_bound(s, rtol);
   // Spinning about n2 at 1 rad/s, the pitch of the 1-2-3 sequence reaches 90 deg at t = pi/2 with
   // a disturbance of 1e-3 rad/s: within (1e-3 * pi/2)^2 of 1.
@@ -177,7 +178,7 @@ TEST_CASE("extreme: Euler parameters carry a tumbling body through pitch 90 deg"
 
 TEST_CASE("extreme: a 2-angle joint near its gimbal configuration completes, at it stops", "[extreme]") {
   auto near = load_case("gimbal.yaml", "near_gimbal", 2.0);
-  const SimulationSummary s = simulate(near->mb, near->opt);
+  const SimulationSummary s = run_simulation(near->mb, near->opt);
   check_completed_within_bound(s, near->opt.integrator.rtol);
   // cond(b) ~ 1 / cos^2(beta) with cos(beta) = sin(1e-3): about 1e6, times the inertia ratios.
   INFO("max cond(b) " << s.max_condition);
@@ -185,7 +186,7 @@ TEST_CASE("extreme: a 2-angle joint near its gimbal configuration completes, at 
   CHECK(s.max_condition < 1e8);
 
   auto at = load_case("gimbal.yaml", "at_gimbal", 2.0);
-  const SimulationSummary f = simulate(at->mb, at->opt);
+  const SimulationSummary f = run_simulation(at->mb, at->opt);
   INFO(f.diagnosis());
   // The first evaluation (the observer's at t = 0) finds b singular and stops the run.
   CHECK(f.result.status != IntegrationStatus::Completed);
@@ -196,7 +197,7 @@ TEST_CASE("extreme: a 2-angle joint near its gimbal configuration completes, at 
 
 TEST_CASE("extreme: a mass ratio of 1e6 between the bodies", "[extreme]") {
   auto c = load_case("mass_ratio.yaml", "swing", 5.0);
-  const SimulationSummary s = simulate(c->mb, c->opt);
+  const SimulationSummary s = run_simulation(c->mb, c->opt);
   check_completed_within_bound(s, c->opt.integrator.rtol);
   INFO("max cond(b) " << s.max_condition);
   CHECK(s.max_condition > 1e4);  // the light link's speed is 1e6 lighter than the heavy link's
@@ -204,7 +205,7 @@ TEST_CASE("extreme: a mass ratio of 1e6 between the bodies", "[extreme]") {
 
 TEST_CASE("extreme: very short elements (1 mm) keep the low modes and the energy balance", "[extreme]") {
   auto c = load_case("short_elements.yaml", "swing", 1.0);
-  const SimulationSummary s = simulate(c->mb, c->opt);
+  const SimulationSummary s = run_simulation(c->mb, c->opt);
   check_completed_within_bound(s, c->opt.integrator.rtol);
   // The same strip on 10 elements: the two kept bending frequencies agree (lumped mass converges
   // at order 2: (1/10)^2 = 1e-2 relative at 10 elements for the second mode, less for the first).
@@ -222,17 +223,18 @@ TEST_CASE("extreme: near-zero and no modal damping", "[extreme]") {
   auto light = load_case("light_damping.yaml", "swing", 5.0);
   double worst_work = 0;
   const int nq = light->mb.nq, ny = light->mb.ny;
-  light->opt.on_output = [&](double, const Eigen::Ref<const Eigen::VectorXd>& x, const MultibodyData&) {
-    worst_work = std::max(worst_work, x[nq + ny]);  // W: work of damping (no other forces do work)
-  };
-  const SimulationSummary s = simulate(light->mb, light->opt);
+  FunctionObserver work([&](const OutputSample& o) {
+    worst_work = std::max(worst_work, o.x[nq + ny]);  // W: work of damping (no other forces do work)
+    return true;
+  });
+  const SimulationSummary s = run_simulation(light->mb, light->opt, {&work});
   check_completed_within_bound(s, light->opt.integrator.rtol);
   // Damping only removes energy: W <= 0 up to the integration error of W itself (atol).
   CHECK(worst_work <= light->opt.integrator.atol);
 
   auto none = load_case("long_run.yaml", "long", 5.0);  // zeta = 0
   REQUIRE(none->model.bodies[0].modal_damping == 0.0);
-  const SimulationSummary n = simulate(none->mb, none->opt);
+  const SimulationSummary n = run_simulation(none->mb, none->opt);
   check_completed_within_bound(n, none->opt.integrator.rtol);
 }
 
@@ -249,13 +251,14 @@ TEST_CASE("extreme: an explicit step past its stability limit stops with a diagn
   opt.output_dt = 0.001;
   opt.integrator.method = "rk4";
   opt.integrator.fixed_step = 1.5 * 2.785 / omega_max;
-  opt.csv_path = kOut + "extreme_unstable_rk4.csv";
-  fs::remove(opt.csv_path);
+  fs::remove(kOut + "extreme_unstable_rk4.csv");
+  CsvObserver csv(kOut + "extreme_unstable_rk4.csv");
   bool all_finite = true;
-  opt.on_output = [&](double, const Eigen::Ref<const Eigen::VectorXd>& x, const MultibodyData&) {
-    all_finite = all_finite && x.allFinite();
-  };
-  const SimulationSummary s = simulate(mb, opt);
+  FunctionObserver finite([&](const OutputSample& o) {
+    all_finite = all_finite && o.x.allFinite();
+    return true;
+  });
+  const SimulationSummary s = run_simulation(mb, opt, {&csv, &finite});
   INFO(s.diagnosis());
   CHECK(s.result.status != IntegrationStatus::Completed);
   const bool named = s.diagnosis().find("non-finite") != std::string::npos ||

@@ -14,10 +14,12 @@
 #include "flexible_tree/kinematics.hpp"
 #include "free_floating_tree/kinematics.hpp"
 #include "kane_beam/kinematics.hpp"
+#include "kanegen/engine/generated_evaluator.hpp"
 #include "kanegen/engine/generated_registry.hpp"
 #include "kanegen/engine/multibody.hpp"
 #include "kanegen/engine/simulation.hpp"
 #include "kanegen/model/loader.hpp"
+#include "run_helpers.hpp"
 #include "space_manipulator/kinematics.hpp"
 #include "two_segment_beam/kinematics.hpp"
 
@@ -105,13 +107,14 @@ void compare_dynamics(const std::string& path, const EvalOptions& opt, double t_
     CHECK((out.F - d.F).norm() <= kTol * force_scale);
     CHECK((out.b - d.b).norm() <= kTol * sB);
     CHECK((out.f - d.f).norm() <= kTol * force_scale);
-    const double e_scale = std::abs(d.kinetic) + std::abs(d.strain) + std::abs(d.potential);
-    CHECK(std::abs(out.kinetic - d.kinetic) <= kTol * e_scale);
-    CHECK(std::abs(out.strain - d.strain) <= kTol * e_scale);
-    CHECK(std::abs(out.potential - d.potential) <= kTol * e_scale);
-    CHECK(std::abs(out.power_damping - d.power_damping) <= kTol * std::max(1.0, e_scale));
+    const Energies& e = d.energies;
+    const double e_scale = std::abs(e.kinetic) + std::abs(e.strain) + std::abs(e.potential);
+    CHECK(std::abs(out.kinetic - e.kinetic) <= kTol * e_scale);
+    CHECK(std::abs(out.strain - e.strain) <= kTol * e_scale);
+    CHECK(std::abs(out.potential - e.potential) <= kTol * e_scale);
+    CHECK(std::abs(out.power_damping - e.power_damping) <= kTol * std::max(1.0, e_scale));
     // The loads' power is |value| |velocity of the point|: the same arithmetic in another order.
-    CHECK(std::abs(out.power_loads - d.power_loads) <= kTol * std::max(1.0, std::abs(d.power_loads) + force_scale));
+    CHECK(std::abs(out.power_loads - e.power_loads) <= kTol * std::max(1.0, std::abs(e.power_loads) + force_scale));
   }
 }
 
@@ -211,7 +214,7 @@ TEST_CASE("generated Kane's equations: B, F, b, f, energies", "[generated]") {
   }
 }
 
-TEST_CASE("generated code through the registry fills MultibodyData like evaluate", "[generated]") {
+TEST_CASE("generated code through the registry: an evaluator whose view is the generated workspace", "[generated]") {
   const Model m = load_model(kFlexibleTree);
   const MultibodyModel mb = build_multibody(m);
   const GeneratedEntry* entry = GeneratedRegistry::instance().find_by_hash(m.content_hash);
@@ -219,8 +222,16 @@ TEST_CASE("generated code through the registry fills MultibodyData like evaluate
   CHECK(entry->model_name == "flexible_tree");
   CHECK(GeneratedRegistry::instance().find_by_name("kane_beam") != nullptr);
   CHECK(GeneratedRegistry::instance().find_by_hash("no such hash") == nullptr);
-  const GeneratedEvaluator eval = entry->make(mb);
-  MultibodyData ref(mb), gen(mb);
+  const std::unique_ptr<Evaluator> eval = entry->make(mb);
+  REQUIRE(eval->engine() == Engine::Generated);
+  namespace g = kanegen::generated::flexible_tree;
+  const auto* typed = dynamic_cast<const GeneratedEvaluator<g::GeneratedModel, g::Dynamics>*>(eval.get());
+  REQUIRE(typed != nullptr);
+  // The view maps the generated fixed-size results themselves: nothing is copied per call.
+  CHECK(eval->view().b.data() == typed->dynamics().b.data());
+  CHECK(eval->view().B.data() == typed->dynamics().B.data());
+  CHECK(eval->view().f.data() == typed->dynamics().f.data());
+  MultibodyData ref(mb);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> U(-1, 1);
   for (int trial = 0; trial < 10; ++trial) {
@@ -229,12 +240,18 @@ TEST_CASE("generated code through the registry fills MultibodyData like evaluate
     for (int i = 0; i < mb.ny; ++i) y[i] = 2.0 * U(rng);
     const double t = 5.0 * (1.0 + U(rng));
     evaluate(mb, ref, t, q, y, EvalOptions{});
-    eval(t, q, y, EvalOptions{}, gen);
+    eval->evaluate(t, q, y, EvalOptions{});
+    const EvaluationView& gen = eval->view();
     // Same tolerances and scales as compare_dynamics above.
     CHECK((gen.b - ref.b).norm() <= kTol * ref.B.norm());
     CHECK((gen.f - ref.f).norm() <= kTol * (ref.F.norm() + ref.B.norm() * (1.0 + ref.u.squaredNorm() + ref.ud_p.norm())));
-    check_close(gen.V[3], ref.V[3], "V of the tip");
-    CHECK(std::abs(gen.kinetic - ref.kinetic) <= kTol * (ref.kinetic + std::abs(ref.strain) + std::abs(ref.potential)));
+    check_close(typed->dynamics().kin.V[3], ref.V[3], "V of the tip");
+    for (int k = 0; k < static_cast<int>(mb.bodies.size()); ++k) {
+      check_close(gen.R_WB[k], ref.R_WB[k], "R_WB");
+      check_close(gen.p_WBo[k], ref.p_WBo[k], "p_WBo");
+    }
+    const Energies& e = ref.energies;
+    CHECK(std::abs(gen.energies->kinetic - e.kinetic) <= kTol * (e.kinetic + std::abs(e.strain) + std::abs(e.potential)));
   }
   // A model of another structure is refused at set-up.
   const MultibodyModel other = build_multibody(load_model(kKaneBeam));
@@ -257,32 +274,26 @@ TEST_CASE("simulations with the generic and the generated engine agree to the in
   for (const Case& c : cases) {
     const Model m = with_scenario(load_model(c.path), c.scenario);
     const MultibodyModel mb = build_multibody(m);
-    SimulationOptions opt;
+    SimulationOptions opt = scenario_options(m, c.scenario);
     opt.t_end = c.t_end;
     opt.output_dt = 0.1;
     opt.integrator.method = "dopri5";
     opt.integrator.rtol = 1e-8;
     opt.integrator.atol = 1e-10;
-    opt.eval.geometric_stiffening = m.options.geometric_stiffening;
     std::vector<Eigen::VectorXd> runs;
     for (Engine e : {Engine::Generic, Engine::Generated}) {
-      opt.engine = e;
-      opt.csv_path = std::string(KANEGEN_TEST_OUTPUT) + "/engines_" + m.name + "_" + to_string(e) + ".csv";
-      const SimulationSummary s = simulate(mb, opt);
+      Eigen::VectorXd final_state;
+      FunctionObserver last([&](const OutputSample& o) {
+        final_state = o.x.head(mb.nq + mb.ny);
+        return true;
+      });
+      const SimulationSummary s = kanegen::test::run_simulation(mb, opt, {&last}, e);
       INFO(m.name << " " << c.scenario << " with the " << to_string(e) << " engine: " << s.diagnosis());
-      REQUIRE(s.result.status == IntegrationStatus::Completed);
-      // The final state, read back from the last row of the CSV.
-      std::ifstream in(opt.csv_path);
-      std::string line, last;
-      while (std::getline(in, line))
-        if (!line.empty()) last = line;
-      std::stringstream ss(last);
-      std::vector<double> row;
-      for (std::string cell; std::getline(ss, cell, ',');) row.push_back(std::stod(cell));
-      runs.push_back(Eigen::Map<Eigen::VectorXd>(row.data(), static_cast<Eigen::Index>(row.size())));
+      REQUIRE(s.completed());
+      runs.push_back(final_state);
     }
     REQUIRE(runs[0].size() == runs[1].size());
-    const Eigen::VectorXd state0 = runs[0].segment(1, mb.nq + mb.ny), state1 = runs[1].segment(1, mb.nq + mb.ny);
+    const Eigen::VectorXd &state0 = runs[0], &state1 = runs[1];
     INFO(m.name << " " << c.scenario << ": |x_generated - x_generic| = " << (state1 - state0).norm() << ", |x| = "
                 << state0.norm());
     CHECK((state1 - state0).norm() <= 10 * opt.integrator.rtol * std::max(1.0, state0.norm()));
@@ -293,7 +304,7 @@ TEST_CASE("the generated engine is refused for a model without generated code", 
   const Model m = load_model(std::string(KANEGEN_TEST_DATA) + "/models/good/minimal.yaml");
   const MultibodyModel mb = build_multibody(m);
   try {
-    generated_evaluator(mb);
+    make_evaluator(mb, Engine::Generated);
     FAIL("expected std::invalid_argument");
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();

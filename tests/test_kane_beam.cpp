@@ -5,12 +5,11 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <string>
 
 #include "kanegen/engine/simulation.hpp"
 #include "kanegen/model/loader.hpp"
+#include "run_helpers.hpp"
 
 using namespace kanegen;
 
@@ -23,40 +22,22 @@ struct TipHistory {
 SimulationSummary run_kane(const std::string& scenario, TipHistory& tip, double t_end) {
   const Model m = with_scenario(load_model(std::string(KANEGEN_SOURCE_DIR) + "/models/kane_beam.yaml"), scenario);
   const MultibodyModel mb = build_multibody(m);
-  SimulationOptions opt;
+  SimulationOptions opt = scenario_options(m, scenario);
   opt.t_end = t_end;
   opt.output_dt = 0.05;
+  opt.integrator.method = "dopri5";
   opt.integrator.rtol = 1e-7;
   opt.integrator.atol = 1e-9;
-  opt.eval.geometric_stiffening = m.options.geometric_stiffening;
-  // Read the tip deflection u2 from the CSV of the run.
-  const std::string csv = std::string(KANEGEN_TEST_OUTPUT) + "/kane_" + scenario + ".csv";
-  opt.csv_path = csv;
-  const SimulationSummary s = simulate(mb, opt);
-  std::FILE* f = std::fopen(s.csv_path.c_str(), "r");
-  REQUIRE(f != nullptr);
-  char line[1 << 14];
-  REQUIRE(std::fgets(line, sizeof line, f) != nullptr);
-  // Column of tip.u2.
-  int col = 0, u2 = -1;
-  for (char* p = std::strtok(line, ",\n"); p; p = std::strtok(nullptr, ",\n"), ++col)
-    if (std::string(p) == "tip.u2") u2 = col;
-  REQUIRE(u2 >= 0);
-  while (std::fgets(line, sizeof line, f)) {
-    if (line[0] == '#') break;
-    double t = 0, v = 0;
-    col = 0;
-    for (char* p = std::strtok(line, ",\n"); p; p = std::strtok(nullptr, ",\n"), ++col) {
-      if (col == 0) t = std::atof(p);
-      if (col == u2) v = std::atof(p);
+  RunRecorder rec;
+  const SimulationSummary s = kanegen::test::run_simulation(mb, opt, {&rec});
+  const std::vector<double> t = rec.column("t"), u2 = rec.column("tip.u2");
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (std::abs(u2[i]) > tip.peak) {
+      tip.peak = std::abs(u2[i]);
+      tip.t_peak = t[i];
     }
-    if (std::abs(v) > tip.peak) {
-      tip.peak = std::abs(v);
-      tip.t_peak = t;
-    }
-    if (t > 20.0) tip.late_max = std::max(tip.late_max, std::abs(v));
+    if (t[i] > 20.0) tip.late_max = std::max(tip.late_max, std::abs(u2[i]));
   }
-  std::fclose(f);
   return s;
 }
 

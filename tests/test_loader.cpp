@@ -263,7 +263,9 @@ TEST_CASE("every key of the format is read", "[loader]") {
   CHECK(*sc->geometric_stiffening);
   const Scenario* d = m.scenario("defaults");
   REQUIRE(d);
-  CHECK(d->t_end == 10.0);
+  // Left out: unset, so the run's defaults apply (scenario_options(), tested in test_simulation_driver.cpp).
+  CHECK_FALSE(d->t_end.has_value());
+  CHECK_FALSE(d->rtol.has_value());
   CHECK_FALSE(d->geometric_stiffening.has_value());
 
   const Model ms = with_scenario(m, "spin_up");

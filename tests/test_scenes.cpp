@@ -14,7 +14,6 @@
 // and the test allows the sum of this bound over both runs (the reference's term is small).
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -26,6 +25,7 @@
 
 #include "kanegen/engine/simulation.hpp"
 #include "kanegen/model/loader.hpp"
+#include "run_helpers.hpp"
 
 using namespace kanegen;
 
@@ -89,25 +89,18 @@ Series read_series(const std::string& path) {
 // Shortened scene through the engine API, with the scenario's integrator and tolerances.
 Series run_scene(const std::string& model_file, const std::string& scenario, double t_end, double output_dt) {
   const Model m = with_scenario(load_model(std::string(KANEGEN_SOURCE_DIR) + "/models/" + model_file), scenario);
-  const Scenario* sc = m.scenario(scenario);
-  REQUIRE(sc != nullptr);
   const MultibodyModel mb = build_multibody(m);
-  SimulationOptions opt;
+  SimulationOptions opt = scenario_options(m, scenario);  // the mapping the main job uses
   opt.t_end = t_end;
   opt.output_dt = output_dt;
-  opt.integrator.method = sc->integrator.empty() ? "dopri5" : sc->integrator;
-  opt.integrator.rtol = sc->rtol;
-  opt.integrator.atol = sc->atol;
-  opt.eval.geometric_stiffening = m.options.geometric_stiffening;
-  opt.eval.membrane = m.options.membrane;
-  const fs::path csv = fs::temp_directory_path() / ("kanegen_scene_" + std::to_string(::getpid()) + "_" +
-                                                    model_file.substr(0, model_file.find('.')) + "_" + scenario + ".csv");
-  opt.csv_path = csv.string();
-  const SimulationSummary summary = simulate(mb, opt);
+  RunRecorder rec;
+  const SimulationSummary summary = kanegen::test::run_simulation(mb, opt, {&rec});
   INFO(summary.diagnosis());
-  REQUIRE(summary.result.status == IntegrationStatus::Completed);
-  Series s = read_series(summary.csv_path);
-  fs::remove(summary.csv_path);
+  REQUIRE(summary.completed());
+  Series s;
+  s.t = rec.column("t");
+  s.u2 = rec.column("tip.u2");
+  s.u3 = rec.column("tip.u3");
   s.integrator = opt.integrator.method;
   s.rtol = opt.integrator.rtol;
   s.atol = opt.integrator.atol;

@@ -15,8 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
-#include <fstream>
-#include <sstream>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -27,6 +26,7 @@
 #include "kanegen/engine/simulation.hpp"
 #include "kanegen/model/errors.hpp"
 #include "kanegen/model/loader.hpp"
+#include "kanegen/output/csv_observer.hpp"
 #include KANEGEN_EMBED_HEADER
 
 namespace generated = kanegen::generated::KANEGEN_EMBED_NAMESPACE;
@@ -59,33 +59,23 @@ bool parse(int argc, char** argv, Args& a) {
   return true;
 }
 
-// The last row of a run's CSV (simulate() writes it; its columns are output_columns(); a run that
-// stopped ends its .partial.csv with a "# failed: ..." line).
-std::vector<double> last_row(const std::string& csv_path) {
-  std::ifstream in(csv_path);
-  std::string line, last;
-  std::getline(in, line);  // header
-  while (std::getline(in, line))
-    if (!line.empty() && line[0] != '#') last = line;
-  std::vector<double> row;
-  std::stringstream ss(last);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) row.push_back(std::stod(cell));
-  return row;
-}
-
 struct Run {
   kanegen::SimulationSummary summary;
   std::vector<double> final_row;
 };
 
-Run run(const kanegen::MultibodyModel& mb, kanegen::SimulationOptions opt, kanegen::Engine engine, const std::string& out_dir) {
-  opt.engine = engine;
-  opt.csv_path = out_dir + "/" + mb.name + "." + kanegen::to_string(engine) + ".csv";
+// A run written to a CSV file (an observer; a run that stops keeps <stem>.partial.csv), the last
+// output row kept by a second observer.
+Run run(const kanegen::MultibodyModel& mb, const kanegen::SimulationOptions& opt, kanegen::Engine engine,
+        const std::string& out_dir) {
+  const std::unique_ptr<kanegen::Evaluator> ev = kanegen::make_evaluator(mb, engine);
+  kanegen::CsvObserver csv(out_dir + "/" + mb.name + "." + kanegen::to_string(engine) + ".csv");
   Run r;
-  r.summary = kanegen::simulate(mb, opt);
-  const std::string written = r.summary.csv_path;  // the .partial.csv of a run that stopped
-  if (!written.empty()) r.final_row = last_row(written);
+  kanegen::FunctionObserver last([&r](const kanegen::OutputSample& s) {
+    r.final_row = s.row;
+    return true;
+  });
+  r.summary = kanegen::simulate(*ev, opt, {&csv, &last});
   const kanegen::IntegrationStats& st = r.summary.result.stats;
   std::printf("%s engine: %s at t = %.6g s; steps %ld, rejected %ld, evaluations %ld, wall %.3f s; "
               "energy balance error %.3e J of %.3e J; max deflection/length %.3e\n",
@@ -104,41 +94,34 @@ int embed_main(const Args& args) {
   std::string scenario_name = args.scenario;
   if (scenario_name.empty() && !model.scenarios.empty()) scenario_name = model.scenarios.front().name;
   if (!scenario_name.empty()) model = kanegen::with_scenario(model, scenario_name);
-  const kanegen::Scenario* scenario = scenario_name.empty() ? nullptr : model.scenario(scenario_name);
   const kanegen::MultibodyModel mb = kanegen::build_multibody(model);
   std::printf("model %s (%s), scenario %s: %zu bodies, %d coordinates, %d free speeds, %d prescribed\n",
               model.name.c_str(), model.file.c_str(), scenario_name.empty() ? "(none)" : scenario_name.c_str(),
               mb.bodies.size(), mb.nq, mb.ny, mb.np);
 
-  kanegen::EvalOptions eval;
-  eval.geometric_stiffening = model.options.geometric_stiffening;
-  eval.membrane = model.options.membrane;
+  // The scenario's run options: end time, output interval, integrator, tolerances, stiffening.
+  kanegen::SimulationOptions opt = kanegen::scenario_options(model, scenario_name);
+  if (args.t_end > 0) opt.t_end = args.t_end;
+  opt.output_dt = std::min(opt.output_dt, opt.t_end);
+  const kanegen::EvalOptions& eval = opt.eval;
 
   // 2. The generated class used directly: construction checks that `mb` has the structure the code
   //    was generated for; evaluate() allocates nothing, so it can sit in a control loop.
   const generated::GeneratedModel gen(mb);
   generated::Dynamics dyn(gen);
   const Eigen::VectorXd q = mb.q0, y = mb.y0;
-  const double t0 = scenario ? 0.5 * scenario->t_end : 1.0;  // mid-run, so prescribed motions are not at rest
+  const double t0 = 0.5 * opt.t_end;  // mid-run, so prescribed motions are not at rest
   gen.evaluate(t0, q.data(), y.data(), eval, dyn);
-  kanegen::MultibodyData generic(mb);
-  kanegen::evaluate(mb, generic, t0, q, y, eval);
+  kanegen::GenericEvaluator generic(mb);
+  generic.evaluate(t0, q, y, eval);
   // Same equations, two codes: they differ by rounding only, so relative to the norm ~1e-15.
-  const double db = (dyn.b - generic.b).norm() / std::max(generic.b.norm(), 1e-300);
-  const double df = (dyn.f - generic.f).norm() / std::max(generic.f.norm(), 1e-300);
+  const double db = (dyn.b - generic.view().b).norm() / std::max(generic.view().b.norm(), 1e-300);
+  const double df = (dyn.f - generic.view().f).norm() / std::max(generic.view().f.norm(), 1e-300);
   std::printf("generated evaluation at t = %g s (initial q, y): |b| = %.6e, |f| = %.6e, kinetic energy %.6e J\n", t0,
               dyn.b.norm(), dyn.f.norm(), dyn.kinetic);
   std::printf("generated vs generic: relative difference of b %.3e, of f %.3e\n", db, df);
 
-  // 3. A run with the generated engine (simulate() finds it in kanegen::GeneratedRegistry).
-  kanegen::SimulationOptions opt;
-  opt.t_end = scenario ? scenario->t_end : 10.0;
-  if (args.t_end > 0) opt.t_end = args.t_end;
-  opt.output_dt = scenario ? std::min(scenario->output_dt, opt.t_end) : 0.01;
-  opt.integrator.method = (scenario && !scenario->integrator.empty()) ? scenario->integrator : "dopri5";
-  opt.integrator.rtol = scenario ? scenario->rtol : 1e-8;
-  opt.integrator.atol = scenario ? scenario->atol : 1e-10;
-  opt.eval = eval;
+  // 3. A run with the generated engine (make_evaluator() finds it in kanegen::GeneratedRegistry).
   const Run g = run(mb, opt, kanegen::Engine::Generated, args.out_dir);
 
   // 4. The sensors at the end of the run.

@@ -64,8 +64,9 @@ int main() {
     for (int i = 0; i < mb.ny; ++i) y[i] += U(rng);
     MultibodyData d(mb);
     EvalOptions opt;
-    const GeneratedEvaluator gen = generated_evaluator(mb);
-    MultibodySystem generic_sys(mb, opt), generated_sys(mb, opt, generated_evaluator(mb));
+    const std::unique_ptr<Evaluator> generic = make_evaluator(mb, Engine::Generic);
+    const std::unique_ptr<Evaluator> generated = make_evaluator(mb, Engine::Generated);
+    MultibodySystem generic_sys(*generic, opt), generated_sys(*generated, opt);
     Eigen::VectorXd x = generic_sys.initial_state(), xd(generic_sys.state_size());
     x.head(mb.nq) = q;
     x.segment(mb.nq, mb.ny) = y;
@@ -80,7 +81,7 @@ int main() {
            es.method = KaneMethod::ElementSums;
            evaluate(mb, d, 0.7, q, y, es);
          })},
-        {"generated evaluator", allocations_of([&] { gen(0.7, q, y, opt, d); })},
+        {"generated evaluator", allocations_of([&] { generated->evaluate(0.7, q, y, opt); })},
         {"rhs, generic engine", allocations_of([&] { generic_sys.rhs(0.7, x, xd); })},
         {"rhs, generated engine", allocations_of([&] { generated_sys.rhs(0.7, x, xd); })},
     };

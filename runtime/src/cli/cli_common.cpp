@@ -60,4 +60,12 @@ Model load(const std::string& path, const std::string& scenario) {
   return m;
 }
 
+Engine engine_named(const std::string& name) { return name == "generated" ? Engine::Generated : Engine::Generic; }
+
+MembraneEnergy membrane_energy(const std::string& name) {
+  if (name == "cubic") return MembraneEnergy::Cubic;
+  if (name == "full") return MembraneEnergy::Full;
+  return MembraneEnergy::Condensed;
+}
+
 }  // namespace kanegen::cli

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "kanegen/engine/evaluator.hpp"
 #include "kanegen/model/model.hpp"
 
 namespace kanegen::cli {
@@ -25,6 +26,10 @@ int run_child(const std::vector<std::string>& argv, const std::vector<std::pair<
 
 // Loads a model and applies a scenario when `scenario` is not empty.
 Model load(const std::string& path, const std::string& scenario);
+
+// The values of the --engine and --membrane options (checked by CLI11 against the same names).
+Engine engine_named(const std::string& name);
+MembraneEnergy membrane_energy(const std::string& name);
 
 void add_check(CLI::App& app, std::function<int()>& run);
 void add_modes(CLI::App& app, std::function<int()>& run);

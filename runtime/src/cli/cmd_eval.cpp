@@ -57,7 +57,8 @@ void read_vector(const std::string& file, const YAML::Node& n, const std::string
   }
 }
 
-void print_json_vector(const Eigen::VectorXd& v) {
+template <class Vector>
+void print_json_vector(const Vector& v) {
   std::printf("[");
   for (Eigen::Index i = 0; i < v.size(); ++i) std::printf("%s%.17g", i ? ", " : "", v[i]);
   std::printf("]");
@@ -97,14 +98,12 @@ int run_eval(const std::string& model_path, const std::string& state_path, const
     else
       throw ModelError(at(state_path, kv.first, key), "unknown key", "t, q or y");
   }
-  MultibodyData d(mb);
-  EvalOptions opt;
-  opt.geometric_stiffening = m.options.geometric_stiffening && !no_stiffening;
-  opt.membrane = m.options.membrane;
-  if (engine == "generated")
-    generated_evaluator(mb)(t, q, y, opt, d);
-  else
-    evaluate(mb, d, t, q, y, opt);
+  EvalOptions opt = scenario_options(m, scenario).eval;
+  if (no_stiffening) opt.geometric_stiffening = false;
+  const std::unique_ptr<Evaluator> ev = make_evaluator(mb, engine_named(engine));
+  ev->evaluate(t, q, y, opt);
+  const EvaluationView& d = ev->view();
+  const Energies& e = *d.energies;
   if (json) {
     std::printf("{\n  \"t\": %.17g,\n  \"speeds\": [", t);
     for (int i = 0; i < mb.ny; ++i) std::printf("%s\"%s\"", i ? ", " : "", ynames[i].c_str());
@@ -118,7 +117,7 @@ int run_eval(const std::string& model_path, const std::string& state_path, const
     std::printf("],\n  \"f\": ");
     print_json_vector(d.f);
     std::printf(",\n  \"kinetic_energy\": %.17g,\n  \"strain_energy\": %.17g,\n  \"potential_energy\": %.17g\n}\n",
-                d.kinetic, d.strain, d.potential);
+                e.kinetic, e.strain, e.potential);
   } else {
     std::printf("t = %.17g s\nspeeds y (row/column order of b and f):\n", t);
     for (int i = 0; i < mb.ny; ++i) std::printf("  %3d %s = %.17g\n", i, ynames[i].c_str(), y[i]);
@@ -129,8 +128,8 @@ int run_eval(const std::string& model_path, const std::string& state_path, const
     }
     std::printf("f =\n");
     for (int i = 0; i < mb.ny; ++i) std::printf(" %23.16e\n", d.f[i]);
-    std::printf("kinetic energy %.17g J\nstrain energy %.17g J\npotential energy %.17g J\n", d.kinetic, d.strain,
-                d.potential);
+    std::printf("kinetic energy %.17g J\nstrain energy %.17g J\npotential energy %.17g J\n", e.kinetic, e.strain,
+                e.potential);
   }
   return kExitOk;
 }

@@ -5,30 +5,25 @@
 
 #include "cli_common.hpp"
 #include "kanegen/engine/simulation.hpp"
-#include "kanegen/model/errors.hpp"
+#include "kanegen/output/csv_observer.hpp"
+#include "progress_bar.hpp"
+#include "signal_stop.hpp"
 
 namespace kanegen::cli {
 
 namespace {
 
 struct SimulateArgs {
-  std::string model, scenario, out, integrator, membrane, engine = "generic";
+  std::string model, scenario, out, integrator, membrane, engine = "generic";  // membrane empty: the model's
   bool no_stiffening = false, quiet = false;
   double rtol = 0, atol = 0, t_end = 0, output_dt = 0, max_step = 0, fixed_step = 0;
   double deflection_limit = 0.1;
   int max_order = 0;
 };
 
-int run_simulate(const SimulateArgs& a) {
-  const Model m = load(a.model, a.scenario);
-  const Scenario* sc = a.scenario.empty() ? nullptr : m.scenario(a.scenario);
-  const MultibodyModel mb = build_multibody(m);
-  SimulationOptions opt;
-  opt.t_end = sc ? sc->t_end : 10.0;
-  opt.output_dt = sc ? sc->output_dt : 0.01;
-  opt.integrator.method = (sc && !sc->integrator.empty()) ? sc->integrator : "dopri5";
-  opt.integrator.rtol = sc ? sc->rtol : 1e-8;
-  opt.integrator.atol = sc ? sc->atol : 1e-10;
+// The scenario's options with the command line's overrides.
+SimulationOptions run_options(const Model& m, const SimulateArgs& a) {
+  SimulationOptions opt = scenario_options(m, a.scenario);
   if (a.t_end > 0) opt.t_end = a.t_end;
   if (a.output_dt > 0) opt.output_dt = a.output_dt;
   if (!a.integrator.empty()) opt.integrator.method = a.integrator;
@@ -37,21 +32,29 @@ int run_simulate(const SimulateArgs& a) {
   if (a.max_step > 0) opt.integrator.max_step = a.max_step;
   if (a.fixed_step > 0) opt.integrator.fixed_step = a.fixed_step;
   if (a.max_order > 0) opt.integrator.max_order = a.max_order;
-  opt.eval.geometric_stiffening = m.options.geometric_stiffening && !a.no_stiffening;
-  opt.eval.membrane = m.options.membrane;
-  if (a.membrane == "cubic") opt.eval.membrane = MembraneEnergy::Cubic;
-  if (a.membrane == "full") opt.eval.membrane = MembraneEnergy::Full;
-  if (a.membrane == "condensed") opt.eval.membrane = MembraneEnergy::Condensed;
-  opt.engine = a.engine == "generated" ? Engine::Generated : Engine::Generic;
+  if (a.no_stiffening) opt.eval.geometric_stiffening = false;
+  if (!a.membrane.empty()) opt.eval.membrane = membrane_energy(a.membrane);
   opt.deflection_limit = a.deflection_limit;
-  opt.csv_path = a.out;
-  opt.progress = !a.quiet && isatty(fileno(stderr));
-  const SimulationSummary s = simulate(mb, opt);
+  return opt;
+}
+
+int run_simulate(const SimulateArgs& a) {
+  const Model m = load(a.model, a.scenario);
+  const MultibodyModel mb = build_multibody(m);
+  const SimulationOptions opt = run_options(m, a);
+  const Engine engine = engine_named(a.engine);
+  const std::unique_ptr<Evaluator> ev = make_evaluator(mb, engine);
+  CsvObserver csv(a.out);
+  ProgressBar bar(opt.t_end);
+  std::vector<SimulationObserver*> observers{&csv};
+  if (!a.quiet && isatty(fileno(stderr))) observers.push_back(&bar);
+  const SignalStop ctrl_c;
+  const SimulationSummary s = simulate(*ev, opt, observers, ctrl_c.token());
   const IntegrationStats& st = s.result.stats;
-  const bool ok = s.result.status == IntegrationStatus::Completed;
+  const bool ok = s.completed();
   std::printf("%s: %s, %s engine, %s, stiffening %s; %s at t = %.6g s; steps %ld, rejected %ld, evaluations %ld, wall %.3f s; "
               "energy balance error %.3e J (%.2e of %.3e J); max cond(b) %.3e; max deflection/length %.3e",
-              m.name.c_str(), a.scenario.empty() ? "(no scenario)" : a.scenario.c_str(), to_string(opt.engine),
+              m.name.c_str(), a.scenario.empty() ? "(no scenario)" : a.scenario.c_str(), to_string(engine),
               opt.integrator.method.c_str(), opt.eval.geometric_stiffening ? "on" : "off",
               ok ? "completed" : "STOPPED", s.result.t_reached, st.steps, st.rejected, st.rhs_evals, st.wall_seconds,
               s.energy_error, s.energy_scale > 0 ? s.energy_error / s.energy_scale : 0.0, s.energy_scale,
@@ -59,7 +62,7 @@ int run_simulate(const SimulateArgs& a) {
   if (s.quaternion_drift > 0) std::printf("; quaternion norm drift %.2e", s.quaternion_drift);
   std::printf("\n");
   if (!ok) std::printf("stopped: %s\n", s.diagnosis().c_str());
-  if (!s.csv_path.empty()) std::printf("%s: %s (%ld rows)\n", ok ? "written" : "partial output kept", s.csv_path.c_str(), s.rows);
+  std::printf("%s: %s (%ld rows)\n", ok ? "written" : "partial output kept", csv.written_path().c_str(), csv.rows());
   return ok ? kExitOk : kExitRunStopped;
 }
 

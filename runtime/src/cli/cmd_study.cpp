@@ -52,18 +52,17 @@ void print_frequencies(const MultibodyModel& mb) {
 int run_study(const StudyArgs& a) {
   // Everything that can be bad input is checked before DIR is created.
   const Model m = load(a.model, a.scenario);
-  const Scenario* sc = m.scenario(a.scenario);
+  const SimulationOptions run = scenario_options(m, a.scenario);
   const MultibodyModel mb = build_multibody(m);
   study::check_has_deflection_sensor(mb);
   study::StudyOptions opt;
-  opt.t_end = a.t_end > 0 ? a.t_end : sc->t_end;
-  opt.output_dt = a.output_dt > 0 ? a.output_dt : sc->output_dt;
+  opt.t_end = a.t_end > 0 ? a.t_end : run.t_end;
+  opt.output_dt = a.output_dt > 0 ? a.output_dt : run.output_dt;
   opt.repeats = a.quick ? 1 : a.repeats;
-  opt.atol_ratio = sc->atol / sc->rtol;
-  opt.eval.geometric_stiffening = m.options.geometric_stiffening;
-  opt.eval.membrane = m.options.membrane;
-  opt.engine = a.engine == "generated" ? Engine::Generated : Engine::Generic;
-  if (opt.engine == Engine::Generated) generated_evaluator(mb);  // throws (exit 2) if none is linked
+  opt.atol_ratio = run.integrator.atol / run.integrator.rtol;
+  opt.eval = run.eval;
+  opt.engine = engine_named(a.engine);
+  make_evaluator(mb, opt.engine);  // throws (exit 2) if no generated code is linked for the model
   if (opt.output_dt > opt.t_end) throw std::invalid_argument("--output-dt must not exceed the end time");
   std::error_code ec;
   std::filesystem::create_directories(a.out, ec);

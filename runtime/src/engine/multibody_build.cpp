@@ -246,7 +246,6 @@ MultibodyData::MultibodyData(const MultibodyModel& model) {
   F.setZero(nu);
   b.setZero(model.ny, model.ny);
   f.setZero(model.ny);
-  lambda.setZero(model.np);
   Vp.setZero(3, nu);
   Wp.setZero(3, nu);
   JWp.setZero(3, nu);

@@ -49,15 +49,13 @@ void small_rotation(const Vec3& th, const Vec3& thd, Mat3& C, Mat3& E, Vec3& Ed_
 void evaluate(const MultibodyModel& model, MultibodyData& d, double t, const Eigen::Ref<const Eigen::VectorXd>& q,
               const Eigen::Ref<const Eigen::VectorXd>& y, const EvalOptions& opt) {
   const int N = static_cast<int>(model.bodies.size());
-  const int nu = model.nu;
 
   // Extended speeds: free from y, prescribed from their profiles.
   for (int i = 0; i < model.ny; ++i) d.u[model.free_speeds[i]] = y[i];
 
   d.B.setZero();
   d.F.setZero();
-  d.kinetic = d.strain = d.potential = 0.0;
-  d.power_loads = d.power_damping = 0.0;
+  d.energies = Energies{};
 
   for (int k = 1; k <= N; ++k) {
     const BodyModel& bm = model.bodies[k - 1];
@@ -216,8 +214,8 @@ void evaluate(const MultibodyModel& model, MultibodyData& d, double t, const Eig
         d.B.noalias() += d.Wp.transpose() * d.JWp;
         d.F.noalias() += d.Vp.transpose() * force;
         d.F.noalias() -= d.Wp.transpose() * tau;
-        d.kinetic += 0.5 * pt.mass * v_p.squaredNorm() + 0.5 * Omega.dot(J_W * Omega);
-        d.potential -= pt.mass * model.gravity.dot(d.p_WBo[ki] + x_W);
+        d.energies.kinetic += 0.5 * pt.mass * v_p.squaredNorm() + 0.5 * Omega.dot(J_W * Omega);
+        d.energies.potential -= pt.mass * model.gravity.dot(d.p_WBo[ki] + x_W);
       }
     } else {
       // The same sums through the body's inertia invariants (body_inertia.hpp).
@@ -245,8 +243,8 @@ void evaluate(const MultibodyModel& model, MultibodyData& d, double t, const Eig
       d.F.noalias() += P.transpose() * gen;
       d.body_nu[ki].noalias() = P * d.u;
       d.body_acc[ki].noalias() = bt.M * d.body_nu[ki];  // reused as scratch: M nu
-      d.kinetic += 0.5 * d.body_nu[ki].dot(d.body_acc[ki]);
-      d.potential -= model.gravity.dot(bm.invariants->mass * d.p_WBo[ki] + R * bt.c);
+      d.energies.kinetic += 0.5 * d.body_nu[ki].dot(d.body_acc[ki]);
+      d.energies.potential -= model.gravity.dot(bm.invariants->mass * d.p_WBo[ki] + R * bt.c);
     }
 
     // ---- Stiffness, geometric stiffening (gradient of the strain energy, formulation note 3.2), damping.
@@ -255,15 +253,15 @@ void evaluate(const MultibodyModel& model, MultibodyData& d, double t, const Eig
       auto Fm = d.F.segment(bm.modal_speed, M);
       Eigen::VectorXd& g = d.eta_scratch;
       g.head(M).noalias() = md.K * eta;
-      d.strain += 0.5 * eta.dot(g.head(M));
+      d.energies.strain += 0.5 * eta.dot(g.head(M));
       if (opt.geometric_stiffening && model.geometric_stiffening)
-        add_membrane_forces(bm, opt.membrane, eta, g.head(M), d.strain, d.gbar_eta.head(M));
+        add_membrane_forces(bm, opt.membrane, eta, g.head(M), d.energies.strain, d.gbar_eta.head(M));
       Fm -= g.head(M);
       if (md.damping.size() == M) {
         for (int r = 0; r < M; ++r) {
           const double damp = md.damping[r] * etad[r];
           Fm[r] -= damp;
-          d.power_damping -= damp * etad[r];
+          d.energies.power_damping -= damp * etad[r];
         }
       }
     }
@@ -289,7 +287,7 @@ void evaluate(const MultibodyModel& model, MultibodyData& d, double t, const Eig
       d.Vp.noalias() -= skew(x_W) * d.W[ki];
       if (M > 0) d.Vp.middleCols(bm.modal_speed, M).noalias() += R * l.shape.phi;
       d.F.noalias() += d.Vp.transpose() * value_W;
-      d.power_loads += value_W.dot(d.v_WBo[ki] + d.w_WB[ki].cross(x_W) + R * xd_B);
+      d.energies.power_loads += value_W.dot(d.v_WBo[ki] + d.w_WB[ki].cross(x_W) + R * xd_B);
     } else {
       d.Wp = d.W[ki];
       Vec3 w = d.w_WB[ki];
@@ -298,7 +296,7 @@ void evaluate(const MultibodyModel& model, MultibodyData& d, double t, const Eig
         w += R * (l.shape.psi * d.u.segment(bm.modal_speed, M));
       }
       d.F.noalias() += d.Wp.transpose() * value_W;
-      d.power_loads += value_W.dot(w);
+      d.energies.power_loads += value_W.dot(w);
     }
   }
 
@@ -310,56 +308,12 @@ void evaluate(const MultibodyModel& model, MultibodyData& d, double t, const Eig
     d.f[i] = fi;
     for (int j = 0; j < model.ny; ++j) d.b(i, j) = d.B(ei, model.free_speeds[j]);
   }
-  (void)nu;
-}
-
-void prescribed_forces(const MultibodyModel& model, MultibodyData& d, const Eigen::Ref<const Eigen::VectorXd>& ydot) {
-  d.power_prescribed = 0.0;
-  for (int i = 0; i < model.np; ++i) {
-    const int ei = model.prescribed_speeds[i];
-    double l = -d.F[ei];
-    for (int j = 0; j < model.ny; ++j) l += d.B(ei, model.free_speeds[j]) * ydot[j];
-    for (int j = 0; j < model.np; ++j) l += d.B(ei, model.prescribed_speeds[j]) * d.ud_p[j];
-    d.lambda[i] = l;
-    d.power_prescribed += l * d.u[ei];
-  }
-}
-
-void coordinate_rates(const MultibodyModel& model, const MultibodyData& d, const Eigen::Ref<const Eigen::VectorXd>& q,
-                      Eigen::Ref<Eigen::VectorXd> qdot) {
-  for (const BodyModel& bm : model.bodies) {
-    if (bm.quaternion) {
-      // q' = 1/2 (0, omega-hat) (x) q with omega-hat in n^{k*} (the fixed side of the relative rotation).
-      const int c = bm.quat_coord;
-      const Eigen::Quaterniond qq(q[c], q[c + 1], q[c + 2], q[c + 3]);
-      const Vec3 w = d.u.segment<3>(bm.quat_speed);
-      const Eigen::Quaterniond wq(0.0, w.x(), w.y(), w.z());
-      const Eigen::Quaterniond r = wq * qq;
-      qdot[c] = 0.5 * r.w();
-      qdot[c + 1] = 0.5 * r.x();
-      qdot[c + 2] = 0.5 * r.y();
-      qdot[c + 3] = 0.5 * r.z();
-    } else {
-      for (const JointAngle& ang : bm.angles)
-        if (ang.coord >= 0) qdot[ang.coord] = d.u[ang.speed];
-    }
-    for (const JointTranslation& tr : bm.translations)
-      if (tr.coord >= 0) qdot[tr.coord] = d.u[tr.speed];
-    for (int r = 0; r < bm.n_modes; ++r) qdot[bm.modal_coord + r] = d.u[bm.modal_speed + r];
-  }
 }
 
 Vec3 beam_deflection(const MultibodyModel& model, int body, const ShapeAt& shape, const Eigen::Ref<const Eigen::VectorXd>& q) {
   const BodyModel& bm = model.bodies[body - 1];
   if (bm.n_modes == 0) return Vec3::Zero();
   return shape.phi * q.segment(bm.modal_coord, bm.n_modes);
-}
-
-Vec3 sensor_value(const MultibodyModel& model, const MultibodyData& data, const MultibodyModel::ResolvedSensor& s,
-                  const Eigen::Ref<const Eigen::VectorXd>& q) {
-  const Vec3 u = beam_deflection(model, s.body, s.shape, q);
-  if (s.kind == SensorKind::Deflection) return u;
-  return data.p_WBo[s.body - 1] + data.R_WB[s.body - 1] * (s.point + u);
 }
 
 }  // namespace kanegen

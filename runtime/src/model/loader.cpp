@@ -792,16 +792,17 @@ class Loader {
       r_.expect_map(s, path, "a scenario: a map with keys " + join_names(kScenarioKeys));
       r_.check_keys(s, path, kScenarioKeys, "a scenario");
       sc.where = r_.where(s, path);
-      auto pos = [&](const char* key, double& out) {
+      auto pos = [&](const char* key, std::optional<double>& out) {
         if (YamlReader::has(s, key)) out = r_.positive(s[key], key_path(path, key));
       };
       pos("t_end", sc.t_end);
       pos("output_dt", sc.output_dt);
       pos("rtol", sc.rtol);
       pos("atol", sc.atol);
-      if (sc.output_dt > sc.t_end)
-        fail(YamlReader::has(s, "output_dt") ? s["output_dt"] : s, key_path(path, "output_dt"),
-             "output_dt " + fmt(sc.output_dt) + " is longer than t_end " + fmt(sc.t_end), "output_dt <= t_end");
+      // Only when both are given: a default belongs to the run's options (scenario_options()).
+      if (sc.output_dt && sc.t_end && *sc.output_dt > *sc.t_end)
+        fail(s["output_dt"], key_path(path, "output_dt"),
+             "output_dt " + fmt(*sc.output_dt) + " is longer than t_end " + fmt(*sc.t_end), "output_dt <= t_end");
       if (YamlReader::has(s, "geometric_stiffening"))
         sc.geometric_stiffening = r_.boolean(s["geometric_stiffening"], key_path(path, "geometric_stiffening"));
       if (YamlReader::has(s, "integrator")) {
@@ -866,7 +867,7 @@ Model load_model(const std::string& path) {
   return load_model_from_string(text.str(), path);
 }
 
-Model with_scenario(const Model& m, const std::string& scenario_name) {
+const Scenario& find_scenario(const Model& m, const std::string& scenario_name) {
   const Scenario* sc = m.scenario(scenario_name);
   if (!sc) {
     std::vector<std::string> names;
@@ -876,6 +877,11 @@ Model with_scenario(const Model& m, const std::string& scenario_name) {
         "unknown scenario " + quote(scenario_name) + did_you_mean(scenario_name, names),
         names.empty() ? std::string("no scenario (the model defines none)") : "one of " + join_names(names));
   }
+  return *sc;
+}
+
+Model with_scenario(const Model& m, const std::string& scenario_name) {
+  const Scenario* sc = &find_scenario(m, scenario_name);
   Model out = m;
   for (const auto& kv : sc->profiles) out.profiles[kv.first] = kv.second;
   if (sc->geometric_stiffening) out.options.geometric_stiffening = *sc->geometric_stiffening;

@@ -57,7 +57,6 @@ RunRecord run(const MultibodyModel& model, const StudyOptions& opt, const RunSet
   so.t_end = opt.t_end;
   so.output_dt = opt.output_dt;
   so.eval = opt.eval;
-  so.engine = opt.engine;
   so.deflection_limit = opt.deflection_limit;
   so.integrator.method = setup.method;
   so.integrator.max_steps = opt.max_steps;
@@ -72,17 +71,19 @@ RunRecord run(const MultibodyModel& model, const StudyOptions& opt, const RunSet
   for (int i : sensors) tips.sensors.push_back(model.sensors[i].name);
   tips.t.reserve(n_out);
   tips.u.reserve(n_out * sensors.size());
-  so.on_output = [&](double t, const Eigen::Ref<const Eigen::VectorXd>& x, const MultibodyData& d) {
-    tips.t.push_back(t);
-    for (int i : sensors) tips.u.push_back(sensor_value(model, d, model.sensors[i], x.head(model.nq)));
-  };
+  FunctionObserver record_tips([&](const OutputSample& o) {
+    tips.t.push_back(o.t);
+    for (int i : sensors) tips.u.push_back(sensor_value(model, o.eval, model.sensors[i], o.x.head(model.nq)));
+    return true;
+  });
+  const std::unique_ptr<Evaluator> ev = make_evaluator(model, opt.engine);
   rec.wall_seconds = std::numeric_limits<double>::infinity();
   for (int k = 0; k < std::max(1, opt.repeats); ++k) {
     tips.t.clear();
     tips.u.clear();
     const auto w0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
-    const SimulationSummary s = simulate(model, so);
+    const SimulationSummary s = simulate(*ev, so, {&record_tips});
     const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
     if (wall < rec.wall_seconds) {

@@ -1,30 +1,26 @@
 #pragma once
-// Registry of generated code (generator/, issue 4). Each generated model registers, at static
+// Registry of generated code (generator/). Each generated model registers, at static
 // initialisation of its registry.cpp, a factory that turns a MultibodyModel of the structure it was
-// generated for into an evaluator with the signature and results of kanegen::evaluate (it fills
-// the MultibodyData fields evaluate fills: u, ud_p, the kinematics, B, F, b, f and the energies).
-// Code that links generated sources finds them by the model file's content hash (or name).
+// generated for into an Evaluator (evaluator.hpp). Code that links generated sources finds them by
+// the model file's content hash (or name); make_evaluator(model, Engine::Generated) does.
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "kanegen/engine/multibody.hpp"
 
 namespace kanegen {
 
-using GeneratedEvaluator =
-    std::function<void(double t, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& y,
-                       const EvalOptions& opt, MultibodyData& data)>;
+class Evaluator;
 
 struct GeneratedEntry {
   std::string model_name;
   std::string content_hash;  // SHA-256 of the model file the code was generated from
   // Throws std::invalid_argument if the model's structure is not the generated one; the model must
   // outlive the evaluator. Set-up allocates; the evaluator does not.
-  std::function<GeneratedEvaluator(const MultibodyModel&)> make;
+  std::function<std::unique_ptr<Evaluator>(const MultibodyModel&)> make;
 };
 
 class GeneratedRegistry {

@@ -104,6 +104,14 @@ struct BodyModel {
   std::shared_ptr<const BodyInvariants> invariants;  // the same mass points, integrated once
 };
 
+// Energies and powers at an evaluated state (the power of the prescribed motion needs y' and is
+// the simulation driver's: prescribed_forces() in evaluator.hpp).
+struct Energies {
+  double kinetic = 0, strain = 0, potential = 0;
+  double power_loads = 0;    // power of the applied loads
+  double power_damping = 0;  // power of the modal damping forces (<= 0)
+};
+
 struct MultibodyModel {
   std::string name;
   std::vector<BodyModel> bodies;  // bodies[k-1] is body k
@@ -160,12 +168,7 @@ struct MultibodyData {
   // Reduced system.
   Eigen::MatrixXd b;      // ny x ny
   Eigen::VectorXd f;      // ny
-  Eigen::VectorXd lambda; // np: generalized forces at prescribed DOFs (needs y')
-  // Energies at the evaluated state.
-  double kinetic = 0, strain = 0, potential = 0;
-  double power_prescribed = 0;  // sum lambda_p u_p (needs lambda)
-  double power_loads = 0;       // power of the applied loads
-  double power_damping = 0;     // power of modal damping forces (<= 0)
+  Energies energies;      // at the evaluated state
   // Per body, for the invariants method: P maps u to (v, omega, eta') in body components.
   std::vector<BodyInertiaTerms> body_terms;
   std::vector<Eigen::MatrixXd> body_P, body_PtM;
@@ -184,25 +187,14 @@ struct EvalOptions {
 };
 
 // Sets speeds from y and the prescribed profiles at t, then forms kinematics, partial velocities,
-// B, F and the reduced b, f, and the energies. q: coordinates, y: free speeds.
+// B, F and the reduced b, f, and the energies. q: coordinates, y: free speeds. The generic
+// engine's free function; GenericEvaluator (evaluator.hpp) puts it behind the common interface.
 void evaluate(const MultibodyModel& model, MultibodyData& data, double t,
               const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& y,
               const EvalOptions& opt);
 
-// Given y' (solution of b y' = f), the actuator forces at the prescribed DOFs and their power.
-void prescribed_forces(const MultibodyModel& model, MultibodyData& data,
-                       const Eigen::Ref<const Eigen::VectorXd>& ydot);
-
-// Time derivatives of the coordinates from the speeds (angles, Euler parameters, translations, modes).
-void coordinate_rates(const MultibodyModel& model, const MultibodyData& data,
-                      const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> qdot);
-
 // Deflection u (body frame) of a beam body at arc length s (sensors).
 Vec3 beam_deflection(const MultibodyModel& model, int body, const ShapeAt& shape,
                      const Eigen::Ref<const Eigen::VectorXd>& q);
-
-// Value of a sensor after evaluate(): deflection (body frame) or world position.
-Vec3 sensor_value(const MultibodyModel& model, const MultibodyData& data,
-                  const MultibodyModel::ResolvedSensor& s, const Eigen::Ref<const Eigen::VectorXd>& q);
 
 }  // namespace kanegen

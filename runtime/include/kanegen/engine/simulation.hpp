@@ -1,69 +1,69 @@
 #pragma once
 // A model as an ODE x' = F(t, x), x = [q; y; W] (coordinates, free speeds, work of the prescribed
-// motion, loads and damping), and a simulation driver with monitors and CSV output.
-#include <functional>
+// motion, loads and damping), and the simulation driver: integration with the run monitors
+// (energy balance, small-deformation limit, conditioning of b, Euler-parameter drift), observers
+// plugged in, and cancellation through a StopToken the caller owns. The driver writes nothing and
+// touches no process-wide state: files, progress bars and signal handling are observers and the
+// caller's (the command line's).
 #include <string>
 #include <vector>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
-#include "kanegen/engine/generated_registry.hpp"
-#include "kanegen/engine/multibody.hpp"
+#include "kanegen/engine/evaluator.hpp"
+#include "kanegen/engine/observer.hpp"
+#include "kanegen/engine/stop_token.hpp"
 #include "kanegen/integrate/integrator.hpp"
+#include "kanegen/model/model.hpp"
 
 namespace kanegen {
 
-// Which code forms b and f: the generic tree engine (kanegen::evaluate) or the code generated for
-// the model file (found in GeneratedRegistry by the file's content hash).
-enum class Engine { Generic, Generated };
-const char* to_string(Engine e);
-
-// The generated evaluator of `model` (set-up: allocates). Throws std::invalid_argument, naming the
-// models that have generated code, if none was generated and linked for this model file.
-GeneratedEvaluator generated_evaluator(const MultibodyModel& model);
-
-// Right-hand side of the equations of motion. Owns its workspace; rhs() allocates nothing.
+// Right-hand side of the equations of motion from an evaluator (either engine). rhs() allocates
+// nothing.
 class MultibodySystem {
  public:
-  // `generated` empty: the generic engine; else the generated evaluator of the same model.
-  MultibodySystem(const MultibodyModel& model, EvalOptions opt, GeneratedEvaluator generated = {});
+  // `ev` must outlive the system. A stop requested through `stop` makes rhs() fail with "stop requested".
+  MultibodySystem(Evaluator& ev, EvalOptions opt, StopToken stop = {});
   int state_size() const { return model_.nq + model_.ny + 1; }
   Eigen::VectorXd initial_state() const;
   // x' = F(t, x); false (with failure()) if b is not positive definite or the state is not finite.
   bool rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot);
   const std::string& failure() const { return failure_; }
   const MultibodyModel& model() const { return model_; }
-  MultibodyData& data() { return data_; }
+  const EvaluationView& view() const { return ev_.view(); }
   const Eigen::VectorXd& ydot() const { return ydot_; }
-  // Condition estimate (1-norm) of b at the last rhs() call: Eigen's LLT rcond(), which allocates,
-  // so for output times, not for the integration's own evaluations.
-  double condition_estimate() const { return model_.ny > 0 ? 1.0 / llt_.rcond() : 1.0; }
+  // Generalized forces at the prescribed DOFs and their power, at the last rhs() call.
+  const Eigen::VectorXd& lambda() const { return lambda_; }
+  double power_prescribed() const { return power_prescribed_; }
+  // Condition estimate (1-norm) of b at the last rhs() call (allocates: for output times).
+  double condition_estimate() const { return ev_.condition_estimate(); }
   OdeSystem ode();
 
  private:
   const MultibodyModel& model_;
+  Evaluator& ev_;
   EvalOptions opt_;
-  GeneratedEvaluator generated_;
-  MultibodyData data_;
-  Eigen::LLT<Eigen::MatrixXd> llt_;
-  Eigen::VectorXd ydot_;
+  StopToken stop_;
+  Eigen::VectorXd ydot_, lambda_;
+  double power_prescribed_ = 0;
   std::string failure_;
 };
 
+// What a run does, apart from which engine evaluates and who observes. The defaults here are the
+// defaults of a scenario that leaves an entry out (scenario_options()).
 struct SimulationOptions {
-  double t_end = 10.0;
-  double output_dt = 0.01;
+  double t_end = 10.0;     // s
+  double output_dt = 0.01;  // s
   IntegratorOptions integrator;
   EvalOptions eval;
-  Engine engine = Engine::Generic;
-  std::string csv_path;           // empty: no file
-  bool progress = false;          // progress bar on stderr
   double deflection_limit = 0.1;  // largest |u| / beam length before the small-deformation assumption fails
-  // Optional: called at every output time after the monitors, with the state and the evaluation at it
-  // (sensor_value() reads the sensors from them), so callers need no CSV to get the time series.
-  std::function<void(double t, const Eigen::Ref<const Eigen::VectorXd>& x, const MultibodyData& data)> on_output;
 };
+
+// The one mapping from a model file's scenario (its end time, output interval, integrator,
+// tolerances, stiffening) and the model's options (stiffening, membrane energy) to a run's options.
+// An empty name: no scenario, the defaults with the model's options. Throws ModelError for an
+// unknown scenario name.
+SimulationOptions scenario_options(const Model& m, const std::string& scenario = "");
 
 struct SimulationSummary {
   IntegrationResult result;
@@ -72,15 +72,20 @@ struct SimulationSummary {
   double quaternion_drift = 0;    // max | |q| - 1 |
   double max_condition = 1;       // largest condition estimate of b seen at output times
   double max_relative_deflection = 0;
-  std::string csv_path;           // final (or partial) file written
-  long rows = 0;
-  std::string diagnosis() const;  // result.diagnosis, or the monitor that stopped the run
-  std::string stop_reason;        // set when a monitor stopped the run
+  long outputs = 0;               // output times observed (t0 included)
+  std::string stop_reason;        // set when a monitor, an observer or a stop request ended the run
+  bool completed() const { return result.status == IntegrationStatus::Completed; }
+  std::string diagnosis() const;  // stop_reason, or result.diagnosis
 };
 
-// Column names of the CSV output, in order.
+// Column names of the output rows (OutputSample::row, the CSV files), in order.
 std::vector<std::string> output_columns(const MultibodyModel& model);
 
-SimulationSummary simulate(const MultibodyModel& model, const SimulationOptions& opt);
+// Integrates opt.t_end seconds from the model's initial state with `ev`, calling the observers at t0
+// and at every output time. Stops early, with the time and cause in the summary, when the
+// integrator fails, b is singular, a beam exceeds the small-deformation limit, an observer returns
+// false, or `stop` is requested.
+SimulationSummary simulate(Evaluator& ev, const SimulationOptions& opt,
+                           const std::vector<SimulationObserver*>& observers = {}, const StopToken& stop = {});
 
 }  // namespace kanegen

@@ -23,4 +23,7 @@ Model load_model_from_string(const std::string& yaml_text, const std::string& fi
 // the model has no such scenario.
 Model with_scenario(const Model& m, const std::string& scenario_name);
 
+// The scenario of that name; throws ModelError (listing the model's scenarios) if there is none.
+const Scenario& find_scenario(const Model& m, const std::string& scenario_name);
+
 }  // namespace kanegen

@@ -200,11 +200,12 @@ struct Options {
 struct Scenario {
   std::string name;
   std::map<std::string, Profile> profiles;  // rebinds profiles by name for this scenario
-  double t_end = 10.0;                      // s
-  double output_dt = 0.01;                  // s
+  // Unset entries take the run's defaults (SimulationOptions, scenario_options() in the engine).
+  std::optional<double> t_end;              // s
+  std::optional<double> output_dt;          // s
   std::optional<bool> geometric_stiffening; // overrides Options when set
   std::string integrator;                   // empty: the default
-  double rtol = 1e-8, atol = 1e-10;
+  std::optional<double> rtol, atol;
   SourceLocation where;
 };
 

@@ -1,0 +1,113 @@
+#pragma once
+// One evaluation interface for both engines. An Evaluator forms Kane's equations of one model at a
+// state, into its own workspace, and solves them (the factorisation is the engine's: fixed size in
+// generated code), and exposes the results through an EvaluationView: read-only maps
+// onto that workspace, set once when the evaluator is made. The simulation driver, the study, `eval`
+// and the sensors read the view, so neither engine copies its results anywhere per call, and the
+// choice of engine is made once, by make_evaluator().
+//
+//   generic:   GenericEvaluator, the run-time tree walk of multibody_eval.cpp (MultibodyData)
+//   generated: the code generated for the model file (generated_evaluator.hpp, found in
+//              GeneratedRegistry by the file's content hash), fixed-size workspaces
+#include <memory>
+#include <string>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "kanegen/engine/multibody.hpp"
+
+namespace kanegen {
+
+// Which code forms b and f.
+enum class Engine { Generic, Generated };
+const char* to_string(Engine e);
+
+// Views of what an evaluation leaves. Valid as long as the evaluator lives; the values are those of
+// the last evaluate() call.
+struct EvaluationView {
+  using VectorView = Eigen::Map<const Eigen::VectorXd>;
+  using MatrixView = Eigen::Map<const Eigen::MatrixXd>;  // column-major, contiguous
+  EvaluationView(const MultibodyModel& model, const double* u, const double* ud_p, const double* B, const double* F,
+                 const double* b, const double* f, const Mat3* R_WB, const Vec3* p_WBo, const Energies* energies);
+  VectorView u;     // nu: extended speeds (free from y, prescribed from the profiles)
+  VectorView ud_p;  // np: prescribed accelerations
+  MatrixView B;     // nu x nu: generalized mass over the extended speeds
+  VectorView F;     // nu
+  MatrixView b;     // ny x ny: the reduced system b y' = f
+  VectorView f;     // ny
+  const Mat3* R_WB;   // per body (index k-1): n^k -> n^0
+  const Vec3* p_WBo;  // per body: origin O_k, world components
+  const Energies* energies;
+};
+
+class Evaluator {
+ public:
+  virtual ~Evaluator() = default;
+  Evaluator(const Evaluator&) = delete;
+  Evaluator& operator=(const Evaluator&) = delete;
+
+  // Forms the kinematics, B, F, the reduced b, f and the energies at (t, q, y); q has model().nq
+  // entries, y model().ny. Allocates nothing.
+  virtual void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+                        const Eigen::Ref<const Eigen::VectorXd>& y, const EvalOptions& opt) = 0;
+  // Solves b y' = f of the last evaluation (Cholesky) into ydot (size ny). False, with `failure` set,
+  // if b or f is not finite, b is not positive definite or b is singular to working precision.
+  // Allocates nothing unless it fails.
+  virtual bool solve(Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) = 0;
+  // Condition estimate (1-norm) of b at the last solve(): Eigen's LLT rcond(), which allocates, so for
+  // output times, not for the integration's own evaluations.
+  virtual double condition_estimate() const = 0;
+  virtual Engine engine() const = 0;
+
+  const EvaluationView& view() const { return *view_; }
+  const MultibodyModel& model() const { return model_; }
+
+ protected:
+  explicit Evaluator(const MultibodyModel& model) : model_(model) {}
+  // Called once by the derived class's constructor, when its workspace has its final addresses.
+  void set_view(const EvaluationView& v) { view_ = std::make_unique<EvaluationView>(v); }
+
+ private:
+  const MultibodyModel& model_;
+  std::unique_ptr<EvaluationView> view_;
+};
+
+// The generic engine behind the interface; data() gives the tree walk's whole workspace (partial
+// velocities, bias accelerations, per-body terms) for tests and diagnostics.
+class GenericEvaluator final : public Evaluator {
+ public:
+  explicit GenericEvaluator(const MultibodyModel& model);
+  void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& y,
+                const EvalOptions& opt) override;
+  bool solve(Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override;
+  double condition_estimate() const override;
+  Engine engine() const override { return Engine::Generic; }
+  const MultibodyData& data() const { return data_; }
+
+ private:
+  MultibodyData data_;
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+};
+
+// The evaluator of `model` for `engine` (set-up: allocates). For Engine::Generated, throws
+// std::invalid_argument naming the models that have generated code if none was generated and linked
+// for this model file (found by its content hash), or if the linked code has another structure.
+// `model` must outlive the evaluator.
+std::unique_ptr<Evaluator> make_evaluator(const MultibodyModel& model, Engine engine);
+
+// Given y' (the solution of b y' = f), the generalized forces the joints must supply at the
+// prescribed DOFs, lambda_p = B_py y' + B_pp u'_p - F_p (size np), and returns their power.
+double prescribed_forces(const MultibodyModel& model, const EvaluationView& v, const Eigen::Ref<const Eigen::VectorXd>& ydot,
+                         Eigen::Ref<Eigen::VectorXd> lambda);
+
+// Time derivatives of the coordinates from the extended speeds u (angles, Euler parameters,
+// translations, modes).
+void coordinate_rates(const MultibodyModel& model, const Eigen::Ref<const Eigen::VectorXd>& u,
+                      const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> qdot);
+
+// Value of a sensor after an evaluation at coordinates q: deflection (body frame) or world position.
+Vec3 sensor_value(const MultibodyModel& model, const EvaluationView& v, const MultibodyModel::ResolvedSensor& s,
+                  const Eigen::Ref<const Eigen::VectorXd>& q);
+
+}  // namespace kanegen

@@ -1,0 +1,109 @@
+// The evaluation interface: the generic engine behind it, the one place where an engine is chosen,
+// and what the driver computes from any engine's results (actuator forces, coordinate rates,
+// sensors).
+#include "kanegen/engine/evaluator.hpp"
+
+#include <sstream>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+
+#include "kanegen/engine/generated_registry.hpp"
+#include "kanegen/engine/kane_solve.hpp"
+
+namespace kanegen {
+
+const char* to_string(Engine e) { return e == Engine::Generated ? "generated" : "generic"; }
+
+EvaluationView::EvaluationView(const MultibodyModel& model, const double* u_, const double* ud_p_, const double* B_,
+                               const double* F_, const double* b_, const double* f_, const Mat3* R_WB_,
+                               const Vec3* p_WBo_, const Energies* energies_)
+    : u(u_, model.nu), ud_p(ud_p_, model.np), B(B_, model.nu, model.nu), F(F_, model.nu), b(b_, model.ny, model.ny),
+      f(f_, model.ny), R_WB(R_WB_), p_WBo(p_WBo_), energies(energies_) {}
+
+GenericEvaluator::GenericEvaluator(const MultibodyModel& model) : Evaluator(model), data_(model), llt_(model.ny) {
+  set_view(EvaluationView(model, data_.u.data(), data_.ud_p.data(), data_.B.data(), data_.F.data(), data_.b.data(),
+                          data_.f.data(), data_.R_WB.data(), data_.p_WBo.data(), &data_.energies));
+}
+
+void GenericEvaluator::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                const Eigen::Ref<const Eigen::VectorXd>& y, const EvalOptions& opt) {
+  kanegen::evaluate(model(), data_, t, q, y, opt);
+}
+
+bool GenericEvaluator::solve(Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) {
+  return detail::cholesky_solve(llt_, data_.b, data_.f, ydot, failure);
+}
+
+double GenericEvaluator::condition_estimate() const { return model().ny > 0 ? 1.0 / llt_.rcond() : 1.0; }
+
+namespace {
+
+std::unique_ptr<Evaluator> generated_for(const MultibodyModel& model) {
+  const GeneratedRegistry& reg = GeneratedRegistry::instance();
+  const std::string hash = model.source ? model.source->content_hash : std::string();
+  const GeneratedEntry* entry = reg.find_by_hash(hash);
+  if (entry) return entry->make(model);
+  std::ostringstream s;
+  s << "no generated code for model '" << model.name << "' (file content hash " << hash.substr(0, 12)
+    << "...): generate and build it (README, 'Your own model'), or use the generic engine";
+  if (reg.find_by_name(model.name)) s << "; code generated for a different version of '" << model.name << "' is linked";
+  std::string names;
+  for (const std::string& n : reg.model_names()) names += (names.empty() ? "" : ", ") + n;
+  s << "; models with generated code: " << (names.empty() ? "none" : names);
+  throw std::invalid_argument(s.str());
+}
+
+}  // namespace
+
+std::unique_ptr<Evaluator> make_evaluator(const MultibodyModel& model, Engine engine) {
+  if (engine == Engine::Generated) return generated_for(model);
+  return std::make_unique<GenericEvaluator>(model);
+}
+
+double prescribed_forces(const MultibodyModel& model, const EvaluationView& v, const Eigen::Ref<const Eigen::VectorXd>& ydot,
+                         Eigen::Ref<Eigen::VectorXd> lambda) {
+  double power = 0.0;
+  for (int i = 0; i < model.np; ++i) {
+    const int ei = model.prescribed_speeds[i];
+    double l = -v.F[ei];
+    for (int j = 0; j < model.ny; ++j) l += v.B(ei, model.free_speeds[j]) * ydot[j];
+    for (int j = 0; j < model.np; ++j) l += v.B(ei, model.prescribed_speeds[j]) * v.ud_p[j];
+    lambda[i] = l;
+    power += l * v.u[ei];
+  }
+  return power;
+}
+
+void coordinate_rates(const MultibodyModel& model, const Eigen::Ref<const Eigen::VectorXd>& u,
+                      const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> qdot) {
+  for (const BodyModel& bm : model.bodies) {
+    if (bm.quaternion) {
+      // q' = 1/2 (0, omega-hat) (x) q with omega-hat in n^{k*} (the fixed side of the relative rotation).
+      const int c = bm.quat_coord;
+      const Eigen::Quaterniond qq(q[c], q[c + 1], q[c + 2], q[c + 3]);
+      const Vec3 w = u.segment<3>(bm.quat_speed);
+      const Eigen::Quaterniond wq(0.0, w.x(), w.y(), w.z());
+      const Eigen::Quaterniond r = wq * qq;
+      qdot[c] = 0.5 * r.w();
+      qdot[c + 1] = 0.5 * r.x();
+      qdot[c + 2] = 0.5 * r.y();
+      qdot[c + 3] = 0.5 * r.z();
+    } else {
+      for (const JointAngle& ang : bm.angles)
+        if (ang.coord >= 0) qdot[ang.coord] = u[ang.speed];
+    }
+    for (const JointTranslation& tr : bm.translations)
+      if (tr.coord >= 0) qdot[tr.coord] = u[tr.speed];
+    for (int r = 0; r < bm.n_modes; ++r) qdot[bm.modal_coord + r] = u[bm.modal_speed + r];
+  }
+}
+
+Vec3 sensor_value(const MultibodyModel& model, const EvaluationView& v, const MultibodyModel::ResolvedSensor& s,
+                  const Eigen::Ref<const Eigen::VectorXd>& q) {
+  const Vec3 u = beam_deflection(model, s.body, s.shape, q);
+  if (s.kind == SensorKind::Deflection) return u;
+  return v.p_WBo[s.body - 1] + v.R_WB[s.body - 1] * (s.point + u);
+}
+
+}  // namespace kanegen

@@ -1,0 +1,174 @@
+// The simulation driver as a library: it leaves the process's signal handlers alone, stops through
+// the caller's StopToken only, passes every output to its observers, and maps a scenario to a run's
+// options in one place.
+#include <catch2/catch.hpp>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "kanegen/engine/simulation.hpp"
+#include "kanegen/model/loader.hpp"
+#include "kanegen/output/csv_observer.hpp"
+
+using namespace kanegen;
+
+namespace {
+
+const std::string kPendulum = std::string(KANEGEN_SOURCE_DIR) + "/models/double_pendulum.yaml";
+
+volatile std::sig_atomic_t g_own_handler_calls = 0;
+extern "C" void own_handler(int) { g_own_handler_calls = g_own_handler_calls + 1; }
+
+SimulationOptions short_run() {
+  SimulationOptions opt;
+  opt.t_end = 1.0;
+  opt.output_dt = 0.1;
+  return opt;
+}
+
+}  // namespace
+
+TEST_CASE("driver: a program's own SIGINT handler survives two runs; a stop in the first does not stop the second",
+          "[driver]") {
+  struct sigaction mine {}, before {};
+  mine.sa_handler = own_handler;
+  sigemptyset(&mine.sa_mask);
+  REQUIRE(sigaction(SIGINT, &mine, &before) == 0);
+  const Model m = load_model(kPendulum);
+  const MultibodyModel mb = build_multibody(m);
+  GenericEvaluator ev(mb);
+
+  // Run 1: the program's SIGINT arrives mid-run; its handler (not the library) maps it to a stop.
+  StopSource first;
+  FunctionObserver raise_at_half([&](const OutputSample& s) {
+    if (s.t >= 0.5 && g_own_handler_calls == 0) {
+      std::raise(SIGINT);
+      if (g_own_handler_calls > 0) first.request_stop();  // the program's own reaction to its signal
+    }
+    return true;
+  });
+  const SimulationSummary s1 = simulate(ev, short_run(), {&raise_at_half}, first.token());
+  CHECK(g_own_handler_calls == 1);
+  CHECK(s1.result.status == IntegrationStatus::StoppedByObserver);
+  CHECK(s1.diagnosis().find("stopped on request") != std::string::npos);
+  CHECK(s1.result.t_reached < 1.0);
+
+  // Run 2, with a new token: completes although the first run's stop was requested.
+  const SimulationSummary s2 = simulate(ev, short_run(), {}, StopSource().token());
+  CHECK(s2.completed());
+  CHECK(s2.result.t_reached == 1.0);
+
+  // The program's handler is still the one installed.
+  struct sigaction now {};
+  REQUIRE(sigaction(SIGINT, nullptr, &now) == 0);
+  CHECK(now.sa_handler == &own_handler);
+  std::raise(SIGINT);
+  CHECK(g_own_handler_calls == 2);
+  sigaction(SIGINT, &before, nullptr);
+}
+
+namespace {
+
+// An evaluator that requests a stop at its n-th evaluation, as another thread or a signal handler
+// may at any moment: inside an integration step, not at an output time.
+class StopAtEvaluation final : public Evaluator {
+ public:
+  StopAtEvaluation(const MultibodyModel& mb, long n, const StopSource& stop)
+      : Evaluator(mb), inner_(mb), n_(n), stop_(stop) {
+    set_view(inner_.view());
+  }
+  void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& y,
+                const EvalOptions& opt) override {
+    if (++count_ == n_) stop_.request_stop();
+    inner_.evaluate(t, q, y, opt);
+  }
+  bool solve(Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override { return inner_.solve(ydot, failure); }
+  double condition_estimate() const override { return inner_.condition_estimate(); }
+  Engine engine() const override { return Engine::Generic; }
+  long count() const { return count_; }
+
+ private:
+  GenericEvaluator inner_;
+  long n_, count_ = 0;
+  StopSource stop_;
+};
+
+}  // namespace
+
+TEST_CASE("driver: a stop requested inside a step ends the run at the next evaluation", "[driver]") {
+  const MultibodyModel mb = build_multibody(load_model(kPendulum));
+  StopSource stop;
+  StopAtEvaluation ev(mb, 40, stop);
+  SimulationOptions opt = short_run();
+  opt.output_dt = 0.5;  // few outputs: the 40th evaluation falls inside a step
+  const SimulationSummary s = simulate(ev, opt, {}, stop.token());
+  CHECK(ev.count() == 40);  // no evaluation after the request
+  CHECK(s.result.status == IntegrationStatus::StoppedByObserver);
+  CHECK(s.diagnosis().find("stopped on request at t = ") != std::string::npos);
+  CHECK(s.result.t_reached < 1.0);
+}
+
+TEST_CASE("driver: observers see every output row; an observer can stop the run with its reason", "[driver]") {
+  const Model m = load_model(kPendulum);
+  const MultibodyModel mb = build_multibody(m);
+  GenericEvaluator ev(mb);
+  RunRecorder rec;
+  FunctionObserver stopper([](const OutputSample& s) { return s.t < 0.35; }, "enough");
+  const SimulationSummary s = simulate(ev, short_run(), {&rec, &stopper});
+  CHECK(s.result.status == IntegrationStatus::StoppedByObserver);
+  CHECK(s.diagnosis() == "enough at t = 0.4 s");
+  REQUIRE(rec.columns() == output_columns(mb));
+  CHECK(rec.rows() == 5);  // 0, 0.1, 0.2, 0.3, 0.4: the recorder saw the row that stopped the run
+  const std::vector<double> t = rec.column("t");
+  CHECK(t.back() == Approx(0.4));
+  CHECK_THROWS_AS(rec.column("no such column"), std::invalid_argument);
+}
+
+TEST_CASE("driver: the CSV observer keeps a partial file for a stopped run and the final one otherwise", "[driver]") {
+  namespace fs = std::filesystem;
+  const std::string dir = std::string(KANEGEN_TEST_OUTPUT) + "/driver";
+  fs::create_directories(dir);
+  const MultibodyModel mb = build_multibody(load_model(kPendulum));
+  GenericEvaluator ev(mb);
+  {
+    CsvObserver csv(dir + "/done.csv");
+    RunRecorder rec;
+    REQUIRE(simulate(ev, short_run(), {&csv, &rec}).completed());
+    CHECK(csv.written_path() == dir + "/done.csv");
+    CHECK(csv.rows() == rec.rows());
+    CHECK(fs::exists(dir + "/done.csv"));
+  }
+  {
+    CsvObserver csv(dir + "/stopped.csv");
+    FunctionObserver stopper([](const OutputSample& s) { return s.t < 0.25; }, "enough");
+    simulate(ev, short_run(), {&csv, &stopper});
+    CHECK(csv.written_path() == dir + "/stopped.partial.csv");
+    CHECK_FALSE(fs::exists(dir + "/stopped.csv"));
+    std::ifstream in(csv.written_path());
+    std::string line, last;
+    while (std::getline(in, line)) last = line;
+    CHECK(last == "# failed: enough at t = 0.3 s");
+  }
+}
+
+TEST_CASE("driver: a scenario maps to a run's options in one place; entries left out take the defaults", "[driver]") {
+  const Model m = load_model(std::string(KANEGEN_SOURCE_DIR) + "/models/kane_beam.yaml");
+  const SimulationOptions defaults;
+  const SimulationOptions none = scenario_options(m);
+  CHECK(none.t_end == defaults.t_end);
+  CHECK(none.integrator.method == defaults.integrator.method);
+  CHECK(none.eval.geometric_stiffening == m.options.geometric_stiffening);
+  CHECK(none.eval.membrane == m.options.membrane);
+  const Scenario& sc = find_scenario(m, "spin_up_6_no_stiffening");
+  const SimulationOptions o = scenario_options(m, sc.name);
+  CHECK(o.t_end == sc.t_end.value_or(defaults.t_end));
+  CHECK(o.output_dt == sc.output_dt.value_or(defaults.output_dt));
+  CHECK(o.integrator.rtol == sc.rtol.value_or(defaults.integrator.rtol));
+  CHECK(o.integrator.atol == sc.atol.value_or(defaults.integrator.atol));
+  REQUIRE(sc.geometric_stiffening.has_value());
+  CHECK(o.eval.geometric_stiffening == *sc.geometric_stiffening);
+  CHECK_FALSE(o.eval.geometric_stiffening);
+  CHECK_THROWS_AS(scenario_options(m, "no_such_scenario"), ModelError);
+}
