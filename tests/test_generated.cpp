@@ -2,7 +2,9 @@
 // reproduce runtime/src/engine/multibody_eval.cpp to rounding at random states. Checked in stages
 // as Drake does: positions and rotations, then velocities and partial velocities, then the bias
 // accelerations, so a failure says which level of the recursion is wrong.
+#include <algorithm>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -14,6 +16,7 @@
 #include "flexible_tree/kinematics.hpp"
 #include "free_floating_tree/kinematics.hpp"
 #include "kane_beam/kinematics.hpp"
+#include "kanegen/engine/body_inertia.hpp"
 #include "kanegen/engine/generated_registry.hpp"
 #include "kanegen/engine/multibody.hpp"
 #include "kanegen/engine/simulation.hpp"
@@ -172,6 +175,51 @@ TEST_CASE("generated code refuses a model of another structure", "[generated]") 
   const MultibodyModel mb = build_multibody(beam);
   CHECK_THROWS_AS(kanegen::generated::double_pendulum::GeneratedModel(mb), std::invalid_argument);
   CHECK_NOTHROW(kanegen::generated::kane_beam::GeneratedModel(mb));
+}
+
+TEST_CASE("the invariant layout says where each named block's entries are in the pattern", "[generated]") {
+  // The generator reads the invariants block by block at the offsets invariant_layout() gives
+  // (generator/kanegen_gen/inertia.py checks the names and shapes): an entry set in one block
+  // must show in the pattern at that block's offset + i + rows * j.
+  const int M = 2;
+  const std::vector<InvariantBlock> layout = invariant_layout(M);
+  int offset = 0;
+  for (const InvariantBlock& b : layout) {
+    CHECK(b.offset == offset);
+    offset += b.rows * b.cols;
+  }
+  CHECK(offset == static_cast<int>(invariant_pattern(zero_invariants(M)).size()));
+  CHECK(layout.size() == 3u + M + M * M + 3u + M + 1u + M * M + M + M * M);
+  struct Entry {
+    const char* block;
+    int i, j;
+    std::function<void(BodyInvariants&)> set;
+  };
+  const std::vector<Entry> entries = {
+      {"c0", 1, 0, [](BodyInvariants& v) { v.c0[1] = 1; }},
+      {"C1", 2, 1, [](BodyInvariants& v) { v.C1(2, 1) = 1; }},
+      {"X0", 1, 2, [](BodyInvariants& v) { v.X0(1, 2) = 1; }},
+      {"X1[1]", 0, 2, [](BodyInvariants& v) { v.X1[1](0, 2) = 1; }},
+      {"X2[3]", 2, 1, [](BodyInvariants& v) { v.X2[3](2, 1) = 1; }},
+      {"J_slab", 2, 0, [](BodyInvariants& v) { v.J_slab(2, 0) = 1; }},
+      {"Jpsi", 1, 1, [](BodyInvariants& v) { v.Jpsi(1, 1) = 1; }},
+      {"Gamma0", 0, 1, [](BodyInvariants& v) { v.Gamma0(0, 1) = 1; }},
+      {"Gamma1[1]", 2, 0, [](BodyInvariants& v) { v.Gamma1[1](2, 0) = 1; }},
+      {"Me", 1, 0, [](BodyInvariants& v) { v.Me(1, 0) = 1; }},
+      {"w[2]", 1, 0, [](BodyInvariants& v) { v.w[2][1] = 1; }},
+      {"A[0]", 1, 2, [](BodyInvariants& v) { v.A[0](1, 2) = 1; }},
+      {"beta[3]", 2, 0, [](BodyInvariants& v) { v.beta[3][2] = 1; }},
+  };
+  for (const Entry& e : entries) {
+    INFO(e.block);
+    const auto b = std::find_if(layout.begin(), layout.end(), [&](const InvariantBlock& x) { return x.name == e.block; });
+    REQUIRE(b != layout.end());
+    BodyInvariants inv = zero_invariants(M);
+    e.set(inv);
+    const std::string p = invariant_pattern(inv);
+    CHECK(std::count(p.begin(), p.end(), '1') == 1);
+    CHECK(static_cast<int>(p.find('1')) == b->offset + e.i + b->rows * e.j);
+  }
 }
 
 TEST_CASE("generated Kane's equations: B, F, b, f, energies", "[generated]") {

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "kanegen/engine/body_inertia.hpp"
 #include "kanegen/engine/multibody.hpp"
 #include "kanegen/engine/zero_pattern.hpp"
 #include "kanegen/model/loader.hpp"
@@ -60,7 +61,14 @@ std::string mask(const Matrix3X& A) {
   }
   return o + "]";
 }
-
+// The runtime's layout of the invariant pattern, block by block (the generator checks each block).
+std::string layout(int n_modes) {
+  std::string o = "[";
+  for (const InvariantBlock& b : invariant_layout(n_modes))
+    o += std::string(o.size() > 1 ? ", " : "") + "{\"name\": " + str(b.name) + ", \"rows\": " + std::to_string(b.rows) +
+         ", \"cols\": " + std::to_string(b.cols) + ", \"offset\": " + std::to_string(b.offset) + "}";
+  return o + "]";
+}
 
 const char* kind_name(SpeedKind k) {
   switch (k) {
@@ -116,6 +124,7 @@ void print(const Model& m, const MultibodyModel& mb, std::ostream& out) {
           << "},\n";
     out << "     \"R_PJ\": " << mat3(b.R_PJ) << ",\n";
     out << "     \"invariant_pattern\": " << str(invariant_pattern(*b.invariants)) << ",\n";
+    out << "     \"invariant_layout\": " << layout(b.invariants->M) << ",\n";
     if (b.modal) {
       out << "     \"K_pattern\": " << str(zero_pattern(b.modal->K)) << ", \"G_axial_patterns\": [";
       for (size_t j = 0; j < b.modal->G_axial.size(); ++j)

@@ -2,6 +2,9 @@
 // the derivation is in docs/formulation.md, "Per-body inertia invariants").
 #include "kanegen/engine/body_inertia.hpp"
 
+#include <string>
+#include <utility>
+
 #include "kanegen/engine/zero_pattern.hpp"
 #include "rotations.hpp"
 
@@ -9,9 +12,8 @@ namespace kanegen {
 
 using detail::skew;
 
-BodyInvariants compute_invariants(const std::vector<MassPoint>& points, const std::vector<Mat3>& Q) {
+BodyInvariants zero_invariants(int M) {
   BodyInvariants inv;
-  const int M = points.empty() ? 0 : static_cast<int>(points[0].phi.cols());
   inv.M = M;
   inv.C1.setZero(3, M);
   inv.X1.assign(M, Mat3::Zero());
@@ -23,6 +25,12 @@ BodyInvariants compute_invariants(const std::vector<MassPoint>& points, const st
   inv.w.assign(M * M, Vec3::Zero());
   inv.A.assign(M, Mat3::Zero());
   inv.beta.assign(M * M, Vec3::Zero());
+  return inv;
+}
+
+BodyInvariants compute_invariants(const std::vector<MassPoint>& points, const std::vector<Mat3>& Q) {
+  const int M = points.empty() ? 0 : static_cast<int>(points[0].phi.cols());
+  BodyInvariants inv = zero_invariants(M);
   for (size_t ip = 0; ip < points.size(); ++ip) {
     const MassPoint& p = points[ip];
     const double m = p.mass;
@@ -120,32 +128,47 @@ void body_inertia(const BodyInvariants& inv, const Eigen::Ref<const Eigen::Vecto
 
 namespace {
 
+// Every block of the invariants with its name, in the pattern's order: the single place that
+// fixes the layout (invariant_pattern() and invariant_layout() both walk it).
 template <class Visit>
-void visit_invariants(const BodyInvariants& inv, Visit&& visit) {
-  auto all = [&](const auto& m) {
-    for (Eigen::Index j = 0; j < m.cols(); ++j)
-      for (Eigen::Index i = 0; i < m.rows(); ++i) visit(m(i, j));
+void visit_blocks(const BodyInvariants& inv, Visit&& visit) {
+  const auto each = [&](const char* name, const auto& blocks) {
+    for (size_t k = 0; k < blocks.size(); ++k) visit(std::string(name) + "[" + std::to_string(k) + "]", blocks[k]);
   };
-  all(inv.c0);
-  all(inv.C1);
-  all(inv.X0);
-  for (const Mat3& m : inv.X1) all(m);
-  for (const Mat3& m : inv.X2) all(m);
-  all(inv.J_slab);
-  all(inv.Jpsi);
-  all(inv.Gamma0);
-  for (const Matrix3X& m : inv.Gamma1) all(m);
-  all(inv.Me);
-  for (const Vec3& v : inv.w) all(v);
-  for (const Mat3& m : inv.A) all(m);
-  for (const Vec3& v : inv.beta) all(v);
+  visit("c0", inv.c0);
+  visit("C1", inv.C1);
+  visit("X0", inv.X0);
+  each("X1", inv.X1);
+  each("X2", inv.X2);
+  visit("J_slab", inv.J_slab);
+  visit("Jpsi", inv.Jpsi);
+  visit("Gamma0", inv.Gamma0);
+  each("Gamma1", inv.Gamma1);
+  visit("Me", inv.Me);
+  each("w", inv.w);
+  each("A", inv.A);
+  each("beta", inv.beta);
 }
 
 }  // namespace
 
+std::vector<InvariantBlock> invariant_layout(int n_modes) {
+  std::vector<InvariantBlock> layout;
+  int offset = 0;
+  visit_blocks(zero_invariants(n_modes), [&](std::string name, const auto& m) {
+    const int rows = static_cast<int>(m.rows()), cols = static_cast<int>(m.cols());
+    layout.push_back({std::move(name), rows, cols, offset});
+    offset += rows * cols;
+  });
+  return layout;
+}
+
 std::string invariant_pattern(const BodyInvariants& inv) {
   std::string p;
-  visit_invariants(inv, [&](double v) { p += v != 0.0 ? '1' : '0'; });
+  visit_blocks(inv, [&](const std::string&, const auto& m) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j)
+      for (Eigen::Index i = 0; i < m.rows(); ++i) p += m(i, j) != 0.0 ? '1' : '0';
+  });
   return p;
 }
 

@@ -55,9 +55,23 @@ struct BodyInertiaTerms {
 void body_inertia(const BodyInvariants& inv, const Eigen::Ref<const Eigen::VectorXd>& eta,
                   const Eigen::Ref<const Eigen::VectorXd>& etad, const Vec3& omega, BodyInertiaTerms& terms);
 
+// The invariants of a body with `n_modes` modes, every member sized and zero.
+BodyInvariants zero_invariants(int n_modes);
+
+// One block of the invariants as invariant_pattern() lays them out: `name` is the member as C++
+// reads it ("c0", "X1[2]"), its entries are pattern[offset .. offset + rows * cols), column by column.
+struct InvariantBlock {
+  std::string name;
+  int rows = 0, cols = 0, offset = 0;
+};
+
+// The blocks in invariant_pattern()'s order (c0, C1, X0, X1[r], X2[k], J_slab, Jpsi, Gamma0,
+// Gamma1[r], Me, w[k], A[r], beta[k]): the one description of the layout, which kanegen-export
+// hands to the code generator so that generated code cannot read a block at another's place.
+std::vector<InvariantBlock> invariant_layout(int n_modes);
+
 // Zero pattern of the invariants, for generated code that reads only the entries that can be non-zero:
-// one character per entry, '1' non-zero or '0' exactly zero, in the order c0, C1, X0, X1[r], X2[k],
-// J_slab, Jpsi, Gamma0, Gamma1[r], Me, w[k], A[r], beta[k] (each matrix column by column).
+// one character per entry, '1' non-zero or '0' exactly zero, laid out as invariant_layout() says.
 std::string invariant_pattern(const BodyInvariants& inv);
 
 // True if every non-zero entry of `inv` is marked '1' in `pattern` (and the sizes agree): the check
