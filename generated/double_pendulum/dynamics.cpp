@@ -10,22 +10,17 @@
 // as body_inertia() computes them); stiffness, membrane and damping from the model's numeric data.
 #include "double_pendulum/kinematics.hpp"
 
-#include <cmath>
-
-#include "kanegen/engine/membrane.hpp"
-
 namespace kanegen::generated::double_pendulum {
 
-Dynamics::Dynamics(const GeneratedModel& model) { (void)model; }
+Dynamics::Dynamics(const GeneratedModel&) {}
 
-void GeneratedModel::evaluate(double t, const double* q, const double* y, const EvalOptions& opt, Dynamics& out) const {
+void GeneratedModel::evaluate(double t, const double* q, const double* y, const EvalOptions&, Dynamics& out) const {
   kinematics(t, q, y, out.kin);
   const Kinematics& kin = out.kin;
   out.B.setZero();
   out.F.setZero();
   out.kinetic = out.strain = out.potential = out.power_damping = out.power_loads = 0.0;
   const Vec3 gravity(0.0, 0.0, -9.81);
-  (void)opt;
   const double R0_20 = kin.R_WB[0](2, 0);
   const double R0_22 = kin.R_WB[0](2, 2);
   const double R1_00 = kin.R_WB[1](0, 0);
@@ -42,7 +37,6 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
   {  // Body 1 (link1): 4 operations for P, acc, w_B, g_B.
     const BodyModel& bm = mb_.bodies[0];
     const BodyInvariants& inv = *bm.invariants;
-    (void)inv;
     const double wB0_1_0 = w0_1;
     const double gB0_0_0 = -9.81*R0_20;
     const double gB0_2_0 = -9.81*R0_22;
@@ -68,8 +62,7 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     const double h_3 = -tm0_0*wB_1*wB_2 + tm0_2*wB_1*wB_2;
     const double h_4 = i0_Js_0_0*tm0_3 - tm0_2*tm0_3;
     const double h_5 = -i0_Js_0_0*wB_0*wB_1 + tm0_0*wB_0*wB_1;
-    const Vec3 c_B(c_0, 0.0, 0.0);
-    (void)c_B;
+    const Vec3 c_B(c_0, 0, 0);
     // Kane's sums over the non-zero entries of P (the body's path speeds to (v, omega, eta') in body
     // components), M_k and acc only; B gets its upper triangle here.
     Eigen::Matrix<double, 6, 1> gen;
@@ -86,14 +79,13 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     gen.segment<3>(3) += c_B.cross(g_B);
     out.F[0] += gen[4];
     const double nu4 = kin.u[0];
-    out.kinetic += 0.5 * (nu4 * J_11 * nu4);
+    out.kinetic += 0.5 * (J_11*(nu4)*(nu4));
     out.potential -= gravity.dot(inv.mass * kin.p_WBo[0] + kin.R_WB[0] * c_B);
   }
 
   {  // Body 2 (link2): 16 operations for P, acc, w_B, g_B.
     const BodyModel& bm = mb_.bodies[1];
     const BodyInvariants& inv = *bm.invariants;
-    (void)inv;
     const double P1_0_0 = R1_00*V1_0_0 + R1_20*V1_0_2;
     const double P1_2_0 = R1_02*V1_0_0 + R1_22*V1_0_2;
     const double acc1_0_0 = R1_00*a1_0 + R1_20*a1_2;
@@ -123,8 +115,7 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     const double h_3 = -tm1_0*wB_1*wB_2 + tm1_2*wB_1*wB_2;
     const double h_4 = i1_Js_0_0*tm1_3 - tm1_2*tm1_3;
     const double h_5 = -i1_Js_0_0*wB_0*wB_1 + tm1_0*wB_0*wB_1;
-    const Vec3 c_B(c_0, 0.0, 0.0);
-    (void)c_B;
+    const Vec3 c_B(c_0, 0, 0);
     // Kane's sums over the non-zero entries of P (the body's path speeds to (v, omega, eta') in body
     // components), M_k and acc only; B gets its upper triangle here.
     const double p0_0 = P1_0_0;
@@ -132,40 +123,36 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     const double a0 = acc1_0_0;
     const double a2 = acc1_2_0;
     Eigen::Matrix<double, 6, 1> gen;
-    gen[0] = -h_0 - inv.mass * a0;
+    gen[0] = -a0*inv.mass - h_0;
     gen[1] = -h_1;
-    gen[2] = -h_2 - inv.mass * a2;
+    gen[2] = -a2*inv.mass - h_2;
     gen[3] = -h_3;
-    gen[4] = -h_4 - (-c_0) * a2;
+    gen[4] = a2*c_0 - h_4;
     gen[5] = -h_5;
-    const double ptm0_0 = p0_0 * inv.mass;
-    const double ptm0_2 = p2_0 * inv.mass + (-c_0);
-    const double ptm0_4 = p2_0 * (-c_0) + J_11;
+    const double ptm0_0 = inv.mass*p0_0;
+    const double ptm0_2 = -c_0 + inv.mass*p2_0;
+    const double ptm0_4 = J_11 - c_0*p2_0;
     const double ptm1_4 = J_11;
-    out.B(0, 0) += ptm0_0 * p0_0 + ptm0_2 * p2_0 + ptm0_4;
+    out.B(0, 0) += p0_0*ptm0_0 + p2_0*ptm0_2 + ptm0_4;
     out.B(0, 1) += ptm0_4;
     out.B(1, 1) += ptm1_4;
     const Vec3 g_B(gB1_0_0, 0, gB1_2_0);
     gen.head<3>() += inv.mass * g_B;
     gen.segment<3>(3) += c_B.cross(g_B);
-    out.F[0] += p0_0 * gen[0] + p2_0 * gen[2] + gen[4];
+    out.F[0] += gen[0]*p0_0 + gen[2]*p2_0 + gen[4];
     out.F[1] += gen[4];
-    const double nu0 = p0_0 * kin.u[0];
-    const double nu2 = p2_0 * kin.u[0];
+    const double nu0 = kin.u[0]*p0_0;
+    const double nu2 = kin.u[0]*p2_0;
     const double nu4 = kin.u[0] + kin.u[1];
-    out.kinetic += 0.5 * (nu0 * inv.mass * nu0 + nu2 * inv.mass * nu2 + 2.0 * nu2 * (-c_0) * nu4 + nu4 * J_11 * nu4);
+    out.kinetic += 0.5 * (J_11*(nu4)*(nu4) - 2.0*c_0*nu2*nu4 + inv.mass*(nu0)*(nu0) + inv.mass*(nu2)*(nu2));
     out.potential -= gravity.dot(inv.mass * kin.p_WBo[1] + kin.R_WB[1] * c_B);
   }
 
   out.B.triangularView<Eigen::StrictlyLower>() = out.B.transpose();
 
   // Reduced system: b y' = f with the prescribed accelerations on the right-hand side.
-  out.f[0] = out.F[0];
-  out.b(0, 0) = out.B(0, 0);
-  out.b(0, 1) = out.B(0, 1);
-  out.f[1] = out.F[1];
-  out.b(1, 0) = out.B(1, 0);
-  out.b(1, 1) = out.B(1, 1);
+  out.b = out.B.bottomRightCorner<kNy, kNy>();
+  out.f = out.F.tail<kNy>();
 }
 
 }  // namespace kanegen::generated::double_pendulum

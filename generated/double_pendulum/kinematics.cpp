@@ -9,8 +9,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "kanegen/engine/zero_pattern.hpp"
-
 namespace kanegen::generated::double_pendulum {
 
 GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
@@ -24,8 +22,12 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.nu == 2, "nu");
   require(mb.ny == 2, "ny");
   require(mb.np == 0, "np");
-  require(mb.bodies[0].invariants && invariant_pattern_within(*mb.bodies[0].invariants, "100100000000100010001"), "body 1 (link1): inertia invariants non-zero where the generated code leaves them out");
-  require(mb.bodies[1].invariants && invariant_pattern_within(*mb.bodies[1].invariants, "100100000000100010001"), "body 2 (link2): inertia invariants non-zero where the generated code leaves them out");
+  require(mb.bodies[0].invariants && invariant_pattern_within(*mb.bodies[0].invariants,
+          "100100000000100010001"),
+          "body 1 (link1): inertia invariants non-zero where the generated code leaves them out");
+  require(mb.bodies[1].invariants && invariant_pattern_within(*mb.bodies[1].invariants,
+          "100100000000100010001"),
+          "body 2 (link2): inertia invariants non-zero where the generated code leaves them out");
   require(mb.bodies[0].parent == 0 && mb.bodies[0].n_modes == 0 && mb.bodies[0].flexible == false && mb.bodies[0].quaternion == false, "body 1 (link1): parent, modes, kind, quaternion");
   require(mb.bodies[0].joint_on_beam == false && mb.bodies[0].angles.size() == 1 && mb.bodies[0].translations.size() == 0, "body 1 (link1): joint structure");
   require(mb.bodies[0].angles[0].axis == 1 && mb.bodies[0].angles[0].mode == DofMode::Free && mb.bodies[0].angles[0].coord == 0 && mb.bodies[0].angles[0].speed == 0, "body 1 (link1): shoulder.r2");
@@ -34,8 +36,7 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[1].angles[0].axis == 1 && mb.bodies[1].angles[0].mode == DofMode::Free && mb.bodies[1].angles[0].coord == 1 && mb.bodies[1].angles[0].speed == 1, "body 2 (link2): elbow.r2");
 }
 
-void GeneratedModel::kinematics(double t, const double* q, const double* y, Kinematics& out) const {
-  (void)t;
+void GeneratedModel::kinematics(double, const double* q, const double* y, Kinematics& out) const {
   out.u[0] = y[0];
   out.u[1] = y[1];
   const double u_0 = out.u[0];

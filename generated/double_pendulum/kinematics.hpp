@@ -10,7 +10,6 @@
 // MultibodyModel given to the constructor, which checks that it has the structure generated for.
 #pragma once
 #include <array>
-#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -2,7 +2,7 @@
 // Model: flexible_tree
 // Model content hash (SHA-256): 70870c4b44817587ea1ead64ba2cf469209391e5965450cd9750185581fdf8a7
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 680 (before CSE 4838), dynamics 5197
+// Operations (sympy.count_ops after CSE): kinematics 680 (before CSE 4838), dynamics 5152
 //
 // Kinematics and partial velocities of every body, specialised for this model: the recursion of
 // runtime/src/engine/multibody_eval.cpp unrolled at generation time (same conventions, world
@@ -10,7 +10,6 @@
 // MultibodyModel given to the constructor, which checks that it has the structure generated for.
 #pragma once
 #include <array>
-#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

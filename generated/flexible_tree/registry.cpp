@@ -2,7 +2,7 @@
 // Model: flexible_tree
 // Model content hash (SHA-256): 70870c4b44817587ea1ead64ba2cf469209391e5965450cd9750185581fdf8a7
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 680 (before CSE 4838), dynamics 5197
+// Operations (sympy.count_ops after CSE): kinematics 680 (before CSE 4838), dynamics 5152
 //
 // Registers this model's generated code in kanegen::GeneratedRegistry, as an evaluator that fills
 // MultibodyData like kanegen::evaluate (kanegen/engine/generated_evaluator.hpp).

@@ -2,14 +2,12 @@
 // Model: free_floating_tree
 // Model content hash (SHA-256): f14156c00e3c377c60ae67640875dd999a9c734937a241183fe1a76b1756bc46
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 475 (before CSE 1221), dynamics 2363
+// Operations (sympy.count_ops after CSE): kinematics 475 (before CSE 1221), dynamics 2406
 #include "free_floating_tree/kinematics.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
-
-#include "kanegen/engine/zero_pattern.hpp"
 
 namespace kanegen::generated::free_floating_tree {
 
@@ -24,10 +22,18 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.nu == 10, "nu");
   require(mb.ny == 10, "ny");
   require(mb.np == 0, "np");
-  require(mb.bodies[0].invariants && invariant_pattern_within(*mb.bodies[0].invariants, "111111111111100010001"), "body 1 (base): inertia invariants non-zero where the generated code leaves them out");
-  require(mb.bodies[1].invariants && invariant_pattern_within(*mb.bodies[1].invariants, "100100000000100010001"), "body 2 (arm1): inertia invariants non-zero where the generated code leaves them out");
-  require(mb.bodies[2].invariants && invariant_pattern_within(*mb.bodies[2].invariants, "110110110000100010001"), "body 3 (arm2): inertia invariants non-zero where the generated code leaves them out");
-  require(mb.bodies[3].invariants && invariant_pattern_within(*mb.bodies[3].invariants, "101101000101100010001"), "body 4 (arm3): inertia invariants non-zero where the generated code leaves them out");
+  require(mb.bodies[0].invariants && invariant_pattern_within(*mb.bodies[0].invariants,
+          "111111111111100010001"),
+          "body 1 (base): inertia invariants non-zero where the generated code leaves them out");
+  require(mb.bodies[1].invariants && invariant_pattern_within(*mb.bodies[1].invariants,
+          "100100000000100010001"),
+          "body 2 (arm1): inertia invariants non-zero where the generated code leaves them out");
+  require(mb.bodies[2].invariants && invariant_pattern_within(*mb.bodies[2].invariants,
+          "110110110000100010001"),
+          "body 3 (arm2): inertia invariants non-zero where the generated code leaves them out");
+  require(mb.bodies[3].invariants && invariant_pattern_within(*mb.bodies[3].invariants,
+          "101101000101100010001"),
+          "body 4 (arm3): inertia invariants non-zero where the generated code leaves them out");
   require(mb.bodies[0].parent == 0 && mb.bodies[0].n_modes == 0 && mb.bodies[0].flexible == false && mb.bodies[0].quaternion == true, "body 1 (base): parent, modes, kind, quaternion");
   require(mb.bodies[0].joint_on_beam == false && mb.bodies[0].angles.size() == 0 && mb.bodies[0].translations.size() == 3, "body 1 (base): joint structure");
   require(mb.bodies[0].quat_coord == 0 && mb.bodies[0].quat_speed == 0, "body 1 (base): Euler parameters");
@@ -48,8 +54,7 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[3].translations[0].axis == 2 && mb.bodies[3].translations[0].mode == DofMode::Locked && mb.bodies[3].translations[0].coord == -1 && mb.bodies[3].translations[0].speed == -1 && mb.bodies[3].translations[0].locked_value == 0.05, "body 4 (arm3): side.t3");
 }
 
-void GeneratedModel::kinematics(double t, const double* q, const double* y, Kinematics& out) const {
-  (void)t;
+void GeneratedModel::kinematics(double, const double* q, const double* y, Kinematics& out) const {
   out.u[0] = y[0];
   out.u[1] = y[1];
   out.u[2] = y[2];

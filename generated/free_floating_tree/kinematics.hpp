@@ -2,7 +2,7 @@
 // Model: free_floating_tree
 // Model content hash (SHA-256): f14156c00e3c377c60ae67640875dd999a9c734937a241183fe1a76b1756bc46
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 475 (before CSE 1221), dynamics 2363
+// Operations (sympy.count_ops after CSE): kinematics 475 (before CSE 1221), dynamics 2406
 //
 // Kinematics and partial velocities of every body, specialised for this model: the recursion of
 // runtime/src/engine/multibody_eval.cpp unrolled at generation time (same conventions, world
@@ -10,7 +10,6 @@
 // MultibodyModel given to the constructor, which checks that it has the structure generated for.
 #pragma once
 #include <array>
-#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

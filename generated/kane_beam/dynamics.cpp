@@ -2,7 +2,7 @@
 // Model: kane_beam
 // Model content hash (SHA-256): ca83ad7f541b13a7e43b2843afda21dcdf9ce3f6f08f50e2d122fbb507168c7b
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 3 (before CSE 5), dynamics 1161
+// Operations (sympy.count_ops after CSE): kinematics 3 (before CSE 5), dynamics 1132
 //
 // Kane's equations by body (invariants method of runtime/src/engine/multibody_eval.cpp): P_k (body
 // frame partials on the columns that can be non-zero), acc_k, w_B, g_B unrolled; M_k(eta), h_k
@@ -10,13 +10,11 @@
 // as body_inertia() computes them); stiffness, membrane and damping from the model's numeric data.
 #include "kane_beam/kinematics.hpp"
 
-#include <cmath>
-
 #include "kanegen/engine/membrane.hpp"
 
 namespace kanegen::generated::kane_beam {
 
-Dynamics::Dynamics(const GeneratedModel& model) { (void)model; }
+Dynamics::Dynamics(const GeneratedModel&) {}
 
 void GeneratedModel::evaluate(double t, const double* q, const double* y, const EvalOptions& opt, Dynamics& out) const {
   kinematics(t, q, y, out.kin);
@@ -24,14 +22,12 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
   out.B.setZero();
   out.F.setZero();
   out.kinetic = out.strain = out.potential = out.power_damping = out.power_loads = 0.0;
-  (void)opt;
   const double w0_2 = kin.w_WB[0][2];
   const double w1_2 = kin.w_WB[1][2];
 
   {  // Body 1 (hub): 0 operations for P, acc, w_B.
     const BodyModel& bm = mb_.bodies[0];
     const BodyInvariants& inv = *bm.invariants;
-    (void)inv;
     const double wB0_2_0 = w0_2;
     const Vec3 w_B(0, 0, wB0_2_0);
     // M_k(eta) and h_k over the invariants' possibly non-zero entries: 14 operations.
@@ -46,14 +42,12 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     const double h_3 = -i0_Js_1_1*wB_1*wB_2 + i0_Js_2_2*wB_1*wB_2;
     const double h_4 = i0_Js_0_0*tm0_0 - i0_Js_2_2*tm0_0;
     const double h_5 = -i0_Js_0_0*wB_0*wB_1 + i0_Js_1_1*wB_0*wB_1;
-    const Vec3 c_B(0.0, 0.0, 0.0);
-    (void)c_B;
     // Kane's sums over the non-zero entries of P (the body's path speeds to (v, omega, eta') in body
     // components), M_k and acc only; B gets its upper triangle here.
     Eigen::Matrix<double, 6, 1> gen;
-    gen[0] = 0.0;
-    gen[1] = 0.0;
-    gen[2] = 0.0;
+    gen[0] = 0;
+    gen[1] = 0;
+    gen[2] = 0;
     gen[3] = -h_3;
     gen[4] = -h_4;
     gen[5] = -h_5;
@@ -61,18 +55,16 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     out.B(0, 0) += ptm0_5;
     out.F[0] += gen[5];
     const double nu5 = kin.u[0];
-    out.kinetic += 0.5 * (nu5 * J_22 * nu5);
+    out.kinetic += 0.5 * (J_22*(nu5)*(nu5));
   }
 
   {  // Body 2 (beam): 0 operations for P, acc, w_B.
     const BodyModel& bm = mb_.bodies[1];
     const BodyInvariants& inv = *bm.invariants;
-    (void)inv;
     const double wB1_2_0 = w1_2;
     const Vec3 w_B(0, 0, wB1_2_0);
     const Eigen::Map<const Eigen::Matrix<double, 8, 1>> eta(q + 0);
     const Eigen::Matrix<double, 8, 1> etad = kin.u.segment<8>(1);
-    (void)etad;
     // M_k(eta) and h_k over the invariants' possibly non-zero entries: 821 operations.
     const double e_0 = eta[0];
     const double e_1 = eta[1];
@@ -404,8 +396,6 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     const double h_11 = tm1_104*(e_0*i1_X2_40_2_0 + e_1*i1_X2_41_2_0 + i1_X1_5_0_2) + tm1_106*tm1_113 - tm1_107*tm1_113 + tm1_109*(e_2*i1_X2_42_2_1 + e_3*i1_X2_43_2_1 + e_4*i1_X2_44_2_1) + tm1_21*(ed_0*i1_cw_5_1_0 + ed_1*i1_cw_13_1_0) + tm1_22*(ed_2*i1_cw_21_0_0 + ed_3*i1_cw_29_0_0 + ed_4*i1_cw_37_0_0) + tm1_26*wB_0 + tm1_98*wB_2 + wB_0*(ed_2*i1_be_42_0_0 + ed_3*i1_be_43_0_0 + ed_4*i1_be_44_0_0);
     const double h_12 = tm1_104*(e_0*i1_X2_48_2_0 + e_1*i1_X2_49_2_0 + i1_X1_6_0_2) + tm1_106*tm1_114 - tm1_107*tm1_114 + tm1_109*(e_2*i1_X2_50_2_1 + e_3*i1_X2_51_2_1 + e_4*i1_X2_52_2_1) + tm1_21*(ed_0*i1_cw_6_1_0 + ed_1*i1_cw_14_1_0) + tm1_22*(ed_2*i1_cw_22_0_0 + ed_3*i1_cw_30_0_0 + ed_4*i1_cw_38_0_0) + tm1_27*wB_0 + tm1_99*wB_2 + wB_0*(ed_2*i1_be_50_0_0 + ed_3*i1_be_51_0_0 + ed_4*i1_be_52_0_0);
     const double h_13 = tm1_100*wB_2 + tm1_104*(e_0*i1_X2_56_2_0 + e_1*i1_X2_57_2_0 + i1_X1_7_0_2) + tm1_106*tm1_115 - tm1_107*tm1_115 + tm1_109*(e_2*i1_X2_58_2_1 + e_3*i1_X2_59_2_1 + e_4*i1_X2_60_2_1) + tm1_21*(ed_0*i1_cw_7_1_0 + ed_1*i1_cw_15_1_0) + tm1_22*(ed_2*i1_cw_23_0_0 + ed_3*i1_cw_31_0_0 + ed_4*i1_cw_39_0_0) + tm1_28*wB_0 + wB_0*(ed_2*i1_be_58_0_0 + ed_3*i1_be_59_0_0 + ed_4*i1_be_60_0_0);
-    const Vec3 c_B(0.0, 0.0, 0.0);
-    (void)c_B;
     // Kane's sums over the non-zero entries of P (the body's path speeds to (v, omega, eta') in body
     // components), M_k and acc only; B gets its upper triangle here.
     Eigen::Matrix<double, 14, 1> gen;
@@ -483,33 +473,33 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     const double nu11 = kin.u[6];
     const double nu12 = kin.u[7];
     const double nu13 = kin.u[8];
-    out.kinetic += 0.5 * (nu5 * J_22 * nu5 + 2.0 * nu5 * G_2_0 * nu6 + 2.0 * nu5 * G_2_1 * nu7 + 2.0 * nu5 * G_2_2 * nu8 + 2.0 * nu5 * G_2_3 * nu9 + 2.0 * nu5 * G_2_4 * nu10 + nu6 * inv.Me(0, 0) * nu6 + 2.0 * nu6 * inv.Me(0, 1) * nu7 + nu7 * inv.Me(1, 1) * nu7 + nu8 * inv.Me(2, 2) * nu8 + 2.0 * nu8 * inv.Me(2, 3) * nu9 + 2.0 * nu8 * inv.Me(2, 4) * nu10 + nu9 * inv.Me(3, 3) * nu9 + 2.0 * nu9 * inv.Me(3, 4) * nu10 + nu10 * inv.Me(4, 4) * nu10 + nu11 * inv.Me(5, 5) * nu11 + 2.0 * nu11 * inv.Me(5, 6) * nu12 + 2.0 * nu11 * inv.Me(5, 7) * nu13 + nu12 * inv.Me(6, 6) * nu12 + 2.0 * nu12 * inv.Me(6, 7) * nu13 + nu13 * inv.Me(7, 7) * nu13);
+    out.kinetic += 0.5 * (2.0*G_2_0*nu5*nu6 + 2.0*G_2_1*nu5*nu7 + 2.0*G_2_2*nu5*nu8 + 2.0*G_2_3*nu5*nu9 + 2.0*G_2_4*nu10*nu5 + J_22*(nu5)*(nu5) + inv.Me(0, 0)*(nu6)*(nu6) + 2.0*inv.Me(0, 1)*nu6*nu7 + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + 2.0*inv.Me(2, 3)*nu8*nu9 + 2.0*inv.Me(2, 4)*nu10*nu8 + inv.Me(3, 3)*(nu9)*(nu9) + 2.0*inv.Me(3, 4)*nu10*nu9 + inv.Me(4, 4)*(nu10)*(nu10) + inv.Me(5, 5)*(nu11)*(nu11) + 2.0*inv.Me(5, 6)*nu11*nu12 + 2.0*inv.Me(5, 7)*nu11*nu13 + inv.Me(6, 6)*(nu12)*(nu12) + 2.0*inv.Me(6, 7)*nu12*nu13 + inv.Me(7, 7)*(nu13)*(nu13));
 
     // Stiffness, geometric stiffening (gradient of the membrane energy), damping: numeric model data.
     const BeamModalData& md = *bm.modal;
     Eigen::Matrix<double, 8, 1> g;
-    g[0] = md.K(0, 0) * eta[0] + md.K(0, 1) * eta[1];
-    g[1] = md.K(1, 0) * eta[0] + md.K(1, 1) * eta[1];
-    g[2] = md.K(2, 2) * eta[2] + md.K(2, 3) * eta[3] + md.K(2, 4) * eta[4];
-    g[3] = md.K(3, 2) * eta[2] + md.K(3, 3) * eta[3] + md.K(3, 4) * eta[4];
-    g[4] = md.K(4, 2) * eta[2] + md.K(4, 3) * eta[3] + md.K(4, 4) * eta[4];
-    g[5] = md.K(5, 5) * eta[5] + md.K(5, 6) * eta[6] + md.K(5, 7) * eta[7];
-    g[6] = md.K(6, 5) * eta[5] + md.K(6, 6) * eta[6] + md.K(6, 7) * eta[7];
-    g[7] = md.K(7, 5) * eta[5] + md.K(7, 6) * eta[6] + md.K(7, 7) * eta[7];
+    g[0] = eta[0]*md.K(0, 0) + eta[1]*md.K(0, 1);
+    g[1] = eta[0]*md.K(1, 0) + eta[1]*md.K(1, 1);
+    g[2] = eta[2]*md.K(2, 2) + eta[3]*md.K(2, 3) + eta[4]*md.K(2, 4);
+    g[3] = eta[2]*md.K(3, 2) + eta[3]*md.K(3, 3) + eta[4]*md.K(3, 4);
+    g[4] = eta[2]*md.K(4, 2) + eta[3]*md.K(4, 3) + eta[4]*md.K(4, 4);
+    g[5] = eta[5]*md.K(5, 5) + eta[6]*md.K(5, 6) + eta[7]*md.K(5, 7);
+    g[6] = eta[5]*md.K(6, 5) + eta[6]*md.K(6, 6) + eta[7]*md.K(6, 7);
+    g[7] = eta[5]*md.K(7, 5) + eta[6]*md.K(7, 6) + eta[7]*md.K(7, 7);
     out.strain += 0.5 * eta.dot(g);
     if (opt.geometric_stiffening && mb_.geometric_stiffening) {
       if (opt.membrane == MembraneEnergy::Condensed) {
         {  // axial mode 0: q = eta^T G_a eta, N = k eta_a + q / 2
           const Eigen::MatrixXd& Ga = md.G_axial[0];
-          const double ge2 = Ga(2, 2) * eta[2] + Ga(2, 3) * eta[3] + Ga(2, 4) * eta[4];
-          const double ge3 = Ga(3, 2) * eta[2] + Ga(3, 3) * eta[3] + Ga(3, 4) * eta[4];
-          const double ge4 = Ga(4, 2) * eta[2] + Ga(4, 3) * eta[3] + Ga(4, 4) * eta[4];
-          const double ge5 = Ga(5, 5) * eta[5] + Ga(5, 6) * eta[6] + Ga(5, 7) * eta[7];
-          const double ge6 = Ga(6, 5) * eta[5] + Ga(6, 6) * eta[6] + Ga(6, 7) * eta[7];
-          const double ge7 = Ga(7, 5) * eta[5] + Ga(7, 6) * eta[6] + Ga(7, 7) * eta[7];
-          const double qa = eta[2] * ge2 + eta[3] * ge3 + eta[4] * ge4 + eta[5] * ge5 + eta[6] * ge6 + eta[7] * ge7;
-          const double ka = md.K(0, 0);
-          const double Nk = (ka * eta[0] + 0.5 * qa) / ka;
+          const double ge2 = Ga(2, 2)*eta[2] + Ga(2, 3)*eta[3] + Ga(2, 4)*eta[4];
+          const double ge3 = Ga(3, 2)*eta[2] + Ga(3, 3)*eta[3] + Ga(3, 4)*eta[4];
+          const double ge4 = Ga(4, 2)*eta[2] + Ga(4, 3)*eta[3] + Ga(4, 4)*eta[4];
+          const double ge5 = Ga(5, 5)*eta[5] + Ga(5, 6)*eta[6] + Ga(5, 7)*eta[7];
+          const double ge6 = Ga(6, 5)*eta[5] + Ga(6, 6)*eta[6] + Ga(6, 7)*eta[7];
+          const double ge7 = Ga(7, 5)*eta[5] + Ga(7, 6)*eta[6] + Ga(7, 7)*eta[7];
+          const double qa = eta[2]*ge2 + eta[3]*ge3 + eta[4]*ge4 + eta[5]*ge5 + eta[6]*ge6 + eta[7]*ge7;
+          const double ka_inv = 1.0 / md.K(0, 0);
+          const double Nk = eta[0] + 0.5*ka_inv*qa;  // N / k
           g[0] += 0.5 * qa;
           g[2] += Nk * ge2;
           g[3] += Nk * ge3;
@@ -517,19 +507,19 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
           g[5] += Nk * ge5;
           g[6] += Nk * ge6;
           g[7] += Nk * ge7;
-          out.strain += 0.5 * eta[0] * qa + qa * qa / (8.0 * ka);
+          out.strain += 0.5*eta[0]*qa + 0.125*ka_inv*(qa)*(qa);
         }
         {  // axial mode 1: q = eta^T G_a eta, N = k eta_a + q / 2
           const Eigen::MatrixXd& Ga = md.G_axial[1];
-          const double ge2 = Ga(2, 2) * eta[2] + Ga(2, 3) * eta[3] + Ga(2, 4) * eta[4];
-          const double ge3 = Ga(3, 2) * eta[2] + Ga(3, 3) * eta[3] + Ga(3, 4) * eta[4];
-          const double ge4 = Ga(4, 2) * eta[2] + Ga(4, 3) * eta[3] + Ga(4, 4) * eta[4];
-          const double ge5 = Ga(5, 5) * eta[5] + Ga(5, 6) * eta[6] + Ga(5, 7) * eta[7];
-          const double ge6 = Ga(6, 5) * eta[5] + Ga(6, 6) * eta[6] + Ga(6, 7) * eta[7];
-          const double ge7 = Ga(7, 5) * eta[5] + Ga(7, 6) * eta[6] + Ga(7, 7) * eta[7];
-          const double qa = eta[2] * ge2 + eta[3] * ge3 + eta[4] * ge4 + eta[5] * ge5 + eta[6] * ge6 + eta[7] * ge7;
-          const double ka = md.K(1, 1);
-          const double Nk = (ka * eta[1] + 0.5 * qa) / ka;
+          const double ge2 = Ga(2, 2)*eta[2] + Ga(2, 3)*eta[3] + Ga(2, 4)*eta[4];
+          const double ge3 = Ga(3, 2)*eta[2] + Ga(3, 3)*eta[3] + Ga(3, 4)*eta[4];
+          const double ge4 = Ga(4, 2)*eta[2] + Ga(4, 3)*eta[3] + Ga(4, 4)*eta[4];
+          const double ge5 = Ga(5, 5)*eta[5] + Ga(5, 6)*eta[6] + Ga(5, 7)*eta[7];
+          const double ge6 = Ga(6, 5)*eta[5] + Ga(6, 6)*eta[6] + Ga(6, 7)*eta[7];
+          const double ge7 = Ga(7, 5)*eta[5] + Ga(7, 6)*eta[6] + Ga(7, 7)*eta[7];
+          const double qa = eta[2]*ge2 + eta[3]*ge3 + eta[4]*ge4 + eta[5]*ge5 + eta[6]*ge6 + eta[7]*ge7;
+          const double ka_inv = 1.0 / md.K(1, 1);
+          const double Nk = eta[1] + 0.5*ka_inv*qa;  // N / k
           g[1] += 0.5 * qa;
           g[2] += Nk * ge2;
           g[3] += Nk * ge3;
@@ -537,7 +527,7 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
           g[5] += Nk * ge5;
           g[6] += Nk * ge6;
           g[7] += Nk * ge7;
-          out.strain += 0.5 * eta[1] * qa + qa * qa / (8.0 * ka);
+          out.strain += 0.5*eta[1]*qa + 0.125*ka_inv*(qa)*(qa);
         }
       } else {
         Eigen::Matrix<double, 8, 1> scratch;
@@ -555,78 +545,9 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
   out.B.triangularView<Eigen::StrictlyLower>() = out.B.transpose();
 
   // Reduced system: b y' = f with the prescribed accelerations on the right-hand side.
-  out.f[0] = out.F[1] - out.B(1, 0) * kin.ud_p[0];
-  out.b(0, 0) = out.B(1, 1);
-  out.b(0, 1) = out.B(1, 2);
-  out.b(0, 2) = out.B(1, 3);
-  out.b(0, 3) = out.B(1, 4);
-  out.b(0, 4) = out.B(1, 5);
-  out.b(0, 5) = out.B(1, 6);
-  out.b(0, 6) = out.B(1, 7);
-  out.b(0, 7) = out.B(1, 8);
-  out.f[1] = out.F[2] - out.B(2, 0) * kin.ud_p[0];
-  out.b(1, 0) = out.B(2, 1);
-  out.b(1, 1) = out.B(2, 2);
-  out.b(1, 2) = out.B(2, 3);
-  out.b(1, 3) = out.B(2, 4);
-  out.b(1, 4) = out.B(2, 5);
-  out.b(1, 5) = out.B(2, 6);
-  out.b(1, 6) = out.B(2, 7);
-  out.b(1, 7) = out.B(2, 8);
-  out.f[2] = out.F[3] - out.B(3, 0) * kin.ud_p[0];
-  out.b(2, 0) = out.B(3, 1);
-  out.b(2, 1) = out.B(3, 2);
-  out.b(2, 2) = out.B(3, 3);
-  out.b(2, 3) = out.B(3, 4);
-  out.b(2, 4) = out.B(3, 5);
-  out.b(2, 5) = out.B(3, 6);
-  out.b(2, 6) = out.B(3, 7);
-  out.b(2, 7) = out.B(3, 8);
-  out.f[3] = out.F[4] - out.B(4, 0) * kin.ud_p[0];
-  out.b(3, 0) = out.B(4, 1);
-  out.b(3, 1) = out.B(4, 2);
-  out.b(3, 2) = out.B(4, 3);
-  out.b(3, 3) = out.B(4, 4);
-  out.b(3, 4) = out.B(4, 5);
-  out.b(3, 5) = out.B(4, 6);
-  out.b(3, 6) = out.B(4, 7);
-  out.b(3, 7) = out.B(4, 8);
-  out.f[4] = out.F[5] - out.B(5, 0) * kin.ud_p[0];
-  out.b(4, 0) = out.B(5, 1);
-  out.b(4, 1) = out.B(5, 2);
-  out.b(4, 2) = out.B(5, 3);
-  out.b(4, 3) = out.B(5, 4);
-  out.b(4, 4) = out.B(5, 5);
-  out.b(4, 5) = out.B(5, 6);
-  out.b(4, 6) = out.B(5, 7);
-  out.b(4, 7) = out.B(5, 8);
-  out.f[5] = out.F[6] - out.B(6, 0) * kin.ud_p[0];
-  out.b(5, 0) = out.B(6, 1);
-  out.b(5, 1) = out.B(6, 2);
-  out.b(5, 2) = out.B(6, 3);
-  out.b(5, 3) = out.B(6, 4);
-  out.b(5, 4) = out.B(6, 5);
-  out.b(5, 5) = out.B(6, 6);
-  out.b(5, 6) = out.B(6, 7);
-  out.b(5, 7) = out.B(6, 8);
-  out.f[6] = out.F[7] - out.B(7, 0) * kin.ud_p[0];
-  out.b(6, 0) = out.B(7, 1);
-  out.b(6, 1) = out.B(7, 2);
-  out.b(6, 2) = out.B(7, 3);
-  out.b(6, 3) = out.B(7, 4);
-  out.b(6, 4) = out.B(7, 5);
-  out.b(6, 5) = out.B(7, 6);
-  out.b(6, 6) = out.B(7, 7);
-  out.b(6, 7) = out.B(7, 8);
-  out.f[7] = out.F[8] - out.B(8, 0) * kin.ud_p[0];
-  out.b(7, 0) = out.B(8, 1);
-  out.b(7, 1) = out.B(8, 2);
-  out.b(7, 2) = out.B(8, 3);
-  out.b(7, 3) = out.B(8, 4);
-  out.b(7, 4) = out.B(8, 5);
-  out.b(7, 5) = out.B(8, 6);
-  out.b(7, 6) = out.B(8, 7);
-  out.b(7, 7) = out.B(8, 8);
+  out.b = out.B.bottomRightCorner<kNy, kNy>();
+  out.f = out.F.tail<kNy>();
+  out.f.segment<8>(0).noalias() -= out.B.block<8, 1>(1, 0) * kin.ud_p.segment<1>(0);
 }
 
 }  // namespace kanegen::generated::kane_beam

@@ -2,7 +2,7 @@
 // Model: space_manipulator
 // Model content hash (SHA-256): 2b1b0102d19b054fe57209066b386e14f2c62da25f58afd9661d88124fd39995
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 107 (before CSE 176), dynamics 2054
+// Operations (sympy.count_ops after CSE): kinematics 107 (before CSE 176), dynamics 2041
 //
 // Kane's equations by body (invariants method of runtime/src/engine/multibody_eval.cpp): P_k (body
 // frame partials on the columns that can be non-zero), acc_k, w_B, g_B unrolled; M_k(eta), h_k
@@ -10,13 +10,11 @@
 // as body_inertia() computes them); stiffness, membrane and damping from the model's numeric data.
 #include "space_manipulator/kinematics.hpp"
 
-#include <cmath>
-
 #include "kanegen/engine/membrane.hpp"
 
 namespace kanegen::generated::space_manipulator {
 
-Dynamics::Dynamics(const GeneratedModel& model) { (void)model; }
+Dynamics::Dynamics(const GeneratedModel&) {}
 
 void GeneratedModel::evaluate(double t, const double* q, const double* y, const EvalOptions& opt, Dynamics& out) const {
   kinematics(t, q, y, out.kin);
@@ -24,7 +22,6 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
   out.B.setZero();
   out.F.setZero();
   out.kinetic = out.strain = out.potential = out.power_damping = out.power_loads = 0.0;
-  (void)opt;
   const double R1_00 = kin.R_WB[1](0, 0);
   const double R1_01 = kin.R_WB[1](0, 1);
   const double R1_02 = kin.R_WB[1](0, 2);
@@ -75,7 +72,6 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
   {  // Body 1 (link1): 0 operations for P, acc, w_B.
     const BodyModel& bm = mb_.bodies[0];
     const BodyInvariants& inv = *bm.invariants;
-    (void)inv;
     const double wB0_1_0 = w0_1;
     const Vec3 w_B(0, wB0_1_0, 0);
     // M_k(eta) and h_k over the invariants' possibly non-zero entries: 25 operations.
@@ -98,8 +94,6 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     const double h_3 = -tm0_0*wB_1*wB_2 + tm0_2*wB_1*wB_2;
     const double h_4 = i0_Js_0_0*tm0_3 - tm0_2*tm0_3;
     const double h_5 = -i0_Js_0_0*wB_0*wB_1 + tm0_0*wB_0*wB_1;
-    const Vec3 c_B(0.0, 0.0, 0.0);
-    (void)c_B;
     // Kane's sums over the non-zero entries of P (the body's path speeds to (v, omega, eta') in body
     // components), M_k and acc only; B gets its upper triangle here.
     Eigen::Matrix<double, 6, 1> gen;
@@ -113,13 +107,12 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     out.B(0, 0) += ptm0_4;
     out.F[0] += gen[4];
     const double nu4 = kin.u[0];
-    out.kinetic += 0.5 * (nu4 * J_11 * nu4);
+    out.kinetic += 0.5 * (J_11*(nu4)*(nu4));
   }
 
   {  // Body 2 (link2): 49 operations for P, acc, w_B.
     const BodyModel& bm = mb_.bodies[1];
     const BodyInvariants& inv = *bm.invariants;
-    (void)inv;
     const double P1_0_0 = R1_00*V1_0_0 + R1_20*V1_0_2;
     const double P1_1_0 = R1_01*V1_0_0 + R1_21*V1_0_2;
     const double P1_2_0 = R1_02*V1_0_0 + R1_22*V1_0_2;
@@ -161,8 +154,6 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     const double h_3 = -tm1_0*wB_1*wB_2 + tm1_1*wB_1*wB_2;
     const double h_4 = i1_Js_0_0*tm1_3 - tm1_1*tm1_3;
     const double h_5 = -i1_Js_0_0*wB_0*wB_1 + tm1_0*wB_0*wB_1;
-    const Vec3 c_B(c_0, 0.0, 0.0);
-    (void)c_B;
     // Kane's sums over the non-zero entries of P (the body's path speeds to (v, omega, eta') in body
     // components), M_k and acc only; B gets its upper triangle here.
     const double p0_0 = P1_0_0;
@@ -180,39 +171,38 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     const double a4 = acc1_4_0;
     const double a5 = acc1_5_0;
     Eigen::Matrix<double, 6, 1> gen;
-    gen[0] = -h_0 - inv.mass * a0;
-    gen[1] = -h_1 - inv.mass * a1 - c_0 * a5;
-    gen[2] = -h_2 - inv.mass * a2 - (-c_0) * a4;
-    gen[3] = -h_3 - J_00 * a3;
-    gen[4] = -h_4 - (-c_0) * a2 - J_11 * a4;
-    gen[5] = -h_5 - c_0 * a1 - J_22 * a5;
-    const double ptm0_0 = p0_0 * inv.mass;
-    const double ptm0_1 = p1_0 * inv.mass;
-    const double ptm0_2 = p2_0 * inv.mass + p4_0 * (-c_0);
-    const double ptm0_3 = p3_0 * J_00;
-    const double ptm0_4 = p2_0 * (-c_0) + p4_0 * J_11;
-    const double ptm0_5 = p1_0 * c_0;
-    const double ptm1_3 = p3_1 * J_00;
-    const double ptm1_4 = p4_1 * J_11;
-    const double ptm1_5 = p5_1 * J_22;
-    out.B(0, 0) += ptm0_0 * p0_0 + ptm0_1 * p1_0 + ptm0_2 * p2_0 + ptm0_3 * p3_0 + ptm0_4 * p4_0;
-    out.B(0, 1) += ptm0_3 * p3_1 + ptm0_4 * p4_1 + ptm0_5 * p5_1;
-    out.B(1, 1) += ptm1_3 * p3_1 + ptm1_4 * p4_1 + ptm1_5 * p5_1;
-    out.F[0] += p0_0 * gen[0] + p1_0 * gen[1] + p2_0 * gen[2] + p3_0 * gen[3] + p4_0 * gen[4];
-    out.F[1] += p3_1 * gen[3] + p4_1 * gen[4] + p5_1 * gen[5];
-    const double nu0 = p0_0 * kin.u[0];
-    const double nu1 = p1_0 * kin.u[0];
-    const double nu2 = p2_0 * kin.u[0];
-    const double nu3 = p3_0 * kin.u[0] + p3_1 * kin.u[1];
-    const double nu4 = p4_0 * kin.u[0] + p4_1 * kin.u[1];
-    const double nu5 = p5_1 * kin.u[1];
-    out.kinetic += 0.5 * (nu0 * inv.mass * nu0 + nu1 * inv.mass * nu1 + 2.0 * nu1 * c_0 * nu5 + nu2 * inv.mass * nu2 + 2.0 * nu2 * (-c_0) * nu4 + nu3 * J_00 * nu3 + nu4 * J_11 * nu4 + nu5 * J_22 * nu5);
+    gen[0] = -a0*inv.mass - h_0;
+    gen[1] = -a1*inv.mass - a5*c_0 - h_1;
+    gen[2] = -a2*inv.mass + a4*c_0 - h_2;
+    gen[3] = -J_00*a3 - h_3;
+    gen[4] = -J_11*a4 + a2*c_0 - h_4;
+    gen[5] = -J_22*a5 - a1*c_0 - h_5;
+    const double ptm0_0 = inv.mass*p0_0;
+    const double ptm0_1 = inv.mass*p1_0;
+    const double ptm0_2 = -c_0*p4_0 + inv.mass*p2_0;
+    const double ptm0_3 = J_00*p3_0;
+    const double ptm0_4 = J_11*p4_0 - c_0*p2_0;
+    const double ptm0_5 = c_0*p1_0;
+    const double ptm1_3 = J_00*p3_1;
+    const double ptm1_4 = J_11*p4_1;
+    const double ptm1_5 = J_22*p5_1;
+    out.B(0, 0) += p0_0*ptm0_0 + p1_0*ptm0_1 + p2_0*ptm0_2 + p3_0*ptm0_3 + p4_0*ptm0_4;
+    out.B(0, 1) += p3_1*ptm0_3 + p4_1*ptm0_4 + p5_1*ptm0_5;
+    out.B(1, 1) += p3_1*ptm1_3 + p4_1*ptm1_4 + p5_1*ptm1_5;
+    out.F[0] += gen[0]*p0_0 + gen[1]*p1_0 + gen[2]*p2_0 + gen[3]*p3_0 + gen[4]*p4_0;
+    out.F[1] += gen[3]*p3_1 + gen[4]*p4_1 + gen[5]*p5_1;
+    const double nu0 = kin.u[0]*p0_0;
+    const double nu1 = kin.u[0]*p1_0;
+    const double nu2 = kin.u[0]*p2_0;
+    const double nu3 = kin.u[0]*p3_0 + kin.u[1]*p3_1;
+    const double nu4 = kin.u[0]*p4_0 + kin.u[1]*p4_1;
+    const double nu5 = kin.u[1]*p5_1;
+    out.kinetic += 0.5 * (J_00*(nu3)*(nu3) + J_11*(nu4)*(nu4) + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
   }
 
   {  // Body 3 (flex): 79 operations for P, acc, w_B.
     const BodyModel& bm = mb_.bodies[2];
     const BodyInvariants& inv = *bm.invariants;
-    (void)inv;
     const double P2_0_0 = R2_00*V2_0_0 + R2_20*V2_0_2;
     const double P2_0_1 = R2_00*V2_1_0 + R2_10*V2_1_1 + R2_20*V2_1_2;
     const double P2_1_0 = R2_01*V2_0_0 + R2_21*V2_0_2;
@@ -239,7 +229,6 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     const Vec3 w_B(wB2_0_0, wB2_1_0, wB2_2_0);
     const Eigen::Map<const Eigen::Matrix<double, 9, 1>> eta(q + 0);
     const Eigen::Matrix<double, 9, 1> etad = kin.u.segment<9>(3);
-    (void)etad;
     // M_k(eta) and h_k over the invariants' possibly non-zero entries: 913 operations.
     const double e_0 = eta[0];
     const double e_1 = eta[1];
@@ -653,8 +642,6 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     const double h_12 = i2_be_56_2_0*tm2_121 + tm2_105*wB_2 + tm2_111*(e_0*i2_X2_54_2_0 + e_1*i2_X2_55_2_0 + i2_X1_6_0_2) + tm2_113*tm2_122 - tm2_114*tm2_122 + tm2_117*(e_3*i2_X2_57_2_1 + e_4*i2_X2_58_2_1 + e_5*i2_X2_59_2_1) + tm2_56*(ed_0*i2_cw_6_1_0 + ed_1*i2_cw_15_1_0) + tm2_57*(ed_3*i2_cw_33_0_0 + ed_4*i2_cw_42_0_0 + ed_5*i2_cw_51_0_0) + tm2_61*wB_0 + wB_0*(ed_3*i2_be_57_0_0 + ed_4*i2_be_58_0_0 + ed_5*i2_be_59_0_0);
     const double h_13 = i2_be_65_2_0*tm2_121 + tm2_106*wB_2 + tm2_111*(e_0*i2_X2_63_2_0 + e_1*i2_X2_64_2_0 + i2_X1_7_0_2) + tm2_113*tm2_123 - tm2_114*tm2_123 + tm2_117*(e_3*i2_X2_66_2_1 + e_4*i2_X2_67_2_1 + e_5*i2_X2_68_2_1) + tm2_56*(ed_0*i2_cw_7_1_0 + ed_1*i2_cw_16_1_0) + tm2_57*(ed_3*i2_cw_34_0_0 + ed_4*i2_cw_43_0_0 + ed_5*i2_cw_52_0_0) + tm2_62*wB_0 + wB_0*(ed_3*i2_be_66_0_0 + ed_4*i2_be_67_0_0 + ed_5*i2_be_68_0_0);
     const double h_14 = i2_be_74_2_0*tm2_121 + tm2_107*wB_2 + tm2_111*(e_0*i2_X2_72_2_0 + e_1*i2_X2_73_2_0 + i2_X1_8_0_2) + tm2_113*tm2_124 - tm2_114*tm2_124 + tm2_117*(e_3*i2_X2_75_2_1 + e_4*i2_X2_76_2_1 + e_5*i2_X2_77_2_1) + tm2_56*(ed_0*i2_cw_8_1_0 + ed_1*i2_cw_17_1_0) + tm2_57*(ed_3*i2_cw_35_0_0 + ed_4*i2_cw_44_0_0 + ed_5*i2_cw_53_0_0) + tm2_63*wB_0 + wB_0*(ed_3*i2_be_75_0_0 + ed_4*i2_be_76_0_0 + ed_5*i2_be_77_0_0);
-    const Vec3 c_B(c_0, c_1, c_2);
-    (void)c_B;
     // Kane's sums over the non-zero entries of P (the body's path speeds to (v, omega, eta') in body
     // components), M_k and acc only; B gets its upper triangle here.
     const double p0_0 = P2_0_0;
@@ -678,63 +665,63 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     const double a4 = acc2_4_0;
     const double a5 = acc2_5_0;
     Eigen::Matrix<double, 15, 1> gen;
-    gen[0] = -h_0 - inv.mass * a0 - c_2 * a4 - (-c_1) * a5;
-    gen[1] = -h_1 - inv.mass * a1 - (-c_2) * a3 - c_0 * a5;
-    gen[2] = -h_2 - inv.mass * a2 - c_1 * a3 - (-c_0) * a4;
-    gen[3] = -h_3 - (-c_2) * a1 - c_1 * a2 - J_00 * a3 - J_01 * a4 - J_02 * a5;
-    gen[4] = -h_4 - c_2 * a0 - (-c_0) * a2 - J_01 * a3 - J_11 * a4 - J_12 * a5;
-    gen[5] = -h_5 - (-c_1) * a0 - c_0 * a1 - J_02 * a3 - J_12 * a4 - J_22 * a5;
-    gen[6] = -h_6 - inv.C1(0, 0) * a0 - G_1_0 * a4 - G_2_0 * a5;
-    gen[7] = -h_7 - inv.C1(0, 1) * a0 - G_1_1 * a4 - G_2_1 * a5;
-    gen[8] = -h_8 - G_0_2 * a3;
-    gen[9] = -h_9 - inv.C1(1, 3) * a1 - G_0_3 * a3 - G_2_3 * a5;
-    gen[10] = -h_10 - inv.C1(1, 4) * a1 - G_0_4 * a3 - G_2_4 * a5;
-    gen[11] = -h_11 - inv.C1(1, 5) * a1 - G_0_5 * a3 - G_2_5 * a5;
-    gen[12] = -h_12 - inv.C1(2, 6) * a2 - G_0_6 * a3 - G_1_6 * a4;
-    gen[13] = -h_13 - inv.C1(2, 7) * a2 - G_0_7 * a3 - G_1_7 * a4;
-    gen[14] = -h_14 - inv.C1(2, 8) * a2 - G_0_8 * a3 - G_1_8 * a4;
-    const double ptm0_0 = p0_0 * inv.mass + p4_0 * c_2;
-    const double ptm0_1 = p1_0 * inv.mass + p3_0 * (-c_2);
-    const double ptm0_2 = p2_0 * inv.mass + p3_0 * c_1 + p4_0 * (-c_0);
-    const double ptm0_3 = p1_0 * (-c_2) + p2_0 * c_1 + p3_0 * J_00 + p4_0 * J_01;
-    const double ptm0_4 = p0_0 * c_2 + p2_0 * (-c_0) + p3_0 * J_01 + p4_0 * J_11;
-    const double ptm0_5 = p0_0 * (-c_1) + p1_0 * c_0 + p3_0 * J_02 + p4_0 * J_12;
-    const double ptm0_6 = p0_0 * inv.C1(0, 0) + p4_0 * G_1_0;
-    const double ptm0_7 = p0_0 * inv.C1(0, 1) + p4_0 * G_1_1;
-    const double ptm0_8 = p3_0 * G_0_2;
-    const double ptm0_9 = p1_0 * inv.C1(1, 3) + p3_0 * G_0_3;
-    const double ptm0_10 = p1_0 * inv.C1(1, 4) + p3_0 * G_0_4;
-    const double ptm0_11 = p1_0 * inv.C1(1, 5) + p3_0 * G_0_5;
-    const double ptm0_12 = p2_0 * inv.C1(2, 6) + p3_0 * G_0_6 + p4_0 * G_1_6;
-    const double ptm0_13 = p2_0 * inv.C1(2, 7) + p3_0 * G_0_7 + p4_0 * G_1_7;
-    const double ptm0_14 = p2_0 * inv.C1(2, 8) + p3_0 * G_0_8 + p4_0 * G_1_8;
-    const double ptm1_0 = p0_1 * inv.mass + p4_1 * c_2 + p5_1 * (-c_1);
-    const double ptm1_1 = p1_1 * inv.mass + p3_1 * (-c_2) + p5_1 * c_0;
-    const double ptm1_2 = p2_1 * inv.mass + p3_1 * c_1 + p4_1 * (-c_0);
-    const double ptm1_3 = p1_1 * (-c_2) + p2_1 * c_1 + p3_1 * J_00 + p4_1 * J_01 + p5_1 * J_02;
-    const double ptm1_4 = p0_1 * c_2 + p2_1 * (-c_0) + p3_1 * J_01 + p4_1 * J_11 + p5_1 * J_12;
-    const double ptm1_5 = p0_1 * (-c_1) + p1_1 * c_0 + p3_1 * J_02 + p4_1 * J_12 + p5_1 * J_22;
-    const double ptm1_6 = p0_1 * inv.C1(0, 0) + p4_1 * G_1_0 + p5_1 * G_2_0;
-    const double ptm1_7 = p0_1 * inv.C1(0, 1) + p4_1 * G_1_1 + p5_1 * G_2_1;
-    const double ptm1_8 = p3_1 * G_0_2;
-    const double ptm1_9 = p1_1 * inv.C1(1, 3) + p3_1 * G_0_3 + p5_1 * G_2_3;
-    const double ptm1_10 = p1_1 * inv.C1(1, 4) + p3_1 * G_0_4 + p5_1 * G_2_4;
-    const double ptm1_11 = p1_1 * inv.C1(1, 5) + p3_1 * G_0_5 + p5_1 * G_2_5;
-    const double ptm1_12 = p2_1 * inv.C1(2, 6) + p3_1 * G_0_6 + p4_1 * G_1_6;
-    const double ptm1_13 = p2_1 * inv.C1(2, 7) + p3_1 * G_0_7 + p4_1 * G_1_7;
-    const double ptm1_14 = p2_1 * inv.C1(2, 8) + p3_1 * G_0_8 + p4_1 * G_1_8;
-    const double ptm2_3 = p3_2 * J_00 + p4_2 * J_01 + p5_2 * J_02;
-    const double ptm2_4 = p3_2 * J_01 + p4_2 * J_11 + p5_2 * J_12;
-    const double ptm2_5 = p3_2 * J_02 + p4_2 * J_12 + p5_2 * J_22;
-    const double ptm2_6 = p4_2 * G_1_0 + p5_2 * G_2_0;
-    const double ptm2_7 = p4_2 * G_1_1 + p5_2 * G_2_1;
-    const double ptm2_8 = p3_2 * G_0_2;
-    const double ptm2_9 = p3_2 * G_0_3 + p5_2 * G_2_3;
-    const double ptm2_10 = p3_2 * G_0_4 + p5_2 * G_2_4;
-    const double ptm2_11 = p3_2 * G_0_5 + p5_2 * G_2_5;
-    const double ptm2_12 = p3_2 * G_0_6 + p4_2 * G_1_6;
-    const double ptm2_13 = p3_2 * G_0_7 + p4_2 * G_1_7;
-    const double ptm2_14 = p3_2 * G_0_8 + p4_2 * G_1_8;
+    gen[0] = -a0*inv.mass - a4*c_2 + a5*c_1 - h_0;
+    gen[1] = -a1*inv.mass + a3*c_2 - a5*c_0 - h_1;
+    gen[2] = -a2*inv.mass - a3*c_1 + a4*c_0 - h_2;
+    gen[3] = -J_00*a3 - J_01*a4 - J_02*a5 + a1*c_2 - a2*c_1 - h_3;
+    gen[4] = -J_01*a3 - J_11*a4 - J_12*a5 - a0*c_2 + a2*c_0 - h_4;
+    gen[5] = -J_02*a3 - J_12*a4 - J_22*a5 + a0*c_1 - a1*c_0 - h_5;
+    gen[6] = -G_1_0*a4 - G_2_0*a5 - a0*inv.C1(0, 0) - h_6;
+    gen[7] = -G_1_1*a4 - G_2_1*a5 - a0*inv.C1(0, 1) - h_7;
+    gen[8] = -G_0_2*a3 - h_8;
+    gen[9] = -G_0_3*a3 - G_2_3*a5 - a1*inv.C1(1, 3) - h_9;
+    gen[10] = -G_0_4*a3 - G_2_4*a5 - a1*inv.C1(1, 4) - h_10;
+    gen[11] = -G_0_5*a3 - G_2_5*a5 - a1*inv.C1(1, 5) - h_11;
+    gen[12] = -G_0_6*a3 - G_1_6*a4 - a2*inv.C1(2, 6) - h_12;
+    gen[13] = -G_0_7*a3 - G_1_7*a4 - a2*inv.C1(2, 7) - h_13;
+    gen[14] = -G_0_8*a3 - G_1_8*a4 - a2*inv.C1(2, 8) - h_14;
+    const double ptm0_0 = c_2*p4_0 + inv.mass*p0_0;
+    const double ptm0_1 = -c_2*p3_0 + inv.mass*p1_0;
+    const double ptm0_2 = -c_0*p4_0 + c_1*p3_0 + inv.mass*p2_0;
+    const double ptm0_3 = J_00*p3_0 + J_01*p4_0 + c_1*p2_0 - c_2*p1_0;
+    const double ptm0_4 = J_01*p3_0 + J_11*p4_0 - c_0*p2_0 + c_2*p0_0;
+    const double ptm0_5 = J_02*p3_0 + J_12*p4_0 + c_0*p1_0 - c_1*p0_0;
+    const double ptm0_6 = G_1_0*p4_0 + inv.C1(0, 0)*p0_0;
+    const double ptm0_7 = G_1_1*p4_0 + inv.C1(0, 1)*p0_0;
+    const double ptm0_8 = G_0_2*p3_0;
+    const double ptm0_9 = G_0_3*p3_0 + inv.C1(1, 3)*p1_0;
+    const double ptm0_10 = G_0_4*p3_0 + inv.C1(1, 4)*p1_0;
+    const double ptm0_11 = G_0_5*p3_0 + inv.C1(1, 5)*p1_0;
+    const double ptm0_12 = G_0_6*p3_0 + G_1_6*p4_0 + inv.C1(2, 6)*p2_0;
+    const double ptm0_13 = G_0_7*p3_0 + G_1_7*p4_0 + inv.C1(2, 7)*p2_0;
+    const double ptm0_14 = G_0_8*p3_0 + G_1_8*p4_0 + inv.C1(2, 8)*p2_0;
+    const double ptm1_0 = -c_1*p5_1 + c_2*p4_1 + inv.mass*p0_1;
+    const double ptm1_1 = c_0*p5_1 - c_2*p3_1 + inv.mass*p1_1;
+    const double ptm1_2 = -c_0*p4_1 + c_1*p3_1 + inv.mass*p2_1;
+    const double ptm1_3 = J_00*p3_1 + J_01*p4_1 + J_02*p5_1 + c_1*p2_1 - c_2*p1_1;
+    const double ptm1_4 = J_01*p3_1 + J_11*p4_1 + J_12*p5_1 - c_0*p2_1 + c_2*p0_1;
+    const double ptm1_5 = J_02*p3_1 + J_12*p4_1 + J_22*p5_1 + c_0*p1_1 - c_1*p0_1;
+    const double ptm1_6 = G_1_0*p4_1 + G_2_0*p5_1 + inv.C1(0, 0)*p0_1;
+    const double ptm1_7 = G_1_1*p4_1 + G_2_1*p5_1 + inv.C1(0, 1)*p0_1;
+    const double ptm1_8 = G_0_2*p3_1;
+    const double ptm1_9 = G_0_3*p3_1 + G_2_3*p5_1 + inv.C1(1, 3)*p1_1;
+    const double ptm1_10 = G_0_4*p3_1 + G_2_4*p5_1 + inv.C1(1, 4)*p1_1;
+    const double ptm1_11 = G_0_5*p3_1 + G_2_5*p5_1 + inv.C1(1, 5)*p1_1;
+    const double ptm1_12 = G_0_6*p3_1 + G_1_6*p4_1 + inv.C1(2, 6)*p2_1;
+    const double ptm1_13 = G_0_7*p3_1 + G_1_7*p4_1 + inv.C1(2, 7)*p2_1;
+    const double ptm1_14 = G_0_8*p3_1 + G_1_8*p4_1 + inv.C1(2, 8)*p2_1;
+    const double ptm2_3 = J_00*p3_2 + J_01*p4_2 + J_02*p5_2;
+    const double ptm2_4 = J_01*p3_2 + J_11*p4_2 + J_12*p5_2;
+    const double ptm2_5 = J_02*p3_2 + J_12*p4_2 + J_22*p5_2;
+    const double ptm2_6 = G_1_0*p4_2 + G_2_0*p5_2;
+    const double ptm2_7 = G_1_1*p4_2 + G_2_1*p5_2;
+    const double ptm2_8 = G_0_2*p3_2;
+    const double ptm2_9 = G_0_3*p3_2 + G_2_3*p5_2;
+    const double ptm2_10 = G_0_4*p3_2 + G_2_4*p5_2;
+    const double ptm2_11 = G_0_5*p3_2 + G_2_5*p5_2;
+    const double ptm2_12 = G_0_6*p3_2 + G_1_6*p4_2;
+    const double ptm2_13 = G_0_7*p3_2 + G_1_7*p4_2;
+    const double ptm2_14 = G_0_8*p3_2 + G_1_8*p4_2;
     const double ptm3_6 = inv.Me(0, 0);
     const double ptm3_7 = inv.Me(0, 1);
     const double ptm4_7 = inv.Me(1, 1);
@@ -751,9 +738,9 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     const double ptm10_13 = inv.Me(7, 7);
     const double ptm10_14 = inv.Me(7, 8);
     const double ptm11_14 = inv.Me(8, 8);
-    out.B(0, 0) += ptm0_0 * p0_0 + ptm0_1 * p1_0 + ptm0_2 * p2_0 + ptm0_3 * p3_0 + ptm0_4 * p4_0;
-    out.B(0, 1) += ptm0_0 * p0_1 + ptm0_1 * p1_1 + ptm0_2 * p2_1 + ptm0_3 * p3_1 + ptm0_4 * p4_1 + ptm0_5 * p5_1;
-    out.B(0, 2) += ptm0_3 * p3_2 + ptm0_4 * p4_2 + ptm0_5 * p5_2;
+    out.B(0, 0) += p0_0*ptm0_0 + p1_0*ptm0_1 + p2_0*ptm0_2 + p3_0*ptm0_3 + p4_0*ptm0_4;
+    out.B(0, 1) += p0_1*ptm0_0 + p1_1*ptm0_1 + p2_1*ptm0_2 + p3_1*ptm0_3 + p4_1*ptm0_4 + p5_1*ptm0_5;
+    out.B(0, 2) += p3_2*ptm0_3 + p4_2*ptm0_4 + p5_2*ptm0_5;
     out.B(0, 3) += ptm0_6;
     out.B(0, 4) += ptm0_7;
     out.B(0, 5) += ptm0_8;
@@ -763,8 +750,8 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     out.B(0, 9) += ptm0_12;
     out.B(0, 10) += ptm0_13;
     out.B(0, 11) += ptm0_14;
-    out.B(1, 1) += ptm1_0 * p0_1 + ptm1_1 * p1_1 + ptm1_2 * p2_1 + ptm1_3 * p3_1 + ptm1_4 * p4_1 + ptm1_5 * p5_1;
-    out.B(1, 2) += ptm1_3 * p3_2 + ptm1_4 * p4_2 + ptm1_5 * p5_2;
+    out.B(1, 1) += p0_1*ptm1_0 + p1_1*ptm1_1 + p2_1*ptm1_2 + p3_1*ptm1_3 + p4_1*ptm1_4 + p5_1*ptm1_5;
+    out.B(1, 2) += p3_2*ptm1_3 + p4_2*ptm1_4 + p5_2*ptm1_5;
     out.B(1, 3) += ptm1_6;
     out.B(1, 4) += ptm1_7;
     out.B(1, 5) += ptm1_8;
@@ -774,7 +761,7 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     out.B(1, 9) += ptm1_12;
     out.B(1, 10) += ptm1_13;
     out.B(1, 11) += ptm1_14;
-    out.B(2, 2) += ptm2_3 * p3_2 + ptm2_4 * p4_2 + ptm2_5 * p5_2;
+    out.B(2, 2) += p3_2*ptm2_3 + p4_2*ptm2_4 + p5_2*ptm2_5;
     out.B(2, 3) += ptm2_6;
     out.B(2, 4) += ptm2_7;
     out.B(2, 5) += ptm2_8;
@@ -800,9 +787,9 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     out.B(10, 10) += ptm10_13;
     out.B(10, 11) += ptm10_14;
     out.B(11, 11) += ptm11_14;
-    out.F[0] += p0_0 * gen[0] + p1_0 * gen[1] + p2_0 * gen[2] + p3_0 * gen[3] + p4_0 * gen[4];
-    out.F[1] += p0_1 * gen[0] + p1_1 * gen[1] + p2_1 * gen[2] + p3_1 * gen[3] + p4_1 * gen[4] + p5_1 * gen[5];
-    out.F[2] += p3_2 * gen[3] + p4_2 * gen[4] + p5_2 * gen[5];
+    out.F[0] += gen[0]*p0_0 + gen[1]*p1_0 + gen[2]*p2_0 + gen[3]*p3_0 + gen[4]*p4_0;
+    out.F[1] += gen[0]*p0_1 + gen[1]*p1_1 + gen[2]*p2_1 + gen[3]*p3_1 + gen[4]*p4_1 + gen[5]*p5_1;
+    out.F[2] += gen[3]*p3_2 + gen[4]*p4_2 + gen[5]*p5_2;
     out.F[3] += gen[6];
     out.F[4] += gen[7];
     out.F[5] += gen[8];
@@ -812,12 +799,12 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     out.F[9] += gen[12];
     out.F[10] += gen[13];
     out.F[11] += gen[14];
-    const double nu0 = p0_0 * kin.u[0] + p0_1 * kin.u[1];
-    const double nu1 = p1_0 * kin.u[0] + p1_1 * kin.u[1];
-    const double nu2 = p2_0 * kin.u[0] + p2_1 * kin.u[1];
-    const double nu3 = p3_0 * kin.u[0] + p3_1 * kin.u[1] + p3_2 * kin.u[2];
-    const double nu4 = p4_0 * kin.u[0] + p4_1 * kin.u[1] + p4_2 * kin.u[2];
-    const double nu5 = p5_1 * kin.u[1] + p5_2 * kin.u[2];
+    const double nu0 = kin.u[0]*p0_0 + kin.u[1]*p0_1;
+    const double nu1 = kin.u[0]*p1_0 + kin.u[1]*p1_1;
+    const double nu2 = kin.u[0]*p2_0 + kin.u[1]*p2_1;
+    const double nu3 = kin.u[0]*p3_0 + kin.u[1]*p3_1 + kin.u[2]*p3_2;
+    const double nu4 = kin.u[0]*p4_0 + kin.u[1]*p4_1 + kin.u[2]*p4_2;
+    const double nu5 = kin.u[1]*p5_1 + kin.u[2]*p5_2;
     const double nu6 = kin.u[3];
     const double nu7 = kin.u[4];
     const double nu8 = kin.u[5];
@@ -827,34 +814,34 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     const double nu12 = kin.u[9];
     const double nu13 = kin.u[10];
     const double nu14 = kin.u[11];
-    out.kinetic += 0.5 * (nu0 * inv.mass * nu0 + 2.0 * nu0 * c_2 * nu4 + 2.0 * nu0 * (-c_1) * nu5 + 2.0 * nu0 * inv.C1(0, 0) * nu6 + 2.0 * nu0 * inv.C1(0, 1) * nu7 + nu1 * inv.mass * nu1 + 2.0 * nu1 * (-c_2) * nu3 + 2.0 * nu1 * c_0 * nu5 + 2.0 * nu1 * inv.C1(1, 3) * nu9 + 2.0 * nu1 * inv.C1(1, 4) * nu10 + 2.0 * nu1 * inv.C1(1, 5) * nu11 + nu2 * inv.mass * nu2 + 2.0 * nu2 * c_1 * nu3 + 2.0 * nu2 * (-c_0) * nu4 + 2.0 * nu2 * inv.C1(2, 6) * nu12 + 2.0 * nu2 * inv.C1(2, 7) * nu13 + 2.0 * nu2 * inv.C1(2, 8) * nu14 + nu3 * J_00 * nu3 + 2.0 * nu3 * J_01 * nu4 + 2.0 * nu3 * J_02 * nu5 + 2.0 * nu3 * G_0_2 * nu8 + 2.0 * nu3 * G_0_3 * nu9 + 2.0 * nu3 * G_0_4 * nu10 + 2.0 * nu3 * G_0_5 * nu11 + 2.0 * nu3 * G_0_6 * nu12 + 2.0 * nu3 * G_0_7 * nu13 + 2.0 * nu3 * G_0_8 * nu14 + nu4 * J_11 * nu4 + 2.0 * nu4 * J_12 * nu5 + 2.0 * nu4 * G_1_0 * nu6 + 2.0 * nu4 * G_1_1 * nu7 + 2.0 * nu4 * G_1_6 * nu12 + 2.0 * nu4 * G_1_7 * nu13 + 2.0 * nu4 * G_1_8 * nu14 + nu5 * J_22 * nu5 + 2.0 * nu5 * G_2_0 * nu6 + 2.0 * nu5 * G_2_1 * nu7 + 2.0 * nu5 * G_2_3 * nu9 + 2.0 * nu5 * G_2_4 * nu10 + 2.0 * nu5 * G_2_5 * nu11 + nu6 * inv.Me(0, 0) * nu6 + 2.0 * nu6 * inv.Me(0, 1) * nu7 + nu7 * inv.Me(1, 1) * nu7 + nu8 * inv.Me(2, 2) * nu8 + nu9 * inv.Me(3, 3) * nu9 + 2.0 * nu9 * inv.Me(3, 4) * nu10 + 2.0 * nu9 * inv.Me(3, 5) * nu11 + nu10 * inv.Me(4, 4) * nu10 + 2.0 * nu10 * inv.Me(4, 5) * nu11 + nu11 * inv.Me(5, 5) * nu11 + nu12 * inv.Me(6, 6) * nu12 + 2.0 * nu12 * inv.Me(6, 7) * nu13 + 2.0 * nu12 * inv.Me(6, 8) * nu14 + nu13 * inv.Me(7, 7) * nu13 + 2.0 * nu13 * inv.Me(7, 8) * nu14 + nu14 * inv.Me(8, 8) * nu14);
+    out.kinetic += 0.5 * (2.0*G_0_2*nu3*nu8 + 2.0*G_0_3*nu3*nu9 + 2.0*G_0_4*nu10*nu3 + 2.0*G_0_5*nu11*nu3 + 2.0*G_0_6*nu12*nu3 + 2.0*G_0_7*nu13*nu3 + 2.0*G_0_8*nu14*nu3 + 2.0*G_1_0*nu4*nu6 + 2.0*G_1_1*nu4*nu7 + 2.0*G_1_6*nu12*nu4 + 2.0*G_1_7*nu13*nu4 + 2.0*G_1_8*nu14*nu4 + 2.0*G_2_0*nu5*nu6 + 2.0*G_2_1*nu5*nu7 + 2.0*G_2_3*nu5*nu9 + 2.0*G_2_4*nu10*nu5 + 2.0*G_2_5*nu11*nu5 + J_00*(nu3)*(nu3) + 2.0*J_01*nu3*nu4 + 2.0*J_02*nu3*nu5 + J_11*(nu4)*(nu4) + 2.0*J_12*nu4*nu5 + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 - 2.0*c_1*nu0*nu5 + 2.0*c_1*nu2*nu3 + 2.0*c_2*nu0*nu4 - 2.0*c_2*nu1*nu3 + 2.0*inv.C1(0, 0)*nu0*nu6 + 2.0*inv.C1(0, 1)*nu0*nu7 + 2.0*inv.C1(1, 3)*nu1*nu9 + 2.0*inv.C1(1, 4)*nu1*nu10 + 2.0*inv.C1(1, 5)*nu1*nu11 + 2.0*inv.C1(2, 6)*nu12*nu2 + 2.0*inv.C1(2, 7)*nu13*nu2 + 2.0*inv.C1(2, 8)*nu14*nu2 + inv.Me(0, 0)*(nu6)*(nu6) + 2.0*inv.Me(0, 1)*nu6*nu7 + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + inv.Me(3, 3)*(nu9)*(nu9) + 2.0*inv.Me(3, 4)*nu10*nu9 + 2.0*inv.Me(3, 5)*nu11*nu9 + inv.Me(4, 4)*(nu10)*(nu10) + 2.0*inv.Me(4, 5)*nu10*nu11 + inv.Me(5, 5)*(nu11)*(nu11) + inv.Me(6, 6)*(nu12)*(nu12) + 2.0*inv.Me(6, 7)*nu12*nu13 + 2.0*inv.Me(6, 8)*nu12*nu14 + inv.Me(7, 7)*(nu13)*(nu13) + 2.0*inv.Me(7, 8)*nu13*nu14 + inv.Me(8, 8)*(nu14)*(nu14) + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
 
     // Stiffness, geometric stiffening (gradient of the membrane energy), damping: numeric model data.
     const BeamModalData& md = *bm.modal;
     Eigen::Matrix<double, 9, 1> g;
-    g[0] = md.K(0, 0) * eta[0] + md.K(0, 1) * eta[1];
-    g[1] = md.K(1, 0) * eta[0] + md.K(1, 1) * eta[1];
-    g[2] = md.K(2, 2) * eta[2];
-    g[3] = md.K(3, 3) * eta[3] + md.K(3, 4) * eta[4] + md.K(3, 5) * eta[5];
-    g[4] = md.K(4, 3) * eta[3] + md.K(4, 4) * eta[4] + md.K(4, 5) * eta[5];
-    g[5] = md.K(5, 3) * eta[3] + md.K(5, 4) * eta[4] + md.K(5, 5) * eta[5];
-    g[6] = md.K(6, 6) * eta[6] + md.K(6, 7) * eta[7] + md.K(6, 8) * eta[8];
-    g[7] = md.K(7, 6) * eta[6] + md.K(7, 7) * eta[7] + md.K(7, 8) * eta[8];
-    g[8] = md.K(8, 6) * eta[6] + md.K(8, 7) * eta[7] + md.K(8, 8) * eta[8];
+    g[0] = eta[0]*md.K(0, 0) + eta[1]*md.K(0, 1);
+    g[1] = eta[0]*md.K(1, 0) + eta[1]*md.K(1, 1);
+    g[2] = eta[2]*md.K(2, 2);
+    g[3] = eta[3]*md.K(3, 3) + eta[4]*md.K(3, 4) + eta[5]*md.K(3, 5);
+    g[4] = eta[3]*md.K(4, 3) + eta[4]*md.K(4, 4) + eta[5]*md.K(4, 5);
+    g[5] = eta[3]*md.K(5, 3) + eta[4]*md.K(5, 4) + eta[5]*md.K(5, 5);
+    g[6] = eta[6]*md.K(6, 6) + eta[7]*md.K(6, 7) + eta[8]*md.K(6, 8);
+    g[7] = eta[6]*md.K(7, 6) + eta[7]*md.K(7, 7) + eta[8]*md.K(7, 8);
+    g[8] = eta[6]*md.K(8, 6) + eta[7]*md.K(8, 7) + eta[8]*md.K(8, 8);
     out.strain += 0.5 * eta.dot(g);
     if (opt.geometric_stiffening && mb_.geometric_stiffening) {
       if (opt.membrane == MembraneEnergy::Condensed) {
         {  // axial mode 0: q = eta^T G_a eta, N = k eta_a + q / 2
           const Eigen::MatrixXd& Ga = md.G_axial[0];
-          const double ge3 = Ga(3, 3) * eta[3] + Ga(3, 4) * eta[4] + Ga(3, 5) * eta[5];
-          const double ge4 = Ga(4, 3) * eta[3] + Ga(4, 4) * eta[4] + Ga(4, 5) * eta[5];
-          const double ge5 = Ga(5, 3) * eta[3] + Ga(5, 4) * eta[4] + Ga(5, 5) * eta[5];
-          const double ge6 = Ga(6, 6) * eta[6] + Ga(6, 7) * eta[7] + Ga(6, 8) * eta[8];
-          const double ge7 = Ga(7, 6) * eta[6] + Ga(7, 7) * eta[7] + Ga(7, 8) * eta[8];
-          const double ge8 = Ga(8, 6) * eta[6] + Ga(8, 7) * eta[7] + Ga(8, 8) * eta[8];
-          const double qa = eta[3] * ge3 + eta[4] * ge4 + eta[5] * ge5 + eta[6] * ge6 + eta[7] * ge7 + eta[8] * ge8;
-          const double ka = md.K(0, 0);
-          const double Nk = (ka * eta[0] + 0.5 * qa) / ka;
+          const double ge3 = Ga(3, 3)*eta[3] + Ga(3, 4)*eta[4] + Ga(3, 5)*eta[5];
+          const double ge4 = Ga(4, 3)*eta[3] + Ga(4, 4)*eta[4] + Ga(4, 5)*eta[5];
+          const double ge5 = Ga(5, 3)*eta[3] + Ga(5, 4)*eta[4] + Ga(5, 5)*eta[5];
+          const double ge6 = Ga(6, 6)*eta[6] + Ga(6, 7)*eta[7] + Ga(6, 8)*eta[8];
+          const double ge7 = Ga(7, 6)*eta[6] + Ga(7, 7)*eta[7] + Ga(7, 8)*eta[8];
+          const double ge8 = Ga(8, 6)*eta[6] + Ga(8, 7)*eta[7] + Ga(8, 8)*eta[8];
+          const double qa = eta[3]*ge3 + eta[4]*ge4 + eta[5]*ge5 + eta[6]*ge6 + eta[7]*ge7 + eta[8]*ge8;
+          const double ka_inv = 1.0 / md.K(0, 0);
+          const double Nk = eta[0] + 0.5*ka_inv*qa;  // N / k
           g[0] += 0.5 * qa;
           g[3] += Nk * ge3;
           g[4] += Nk * ge4;
@@ -862,19 +849,19 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
           g[6] += Nk * ge6;
           g[7] += Nk * ge7;
           g[8] += Nk * ge8;
-          out.strain += 0.5 * eta[0] * qa + qa * qa / (8.0 * ka);
+          out.strain += 0.5*eta[0]*qa + 0.125*ka_inv*(qa)*(qa);
         }
         {  // axial mode 1: q = eta^T G_a eta, N = k eta_a + q / 2
           const Eigen::MatrixXd& Ga = md.G_axial[1];
-          const double ge3 = Ga(3, 3) * eta[3] + Ga(3, 4) * eta[4] + Ga(3, 5) * eta[5];
-          const double ge4 = Ga(4, 3) * eta[3] + Ga(4, 4) * eta[4] + Ga(4, 5) * eta[5];
-          const double ge5 = Ga(5, 3) * eta[3] + Ga(5, 4) * eta[4] + Ga(5, 5) * eta[5];
-          const double ge6 = Ga(6, 6) * eta[6] + Ga(6, 7) * eta[7] + Ga(6, 8) * eta[8];
-          const double ge7 = Ga(7, 6) * eta[6] + Ga(7, 7) * eta[7] + Ga(7, 8) * eta[8];
-          const double ge8 = Ga(8, 6) * eta[6] + Ga(8, 7) * eta[7] + Ga(8, 8) * eta[8];
-          const double qa = eta[3] * ge3 + eta[4] * ge4 + eta[5] * ge5 + eta[6] * ge6 + eta[7] * ge7 + eta[8] * ge8;
-          const double ka = md.K(1, 1);
-          const double Nk = (ka * eta[1] + 0.5 * qa) / ka;
+          const double ge3 = Ga(3, 3)*eta[3] + Ga(3, 4)*eta[4] + Ga(3, 5)*eta[5];
+          const double ge4 = Ga(4, 3)*eta[3] + Ga(4, 4)*eta[4] + Ga(4, 5)*eta[5];
+          const double ge5 = Ga(5, 3)*eta[3] + Ga(5, 4)*eta[4] + Ga(5, 5)*eta[5];
+          const double ge6 = Ga(6, 6)*eta[6] + Ga(6, 7)*eta[7] + Ga(6, 8)*eta[8];
+          const double ge7 = Ga(7, 6)*eta[6] + Ga(7, 7)*eta[7] + Ga(7, 8)*eta[8];
+          const double ge8 = Ga(8, 6)*eta[6] + Ga(8, 7)*eta[7] + Ga(8, 8)*eta[8];
+          const double qa = eta[3]*ge3 + eta[4]*ge4 + eta[5]*ge5 + eta[6]*ge6 + eta[7]*ge7 + eta[8]*ge8;
+          const double ka_inv = 1.0 / md.K(1, 1);
+          const double Nk = eta[1] + 0.5*ka_inv*qa;  // N / k
           g[1] += 0.5 * qa;
           g[3] += Nk * ge3;
           g[4] += Nk * ge4;
@@ -882,7 +869,7 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
           g[6] += Nk * ge6;
           g[7] += Nk * ge7;
           g[8] += Nk * ge8;
-          out.strain += 0.5 * eta[1] * qa + qa * qa / (8.0 * ka);
+          out.strain += 0.5*eta[1]*qa + 0.125*ka_inv*(qa)*(qa);
         }
       } else {
         Eigen::Matrix<double, 9, 1> scratch;
@@ -900,96 +887,9 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
   out.B.triangularView<Eigen::StrictlyLower>() = out.B.transpose();
 
   // Reduced system: b y' = f with the prescribed accelerations on the right-hand side.
-  out.f[0] = out.F[3] - out.B(3, 0) * kin.ud_p[0] - out.B(3, 1) * kin.ud_p[1] - out.B(3, 2) * kin.ud_p[2];
-  out.b(0, 0) = out.B(3, 3);
-  out.b(0, 1) = out.B(3, 4);
-  out.b(0, 2) = out.B(3, 5);
-  out.b(0, 3) = out.B(3, 6);
-  out.b(0, 4) = out.B(3, 7);
-  out.b(0, 5) = out.B(3, 8);
-  out.b(0, 6) = out.B(3, 9);
-  out.b(0, 7) = out.B(3, 10);
-  out.b(0, 8) = out.B(3, 11);
-  out.f[1] = out.F[4] - out.B(4, 0) * kin.ud_p[0] - out.B(4, 1) * kin.ud_p[1] - out.B(4, 2) * kin.ud_p[2];
-  out.b(1, 0) = out.B(4, 3);
-  out.b(1, 1) = out.B(4, 4);
-  out.b(1, 2) = out.B(4, 5);
-  out.b(1, 3) = out.B(4, 6);
-  out.b(1, 4) = out.B(4, 7);
-  out.b(1, 5) = out.B(4, 8);
-  out.b(1, 6) = out.B(4, 9);
-  out.b(1, 7) = out.B(4, 10);
-  out.b(1, 8) = out.B(4, 11);
-  out.f[2] = out.F[5] - out.B(5, 0) * kin.ud_p[0] - out.B(5, 1) * kin.ud_p[1] - out.B(5, 2) * kin.ud_p[2];
-  out.b(2, 0) = out.B(5, 3);
-  out.b(2, 1) = out.B(5, 4);
-  out.b(2, 2) = out.B(5, 5);
-  out.b(2, 3) = out.B(5, 6);
-  out.b(2, 4) = out.B(5, 7);
-  out.b(2, 5) = out.B(5, 8);
-  out.b(2, 6) = out.B(5, 9);
-  out.b(2, 7) = out.B(5, 10);
-  out.b(2, 8) = out.B(5, 11);
-  out.f[3] = out.F[6] - out.B(6, 0) * kin.ud_p[0] - out.B(6, 1) * kin.ud_p[1] - out.B(6, 2) * kin.ud_p[2];
-  out.b(3, 0) = out.B(6, 3);
-  out.b(3, 1) = out.B(6, 4);
-  out.b(3, 2) = out.B(6, 5);
-  out.b(3, 3) = out.B(6, 6);
-  out.b(3, 4) = out.B(6, 7);
-  out.b(3, 5) = out.B(6, 8);
-  out.b(3, 6) = out.B(6, 9);
-  out.b(3, 7) = out.B(6, 10);
-  out.b(3, 8) = out.B(6, 11);
-  out.f[4] = out.F[7] - out.B(7, 0) * kin.ud_p[0] - out.B(7, 1) * kin.ud_p[1] - out.B(7, 2) * kin.ud_p[2];
-  out.b(4, 0) = out.B(7, 3);
-  out.b(4, 1) = out.B(7, 4);
-  out.b(4, 2) = out.B(7, 5);
-  out.b(4, 3) = out.B(7, 6);
-  out.b(4, 4) = out.B(7, 7);
-  out.b(4, 5) = out.B(7, 8);
-  out.b(4, 6) = out.B(7, 9);
-  out.b(4, 7) = out.B(7, 10);
-  out.b(4, 8) = out.B(7, 11);
-  out.f[5] = out.F[8] - out.B(8, 0) * kin.ud_p[0] - out.B(8, 1) * kin.ud_p[1] - out.B(8, 2) * kin.ud_p[2];
-  out.b(5, 0) = out.B(8, 3);
-  out.b(5, 1) = out.B(8, 4);
-  out.b(5, 2) = out.B(8, 5);
-  out.b(5, 3) = out.B(8, 6);
-  out.b(5, 4) = out.B(8, 7);
-  out.b(5, 5) = out.B(8, 8);
-  out.b(5, 6) = out.B(8, 9);
-  out.b(5, 7) = out.B(8, 10);
-  out.b(5, 8) = out.B(8, 11);
-  out.f[6] = out.F[9] - out.B(9, 0) * kin.ud_p[0] - out.B(9, 1) * kin.ud_p[1] - out.B(9, 2) * kin.ud_p[2];
-  out.b(6, 0) = out.B(9, 3);
-  out.b(6, 1) = out.B(9, 4);
-  out.b(6, 2) = out.B(9, 5);
-  out.b(6, 3) = out.B(9, 6);
-  out.b(6, 4) = out.B(9, 7);
-  out.b(6, 5) = out.B(9, 8);
-  out.b(6, 6) = out.B(9, 9);
-  out.b(6, 7) = out.B(9, 10);
-  out.b(6, 8) = out.B(9, 11);
-  out.f[7] = out.F[10] - out.B(10, 0) * kin.ud_p[0] - out.B(10, 1) * kin.ud_p[1] - out.B(10, 2) * kin.ud_p[2];
-  out.b(7, 0) = out.B(10, 3);
-  out.b(7, 1) = out.B(10, 4);
-  out.b(7, 2) = out.B(10, 5);
-  out.b(7, 3) = out.B(10, 6);
-  out.b(7, 4) = out.B(10, 7);
-  out.b(7, 5) = out.B(10, 8);
-  out.b(7, 6) = out.B(10, 9);
-  out.b(7, 7) = out.B(10, 10);
-  out.b(7, 8) = out.B(10, 11);
-  out.f[8] = out.F[11] - out.B(11, 0) * kin.ud_p[0] - out.B(11, 1) * kin.ud_p[1] - out.B(11, 2) * kin.ud_p[2];
-  out.b(8, 0) = out.B(11, 3);
-  out.b(8, 1) = out.B(11, 4);
-  out.b(8, 2) = out.B(11, 5);
-  out.b(8, 3) = out.B(11, 6);
-  out.b(8, 4) = out.B(11, 7);
-  out.b(8, 5) = out.B(11, 8);
-  out.b(8, 6) = out.B(11, 9);
-  out.b(8, 7) = out.B(11, 10);
-  out.b(8, 8) = out.B(11, 11);
+  out.b = out.B.bottomRightCorner<kNy, kNy>();
+  out.f = out.F.tail<kNy>();
+  out.f.segment<9>(0).noalias() -= out.B.block<9, 3>(3, 0) * kin.ud_p.segment<3>(0);
 }
 
 }  // namespace kanegen::generated::space_manipulator

@@ -2,7 +2,7 @@
 // Model: two_segment_beam
 // Model content hash (SHA-256): 0e51961569186d3cbc34ce84d67cff7f4865f0d08ed14765f8bc5fd90b126eef
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 0 (before CSE 0), dynamics 1691
+// Operations (sympy.count_ops after CSE): kinematics 0 (before CSE 0), dynamics 1652
 //
 // Kane's equations by body (invariants method of runtime/src/engine/multibody_eval.cpp): P_k (body
 // frame partials on the columns that can be non-zero), acc_k, w_B, g_B unrolled; M_k(eta), h_k
@@ -10,13 +10,11 @@
 // as body_inertia() computes them); stiffness, membrane and damping from the model's numeric data.
 #include "two_segment_beam/kinematics.hpp"
 
-#include <cmath>
-
 #include "kanegen/engine/membrane.hpp"
 
 namespace kanegen::generated::two_segment_beam {
 
-Dynamics::Dynamics(const GeneratedModel& model) { (void)model; }
+Dynamics::Dynamics(const GeneratedModel&) {}
 
 void GeneratedModel::evaluate(double t, const double* q, const double* y, const EvalOptions& opt, Dynamics& out) const {
   kinematics(t, q, y, out.kin);
@@ -24,16 +22,13 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
   out.B.setZero();
   out.F.setZero();
   out.kinetic = out.strain = out.potential = out.power_damping = out.power_loads = 0.0;
-  (void)opt;
 
   {  // Body 1 (beam): 0 operations for P, acc, w_B.
     const BodyModel& bm = mb_.bodies[0];
     const BodyInvariants& inv = *bm.invariants;
-    (void)inv;
     const Vec3 w_B(0, 0, 0);
     const Eigen::Map<const Eigen::Matrix<double, 12, 1>> eta(q + 0);
     const Eigen::Matrix<double, 12, 1> etad = kin.u.segment<12>(0);
-    (void)etad;
     // M_k(eta) and h_k over the invariants' possibly non-zero entries: 1235 operations.
     const double e_0 = eta[0];
     const double e_1 = eta[1];
@@ -512,8 +507,6 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     const double h_15 = tm0_10*(ed_0*i0_cw_9_1_0 + ed_1*i0_cw_21_1_0) + tm0_11*(ed_4*i0_cw_57_0_0 + ed_5*i0_cw_69_0_0 + ed_6*i0_cw_81_0_0 + ed_7*i0_cw_93_0_0) + tm0_143*wB_2 + tm0_147*(e_0*i0_X2_108_2_0 + e_1*i0_X2_109_2_0 + i0_X1_9_0_2) + tm0_149*tm0_158 - tm0_150*tm0_158 + tm0_152*(e_4*i0_X2_112_2_1 + e_5*i0_X2_113_2_1 + e_6*i0_X2_114_2_1 + e_7*i0_X2_115_2_1) + tm0_19*wB_0 + wB_0*(ed_4*i0_be_112_0_0 + ed_5*i0_be_113_0_0 + ed_6*i0_be_114_0_0 + ed_7*i0_be_115_0_0) + wB_2*(ed_2*i0_be_110_2_0 + ed_3*i0_be_111_2_0);
     const double h_16 = tm0_10*(ed_0*i0_cw_10_1_0 + ed_1*i0_cw_22_1_0) + tm0_11*(ed_4*i0_cw_58_0_0 + ed_5*i0_cw_70_0_0 + ed_6*i0_cw_82_0_0 + ed_7*i0_cw_94_0_0) + tm0_12*wB_0 + tm0_138*wB_2 + tm0_147*(e_0*i0_X2_120_2_0 + e_1*i0_X2_121_2_0 + i0_X1_10_0_2) + tm0_149*tm0_159 - tm0_150*tm0_159 + tm0_152*(e_4*i0_X2_124_2_1 + e_5*i0_X2_125_2_1 + e_6*i0_X2_126_2_1 + e_7*i0_X2_127_2_1) + wB_0*(ed_4*i0_be_124_0_0 + ed_5*i0_be_125_0_0 + ed_6*i0_be_126_0_0 + ed_7*i0_be_127_0_0) + wB_2*(ed_2*i0_be_122_2_0 + ed_3*i0_be_123_2_0);
     const double h_17 = tm0_10*(ed_0*i0_cw_11_1_0 + ed_1*i0_cw_23_1_0) + tm0_11*(ed_4*i0_cw_59_0_0 + ed_5*i0_cw_71_0_0 + ed_6*i0_cw_83_0_0 + ed_7*i0_cw_95_0_0) + tm0_13*wB_0 + tm0_139*wB_2 + tm0_147*(e_0*i0_X2_132_2_0 + e_1*i0_X2_133_2_0 + i0_X1_11_0_2) + tm0_149*tm0_160 - tm0_150*tm0_160 + tm0_152*(e_4*i0_X2_136_2_1 + e_5*i0_X2_137_2_1 + e_6*i0_X2_138_2_1 + e_7*i0_X2_139_2_1) + wB_0*(ed_4*i0_be_136_0_0 + ed_5*i0_be_137_0_0 + ed_6*i0_be_138_0_0 + ed_7*i0_be_139_0_0) + wB_2*(ed_2*i0_be_134_2_0 + ed_3*i0_be_135_2_0);
-    const Vec3 c_B(0.0, 0.0, 0.0);
-    (void)c_B;
     // Kane's sums over the non-zero entries of P (the body's path speeds to (v, omega, eta') in body
     // components), M_k and acc only; B gets its upper triangle here.
     Eigen::Matrix<double, 18, 1> gen;
@@ -611,39 +604,39 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
     const double nu15 = kin.u[9];
     const double nu16 = kin.u[10];
     const double nu17 = kin.u[11];
-    out.kinetic += 0.5 * (nu6 * inv.Me(0, 0) * nu6 + 2.0 * nu6 * inv.Me(0, 1) * nu7 + nu7 * inv.Me(1, 1) * nu7 + nu8 * inv.Me(2, 2) * nu8 + 2.0 * nu8 * inv.Me(2, 3) * nu9 + nu9 * inv.Me(3, 3) * nu9 + nu10 * inv.Me(4, 4) * nu10 + 2.0 * nu10 * inv.Me(4, 5) * nu11 + 2.0 * nu10 * inv.Me(4, 6) * nu12 + 2.0 * nu10 * inv.Me(4, 7) * nu13 + nu11 * inv.Me(5, 5) * nu11 + 2.0 * nu11 * inv.Me(5, 6) * nu12 + 2.0 * nu11 * inv.Me(5, 7) * nu13 + nu12 * inv.Me(6, 6) * nu12 + 2.0 * nu12 * inv.Me(6, 7) * nu13 + nu13 * inv.Me(7, 7) * nu13 + nu14 * inv.Me(8, 8) * nu14 + 2.0 * nu14 * inv.Me(8, 9) * nu15 + 2.0 * nu14 * inv.Me(8, 10) * nu16 + 2.0 * nu14 * inv.Me(8, 11) * nu17 + nu15 * inv.Me(9, 9) * nu15 + 2.0 * nu15 * inv.Me(9, 10) * nu16 + 2.0 * nu15 * inv.Me(9, 11) * nu17 + nu16 * inv.Me(10, 10) * nu16 + 2.0 * nu16 * inv.Me(10, 11) * nu17 + nu17 * inv.Me(11, 11) * nu17);
+    out.kinetic += 0.5 * (inv.Me(0, 0)*(nu6)*(nu6) + 2.0*inv.Me(0, 1)*nu6*nu7 + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(10, 10)*(nu16)*(nu16) + 2.0*inv.Me(10, 11)*nu16*nu17 + inv.Me(11, 11)*(nu17)*(nu17) + inv.Me(2, 2)*(nu8)*(nu8) + 2.0*inv.Me(2, 3)*nu8*nu9 + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + 2.0*inv.Me(4, 5)*nu10*nu11 + 2.0*inv.Me(4, 6)*nu10*nu12 + 2.0*inv.Me(4, 7)*nu10*nu13 + inv.Me(5, 5)*(nu11)*(nu11) + 2.0*inv.Me(5, 6)*nu11*nu12 + 2.0*inv.Me(5, 7)*nu11*nu13 + inv.Me(6, 6)*(nu12)*(nu12) + 2.0*inv.Me(6, 7)*nu12*nu13 + inv.Me(7, 7)*(nu13)*(nu13) + 2.0*inv.Me(8, 10)*nu14*nu16 + 2.0*inv.Me(8, 11)*nu14*nu17 + inv.Me(8, 8)*(nu14)*(nu14) + 2.0*inv.Me(8, 9)*nu14*nu15 + 2.0*inv.Me(9, 10)*nu15*nu16 + 2.0*inv.Me(9, 11)*nu15*nu17 + inv.Me(9, 9)*(nu15)*(nu15));
 
     // Stiffness, geometric stiffening (gradient of the membrane energy), damping: numeric model data.
     const BeamModalData& md = *bm.modal;
     Eigen::Matrix<double, 12, 1> g;
-    g[0] = md.K(0, 0) * eta[0] + md.K(0, 1) * eta[1];
-    g[1] = md.K(1, 0) * eta[0] + md.K(1, 1) * eta[1];
-    g[2] = md.K(2, 2) * eta[2] + md.K(2, 3) * eta[3];
-    g[3] = md.K(3, 2) * eta[2] + md.K(3, 3) * eta[3];
-    g[4] = md.K(4, 4) * eta[4] + md.K(4, 5) * eta[5] + md.K(4, 6) * eta[6] + md.K(4, 7) * eta[7];
-    g[5] = md.K(5, 4) * eta[4] + md.K(5, 5) * eta[5] + md.K(5, 6) * eta[6] + md.K(5, 7) * eta[7];
-    g[6] = md.K(6, 4) * eta[4] + md.K(6, 5) * eta[5] + md.K(6, 6) * eta[6] + md.K(6, 7) * eta[7];
-    g[7] = md.K(7, 4) * eta[4] + md.K(7, 5) * eta[5] + md.K(7, 6) * eta[6] + md.K(7, 7) * eta[7];
-    g[8] = md.K(8, 8) * eta[8] + md.K(8, 9) * eta[9] + md.K(8, 10) * eta[10] + md.K(8, 11) * eta[11];
-    g[9] = md.K(9, 8) * eta[8] + md.K(9, 9) * eta[9] + md.K(9, 10) * eta[10] + md.K(9, 11) * eta[11];
-    g[10] = md.K(10, 8) * eta[8] + md.K(10, 9) * eta[9] + md.K(10, 10) * eta[10] + md.K(10, 11) * eta[11];
-    g[11] = md.K(11, 8) * eta[8] + md.K(11, 9) * eta[9] + md.K(11, 10) * eta[10] + md.K(11, 11) * eta[11];
+    g[0] = eta[0]*md.K(0, 0) + eta[1]*md.K(0, 1);
+    g[1] = eta[0]*md.K(1, 0) + eta[1]*md.K(1, 1);
+    g[2] = eta[2]*md.K(2, 2) + eta[3]*md.K(2, 3);
+    g[3] = eta[2]*md.K(3, 2) + eta[3]*md.K(3, 3);
+    g[4] = eta[4]*md.K(4, 4) + eta[5]*md.K(4, 5) + eta[6]*md.K(4, 6) + eta[7]*md.K(4, 7);
+    g[5] = eta[4]*md.K(5, 4) + eta[5]*md.K(5, 5) + eta[6]*md.K(5, 6) + eta[7]*md.K(5, 7);
+    g[6] = eta[4]*md.K(6, 4) + eta[5]*md.K(6, 5) + eta[6]*md.K(6, 6) + eta[7]*md.K(6, 7);
+    g[7] = eta[4]*md.K(7, 4) + eta[5]*md.K(7, 5) + eta[6]*md.K(7, 6) + eta[7]*md.K(7, 7);
+    g[8] = eta[10]*md.K(8, 10) + eta[11]*md.K(8, 11) + eta[8]*md.K(8, 8) + eta[9]*md.K(8, 9);
+    g[9] = eta[10]*md.K(9, 10) + eta[11]*md.K(9, 11) + eta[8]*md.K(9, 8) + eta[9]*md.K(9, 9);
+    g[10] = eta[10]*md.K(10, 10) + eta[11]*md.K(10, 11) + eta[8]*md.K(10, 8) + eta[9]*md.K(10, 9);
+    g[11] = eta[10]*md.K(11, 10) + eta[11]*md.K(11, 11) + eta[8]*md.K(11, 8) + eta[9]*md.K(11, 9);
     out.strain += 0.5 * eta.dot(g);
     if (opt.geometric_stiffening && mb_.geometric_stiffening) {
       if (opt.membrane == MembraneEnergy::Condensed) {
         {  // axial mode 0: q = eta^T G_a eta, N = k eta_a + q / 2
           const Eigen::MatrixXd& Ga = md.G_axial[0];
-          const double ge4 = Ga(4, 4) * eta[4] + Ga(4, 5) * eta[5] + Ga(4, 6) * eta[6] + Ga(4, 7) * eta[7];
-          const double ge5 = Ga(5, 4) * eta[4] + Ga(5, 5) * eta[5] + Ga(5, 6) * eta[6] + Ga(5, 7) * eta[7];
-          const double ge6 = Ga(6, 4) * eta[4] + Ga(6, 5) * eta[5] + Ga(6, 6) * eta[6] + Ga(6, 7) * eta[7];
-          const double ge7 = Ga(7, 4) * eta[4] + Ga(7, 5) * eta[5] + Ga(7, 6) * eta[6] + Ga(7, 7) * eta[7];
-          const double ge8 = Ga(8, 8) * eta[8] + Ga(8, 9) * eta[9] + Ga(8, 10) * eta[10] + Ga(8, 11) * eta[11];
-          const double ge9 = Ga(9, 8) * eta[8] + Ga(9, 9) * eta[9] + Ga(9, 10) * eta[10] + Ga(9, 11) * eta[11];
-          const double ge10 = Ga(10, 8) * eta[8] + Ga(10, 9) * eta[9] + Ga(10, 10) * eta[10] + Ga(10, 11) * eta[11];
-          const double ge11 = Ga(11, 8) * eta[8] + Ga(11, 9) * eta[9] + Ga(11, 10) * eta[10] + Ga(11, 11) * eta[11];
-          const double qa = eta[4] * ge4 + eta[5] * ge5 + eta[6] * ge6 + eta[7] * ge7 + eta[8] * ge8 + eta[9] * ge9 + eta[10] * ge10 + eta[11] * ge11;
-          const double ka = md.K(0, 0);
-          const double Nk = (ka * eta[0] + 0.5 * qa) / ka;
+          const double ge4 = Ga(4, 4)*eta[4] + Ga(4, 5)*eta[5] + Ga(4, 6)*eta[6] + Ga(4, 7)*eta[7];
+          const double ge5 = Ga(5, 4)*eta[4] + Ga(5, 5)*eta[5] + Ga(5, 6)*eta[6] + Ga(5, 7)*eta[7];
+          const double ge6 = Ga(6, 4)*eta[4] + Ga(6, 5)*eta[5] + Ga(6, 6)*eta[6] + Ga(6, 7)*eta[7];
+          const double ge7 = Ga(7, 4)*eta[4] + Ga(7, 5)*eta[5] + Ga(7, 6)*eta[6] + Ga(7, 7)*eta[7];
+          const double ge8 = Ga(8, 10)*eta[10] + Ga(8, 11)*eta[11] + Ga(8, 8)*eta[8] + Ga(8, 9)*eta[9];
+          const double ge9 = Ga(9, 10)*eta[10] + Ga(9, 11)*eta[11] + Ga(9, 8)*eta[8] + Ga(9, 9)*eta[9];
+          const double ge10 = Ga(10, 10)*eta[10] + Ga(10, 11)*eta[11] + Ga(10, 8)*eta[8] + Ga(10, 9)*eta[9];
+          const double ge11 = Ga(11, 10)*eta[10] + Ga(11, 11)*eta[11] + Ga(11, 8)*eta[8] + Ga(11, 9)*eta[9];
+          const double qa = eta[10]*ge10 + eta[11]*ge11 + eta[4]*ge4 + eta[5]*ge5 + eta[6]*ge6 + eta[7]*ge7 + eta[8]*ge8 + eta[9]*ge9;
+          const double ka_inv = 1.0 / md.K(0, 0);
+          const double Nk = eta[0] + 0.5*ka_inv*qa;  // N / k
           g[0] += 0.5 * qa;
           g[4] += Nk * ge4;
           g[5] += Nk * ge5;
@@ -653,21 +646,21 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
           g[9] += Nk * ge9;
           g[10] += Nk * ge10;
           g[11] += Nk * ge11;
-          out.strain += 0.5 * eta[0] * qa + qa * qa / (8.0 * ka);
+          out.strain += 0.5*eta[0]*qa + 0.125*ka_inv*(qa)*(qa);
         }
         {  // axial mode 1: q = eta^T G_a eta, N = k eta_a + q / 2
           const Eigen::MatrixXd& Ga = md.G_axial[1];
-          const double ge4 = Ga(4, 4) * eta[4] + Ga(4, 5) * eta[5] + Ga(4, 6) * eta[6] + Ga(4, 7) * eta[7];
-          const double ge5 = Ga(5, 4) * eta[4] + Ga(5, 5) * eta[5] + Ga(5, 6) * eta[6] + Ga(5, 7) * eta[7];
-          const double ge6 = Ga(6, 4) * eta[4] + Ga(6, 5) * eta[5] + Ga(6, 6) * eta[6] + Ga(6, 7) * eta[7];
-          const double ge7 = Ga(7, 4) * eta[4] + Ga(7, 5) * eta[5] + Ga(7, 6) * eta[6] + Ga(7, 7) * eta[7];
-          const double ge8 = Ga(8, 8) * eta[8] + Ga(8, 9) * eta[9] + Ga(8, 10) * eta[10] + Ga(8, 11) * eta[11];
-          const double ge9 = Ga(9, 8) * eta[8] + Ga(9, 9) * eta[9] + Ga(9, 10) * eta[10] + Ga(9, 11) * eta[11];
-          const double ge10 = Ga(10, 8) * eta[8] + Ga(10, 9) * eta[9] + Ga(10, 10) * eta[10] + Ga(10, 11) * eta[11];
-          const double ge11 = Ga(11, 8) * eta[8] + Ga(11, 9) * eta[9] + Ga(11, 10) * eta[10] + Ga(11, 11) * eta[11];
-          const double qa = eta[4] * ge4 + eta[5] * ge5 + eta[6] * ge6 + eta[7] * ge7 + eta[8] * ge8 + eta[9] * ge9 + eta[10] * ge10 + eta[11] * ge11;
-          const double ka = md.K(1, 1);
-          const double Nk = (ka * eta[1] + 0.5 * qa) / ka;
+          const double ge4 = Ga(4, 4)*eta[4] + Ga(4, 5)*eta[5] + Ga(4, 6)*eta[6] + Ga(4, 7)*eta[7];
+          const double ge5 = Ga(5, 4)*eta[4] + Ga(5, 5)*eta[5] + Ga(5, 6)*eta[6] + Ga(5, 7)*eta[7];
+          const double ge6 = Ga(6, 4)*eta[4] + Ga(6, 5)*eta[5] + Ga(6, 6)*eta[6] + Ga(6, 7)*eta[7];
+          const double ge7 = Ga(7, 4)*eta[4] + Ga(7, 5)*eta[5] + Ga(7, 6)*eta[6] + Ga(7, 7)*eta[7];
+          const double ge8 = Ga(8, 10)*eta[10] + Ga(8, 11)*eta[11] + Ga(8, 8)*eta[8] + Ga(8, 9)*eta[9];
+          const double ge9 = Ga(9, 10)*eta[10] + Ga(9, 11)*eta[11] + Ga(9, 8)*eta[8] + Ga(9, 9)*eta[9];
+          const double ge10 = Ga(10, 10)*eta[10] + Ga(10, 11)*eta[11] + Ga(10, 8)*eta[8] + Ga(10, 9)*eta[9];
+          const double ge11 = Ga(11, 10)*eta[10] + Ga(11, 11)*eta[11] + Ga(11, 8)*eta[8] + Ga(11, 9)*eta[9];
+          const double qa = eta[10]*ge10 + eta[11]*ge11 + eta[4]*ge4 + eta[5]*ge5 + eta[6]*ge6 + eta[7]*ge7 + eta[8]*ge8 + eta[9]*ge9;
+          const double ka_inv = 1.0 / md.K(1, 1);
+          const double Nk = eta[1] + 0.5*ka_inv*qa;  // N / k
           g[1] += 0.5 * qa;
           g[4] += Nk * ge4;
           g[5] += Nk * ge5;
@@ -677,7 +670,7 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
           g[9] += Nk * ge9;
           g[10] += Nk * ge10;
           g[11] += Nk * ge11;
-          out.strain += 0.5 * eta[1] * qa + qa * qa / (8.0 * ka);
+          out.strain += 0.5*eta[1]*qa + 0.125*ka_inv*(qa)*(qa);
         }
       } else {
         Eigen::Matrix<double, 12, 1> scratch;
@@ -713,162 +706,8 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
   out.B.triangularView<Eigen::StrictlyLower>() = out.B.transpose();
 
   // Reduced system: b y' = f with the prescribed accelerations on the right-hand side.
-  out.f[0] = out.F[0];
-  out.b(0, 0) = out.B(0, 0);
-  out.b(0, 1) = out.B(0, 1);
-  out.b(0, 2) = out.B(0, 2);
-  out.b(0, 3) = out.B(0, 3);
-  out.b(0, 4) = out.B(0, 4);
-  out.b(0, 5) = out.B(0, 5);
-  out.b(0, 6) = out.B(0, 6);
-  out.b(0, 7) = out.B(0, 7);
-  out.b(0, 8) = out.B(0, 8);
-  out.b(0, 9) = out.B(0, 9);
-  out.b(0, 10) = out.B(0, 10);
-  out.b(0, 11) = out.B(0, 11);
-  out.f[1] = out.F[1];
-  out.b(1, 0) = out.B(1, 0);
-  out.b(1, 1) = out.B(1, 1);
-  out.b(1, 2) = out.B(1, 2);
-  out.b(1, 3) = out.B(1, 3);
-  out.b(1, 4) = out.B(1, 4);
-  out.b(1, 5) = out.B(1, 5);
-  out.b(1, 6) = out.B(1, 6);
-  out.b(1, 7) = out.B(1, 7);
-  out.b(1, 8) = out.B(1, 8);
-  out.b(1, 9) = out.B(1, 9);
-  out.b(1, 10) = out.B(1, 10);
-  out.b(1, 11) = out.B(1, 11);
-  out.f[2] = out.F[2];
-  out.b(2, 0) = out.B(2, 0);
-  out.b(2, 1) = out.B(2, 1);
-  out.b(2, 2) = out.B(2, 2);
-  out.b(2, 3) = out.B(2, 3);
-  out.b(2, 4) = out.B(2, 4);
-  out.b(2, 5) = out.B(2, 5);
-  out.b(2, 6) = out.B(2, 6);
-  out.b(2, 7) = out.B(2, 7);
-  out.b(2, 8) = out.B(2, 8);
-  out.b(2, 9) = out.B(2, 9);
-  out.b(2, 10) = out.B(2, 10);
-  out.b(2, 11) = out.B(2, 11);
-  out.f[3] = out.F[3];
-  out.b(3, 0) = out.B(3, 0);
-  out.b(3, 1) = out.B(3, 1);
-  out.b(3, 2) = out.B(3, 2);
-  out.b(3, 3) = out.B(3, 3);
-  out.b(3, 4) = out.B(3, 4);
-  out.b(3, 5) = out.B(3, 5);
-  out.b(3, 6) = out.B(3, 6);
-  out.b(3, 7) = out.B(3, 7);
-  out.b(3, 8) = out.B(3, 8);
-  out.b(3, 9) = out.B(3, 9);
-  out.b(3, 10) = out.B(3, 10);
-  out.b(3, 11) = out.B(3, 11);
-  out.f[4] = out.F[4];
-  out.b(4, 0) = out.B(4, 0);
-  out.b(4, 1) = out.B(4, 1);
-  out.b(4, 2) = out.B(4, 2);
-  out.b(4, 3) = out.B(4, 3);
-  out.b(4, 4) = out.B(4, 4);
-  out.b(4, 5) = out.B(4, 5);
-  out.b(4, 6) = out.B(4, 6);
-  out.b(4, 7) = out.B(4, 7);
-  out.b(4, 8) = out.B(4, 8);
-  out.b(4, 9) = out.B(4, 9);
-  out.b(4, 10) = out.B(4, 10);
-  out.b(4, 11) = out.B(4, 11);
-  out.f[5] = out.F[5];
-  out.b(5, 0) = out.B(5, 0);
-  out.b(5, 1) = out.B(5, 1);
-  out.b(5, 2) = out.B(5, 2);
-  out.b(5, 3) = out.B(5, 3);
-  out.b(5, 4) = out.B(5, 4);
-  out.b(5, 5) = out.B(5, 5);
-  out.b(5, 6) = out.B(5, 6);
-  out.b(5, 7) = out.B(5, 7);
-  out.b(5, 8) = out.B(5, 8);
-  out.b(5, 9) = out.B(5, 9);
-  out.b(5, 10) = out.B(5, 10);
-  out.b(5, 11) = out.B(5, 11);
-  out.f[6] = out.F[6];
-  out.b(6, 0) = out.B(6, 0);
-  out.b(6, 1) = out.B(6, 1);
-  out.b(6, 2) = out.B(6, 2);
-  out.b(6, 3) = out.B(6, 3);
-  out.b(6, 4) = out.B(6, 4);
-  out.b(6, 5) = out.B(6, 5);
-  out.b(6, 6) = out.B(6, 6);
-  out.b(6, 7) = out.B(6, 7);
-  out.b(6, 8) = out.B(6, 8);
-  out.b(6, 9) = out.B(6, 9);
-  out.b(6, 10) = out.B(6, 10);
-  out.b(6, 11) = out.B(6, 11);
-  out.f[7] = out.F[7];
-  out.b(7, 0) = out.B(7, 0);
-  out.b(7, 1) = out.B(7, 1);
-  out.b(7, 2) = out.B(7, 2);
-  out.b(7, 3) = out.B(7, 3);
-  out.b(7, 4) = out.B(7, 4);
-  out.b(7, 5) = out.B(7, 5);
-  out.b(7, 6) = out.B(7, 6);
-  out.b(7, 7) = out.B(7, 7);
-  out.b(7, 8) = out.B(7, 8);
-  out.b(7, 9) = out.B(7, 9);
-  out.b(7, 10) = out.B(7, 10);
-  out.b(7, 11) = out.B(7, 11);
-  out.f[8] = out.F[8];
-  out.b(8, 0) = out.B(8, 0);
-  out.b(8, 1) = out.B(8, 1);
-  out.b(8, 2) = out.B(8, 2);
-  out.b(8, 3) = out.B(8, 3);
-  out.b(8, 4) = out.B(8, 4);
-  out.b(8, 5) = out.B(8, 5);
-  out.b(8, 6) = out.B(8, 6);
-  out.b(8, 7) = out.B(8, 7);
-  out.b(8, 8) = out.B(8, 8);
-  out.b(8, 9) = out.B(8, 9);
-  out.b(8, 10) = out.B(8, 10);
-  out.b(8, 11) = out.B(8, 11);
-  out.f[9] = out.F[9];
-  out.b(9, 0) = out.B(9, 0);
-  out.b(9, 1) = out.B(9, 1);
-  out.b(9, 2) = out.B(9, 2);
-  out.b(9, 3) = out.B(9, 3);
-  out.b(9, 4) = out.B(9, 4);
-  out.b(9, 5) = out.B(9, 5);
-  out.b(9, 6) = out.B(9, 6);
-  out.b(9, 7) = out.B(9, 7);
-  out.b(9, 8) = out.B(9, 8);
-  out.b(9, 9) = out.B(9, 9);
-  out.b(9, 10) = out.B(9, 10);
-  out.b(9, 11) = out.B(9, 11);
-  out.f[10] = out.F[10];
-  out.b(10, 0) = out.B(10, 0);
-  out.b(10, 1) = out.B(10, 1);
-  out.b(10, 2) = out.B(10, 2);
-  out.b(10, 3) = out.B(10, 3);
-  out.b(10, 4) = out.B(10, 4);
-  out.b(10, 5) = out.B(10, 5);
-  out.b(10, 6) = out.B(10, 6);
-  out.b(10, 7) = out.B(10, 7);
-  out.b(10, 8) = out.B(10, 8);
-  out.b(10, 9) = out.B(10, 9);
-  out.b(10, 10) = out.B(10, 10);
-  out.b(10, 11) = out.B(10, 11);
-  out.f[11] = out.F[11];
-  out.b(11, 0) = out.B(11, 0);
-  out.b(11, 1) = out.B(11, 1);
-  out.b(11, 2) = out.B(11, 2);
-  out.b(11, 3) = out.B(11, 3);
-  out.b(11, 4) = out.B(11, 4);
-  out.b(11, 5) = out.B(11, 5);
-  out.b(11, 6) = out.B(11, 6);
-  out.b(11, 7) = out.B(11, 7);
-  out.b(11, 8) = out.B(11, 8);
-  out.b(11, 9) = out.B(11, 9);
-  out.b(11, 10) = out.B(11, 10);
-  out.b(11, 11) = out.B(11, 11);
+  out.b = out.B.bottomRightCorner<kNy, kNy>();
+  out.f = out.F.tail<kNy>();
 }
 
 }  // namespace kanegen::generated::two_segment_beam

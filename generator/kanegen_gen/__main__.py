@@ -37,16 +37,22 @@ def main(argv=None):
         sys.stdout.write("\n")
         return 0
     from .generate import generate, report
+    from .model import from_json
     try:
         if args.json:
             with open(args.model) as f:
                 model = json.load(f)
         else:
             model = export_model(args.model, args.export_tool, args.scenario)
+        model = from_json(model)
     except (RuntimeError, FileNotFoundError) as err:
         sys.stderr.write("kanegen_gen: %s\n" % err)
         return 1
-    ops = generate(model, args.out)
+    try:
+        ops = generate(model, args.out)
+    except ValueError as err:  # a model or runtime layout the generator was not written for
+        sys.stderr.write("kanegen_gen: %s\n" % err)
+        return 1
     for k in sorted(ops):
         sys.stdout.write("%s: %d operations\n" % (k, ops[k]))
     if args.report:

@@ -1,6 +1,12 @@
-"""C++ emission: one CSE pass per body over its outputs, pow expansion, op counts, Jinja2."""
+"""C++ emission: one CSE pass per body over its outputs, pow expansion, op counts, Jinja2.
+
+Python hands the templates structured data (names, indices, sympy expressions, Refs); the only
+C++ text made here is the printing of an expression or a reference, by the `cxx` filter.
+"""
 
 import os
+from dataclasses import dataclass
+from typing import Tuple
 
 import jinja2
 import sympy as sp
@@ -46,8 +52,58 @@ class Printer(CXX17CodePrinter):
 _printer = Printer()
 
 
+@dataclass(frozen=True)
+class Ref:
+    """A place the generated code reads or writes, as a path: strings are member names taken as they
+    are, a list [k] an index k, a tuple (i, j) a call such as an Eigen coefficient. For example
+    Ref(("kin.R_WB", [0], (1, 2))) is kin.R_WB[0](1, 2)."""
+    path: Tuple
+
+    def __str__(self):
+        out = []
+        for part in self.path:
+            if isinstance(part, str):
+                out.append(part)
+            elif isinstance(part, list):
+                out.append("".join("[%d]" % i for i in part))
+            else:
+                out.append("(%s)" % ", ".join("%d" % i for i in part))
+        return "".join(out)
+
+
+def ref(*path):
+    return Ref(tuple(path))
+
+
+def ref_symbol(*path):
+    """A sympy symbol that prints as the reference (model data an expression reads in place)."""
+    return sp.Symbol(str(ref(*path)), real=True)
+
+
 def cxx(expr):
-    return _printer.doprint(expr)
+    """C++ of an expression, a reference or a number."""
+    if isinstance(expr, Ref):
+        return str(expr)
+    return _printer.doprint(sp.sympify(expr))
+
+
+def ops(expr):
+    return int(sp.count_ops(expr))
+
+
+def needs_cmath(exprs):
+    """True if printing any of `exprs` calls a <cmath> function (what Printer does not multiply out)."""
+    for e in exprs:
+        if not isinstance(e, sp.Basic):
+            continue
+        if e.atoms(sp.Function) or any(not (p.exp.is_Integer and -4 <= int(p.exp) <= 4) for p in e.atoms(sp.Pow)):
+            return True
+    return False
+
+
+def string_lines(text, width=96):
+    """A long string literal's pieces (adjacent C++ literals concatenate), each at most `width`."""
+    return [text[i:i + width] for i in range(0, len(text), width)] or [""]
 
 
 def cse_block(defs, tag):
@@ -59,8 +115,8 @@ def cse_block(defs, tag):
     gen = sp.numbered_symbols("t%s_" % tag, real=True)
     reps, reduced = sp.cse(exprs, symbols=gen, order="canonical")
     after = sum(sp.count_ops(e) for _, e in reps) + sum(sp.count_ops(e) for e in reduced)
-    temps = [(str(s), cxx(e)) for s, e in reps]
-    outs = [(n, cxx(e)) for n, e in zip(names, reduced)]
+    temps = [(str(s), e) for s, e in reps]
+    outs = list(zip(names, reduced))
     used = set()
     for e in [e for _, e in reps] + list(reduced):
         used |= {str(s) for s in e.free_symbols}
@@ -70,4 +126,6 @@ def cse_block(defs, tag):
 def render(template, **ctx):
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES), keep_trailing_newline=True,
                              trim_blocks=True, lstrip_blocks=True, undefined=jinja2.StrictUndefined)
+    env.filters["cxx"] = cxx
+    env.filters["string_lines"] = string_lines
     return env.get_template(template).render(generator_version=VERSION, sympy_version=sp.__version__, **ctx)

@@ -3,7 +3,8 @@ over the entries of its inertia invariants that can be non-zero.
 
 The invariants are numeric model data (runtime/include/kanegen/engine/body_inertia.hpp): the
 generated code reads them from the BodyInvariants at run time. What the generator knows is their
-zero pattern (kanegen-export prints `invariant_pattern`, made by the runtime's invariant_pattern()),
+zero pattern (kanegen-export prints `invariant_pattern`, made by the runtime's invariant_pattern(),
+and its layout block by block, `invariant_layout`, which check_layout() compares with what is read here),
 which follows from the mode families: an axial mode moves the points along n1 only, a bending_12
 mode along n2, and so on, so most products of modes vanish. The generated constructor checks with
 invariant_pattern_within() that the model's invariants are zero where the code leaves them out.
@@ -11,43 +12,64 @@ invariant_pattern_within() that the model's invariants are zero where the code l
 
 import sympy as sp
 
+from . import emit
 
-def _layout(M):
-    """(name, C++ accessor format, shape) of every invariant, in invariant_pattern()'s order."""
-    out = [("c0", "inv.c0[{i}]", (3, 1)), ("C1", "inv.C1({i}, {j})", (3, M)), ("X0", "inv.X0({i}, {j})", (3, 3))]
-    out += [("X1_%d" % r, "inv.X1[%d]({i}, {j})" % r, (3, 3)) for r in range(M)]
-    out += [("X2_%d" % k, "inv.X2[%d]({i}, {j})" % k, (3, 3)) for k in range(M * M)]
-    out += [("Js", "inv.J_slab({i}, {j})", (3, 3)), ("Jpsi", "inv.Jpsi({i}, {j})", (3, M)),
-            ("G0", "inv.Gamma0({i}, {j})", (3, M))]
-    out += [("G1_%d" % r, "inv.Gamma1[%d]({i}, {j})" % r, (3, M)) for r in range(M)]
-    out += [("Me", "inv.Me({i}, {j})", (M, M))]
-    out += [("cw_%d" % k, "inv.w[%d][{i}]" % k, (3, 1)) for k in range(M * M)]
-    out += [("A_%d" % r, "inv.A[%d]({i}, {j})" % r, (3, 3)) for r in range(M)]
-    out += [("be_%d" % k, "inv.beta[%d][{i}]" % k, (3, 1)) for k in range(M * M)]
+
+class LayoutError(ValueError):
+    """The runtime's invariant layout is not the one body_inertia_terms() was written for."""
+
+
+def expected_layout(M):
+    """(runtime name, tag of the generated symbols, rows, cols, read by index) of every block that
+    body_inertia_terms() reads, in the order it expects the runtime's layout to have; `by_index`
+    blocks are Vec3 (inv.c0[i]), the others matrices (inv.X0(i, j))."""
+    out = [("c0", "c0", 3, 1, True), ("C1", "C1", 3, M, False), ("X0", "X0", 3, 3, False)]
+    out += [("X1[%d]" % r, "X1_%d" % r, 3, 3, False) for r in range(M)]
+    out += [("X2[%d]" % k, "X2_%d" % k, 3, 3, False) for k in range(M * M)]
+    out += [("J_slab", "Js", 3, 3, False), ("Jpsi", "Jpsi", 3, M, False), ("Gamma0", "G0", 3, M, False)]
+    out += [("Gamma1[%d]" % r, "G1_%d" % r, 3, M, False) for r in range(M)]
+    out += [("Me", "Me", M, M, False)]
+    out += [("w[%d]" % k, "cw_%d" % k, 3, 1, True) for k in range(M * M)]
+    out += [("A[%d]" % r, "A_%d" % r, 3, 3, False) for r in range(M)]
+    out += [("beta[%d]" % k, "be_%d" % k, 3, 1, True) for k in range(M * M)]
     return out
+
+
+def check_layout(layout, M, pattern_length):
+    """Fails unless the runtime's layout (kanegen-export's `invariant_layout`) has, block by block,
+    the name, shape and offset that expected_layout(M) reads, and covers the whole pattern."""
+    expected = expected_layout(M)
+    if len(layout) != len(expected):
+        raise LayoutError("invariant layout has %d blocks, the generator reads %d for %d modes"
+                          % (len(layout), len(expected), M))
+    offset = 0
+    for i, (blk, (name, _, rows, cols, _)) in enumerate(zip(layout, expected)):
+        if (blk.name, blk.rows, blk.cols, blk.offset) != (name, rows, cols, offset):
+            raise LayoutError("invariant block %d is %s (%d x %d at %d), the generator reads %s (%d x %d at %d)"
+                              % (i, blk.name, blk.rows, blk.cols, blk.offset, name, rows, cols, offset))
+        offset += rows * cols
+    if offset != pattern_length:
+        raise LayoutError("invariant pattern of %d entries, the layout covers %d" % (pattern_length, offset))
 
 
 class Invariants:
     """The invariants of one body as sympy matrices: a symbol where the pattern allows a non-zero
-    entry, 0 elsewhere. `accessors` maps each symbol's name to the C++ that reads it."""
+    entry, 0 elsewhere. `accessors` maps each symbol's name to the Ref that reads it."""
 
-    def __init__(self, M, pattern, tag):
+    def __init__(self, M, pattern, layout, tag):
+        check_layout(layout, M, len(pattern))
         self.M = M
         self.accessors = {}
         self.m = {}
-        pos = 0
-        for name, fmt, (rows, cols) in _layout(M):
+        for blk, (_, short, rows, cols, by_index) in zip(layout, expected_layout(M)):
             mat = sp.zeros(rows, cols)
             for j in range(cols):
                 for i in range(rows):
-                    if pattern[pos] == "1":
-                        sym = "%s_%s_%d_%d" % (tag, name, i, j)
+                    if pattern[blk.offset + i + rows * j] == "1":
+                        sym = "%s_%s_%d_%d" % (tag, short, i, j)
                         mat[i, j] = sp.Symbol(sym, real=True)
-                        self.accessors[sym] = fmt.format(i=i, j=j)
-                    pos += 1
-            self.m[name] = mat
-        if pos != len(pattern):
-            raise ValueError("invariant pattern of %d entries, expected %d for %d modes" % (len(pattern), pos, M))
+                        self.accessors[sym] = emit.ref("inv.", blk.name, [i] if by_index else (i, j))
+            self.m[short] = mat
 
     def __getitem__(self, name):
         return self.m[name]

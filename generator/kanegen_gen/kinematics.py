@@ -10,8 +10,13 @@ order, body by body).
 """
 
 import math
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional
 
 import sympy as sp
+
+from . import emit
+
 
 def vec(a, b, c):
     return sp.Matrix([a, b, c])
@@ -57,37 +62,74 @@ def num(x):
 
 
 class Symbols:
-    """Run-time inputs of the generated code: name -> C++ expression that initialises it."""
+    """Run-time inputs of the generated code (name -> the Ref that initialises it) and the places
+    where later code reads a body's results (name -> Ref)."""
 
     def __init__(self):
         self.inputs = {}
+        self.accessors = {}
 
-    def get(self, name, cxx):
-        self.inputs[name] = cxx
+    def get(self, name, source):
+        self.inputs[name] = source
         return sp.Symbol(name, real=True)
 
+    def q(self, i):
+        return self.get("q_%d" % i, emit.ref("q", [i]))
 
+    def u(self, j):
+        return self.get("u_%d" % j, emit.ref("out.u", [j]))
+
+
+@dataclass
 class BodyKinematics:
-    """The outputs of one body (sympy expressions) and the quantities children read from it."""
+    """The outputs of one body (entries are symbols of locals or numbers) and what children read."""
+    k: int
+    R_WB: sp.Matrix
+    p_WBo: sp.Matrix
+    w_WB: sp.Matrix
+    v_WBo: sp.Matrix
+    a_bias: sp.Matrix
+    alpha_bias: sp.Matrix
+    W: Dict[int, sp.Matrix] = field(default_factory=dict)  # speed -> column (world components)
+    V: Dict[int, sp.Matrix] = field(default_factory=dict)
 
-    def __init__(self, k):
-        self.k = k
-        self.R_WB = None
-        self.p_WBo = self.w_WB = self.v_WBo = self.a_bias = self.alpha_bias = None
-        self.W = {}
-        self.V = {}
+
+@dataclass
+class JointFrame:
+    """The joint frame n^{k*} at the connection point: orientation, motion and partial velocities
+    (world components), before the joint's own translation and rotation."""
+    R_WJ: sp.Matrix
+    p_WJ: sp.Matrix
+    w_WJ: sp.Matrix
+    v_WJ: sp.Matrix
+    alpha_WJ: sp.Matrix
+    a_WJ: sp.Matrix
+    W: Dict[int, sp.Matrix]
+    V: Dict[int, sp.Matrix]
+
+
+@dataclass
+class ConnectionPoint:
+    """Where and how the connection point sits on the parent, in parent components: offset d_P and
+    its rate, rotation C of the deformation, E th_d its angular velocity and Ed_thd the bias."""
+    d_P: sp.Matrix
+    dd_P: sp.Matrix
+    C: sp.Matrix
+    E: sp.Matrix
+    th_d: sp.Matrix
+    Ed_thd: sp.Matrix
+    phi: Optional[sp.Matrix] = None
+    psi: Optional[sp.Matrix] = None
 
 
 def _known(body_index, kind, j, d, syms):
     """(value, rate) of a joint DOF that is not free: literals when locked, profile samples else."""
-    if d["mode"] == "locked":
-        return num(d["locked_value"]), sp.Integer(0)
+    if d.mode == "locked":
+        return num(d.locked_value), sp.Integer(0)
     pre = "%s%d_%d" % (kind, body_index, j)
-    acc = "angles" if kind == "ang" else "translations"
     src = "ps_%s" % pre
-    th = syms.get("pq_" + pre, "%s.q" % src)
-    thd = syms.get("u_%d" % d["speed"], "%s.qd" % src)
-    syms.profile_samples[src] = (body_index, acc, j)
+    th = syms.get("pq_" + pre, emit.ref(src, ".q"))
+    thd = syms.get("u_%d" % d.speed, emit.ref(src, ".qd"))
     return th, thd
 
 
@@ -103,164 +145,158 @@ def _symbolise(expr, name, defs, access=None, accessors=None):
     return s
 
 
+def _connection_point(b, k, pb, syms):
+    """The connection point of body k on its parent pb: fixed, or moving with a flexible parent's
+    deformation through the shapes phi*, psi* (run-time data where the mask allows a non-zero)."""
+    d_P = sp.Matrix([num(x) for x in b.joint_position])
+    if not b.joint_on_beam:
+        return ConnectionPoint(d_P=d_P, dd_P=zero3(), C=sp.eye(3), E=sp.eye(3), th_d=zero3(), Ed_thd=zero3())
+    M = pb.n_modes
+    phi, psi = sp.zeros(3, M), sp.zeros(3, M)
+    for i in range(3):
+        for r in range(M):
+            if b.phi_mask[i][r]:
+                phi[i, r] = syms.get("jphi%d_%d_%d" % (k, i, r), emit.ref("mb_.bodies", [k - 1], ".joint_shape.phi", (i, r)))
+            if b.psi_mask[i][r]:
+                psi[i, r] = syms.get("jpsi%d_%d_%d" % (k, i, r), emit.ref("mb_.bodies", [k - 1], ".joint_shape.psi", (i, r)))
+    eta = sp.Matrix([syms.q(pb.modal_coord + r) for r in range(M)])
+    etad = sp.Matrix([syms.u(pb.modal_speed + r) for r in range(M)])
+    th, th_d = psi * eta, psi * etad
+    Rx = axis_rotation(0, sp.cos(th[0]), sp.sin(th[0]))
+    Ry = axis_rotation(1, sp.cos(th[1]), sp.sin(th[1]))
+    e1, a2, a3 = vec(1, 0, 0), Rx * vec(0, 1, 0), Rx * Ry * vec(0, 0, 1)
+    w1 = e1 * th_d[0]
+    w12 = w1 + a2 * th_d[1]
+    return ConnectionPoint(d_P=vec(num(b.joint_arc_length), 0, 0) + phi * eta, dd_P=phi * etad,
+                           C=Rx * Ry * axis_rotation(2, sp.cos(th[2]), sp.sin(th[2])),
+                           E=sp.Matrix.hstack(e1, a2, a3), th_d=th_d,
+                           Ed_thd=cross(w1, a2) * th_d[1] + cross(w12, a3) * th_d[2], phi=phi, psi=psi)
+
+
+def _joint_frame(topo, b, k, parents, syms):
+    """Stage 1: the joint frame n^{k*}, from ground or from the parent's results through the
+    connection point (paper eqs. 14, 28, 29 for a point on a flexible parent)."""
+    R_PJ = sp.Matrix([[num(x) for x in row] for row in b.R_PJ])
+    if b.parent == 0:
+        return JointFrame(R_WJ=R_PJ, p_WJ=sp.Matrix([num(x) for x in b.joint_position]), w_WJ=zero3(),
+                          v_WJ=zero3(), alpha_WJ=zero3(), a_WJ=zero3(), W={}, V={})
+    pk, pb = parents[b.parent], topo.body(b.parent)
+    R_WP, w_P = pk.R_WB, pk.w_WB
+    cp = _connection_point(b, k, pb, syms)
+    r_W = R_WP * cp.d_P
+    rd_W = R_WP * cp.dd_P
+    wrel_W = R_WP * (cp.E * cp.th_d)
+    W = dict(pk.W)
+    V = {j: pk.V.get(j, zero3()) - cross(r_W, pk.W.get(j, zero3())) for j in sorted(set(pk.V) | set(pk.W))}
+    if b.joint_on_beam:
+        RE, RP = R_WP * cp.E * cp.psi, R_WP * cp.phi
+        for r in range(pb.n_modes):
+            j = pb.modal_speed + r
+            W[j] = W.get(j, zero3()) + RE[:, r]
+            V[j] = V.get(j, zero3()) + RP[:, r]
+    return JointFrame(
+        R_WJ=R_WP * cp.C * R_PJ, p_WJ=pk.p_WBo + r_W, w_WJ=w_P + wrel_W,
+        v_WJ=pk.v_WBo + cross(w_P, r_W) + rd_W,
+        alpha_WJ=pk.alpha_bias + cross(w_P, wrel_W) + R_WP * cp.Ed_thd,
+        a_WJ=pk.a_bias + cross(pk.alpha_bias, r_W) + cross(w_P, cross(w_P, r_W)) + 2 * cross(w_P, rd_W),
+        W=W, V=V)
+
+
+def _translate(b, k, jf, syms):
+    """Stage 2: the joint's translation zeta along n^{k*}. Returns the origin's p, v, a_bias and
+    updates the partial velocities of jf in place."""
+    zeta, zetad = zero3(), zero3()
+    for t in b.translations:
+        if t.free:
+            zeta[t.axis], zetad[t.axis] = syms.q(t.coord), syms.u(t.speed)
+        else:
+            zeta[t.axis], zetad[t.axis] = _known(k, "tr", t.index, t, syms)
+    rho_W = jf.R_WJ * zeta
+    zetad_W = jf.R_WJ * zetad
+    p_WBo = jf.p_WJ + rho_W
+    v_WBo = jf.v_WJ + cross(jf.w_WJ, rho_W) + zetad_W
+    a_bias = (jf.a_WJ + cross(jf.alpha_WJ, rho_W) + cross(jf.w_WJ, cross(jf.w_WJ, rho_W))
+              + 2 * cross(jf.w_WJ, zetad_W))
+    for j in list(jf.W):
+        jf.V[j] = jf.V.get(j, zero3()) - cross(rho_W, jf.W[j])
+    for t in b.translations:
+        if t.speed >= 0:
+            jf.V[t.speed] = jf.V.get(t.speed, zero3()) + jf.R_WJ[:, t.axis]
+    return p_WBo, v_WBo, a_bias
+
+
+def _rotate(b, k, jf, syms):
+    """Stage 3: the rotation of n^k relative to n^{k*} (Euler parameters or an angle sequence).
+    Returns R_WB, w_WB, alpha_bias and adds the rotation columns of jf.W."""
+    R_JB = sp.eye(3)
+    wrel_J, wreld_bias_J = zero3(), zero3()
+    if b.quaternion:
+        c = b.quat_coord
+        R_JB = quaternion_rotation(syms.q(c), syms.q(c + 1), syms.q(c + 2), syms.q(c + 3))
+        wrel_J = vec(syms.u(b.quat_speed), syms.u(b.quat_speed + 1), syms.u(b.quat_speed + 2))
+        for a in range(3):
+            j = b.quat_speed + a
+            jf.W[j] = jf.W.get(j, zero3()) + jf.R_WJ[:, a]
+    for ang in ([] if b.quaternion else b.angles):
+        if ang.free:
+            th, thd = syms.q(ang.coord), syms.u(ang.speed)
+        else:
+            th, thd = _known(k, "ang", ang.index, ang, syms)
+        axis_J = R_JB[:, ang.axis]
+        wreld_bias_J = wreld_bias_J + cross(wrel_J, axis_J) * thd
+        wrel_J = wrel_J + axis_J * thd
+        if ang.speed >= 0:
+            jf.W[ang.speed] = jf.W.get(ang.speed, zero3()) + jf.R_WJ * axis_J
+        if ang.mode == "locked":
+            cs, sn = num(math.cos(ang.locked_value)), num(math.sin(ang.locked_value))
+        else:
+            cs, sn = sp.cos(th), sp.sin(th)
+        R_JB = R_JB * axis_rotation(ang.axis, cs, sn)
+    wrel_W = jf.R_WJ * wrel_J
+    return jf.R_WJ * R_JB, jf.w_WJ + wrel_W, jf.alpha_WJ + cross(jf.w_WJ, wrel_W) + jf.R_WJ * wreld_bias_J
+
+
+def _as_locals(k, R_WB, p_WBo, w_WB, v_WBo, a_bias, alpha_bias, W, V, syms):
+    """Stage 4: every result that is not a number becomes a local of the generated code (children
+    see the local's symbol). Returns the BodyKinematics and the (local, expression) list."""
+    ki, defs, acc = k - 1, [], syms.accessors
+
+    def mat(name, fld, M):
+        R = sp.zeros(M.rows, M.cols)
+        for i in range(M.rows):
+            for j in range(M.cols):
+                if M.cols > 1:
+                    R[i, j] = _symbolise(M[i, j], "%s%d_%d%d" % (name, ki, i, j), defs, emit.ref("kin." + fld, [ki], (i, j)), acc)
+                else:
+                    R[i, j] = _symbolise(M[i, j], "%s%d_%d" % (name, ki, i), defs, emit.ref("kin." + fld, [ki, i]), acc)
+        return R
+
+    def cols(name, D):
+        return {j: sp.Matrix([_symbolise(D[j][i], "%s%d_%d_%d" % (name, ki, j, i), defs,
+                                         emit.ref("kin." + name, [ki], (i, j)), acc) for i in range(3)])
+                for j in sorted(D)}
+
+    out = BodyKinematics(k=k, R_WB=mat("R", "R_WB", R_WB), p_WBo=mat("p", "p_WBo", p_WBo),
+                         w_WB=mat("w", "w_WB", w_WB), v_WBo=mat("v", "v_WBo", v_WBo),
+                         alpha_bias=mat("al", "alpha_bias", alpha_bias), a_bias=mat("a", "a_bias", a_bias))
+    out.W = cols("W", W)
+    out.V = cols("V", V)
+    return out, defs
+
+
 def body_kinematics(topo, k, parents, syms):
     """Returns (outputs, defs): outputs a BodyKinematics whose entries are symbols or numbers,
     defs the (local name, expression) list that computes them, in order."""
     b = topo.body(k)
-    q = lambda i: syms.get("q_%d" % i, "q[%d]" % i)
-    u = lambda j: syms.get("u_%d" % j, "u[%d]" % j)
-    defs = []
-    if b["parent"] == 0:
-        R_WJ = sp.Matrix([[num(x) for x in row] for row in b["R_PJ"]])
-        p_WJ = sp.Matrix([num(x) for x in b["joint_position"]])
-        w_WJ, v_WJ, alpha_WJ, a_WJ = zero3(), zero3(), zero3(), zero3()
-        W, V = {}, {}
-    else:
-        pk = parents[b["parent"]]
-        pb = topo.body(b["parent"])
-        R_WP, w_P = pk.R_WB, pk.w_WB
-        d_P = sp.Matrix([num(x) for x in b["joint_position"]])
-        dd_P = zero3()
-        C = sp.eye(3)
-        E = sp.eye(3)
-        th_d = zero3()
-        Ed_thd = zero3()
-        M = pb["n_modes"]
-        if b["joint_on_beam"]:
-            mask = b["joint_shape_mask"]
-            phi = sp.zeros(3, M)
-            psi = sp.zeros(3, M)
-            for i in range(3):
-                for r in range(M):
-                    if mask["phi"][i][r]:
-                        phi[i, r] = syms.get("jphi%d_%d_%d" % (k, i, r), "mb.bodies[%d].joint_shape.phi(%d, %d)" % (k - 1, i, r))
-                    if mask["psi"][i][r]:
-                        psi[i, r] = syms.get("jpsi%d_%d_%d" % (k, i, r), "mb.bodies[%d].joint_shape.psi(%d, %d)" % (k - 1, i, r))
-            eta = sp.Matrix([q(pb["modal_coord"] + r) for r in range(M)])
-            etad = sp.Matrix([u(pb["modal_speed"] + r) for r in range(M)])
-            d_P = vec(num(b["joint_arc_length"]), 0, 0) + phi * eta
-            dd_P = phi * etad
-            th = psi * eta
-            th_d = psi * etad
-            Rx = axis_rotation(0, sp.cos(th[0]), sp.sin(th[0]))
-            Ry = axis_rotation(1, sp.cos(th[1]), sp.sin(th[1]))
-            C = Rx * Ry * axis_rotation(2, sp.cos(th[2]), sp.sin(th[2]))
-            e1 = vec(1, 0, 0)
-            a2 = Rx * vec(0, 1, 0)
-            a3 = Rx * Ry * vec(0, 0, 1)
-            E = sp.Matrix.hstack(e1, a2, a3)
-            w1 = e1 * th_d[0]
-            w12 = w1 + a2 * th_d[1]
-            Ed_thd = cross(w1, a2) * th_d[1] + cross(w12, a3) * th_d[2]
-        r_W = R_WP * d_P
-        rd_W = R_WP * dd_P
-        wrel_W = R_WP * (E * th_d)
-        R_PJ = sp.Matrix([[num(x) for x in row] for row in b["R_PJ"]])
-        R_WJ = R_WP * C * R_PJ
-        p_WJ = pk.p_WBo + r_W
-        w_WJ = w_P + wrel_W
-        v_WJ = pk.v_WBo + cross(w_P, r_W) + rd_W
-        alpha_WJ = pk.alpha_bias + cross(w_P, wrel_W) + R_WP * Ed_thd
-        a_WJ = pk.a_bias + cross(pk.alpha_bias, r_W) + cross(w_P, cross(w_P, r_W)) + 2 * cross(w_P, rd_W)
-        W = dict(pk.W)
-        V = {}
-        for j in sorted(set(pk.V) | set(pk.W)):
-            V[j] = pk.V.get(j, zero3()) - cross(r_W, pk.W.get(j, zero3()))
-        if b["joint_on_beam"]:
-            RE = R_WP * E * psi
-            RP = R_WP * phi
-            for r in range(M):
-                j = pb["modal_speed"] + r
-                W[j] = W.get(j, zero3()) + RE[:, r]
-                V[j] = V.get(j, zero3()) + RP[:, r]
-
-    # Translation zeta along n^{k*}.
-    zeta, zetad = zero3(), zero3()
-    for t in b["translations"]:
-        if t["mode"] == "free":
-            zeta[t["axis"]] = q(t["coord"])
-            zetad[t["axis"]] = u(t["speed"])
-        else:
-            zeta[t["axis"]], zetad[t["axis"]] = _known(k, "tr", t["index"], t, syms)
-    rho_W = R_WJ * zeta
-    zetad_W = R_WJ * zetad
-    p_WBo = p_WJ + rho_W
-    v_WBo = v_WJ + cross(w_WJ, rho_W) + zetad_W
-    a_bias = a_WJ + cross(alpha_WJ, rho_W) + cross(w_WJ, cross(w_WJ, rho_W)) + 2 * cross(w_WJ, zetad_W)
-    for j in list(W):
-        V[j] = V.get(j, zero3()) - cross(rho_W, W[j])
-    for t in b["translations"]:
-        if t["speed"] >= 0:
-            V[t["speed"]] = V.get(t["speed"], zero3()) + R_WJ[:, t["axis"]]
-
-    # Rotation of n^k relative to n^{k*}.
-    R_JB = sp.eye(3)
-    wrel_J, wreld_bias_J = zero3(), zero3()
-    if b["quaternion"]:
-        c = b["quat_coord"]
-        R_JB = quaternion_rotation(q(c), q(c + 1), q(c + 2), q(c + 3))
-        wrel_J = vec(u(b["quat_speed"]), u(b["quat_speed"] + 1), u(b["quat_speed"] + 2))
-        for a in range(3):
-            j = b["quat_speed"] + a
-            W[j] = W.get(j, zero3()) + R_WJ[:, a]
-    else:
-        for ang in b["angles"]:
-            if ang["mode"] == "free":
-                th, thd = q(ang["coord"]), u(ang["speed"])
-            else:
-                th, thd = _known(k, "ang", ang["index"], ang, syms)
-            axis_J = R_JB[:, ang["axis"]]
-            wreld_bias_J = wreld_bias_J + cross(wrel_J, axis_J) * thd
-            wrel_J = wrel_J + axis_J * thd
-            if ang["speed"] >= 0:
-                W[ang["speed"]] = W.get(ang["speed"], zero3()) + R_WJ * axis_J
-            if ang["mode"] == "locked":
-                v = float(ang["locked_value"])
-                cs, sn = num(math.cos(v)), num(math.sin(v))
-            else:
-                cs, sn = sp.cos(th), sp.sin(th)
-            R_JB = R_JB * axis_rotation(ang["axis"], cs, sn)
-    wrel_W = R_WJ * wrel_J
-    R_WB = R_WJ * R_JB
-    w_WB = w_WJ + wrel_W
-    alpha_bias = alpha_WJ + cross(w_WJ, wrel_W) + R_WJ * wreld_bias_J
-
-    out = BodyKinematics(k)
-    ki = k - 1
-
-    acc = syms.accessors
-
-    def mat(name, field, M, rows, cols):
-        R = sp.zeros(rows, cols)
-        for i in range(rows):
-            for j in range(cols):
-                if cols > 1:
-                    R[i, j] = _symbolise(M[i, j], "%s%d_%d%d" % (name, ki, i, j), defs,
-                                         "kin.%s[%d](%d, %d)" % (field, ki, i, j), acc)
-                else:
-                    R[i, j] = _symbolise(M[i, j], "%s%d_%d" % (name, ki, i), defs, "kin.%s[%d][%d]" % (field, ki, i), acc)
-        return R
-
-    out.R_WB = mat("R", "R_WB", R_WB, 3, 3)
-    out.p_WBo = mat("p", "p_WBo", p_WBo, 3, 1)
-    out.w_WB = mat("w", "w_WB", w_WB, 3, 1)
-    out.v_WBo = mat("v", "v_WBo", v_WBo, 3, 1)
-    out.alpha_bias = mat("al", "alpha_bias", alpha_bias, 3, 1)
-    out.a_bias = mat("a", "a_bias", a_bias, 3, 1)
-    for j in sorted(W):
-        out.W[j] = sp.Matrix([_symbolise(W[j][i], "W%d_%d_%d" % (ki, j, i), defs, "kin.W[%d](%d, %d)" % (ki, i, j), acc)
-                              for i in range(3)])
-    for j in sorted(V):
-        out.V[j] = sp.Matrix([_symbolise(V[j][i], "V%d_%d_%d" % (ki, j, i), defs, "kin.V[%d](%d, %d)" % (ki, i, j), acc)
-                              for i in range(3)])
-    return out, defs
+    jf = _joint_frame(topo, b, k, parents, syms)
+    p_WBo, v_WBo, a_bias = _translate(b, k, jf, syms)
+    R_WB, w_WB, alpha_bias = _rotate(b, k, jf, syms)
+    return _as_locals(k, R_WB, p_WBo, w_WB, v_WBo, a_bias, alpha_bias, jf.W, jf.V, syms)
 
 
 def tree_kinematics(topo):
     """Kinematics of every body: (list of BodyKinematics, list of per-body defs, Symbols)."""
     syms = Symbols()
-    syms.profile_samples = {}
-    syms.accessors = {}
     outs = {}
     all_defs = []
     for k in range(1, topo.n + 1):
@@ -270,15 +306,24 @@ def tree_kinematics(topo):
     return [outs[k] for k in range(1, topo.n + 1)], all_defs, syms
 
 
+@dataclass
+class FrameTerms:
+    """Kane assembly inputs of one body in body components, entries symbols of locals or numbers."""
+    cols: List[int]  # the extended speeds whose columns of P can be non-zero
+    P: sp.Matrix  # (6 + M) x len(cols): rows v, omega, modal rates
+    acc: sp.Matrix  # (a, alpha, 0)
+    w_B: sp.Matrix
+    g_B: Optional[sp.Matrix]  # None when gravity is zero
+
+
 def body_frame_terms(topo, o, gravity):
     """Kane assembly inputs of body o.k in body components (invariants method of multibody_eval.cpp):
     the columns that can be non-zero, P (rows v, omega, modal) on them, acc = (a, alpha, 0), the
-    angular velocity w_B and gravity g_B (None when gravity is zero). Returns (cols, defs) with defs
-    the (name, expression) list of the non-constant entries and P, acc, w_B, g_B as sympy matrices of
-    those names or numbers."""
+    angular velocity w_B and gravity g_B (None when gravity is zero). Returns (FrameTerms, defs) with
+    defs the (name, expression) list of the non-constant entries."""
     b = topo.body(o.k)
-    M = b["n_modes"]
-    own = list(range(b["modal_speed"], b["modal_speed"] + M)) if M else []
+    M = b.n_modes
+    own = list(range(b.modal_speed, b.modal_speed + M)) if M else []
     cols = sorted(set(topo.path_speeds(o.k)) | set(own))
     Rt = o.R_WB.T
     NB = 6 + M
@@ -306,5 +351,6 @@ def body_frame_terms(topo, o, gravity):
                 S[i, j] = _symbolise(M[i, j], "%s%d_%d_%d" % (tag, ki, i, j), defs)
         return S
 
-    return cols, defs, dict(P=sym(P, "P"), acc=sym(acc, "acc"), w_B=sym(w_B, "wB"),
-                            g_B=None if g_B is None else sym(g_B, "gB"))
+    terms = FrameTerms(cols=cols, P=sym(P, "P"), acc=sym(acc, "acc"), w_B=sym(w_B, "wB"),
+                       g_B=None if g_B is None else sym(g_B, "gB"))
+    return terms, defs

@@ -4,8 +4,8 @@
 class Topology:
     def __init__(self, model):
         self.model = model
-        self.n = len(model["bodies"])
-        self.parent = [0] + [b["parent"] for b in model["bodies"]]  # parent[k], index 0 unused
+        self.n = len(model.bodies)
+        self.parent = [0] + [b.parent for b in model.bodies]  # parent[k], index 0 unused
         self.children = [[] for _ in range(self.n + 1)]
         for k in range(1, self.n + 1):
             self.children[self.parent[k]].append(k)
@@ -21,18 +21,18 @@ class Topology:
         return out
 
     def body(self, k):
-        return self.model["bodies"][k - 1]
+        return self.model.body(k)
 
     def body_speeds(self, k):
         """Extended speed indices that belong to body k's joint (and modes), sorted."""
         b = self.body(k)
         s = []
-        if b["quaternion"]:
-            s += [b["quat_speed"] + a for a in range(3)]
-        s += [a["speed"] for a in b["angles"] if a["speed"] >= 0]
-        s += [t["speed"] for t in b["translations"] if t["speed"] >= 0]
-        if b["n_modes"]:
-            s += [b["modal_speed"] + r for r in range(b["n_modes"])]
+        if b.quaternion:
+            s += [b.quat_speed + a for a in range(3)]
+        s += [a.speed for a in b.angles if a.speed >= 0]
+        s += [t.speed for t in b.translations if t.speed >= 0]
+        if b.n_modes:
+            s += [b.modal_speed + r for r in range(b.n_modes)]
         return sorted(s)
 
     def path_speeds(self, k):
@@ -42,16 +42,16 @@ class Topology:
         for j in self.path(k):
             b = self.body(j)
             own = set(self.body_speeds(j))
-            if j == k and b["n_modes"]:
-                own -= set(range(b["modal_speed"], b["modal_speed"] + b["n_modes"]))
+            if j == k and b.n_modes:
+                own -= set(range(b.modal_speed, b.modal_speed + b.n_modes))
             s |= own
         return sorted(s)
 
     def free_speeds(self):
-        return [s["index"] for s in self.model["speeds"] if not s["prescribed"]]
+        return self.model.free_speeds()
 
     def prescribed_speeds(self):
-        return [s["index"] for s in self.model["speeds"] if s["prescribed"]]
+        return self.model.prescribed_speeds()
 
     def tree_array(self):
         """gamma[i][k] = Gamma^i(k) (0 past the root) and H[k], as in the paper."""

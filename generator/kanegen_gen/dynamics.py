@@ -1,0 +1,364 @@
+"""Kane's assembly per body as structured data for templates/dynamics.cpp.j2: P, acc, w_B, g_B
+symbolic; M_k, h_k unrolled over the inertia invariants' non-zero pattern; the products over the
+non-zero entries only; stiffness and the condensed membrane forces over the non-zero entries of
+K and G_axial. Every statement is (target, sympy expression); the template writes the C++."""
+
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional, Tuple
+
+import sympy as sp
+
+from . import emit, inertia
+from .kinematics import body_frame_terms
+
+Expr = sp.Expr
+Defs = List[Tuple[str, Expr]]
+
+
+@dataclass
+class InertiaTerms:
+    """M_k(eta) and h_k of one body over its invariants' possibly non-zero entries."""
+    M: int
+    ki: int
+    inv: inertia.Invariants
+    defs: Defs  # c_i, J_ij, G_i_r, h_i before CSE
+    mk: Dict[Tuple[int, int], Expr]  # non-zero entries of M_k (symmetric)
+    h: Dict[int, Expr]
+    c: List[Expr]  # c(eta): a symbol where it can be non-zero, else 0
+    locals: List[Tuple[str, emit.Ref]] = field(default_factory=list)
+    reads: List[Tuple[str, emit.Ref]] = field(default_factory=list)
+    temps: Defs = field(default_factory=list)
+    assigned: Defs = field(default_factory=list)
+    ops: int = 0
+
+
+@dataclass
+class AxialMembrane:
+    """The condensed membrane energy's terms of one kept axial mode r (membrane.cpp): q = eta^T G_a
+    eta over G_a's non-zero rows, the stretch N / k = eta_r + q / (2 k) and the energy."""
+    mode: int
+    matrix: int  # index into md.G_axial
+    ge: Defs  # (row i, G_a eta row i) for the rows that can be non-zero
+    qa: Expr
+    N_over_k: Expr
+    strain: Expr
+
+
+@dataclass
+class BodyDynamics:
+    k: int
+    name: str
+    M: int
+    modal_coord: int
+    modal_speed: int
+    temps: Defs  # CSE of P, acc, w_B, g_B
+    assigned: Defs
+    w_B: List[Expr]
+    g_B: Optional[List[Expr]]
+    inertia: InertiaTerms
+    P: Defs  # locals for P's entries that are neither 0 nor 1
+    acc: Defs
+    gen: List[Tuple[int, Expr]]  # gen = -h - M acc, every entry
+    ptm: Defs  # (P^T M) entries that the upper triangle needs
+    B: List[Tuple[int, int, Expr]]  # out.B(r, c) += expr, r <= c
+    F: List[Tuple[int, Expr]]  # out.F[i] += expr
+    nu: Defs  # nu = P u
+    kinetic: Expr  # nu^T M nu
+    stiffness: List[Tuple[int, Expr]]  # g[r] = (K eta)_r
+    membrane: List[AxialMembrane]
+    has_membrane: bool  # geometric stiffening is generated for this body
+    damping: bool
+    uses_inv: bool
+    uses_etad: bool
+    frame_ops: int  # P, acc, w_B, g_B after CSE
+    ops: int  # everything of the body
+
+    @property
+    def ki(self):
+        return self.k - 1
+
+
+def _sum(terms):
+    return sp.Add(*terms) if terms else sp.Integer(0)
+
+
+def inertia_terms(b):
+    """M_k(eta) and h_k of body b unrolled over its invariants' possibly non-zero entries."""
+    M, ki = b.n_modes, b.index
+    inv = inertia.Invariants(M, b.invariant_pattern, b.invariant_layout, "i%d" % ki)
+    eta = [sp.Symbol("e_%d" % r, real=True) for r in range(M)]
+    etad = [sp.Symbol("ed_%d" % r, real=True) for r in range(M)]
+    w = [sp.Symbol("wB_%d" % i, real=True) for i in range(3)]
+    c, J, G, h = inertia.body_inertia_terms(inv, eta, etad, w)
+    defs = [("c_%d" % i, c[i]) for i in range(3) if c[i] != 0]
+    defs += [("J_%d%d" % (i, j), J[i, j]) for i in range(3) for j in range(i, 3) if J[i, j] != 0]
+    defs += [("G_%d_%d" % (i, r), G[i, r]) for r in range(M) for i in range(3) if G[i, r] != 0]
+    defs += [("h_%d" % i, h[i]) for i in range(6 + M) if h[i] != 0]
+    S = lambda name: sp.Symbol(name, real=True)
+    # The non-zero entries of M_k (symmetric): mass, [c x], J, C1, Gamma, Me.
+    mk = {}
+
+    def put(i, j, v):
+        mk[(i, j)] = mk[(j, i)] = v
+
+    for i in range(3):
+        put(i, i, emit.ref_symbol("inv.mass"))
+    skew = {(0, 1): (2, -1), (0, 2): (1, 1), (1, 0): (2, 1), (1, 2): (0, -1), (2, 0): (1, -1), (2, 1): (0, 1)}
+    for (i, j), (k, sign) in skew.items():
+        if c[k] != 0:
+            put(3 + i, j, sign * S("c_%d" % k))  # (omega, v) block: [c x]
+    for i in range(3):
+        for j in range(i, 3):
+            if J[i, j] != 0:
+                put(3 + i, 3 + j, S("J_%d%d" % (i, j)))
+    for r in range(M):
+        for i in range(3):
+            if inv["C1"][i, r] != 0:
+                put(i, 6 + r, emit.ref_symbol("inv.C1", (i, r)))
+            if G[i, r] != 0:
+                put(3 + i, 6 + r, S("G_%d_%d" % (i, r)))
+        for s_ in range(M):
+            if inv["Me"][r, s_] != 0:
+                mk[(6 + r, 6 + s_)] = emit.ref_symbol("inv.Me", (r, s_))
+    h_nz = {i: S("h_%d" % i) for i in range(6 + M) if h[i] != 0}
+    return InertiaTerms(M=M, ki=ki, inv=inv, defs=defs, mk=mk, h=h_nz,
+                        c=[S("c_%d" % i) if c[i] != 0 else sp.Integer(0) for i in range(3)])
+
+
+def inertia_cse(it, consumed):
+    """CSE of the inertia terms whose names are in `consumed`; fills the reads and locals."""
+    defs = [(n, e) for n, e in it.defs if n in consumed]
+    temps, assigned, _, after, used = emit.cse_block(defs, "m%d" % it.ki)
+    it.reads = [(n, it.inv.accessors[n]) for n in sorted(used) if n in it.inv.accessors]
+    it.locals = [("e_%d" % r, emit.ref("eta", [r])) for r in range(it.M) if "e_%d" % r in used]
+    it.locals += [("ed_%d" % r, emit.ref("etad", [r])) for r in range(it.M) if "ed_%d" % r in used]
+    it.locals += [("wB_%d" % i, emit.ref("w_B", [i])) for i in range(3) if "wB_%d" % i in used]
+    it.temps, it.assigned, it.ops = temps, assigned, after
+    defined = {n for n, _ in defs}
+    it.c = [c if str(c) in defined else sp.Integer(0) for c in it.c]
+
+
+def _p_entries(P, NB, NC):
+    """The non-zero entries of P: 1 for a structural one, else the symbol of a local variable."""
+    pn = {}
+    for a in range(NC):
+        for i in range(NB):
+            if P[i, a] == 1:
+                pn[(i, a)] = sp.Integer(1)
+            elif P[i, a] != 0:
+                pn[(i, a)] = sp.Symbol("p%d_%d" % (i, a), real=True)
+    return pn
+
+
+@dataclass
+class Sums:
+    """Kane's sums of one body over the non-zero entries only (see assembly())."""
+    P: Defs
+    acc: Defs
+    gen: List[Tuple[int, Expr]]
+    ptm: Defs
+    B: List[Tuple[int, int, Expr]]
+    F: List[Tuple[int, Expr]]
+    nu: Defs
+    kinetic: Expr
+
+
+def assembly(P, acc, it, cols, NB):
+    """gen = -h - M acc, P^T M P into B (upper triangle, mirrored once after all bodies), P^T gen
+    into F (after gravity is in gen) and the kinetic energy nu^T M nu with nu = P u."""
+    mk, NC = it.mk, len(cols)
+    pn = _p_entries(P, NB, NC)
+    S = lambda name: sp.Symbol(name, real=True)
+    p_defs = [(str(pn[(i, a)]), P[i, a]) for a in range(NC) for i in range(NB) if pn.get((i, a), 1) != 1]
+    an = {i: S("a%d" % i) for i in range(NB) if acc[i] != 0}
+    gen = [(i, -it.h.get(i, 0) - _sum([mk[(i, j)] * an[j] for j in sorted(an) if (i, j) in mk])) for i in range(NB)]
+    ptm = {}
+    for a in range(NC):
+        for j in range(NB):
+            if not any((j, c) in pn for c in range(a, NC)):
+                continue  # consumed by no entry of the upper triangle
+            terms = [pn[(i, a)] * mk[(i, j)] for i in range(NB) if (i, a) in pn and (i, j) in mk]
+            if terms:
+                ptm[(a, j)] = (S("ptm%d_%d" % (a, j)), _sum(terms))
+    B = []
+    for a in range(NC):
+        for c in range(a, NC):
+            terms = [ptm[(a, j)][0] * pn[(j, c)] for j in range(NB) if (a, j) in ptm and (j, c) in pn]
+            if terms:
+                B.append((min(cols[a], cols[c]), max(cols[a], cols[c]), _sum(terms)))
+    F = [(cols[a], _sum([pn[(i, a)] * emit.ref_symbol("gen", [i]) for i in range(NB) if (i, a) in pn]))
+         for a in range(NC) if any((i, a) in pn for i in range(NB))]
+    nu = {i: (S("nu%d" % i), _sum([pn[(i, a)] * emit.ref_symbol("kin.u", [cols[a]]) for a in range(NC) if (i, a) in pn]))
+          for i in range(NB) if any((i, a) in pn for a in range(NC))}
+    kinetic = _sum([(1 if i == j else 2) * nu[i][0] * v * nu[j][0]
+                    for (i, j), v in sorted(mk.items()) if i <= j and i in nu and j in nu])
+    return Sums(P=p_defs, acc=[(str(an[i]), acc[i]) for i in sorted(an)], gen=gen,
+                ptm=[(str(s), e) for _, (s, e) in sorted(ptm.items())], B=B, F=F,
+                nu=[(str(s), e) for _, (s, e) in sorted(nu.items())], kinetic=kinetic)
+
+
+def stiffness(b):
+    """g = K eta over the non-zero entries of K: (row, expression)."""
+    M = b.n_modes
+    eta = lambda s: emit.ref_symbol("eta", [s])
+    return [(r, _sum([emit.ref_symbol("md.K", (r, s)) * eta(s) for s in range(M) if b.K_pattern[r + M * s] == "1"]))
+            for r in range(M)]
+
+
+def condensed_membrane(b):
+    """The condensed membrane energy's forces and energy (runtime/src/engine/membrane.cpp) per kept
+    axial mode, over the non-zero entries of its G_axial matrix. N / k is folded to
+    eta_r + q / (2 k): one reciprocal of the stiffness per call instead of two divisions."""
+    M, axial = b.n_modes, b.axial_modes
+    if len(axial) != len(b.G_axial_patterns):
+        raise ValueError("body %s: %d axial modes but %d G_axial matrices" % (b.name, len(axial), len(b.G_axial_patterns)))
+    eta = lambda s: emit.ref_symbol("eta", [s])
+    qa, ka_inv, half = sp.Symbol("qa", real=True), sp.Symbol("ka_inv", real=True), sp.Float(0.5)
+    out = []
+    for j, (r, pat) in enumerate(zip(axial, b.G_axial_patterns)):
+        ge = [(i, _sum([emit.ref_symbol("Ga", (i, s)) * eta(s) for s in range(M) if pat[i + M * s] == "1"]))
+              for i in range(M)]
+        ge = [(i, e) for i, e in ge if e != 0]
+        if not ge:
+            continue
+        out.append(AxialMembrane(
+            mode=r, matrix=j, ge=ge, qa=_sum([eta(i) * sp.Symbol("ge%d" % i, real=True) for i, _ in ge]),
+            N_over_k=eta(r) + half * qa * ka_inv,
+            strain=half * eta(r) * qa + sp.Float(0.125) * qa * qa * ka_inv))
+    return out
+
+
+def _names(exprs):
+    out = set()
+    for e in exprs:
+        out |= {str(s) for s in sp.sympify(e).free_symbols}
+    return out
+
+
+def _statement_ops(sums, stiff, membrane):
+    """Multiplies and adds of the statements (an accumulation `+=` counts one add)."""
+    n = sum(emit.ops(e) for _, e in sums.gen) + sum(emit.ops(e) for _, e in sums.ptm)
+    n += sum(emit.ops(e) + 1 for _, _, e in sums.B) + sum(emit.ops(e) + 1 for _, e in sums.F)
+    n += sum(emit.ops(e) for _, e in sums.nu) + emit.ops(sums.kinetic) + 2
+    n += sum(emit.ops(e) for _, e in stiff)
+    for m in membrane:
+        n += sum(emit.ops(e) for _, e in m.ge) + emit.ops(m.qa) + emit.ops(m.N_over_k) + emit.ops(m.strain) + 1
+        n += 1 + 2 + 2 * len(m.ge)  # the reciprocal, g[r] += q / 2, g[i] += (N / k) ge_i
+    return n
+
+
+def body_dynamics(model, topo, o):
+    """The Kane assembly of body o.k (kinematics output o) as structured data."""
+    b = topo.body(o.k)
+    M = b.n_modes
+    terms, defs = body_frame_terms(topo, o, model.gravity)
+    temps, assigned, _, after, _ = emit.cse_block(defs, "d%d" % b.index)
+    it = inertia_terms(b)
+    sums = assembly(terms.P, terms.acc, it, terms.cols, 6 + M)
+    g_B = terms.g_B
+    consumed = _names([e for _, e in sums.gen] + [e for _, e in sums.ptm] + [sums.kinetic])
+    if g_B is not None:
+        consumed |= {"c_0", "c_1", "c_2"}
+    inertia_cse(it, consumed)
+    stiff = stiffness(b) if M else []
+    has_membrane = M > 0 and b.n_membrane_elements > 0 and model.geometric_stiffening
+    membrane = condensed_membrane(b) if M else []
+    statements = ([e for _, e in sums.gen] + [e for _, e in sums.ptm] + [sums.kinetic]
+                  + [e for _, e in it.temps] + [e for _, e in it.assigned])
+    uses_inv = bool(it.reads) or g_B is not None or any(n.startswith("inv.") for n in _names(statements))
+    ops = after + it.ops + _statement_ops(sums, stiff, membrane if has_membrane else [])
+    return BodyDynamics(
+        k=o.k, name=b.name, M=M, modal_coord=b.modal_coord, modal_speed=b.modal_speed, temps=temps,
+        assigned=assigned, w_B=[terms.w_B[i] for i in range(3)],
+        g_B=None if g_B is None else [g_B[i] for i in range(3)], inertia=it, P=sums.P, acc=sums.acc,
+        gen=sums.gen, ptm=sums.ptm, B=sums.B, F=sums.F, nu=sums.nu, kinetic=sums.kinetic, stiffness=stiff,
+        membrane=membrane, has_membrane=has_membrane, damping=b.has_damping, uses_inv=uses_inv,
+        uses_etad=b.has_damping or any(n.startswith("ed_") for n, _ in it.locals), frame_ops=after, ops=ops)
+
+
+@dataclass
+class LoadTerms:
+    index: int
+    k: int
+    body: str
+    force: bool
+    world: bool
+    profile: bool
+    M: int
+    modal_coord: int
+    modal_speed: int
+
+    @property
+    def ki(self):
+        return self.k - 1
+
+
+@dataclass(frozen=True)
+class Run:
+    """A contiguous run of n speeds: extended indices u .. u + n - 1, in their set from y."""
+    u: int
+    y: int
+    n: int
+
+
+def runs(indices, position):
+    """Maximal runs of consecutive extended speed indices (and consecutive positions in their set)."""
+    out = []
+    for j in indices:
+        last = out[-1] if out else None
+        if last and j == last.u + last.n and position(j) == last.y + last.n:
+            out[-1] = Run(last.u, last.y, last.n + 1)
+        else:
+            out.append(Run(j, position(j), 1))
+    return out
+
+
+@dataclass
+class Reduction:
+    """b y' = f from B, F: blocks of the free speeds' runs, the prescribed accelerations' terms."""
+    free: List[Run]
+    prescribed: List[Run]
+    tail: bool  # the free speeds are the last ny: b, f are B's bottom-right corner, F's tail
+
+
+def reduction(model):
+    pos = lambda j: model.speeds[j].index_in_set
+    free = runs(model.free_speeds(), pos)
+    tail = len(free) == 1 and free[0].u + free[0].n == model.nu
+    return Reduction(free=free, prescribed=runs(model.prescribed_speeds(), pos), tail=tail)
+
+
+@dataclass
+class DynamicsContext:
+    bodies: List[BodyDynamics]
+    reads: List[Tuple[str, emit.Ref]]  # kinematics results the bodies read
+    gravity: Optional[List[float]]  # None when gravity is zero
+    loads: List[LoadTerms]
+    reduction: Reduction
+    uses_opt: bool
+    uses_cmath: bool
+    ops: int
+
+
+def _natural(name):
+    import re
+    return [int(t) if t.isdigit() else t for t in re.split(r"(\d+)", name)]
+
+
+def dynamics_context(model, topo, outs, syms):
+    """Per body the Kane assembly, the applied loads, the reduction to b y' = f."""
+    bodies = [body_dynamics(model, topo, o) for o in outs]
+    used = set()
+    for bd in bodies:
+        used |= _names([e for _, e in bd.temps] + [e for _, e in bd.assigned] + bd.w_B + (bd.g_B or []))
+    reads = sorted(((n, syms.accessors[n]) for n in used if n in syms.accessors), key=lambda x: _natural(x[0]))
+    loads = []
+    for i, l in enumerate(model.loads):
+        b = topo.body(l.body)
+        loads.append(LoadTerms(index=i, k=l.body, body=b.name, force=l.kind == "force", world=l.frame == "world",
+                               profile=l.has_profile, M=b.n_modes, modal_coord=b.modal_coord, modal_speed=b.modal_speed))
+    return DynamicsContext(bodies=bodies, reads=reads, gravity=None if model.gravity_zero else list(model.gravity),
+                           loads=loads, reduction=reduction(model), uses_opt=any(bd.has_membrane for bd in bodies),
+                           uses_cmath=emit.needs_cmath([e for bd in bodies for _, e in bd.temps + bd.assigned
+                                                        + bd.inertia.temps + bd.inertia.assigned]),
+                           ops=sum(bd.ops for bd in bodies))
