@@ -3,6 +3,7 @@ symbolic; M_k, h_k unrolled over the inertia invariants' non-zero pattern; the p
 non-zero entries only; stiffness and the condensed membrane forces over the non-zero entries of
 K and G_axial. Every statement is (target, sympy expression); the template writes the C++."""
 
+import re
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Tuple
 
@@ -341,7 +342,6 @@ class DynamicsContext:
 
 
 def _natural(name):
-    import re
     return [int(t) if t.isdigit() else t for t in re.split(r"(\d+)", name)]
 
 

@@ -1,5 +1,4 @@
 import os
-import shutil
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 FLEXIBLE_TREE = os.path.join(ROOT, "tests", "data", "models", "generated", "flexible_tree.yaml")

@@ -69,6 +69,18 @@ class InvariantLayout(unittest.TestCase):
             inertia.check_layout(L, M, n + 1)
 
 
+class CommittedCode(unittest.TestCase):
+    def test_committed_copies_have_no_void_casts_or_vector_include(self):
+        root = os.path.join(ROOT, "generated")
+        files = [os.path.join(d, f) for d, _, fs in os.walk(root) for f in fs if f.endswith((".hpp", ".cpp"))]
+        self.assertGreaterEqual(len(files), 24)  # six models, four files each
+        for path in files:
+            with open(path) as fh:
+                text = fh.read()
+            self.assertNotIn("(void)", text, path)
+            self.assertNotIn("#include <vector>", text, path)
+
+
 class Runs(unittest.TestCase):
     def test_contiguous_runs(self):
         pos = {0: 0, 1: 1, 3: 2, 4: 3, 5: 4, 2: 0}.get
