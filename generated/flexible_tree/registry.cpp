@@ -4,8 +4,8 @@
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
 // Operations (sympy.count_ops after CSE): kinematics 680 (before CSE 4838), dynamics 5152
 //
-// Registers this model's generated code in kanegen::GeneratedRegistry, as an evaluator that fills
-// MultibodyData like kanegen::evaluate (kanegen/engine/generated_evaluator.hpp).
+// Registers this model's generated code in kanegen::GeneratedRegistry, as an Evaluator whose view
+// maps this code's fixed-size workspace (kanegen/engine/generated_evaluator.hpp).
 #include "flexible_tree/kinematics.hpp"
 #include "kanegen/engine/generated_evaluator.hpp"
 
