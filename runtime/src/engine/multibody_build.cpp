@@ -19,6 +19,196 @@ const Profile* find_profile(const Model& m, const DofSpec& d) {
   return &it->second;
 }
 
+// The body's mass points and, for a beam, its modal data (the beam layer discretises it once).
+void build_body(const Body& body, const Joint& joint, const Model& m, BodyModel& bm) {
+  bm.name = body.name;
+  bm.parent = m.body_number(joint.parent);
+  bm.flexible = body.is_beam();
+  bm.R_PJ = joint.R_PJ;
+  bm.joint_position = joint.position;
+  bm.joint_on_beam = joint.on_beam;
+  bm.joint_arc_length = joint.arc_length;
+  if (bm.flexible) {
+    bm.modal = std::make_shared<BeamModalData>(build_modal_data(body));
+    bm.points = bm.modal->points;
+    bm.n_modes = bm.modal->n_modes;
+    // Per-element membrane data from the nodal modal matrix (node-major u1,u2,u3,t1,t2,t3).
+    const std::vector<beam::BeamElement> elems = beam::discretise(body);
+    const Eigen::MatrixXd& X = bm.modal->X;
+    for (const beam::BeamElement& e : elems) {
+      BodyModel::MembraneElement me;
+      me.EA_over_L = e.EA / e.length;
+      const Eigen::MatrixXd Xe = X.middleRows(6 * e.index, 12);
+      me.d = Xe.row(6) - Xe.row(0);
+      me.Gbar = Xe.transpose() * beam::element_geometric(e) * Xe;
+      bm.membrane.push_back(std::move(me));
+    }
+  } else {
+    MassPoint p;
+    p.mass = body.mass;
+    p.r = body.com;
+    p.inertia = body.inertia;
+    p.phi.resize(3, 0);
+    p.psi.resize(3, 0);
+    bm.points.push_back(p);
+  }
+  for (const MassPoint& p : bm.points) bm.point_Q.push_back(0.5 * p.inertia.trace() * Mat3::Identity() - p.inertia);
+  bm.invariants = std::make_shared<BodyInvariants>(compute_invariants(bm.points, bm.point_Q));
+}
+
+// Extended speeds and coordinates as they are numbered, with their initial values.
+struct DofTable {
+  MultibodyModel& mb;
+  std::vector<double> q0, u0;
+  int speed(const std::string& name, SpeedKind kind, int body, bool prescribed, double rate) {
+    SpeedInfo s;
+    s.name = name;
+    s.kind = kind;
+    s.body = body;
+    s.prescribed = prescribed;
+    mb.speeds.push_back(s);
+    u0.push_back(rate);
+    return static_cast<int>(mb.speeds.size()) - 1;
+  }
+  int coord(const std::string& name, double value) {
+    mb.coord_names.push_back(name);
+    q0.push_back(value);
+    return static_cast<int>(q0.size()) - 1;
+  }
+};
+
+// Three free rotations: Euler parameters, the initial orientation from the initial angles in the
+// joint's rotation order, the initial rates read as omega-hat components in n^{k*}.
+void add_euler_parameters(const Joint& joint, int k, BodyModel& bm, DofTable& t) {
+  bm.quaternion = true;
+  Mat3 R = Mat3::Identity();
+  for (int a : joint.rotation_order) R = R * detail::axis_rotation(a, joint.rotation[a].initial);
+  Eigen::Quaterniond qi(R);
+  qi.normalize();
+  bm.quat_coord = t.coord(joint.name + ".qw", qi.w());
+  t.coord(joint.name + ".qx", qi.x());
+  t.coord(joint.name + ".qy", qi.y());
+  t.coord(joint.name + ".qz", qi.z());
+  bm.quat_speed = t.speed(joint.name + ".w1", SpeedKind::Rotation, k, false, joint.rotation[0].initial_rate);
+  t.speed(joint.name + ".w2", SpeedKind::Rotation, k, false, joint.rotation[1].initial_rate);
+  t.speed(joint.name + ".w3", SpeedKind::Rotation, k, false, joint.rotation[2].initial_rate);
+}
+
+void add_rotations(const Model& m, const Joint& joint, int k, BodyModel& bm, DofTable& t) {
+  int n_free = 0;
+  for (const DofSpec& d : joint.rotation) n_free += d.mode == DofMode::Free;
+  if (n_free == 3) return add_euler_parameters(joint, k, bm, t);
+  for (int a : joint.rotation_order) {
+    const DofSpec& d = joint.rotation[a];
+    JointAngle ang;
+    ang.axis = a;
+    ang.mode = d.mode;
+    ang.name = joint.name + ".r" + kAxisNames[a];
+    if (d.mode == DofMode::Locked) {
+      ang.locked_value = d.initial;
+      if (ang.locked_value == 0.0) continue;  // a zero locked angle is the identity
+    } else if (d.mode == DofMode::Free) {
+      ang.coord = t.coord(ang.name, d.initial);
+      ang.speed = t.speed(ang.name, SpeedKind::Rotation, k, false, d.initial_rate);
+    } else {
+      ang.profile = find_profile(m, d);
+      ang.speed = t.speed(ang.name, SpeedKind::Rotation, k, true, 0.0);
+    }
+    bm.angles.push_back(ang);
+  }
+}
+
+void add_translations(const Model& m, const Joint& joint, int k, BodyModel& bm, DofTable& t) {
+  for (int a = 0; a < 3; ++a) {
+    const DofSpec& d = joint.translation[a];
+    JointTranslation tr;
+    tr.axis = a;
+    tr.mode = d.mode;
+    tr.name = joint.name + ".t" + kAxisNames[a];
+    if (d.mode == DofMode::Locked) {
+      tr.locked_value = d.initial;
+      if (tr.locked_value == 0.0) continue;
+    } else if (d.mode == DofMode::Free) {
+      tr.coord = t.coord(tr.name, d.initial);
+      tr.speed = t.speed(tr.name, SpeedKind::Translation, k, false, d.initial_rate);
+    } else {
+      tr.profile = find_profile(m, d);
+      tr.speed = t.speed(tr.name, SpeedKind::Translation, k, true, 0.0);
+    }
+    bm.translations.push_back(tr);
+  }
+}
+
+void add_modes(int k, BodyModel& bm, DofTable& t) {
+  for (int r = 0; r < bm.n_modes; ++r) {
+    const ModeInfo& mi = bm.modal->modes[r];
+    const std::string name = bm.name + "." + to_string(mi.family) + "_" + std::to_string(mi.index_in_family + 1);
+    const int c = t.coord(name, 0.0);
+    const int s = t.speed(name, SpeedKind::Modal, k, false, 0.0);
+    if (r == 0) {
+      bm.modal_coord = c;
+      bm.modal_speed = s;
+    }
+  }
+}
+
+// Splits the extended speeds into free (y) and prescribed, and sets the initial state.
+void split_speeds(MultibodyModel& mb, const DofTable& t) {
+  mb.nq = static_cast<int>(t.q0.size());
+  mb.nu = static_cast<int>(mb.speeds.size());
+  for (int j = 0; j < mb.nu; ++j) {
+    SpeedInfo& s = mb.speeds[j];
+    std::vector<int>& set = s.prescribed ? mb.prescribed_speeds : mb.free_speeds;
+    s.index_in_set = static_cast<int>(set.size());
+    set.push_back(j);
+  }
+  mb.ny = static_cast<int>(mb.free_speeds.size());
+  mb.np = static_cast<int>(mb.prescribed_speeds.size());
+  mb.q0 = Eigen::Map<const Eigen::VectorXd>(t.q0.data(), mb.nq);
+  mb.y0.resize(mb.ny);
+  for (int i = 0; i < mb.ny; ++i) mb.y0[i] = t.u0[mb.free_speeds[i]];
+}
+
+// phi, psi of a body at a point on it: the beam's shapes at the arc length, none on a rigid body.
+ShapeAt shape_on(const BodyModel& bm, double arc_length) {
+  if (bm.flexible) return bm.modal->shape_at(arc_length);
+  ShapeAt none;
+  none.phi.resize(3, 0);
+  none.psi.resize(3, 0);
+  return none;
+}
+
+void resolve_loads(const Model& m, MultibodyModel& mb) {
+  for (const Load& l : m.loads) {
+    MultibodyModel::ResolvedLoad rl;
+    rl.body = m.body_number(l.body);
+    rl.kind = l.kind;
+    rl.frame = l.frame;
+    rl.point = l.point;
+    rl.value = l.value;
+    rl.shape = shape_on(mb.bodies[rl.body - 1], l.point.x());
+    if (!l.profile.empty()) {
+      auto it = m.profiles.find(l.profile);
+      if (it == m.profiles.end())
+        throw ModelError(l.where, "unknown profile '" + l.profile + "'", "a name listed under 'profiles'");
+      rl.profile = &it->second;
+    }
+    mb.loads.push_back(rl);
+  }
+}
+
+void resolve_sensors(const Model& m, MultibodyModel& mb) {
+  for (const Sensor& sn : m.sensors) {
+    MultibodyModel::ResolvedSensor rs;
+    rs.name = sn.name;
+    rs.kind = sn.kind;
+    rs.body = m.body_number(sn.body);
+    rs.point = sn.kind == SensorKind::Deflection ? Vec3(sn.arc_length, 0, 0) : sn.point;
+    rs.shape = shape_on(mb.bodies[rs.body - 1], rs.point.x());
+    mb.sensors.push_back(rs);
+  }
+}
+
 }  // namespace
 
 MultibodyModel build_multibody(const Model& m) {
@@ -29,203 +219,18 @@ MultibodyModel build_multibody(const Model& m) {
   mb.geometric_stiffening = m.options.geometric_stiffening;
   const int N = static_cast<int>(m.bodies.size());
   mb.bodies.resize(N);
-
   // Modal data first: children need their parent's shape at the connection point.
-  for (int k = 1; k <= N; ++k) {
-    const Body& body = m.bodies[k - 1];
-    const Joint& joint = m.joints[k - 1];
-    BodyModel& bm = mb.bodies[k - 1];
-    bm.name = body.name;
-    bm.parent = m.body_number(joint.parent);
-    bm.flexible = body.is_beam();
-    bm.R_PJ = joint.R_PJ;
-    bm.joint_position = joint.position;
-    bm.joint_on_beam = joint.on_beam;
-    bm.joint_arc_length = joint.arc_length;
-    if (bm.flexible) {
-      bm.modal = std::make_shared<BeamModalData>(build_modal_data(body));
-      bm.points = bm.modal->points;
-      bm.n_modes = bm.modal->n_modes;
-      // Per-element membrane data from the nodal modal matrix (node-major u1,u2,u3,t1,t2,t3).
-      const std::vector<beam::BeamElement> elems = beam::discretise(body);
-      const Eigen::MatrixXd& X = bm.modal->X;
-      for (const beam::BeamElement& e : elems) {
-        BodyModel::MembraneElement me;
-        me.EA_over_L = e.EA / e.length;
-        const Eigen::MatrixXd Xe = X.middleRows(6 * e.index, 12);
-        me.d = Xe.row(6) - Xe.row(0);
-        me.Gbar = Xe.transpose() * beam::element_geometric(e) * Xe;
-        bm.membrane.push_back(std::move(me));
-      }
-    } else {
-      MassPoint p;
-      p.mass = body.mass;
-      p.r = body.com;
-      p.inertia = body.inertia;
-      p.phi.resize(3, 0);
-      p.psi.resize(3, 0);
-      bm.points.push_back(p);
-    }
-    for (const MassPoint& p : bm.points)
-      bm.point_Q.push_back(0.5 * p.inertia.trace() * Mat3::Identity() - p.inertia);
-    bm.invariants = std::make_shared<BodyInvariants>(compute_invariants(bm.points, bm.point_Q));
-  }
-  for (int k = 1; k <= N; ++k) {
-    BodyModel& bm = mb.bodies[k - 1];
+  for (int k = 1; k <= N; ++k) build_body(m.bodies[k - 1], m.joints[k - 1], m, mb.bodies[k - 1]);
+  for (BodyModel& bm : mb.bodies)
     if (bm.joint_on_beam) bm.joint_shape = mb.bodies[bm.parent - 1].modal->shape_at(bm.joint_arc_length);
-  }
-
   // Extended speeds and coordinates, grouped as in the paper (eq. 11): rotations, translations, modes.
-  std::vector<double> q0, u0;
-  auto add_speed = [&](const std::string& name, SpeedKind kind, int body, bool prescribed, double rate) {
-    SpeedInfo s;
-    s.name = name;
-    s.kind = kind;
-    s.body = body;
-    s.prescribed = prescribed;
-    mb.speeds.push_back(s);
-    u0.push_back(rate);
-    return static_cast<int>(mb.speeds.size()) - 1;
-  };
-  auto add_coord = [&](const std::string& name, double value) {
-    mb.coord_names.push_back(name);
-    q0.push_back(value);
-    return static_cast<int>(q0.size()) - 1;
-  };
-
-  for (int k = 1; k <= N; ++k) {
-    const Joint& joint = m.joints[k - 1];
-    BodyModel& bm = mb.bodies[k - 1];
-    int n_free = 0;
-    for (const DofSpec& d : joint.rotation) n_free += d.mode == DofMode::Free;
-    if (n_free == 3) {
-      bm.quaternion = true;
-      // Initial orientation from the initial angles in the joint's rotation order.
-      Mat3 R = Mat3::Identity();
-      for (int a : joint.rotation_order) R = R * detail::axis_rotation(a, joint.rotation[a].initial);
-      Eigen::Quaterniond qi(R);
-      qi.normalize();
-      bm.quat_coord = add_coord(joint.name + ".qw", qi.w());
-      add_coord(joint.name + ".qx", qi.x());
-      add_coord(joint.name + ".qy", qi.y());
-      add_coord(joint.name + ".qz", qi.z());
-      // Initial omega-hat: the initial rates read as components in n^{k*}.
-      bm.quat_speed = add_speed(joint.name + ".w1", SpeedKind::Rotation, k, false, joint.rotation[0].initial_rate);
-      add_speed(joint.name + ".w2", SpeedKind::Rotation, k, false, joint.rotation[1].initial_rate);
-      add_speed(joint.name + ".w3", SpeedKind::Rotation, k, false, joint.rotation[2].initial_rate);
-    } else {
-      for (int a : joint.rotation_order) {
-        const DofSpec& d = joint.rotation[a];
-        JointAngle ang;
-        ang.axis = a;
-        ang.mode = d.mode;
-        ang.name = joint.name + ".r" + kAxisNames[a];
-        if (d.mode == DofMode::Locked) {
-          ang.locked_value = d.initial;
-          if (ang.locked_value == 0.0) continue;  // a zero locked angle is the identity
-        } else if (d.mode == DofMode::Free) {
-          ang.coord = add_coord(ang.name, d.initial);
-          ang.speed = add_speed(ang.name, SpeedKind::Rotation, k, false, d.initial_rate);
-        } else {
-          ang.profile = find_profile(m, d);
-          ang.speed = add_speed(ang.name, SpeedKind::Rotation, k, true, 0.0);
-        }
-        bm.angles.push_back(ang);
-      }
-    }
-  }
-  for (int k = 1; k <= N; ++k) {
-    const Joint& joint = m.joints[k - 1];
-    BodyModel& bm = mb.bodies[k - 1];
-    for (int a = 0; a < 3; ++a) {
-      const DofSpec& d = joint.translation[a];
-      JointTranslation tr;
-      tr.axis = a;
-      tr.mode = d.mode;
-      tr.name = joint.name + ".t" + kAxisNames[a];
-      if (d.mode == DofMode::Locked) {
-        tr.locked_value = d.initial;
-        if (tr.locked_value == 0.0) continue;
-      } else if (d.mode == DofMode::Free) {
-        tr.coord = add_coord(tr.name, d.initial);
-        tr.speed = add_speed(tr.name, SpeedKind::Translation, k, false, d.initial_rate);
-      } else {
-        tr.profile = find_profile(m, d);
-        tr.speed = add_speed(tr.name, SpeedKind::Translation, k, true, 0.0);
-      }
-      bm.translations.push_back(tr);
-    }
-  }
-  for (int k = 1; k <= N; ++k) {
-    BodyModel& bm = mb.bodies[k - 1];
-    if (bm.n_modes == 0) continue;
-    for (int r = 0; r < bm.n_modes; ++r) {
-      const ModeInfo& mi = bm.modal->modes[r];
-      const std::string name = bm.name + "." + to_string(mi.family) + "_" + std::to_string(mi.index_in_family + 1);
-      const int c = add_coord(name, 0.0);
-      const int s = add_speed(name, SpeedKind::Modal, k, false, 0.0);
-      if (r == 0) {
-        bm.modal_coord = c;
-        bm.modal_speed = s;
-      }
-    }
-  }
-
-  mb.nq = static_cast<int>(q0.size());
-  mb.nu = static_cast<int>(mb.speeds.size());
-  for (int j = 0; j < mb.nu; ++j) {
-    SpeedInfo& s = mb.speeds[j];
-    if (s.prescribed) {
-      s.index_in_set = static_cast<int>(mb.prescribed_speeds.size());
-      mb.prescribed_speeds.push_back(j);
-    } else {
-      s.index_in_set = static_cast<int>(mb.free_speeds.size());
-      mb.free_speeds.push_back(j);
-    }
-  }
-  mb.ny = static_cast<int>(mb.free_speeds.size());
-  mb.np = static_cast<int>(mb.prescribed_speeds.size());
-  mb.q0 = Eigen::Map<Eigen::VectorXd>(q0.data(), mb.nq);
-  mb.y0.resize(mb.ny);
-  for (int i = 0; i < mb.ny; ++i) mb.y0[i] = u0[mb.free_speeds[i]];
-
-  for (const Load& l : m.loads) {
-    MultibodyModel::ResolvedLoad rl;
-    rl.body = m.body_number(l.body);
-    rl.kind = l.kind;
-    rl.frame = l.frame;
-    rl.point = l.point;
-    rl.value = l.value;
-    const BodyModel& bm = mb.bodies[rl.body - 1];
-    if (bm.flexible) {
-      rl.shape = bm.modal->shape_at(l.point.x());
-    } else {
-      rl.shape.phi.resize(3, 0);
-      rl.shape.psi.resize(3, 0);
-    }
-    if (!l.profile.empty()) {
-      auto it = m.profiles.find(l.profile);
-      if (it == m.profiles.end())
-        throw ModelError(l.where, "unknown profile '" + l.profile + "'", "a name listed under 'profiles'");
-      rl.profile = &it->second;
-    }
-    mb.loads.push_back(rl);
-  }
-  for (const Sensor& sn : m.sensors) {
-    MultibodyModel::ResolvedSensor rs;
-    rs.name = sn.name;
-    rs.kind = sn.kind;
-    rs.body = m.body_number(sn.body);
-    const BodyModel& bm = mb.bodies[rs.body - 1];
-    rs.point = sn.kind == SensorKind::Deflection ? Vec3(sn.arc_length, 0, 0) : sn.point;
-    if (bm.flexible) {
-      rs.shape = bm.modal->shape_at(rs.point.x());
-    } else {
-      rs.shape.phi.resize(3, 0);
-      rs.shape.psi.resize(3, 0);
-    }
-    mb.sensors.push_back(rs);
-  }
+  DofTable dofs{mb, {}, {}};
+  for (int k = 1; k <= N; ++k) add_rotations(m, m.joints[k - 1], k, mb.bodies[k - 1], dofs);
+  for (int k = 1; k <= N; ++k) add_translations(m, m.joints[k - 1], k, mb.bodies[k - 1], dofs);
+  for (int k = 1; k <= N; ++k) add_modes(k, mb.bodies[k - 1], dofs);
+  split_speeds(mb, dofs);
+  resolve_loads(m, mb);
+  resolve_sensors(m, mb);
   return mb;
 }
 
