@@ -1,6 +1,7 @@
 // One evaluation of B, F (and the reduced b, f) per bundled model: the generic engine (both Kane
 // methods) and the model's generated code; and a full right-hand side (b, f, the solve for y' and
-// the coordinate rates) with either engine. Generated/generic ratios: bench/report.
+// the coordinate rates) with either engine; the modal data of a 100-element beam.
+// Generated/generic ratios: bench/report.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -11,6 +12,7 @@
 #include "kane_beam/kinematics.hpp"
 #include "space_manipulator/kinematics.hpp"
 #include "two_segment_beam/kinematics.hpp"
+#include "kanegen/beam/modal_data.hpp"
 #include "kanegen/engine/simulation.hpp"
 #include "kanegen/model/loader.hpp"
 
@@ -69,9 +71,34 @@ void BM_RightHandSide(benchmark::State& state, const char* name, Engine engine) 
   }
 }
 
+// Modal data of a 100-element beam with 24 modes: every family takes the subspace-iteration path.
+void BM_ModalData100(benchmark::State& state) {
+  Body b;
+  b.name = "beam100";
+  b.kind = BodyKind::Beam;
+  BeamSegment seg;
+  seg.length = 10.0;
+  seg.elements = 100;
+  seg.E = 6.895e10;
+  seg.G = 2.6519e10;
+  seg.rho = 2766.67;
+  seg.A = 3.84e-4;
+  seg.I2 = seg.I3 = 1.5e-7;
+  seg.J = 2.2e-7;
+  seg.k2 = seg.k3 = 2.09;
+  b.segments.push_back(seg);
+  b.modes = {4, 4, 8, 8};
+  b.mass_model = BeamMassModel::Consistent;
+  for (auto _ : state) {
+    const BeamModalData d = build_modal_data(b);
+    benchmark::DoNotOptimize(d.K.data());
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  benchmark::RegisterBenchmark("modal_data/100_elements", BM_ModalData100)->Unit(benchmark::kMillisecond);
   for (const char* m : kModels) {
     benchmark::RegisterBenchmark((std::string("evaluate/element_sums/") + m).c_str(), BM_Evaluate, m, KaneMethod::ElementSums);
     benchmark::RegisterBenchmark((std::string("evaluate/invariants/") + m).c_str(), BM_Evaluate, m, KaneMethod::Invariants);

@@ -2,8 +2,6 @@
 // section 5), the exact Timoshenko solution, fine-mesh references and internal identities.
 #include <catch2/catch.hpp>
 
-#include <chrono>
-#include <ctime>
 #include <cmath>
 #include <random>
 
@@ -536,19 +534,6 @@ TEST_CASE("subspace iteration agrees with the dense eigensolver", "[beam]") {
   }
 }
 
-TEST_CASE("a 100-element beam builds in milliseconds", "[beam]") {
-  const Body b = beam_test::beam_body("fast", 10.0, beam_test::kane_section(), 100, BeamMassModel::Consistent,
-                                      {4, 4, 8, 8});
-  const std::clock_t c0 = std::clock();
-  const auto t0 = std::chrono::steady_clock::now();
-  const BeamModalData d = build_modal_data(b);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  const double cpu_ms = 1000.0 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-  // Reported, not asserted: wall time on a shared machine says nothing about the code.
-  WARN("build_modal_data, 100 elements, 24 modes: " << ms << " ms wall, " << cpu_ms << " ms CPU");
-  CHECK(d.n_modes == 24);
-}
-
 TEST_CASE("analytic-mode option: closed-form modes of a uniform beam", "[beam]") {
   const Section s = beam_test::kane_section();
   const Body b = beam_test::beam_body("kane", 10.0, s, 40, BeamMassModel::Consistent, {2, 2, 4, 4});
@@ -556,13 +541,28 @@ TEST_CASE("analytic-mode option: closed-form modes of a uniform beam", "[beam]")
   opt.analytic_modes = true;
   const BeamModalData an = build_modal_data(b, opt), fe = build_modal_data(b);
   const int M = an.n_modes;
+  // The closed forms, independent of analytic_frequencies(): the roots beta_n L of
+  // cos x cosh x = -1 (Blevins, Formulas for Natural Frequency and Mode Shape, table 8-1), bending
+  // omega_n = (beta_n L)^2 sqrt(E I / (rho A L^4)) with I3 in the 1-2 plane and I2 in the 1-3
+  // plane; bar axial and torsion omega_n = (2n - 1) pi c / (2L), c = sqrt(E/rho), sqrt(G J / (rho Ip)).
+  const double L = 10.0;
+  const double beta_L[4] = {1.87510406871196, 4.69409113297418, 7.85475743823761, 10.9955407348755};
+  const double c_axial = std::sqrt(s.E / s.rho), c_torsion = std::sqrt(s.G * s.J / (s.rho * (s.I2 + s.I3)));
+  auto closed_form = [&](ModeFamily f, int n) {
+    switch (f) {
+      case ModeFamily::Axial: return (2 * n - 1) * kPi * c_axial / (2 * L);
+      case ModeFamily::Torsion: return (2 * n - 1) * kPi * c_torsion / (2 * L);
+      case ModeFamily::Bending12: return beta_L[n - 1] * beta_L[n - 1] * std::sqrt(s.E * s.I3 / (s.rho * s.A)) / (L * L);
+      default: return beta_L[n - 1] * beta_L[n - 1] * std::sqrt(s.E * s.I2 / (s.rho * s.A)) / (L * L);
+    }
+  };
   for (int fi = 0; fi < 4; ++fi) {
     const ModeFamily f = static_cast<ModeFamily>(fi);
-    const std::vector<double> w = analytic_frequencies(b, f, an.family_count[fi]);
     for (int j = 0; j < an.family_count[fi]; ++j) {
       const int r = an.family_offset[fi] + j;
-      CHECK(an.modes[r].omega == Approx(w[j]).epsilon(1e-15));
-      CHECK(an.K(r, r) == Approx(w[j] * w[j]).epsilon(1e-15));
+      // The tabulated roots carry 15 digits: 2e-14 relative on their square.
+      CHECK(an.modes[r].omega == Approx(closed_form(f, j + 1)).epsilon(2e-14));
+      CHECK(an.K(r, r) == Approx(an.modes[r].omega * an.modes[r].omega).epsilon(1e-15));
     }
   }
   // The point-sum modal mass is the identity up to what the closed forms leave out.

@@ -1,11 +1,14 @@
 // The command line as a user meets it: exit status, messages, and no partial output on bad input.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include <yaml-cpp/yaml.h>
 
 #include "cli_run.hpp"
 
@@ -93,6 +96,47 @@ TEST_CASE("kanegen eval prints b, f and the energies for a state file", "[cli]")
   const Run bad = run("eval " + kModels + "kane_beam.yaml --state " + state);
   CHECK(bad.status == 2);
   CHECK(bad.out.find("q.beam.no_such_mode") != std::string::npos);
+}
+
+TEST_CASE("kanegen eval --json: b, f and the energies of the double pendulum against its closed form", "[cli]") {
+  // Two uniform rods (m = 1 kg, l = 1 m, centre c = l/2, I = the model's m l^2/12) on revolute
+  // joints about y, angles th1 absolute and th2 relative, n1 turned from +x towards -z by a positive
+  // angle. Lagrange's equations give b y' = f with h = m l c sin th2:
+  //   b11 = 2 I + m c^2 + m (l^2 + c^2 + 2 l c cos th2), b12 = I + m (c^2 + l c cos th2), b22 = I + m c^2
+  //   f1 = g m (c cos th1 + l cos th1 + c cos(th1 + th2)) + h (2 w1 w2 + w2^2)
+  //   f2 = g m c cos(th1 + th2) - h w1^2
+  // T = y^T b y / 2 and V = -g m (c sin th1 + l sin th1 + c sin(th1 + th2)).
+  const double th1 = 0.7, th2 = -0.4, w1 = 1.3, w2 = -0.6;
+  const std::string state = kOut + "state_pendulum.json";
+  {
+    std::ofstream s(state);
+    s << "{\"t\": 0.25, \"q\": {\"shoulder.r2\": " << th1 << ", \"elbow.r2\": " << th2
+      << "}, \"y\": {\"shoulder.r2\": " << w1 << ", \"elbow.r2\": " << w2 << "}}";
+  }
+  const Run r = run("eval " + kModels + "double_pendulum.yaml --state " + state + " --json");
+  REQUIRE(r.status == 0);
+  const YAML::Node j = YAML::Load(r.out);  // JSON is YAML
+  const double m = 1.0, l = 1.0, c = 0.5, I = 0.0833333333333333, g = 9.81;
+  const double h = m * l * c * std::sin(th2);
+  const double b11 = 2 * I + m * c * c + m * (l * l + c * c + 2 * l * c * std::cos(th2));
+  const double b12 = I + m * (c * c + l * c * std::cos(th2)), b22 = I + m * c * c;
+  const double f1 = g * m * (c * std::cos(th1) + l * std::cos(th1) + c * std::cos(th1 + th2)) + h * (2 * w1 * w2 + w2 * w2);
+  const double f2 = g * m * c * std::cos(th1 + th2) - h * w1 * w1;
+  const double T = 0.5 * (b11 * w1 * w1 + 2 * b12 * w1 * w2 + b22 * w2 * w2);
+  const double V = -g * m * (c * std::sin(th1) + l * std::sin(th1) + c * std::sin(th1 + th2));
+  // A few dozen operations each, in another order than the engine's: 100 eps of the scale.
+  const double tol = 100 * 2.2e-16;
+  const double b_scale = b11, f_scale = std::abs(f1) + std::abs(f2) + b11 * (w1 * w1 + w2 * w2);
+  CHECK(j["b"][0][0].as<double>() == Approx(b11).margin(tol * b_scale));
+  CHECK(j["b"][0][1].as<double>() == Approx(b12).margin(tol * b_scale));
+  CHECK(j["b"][1][0].as<double>() == Approx(b12).margin(tol * b_scale));
+  CHECK(j["b"][1][1].as<double>() == Approx(b22).margin(tol * b_scale));
+  CHECK(j["f"][0].as<double>() == Approx(f1).margin(tol * f_scale));
+  CHECK(j["f"][1].as<double>() == Approx(f2).margin(tol * f_scale));
+  CHECK(j["kinetic_energy"].as<double>() == Approx(T).margin(tol * T));
+  CHECK(j["potential_energy"].as<double>() == Approx(V).margin(tol * std::abs(V)));
+  CHECK(j["strain_energy"].as<double>() == 0.0);
+  CHECK(j["speeds"][0].as<std::string>() == "shoulder.r2");
 }
 
 TEST_CASE("every bad model file: kanegen check exits 2 and names the file and line", "[cli]") {
