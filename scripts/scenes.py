@@ -54,10 +54,10 @@ def stem(model, scenario):
     return "%s.%s" % (os.path.splitext(os.path.basename(model))[0], scenario)
 
 
-def run_scene(kanegen, model, scenario, out_dir, extra=()):
+def run_scene(kanegen, model, scenario, out_dir, extra=(), engine="generated"):
     csv = os.path.join(out_dir, stem(model, scenario) + ".csv")
     cmd = [kanegen, "simulate", os.path.join(ROOT, model), "--scenario", scenario, "--out", csv,
-           "--quiet"] + list(extra)
+           "--quiet", "--engine", engine] + list(extra)
     t0 = time.time()
     p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     wall = time.time() - t0
@@ -69,6 +69,8 @@ def run_scene(kanegen, model, scenario, out_dir, extra=()):
     info["energy_error"] = float(m.group(1)) if m else float("nan")
     m = re.search(r"steps (\d+)", p.stdout)
     info["steps"] = int(m.group(1)) if m else -1
+    m = re.search(r", (generic|generated) engine,", p.stdout)
+    info["engine"] = m.group(1) if m else "?"
     m = re.search(r"^stopped: (.*)$", p.stdout, re.M)
     info["stop"] = m.group(1) if m else ""
     m = re.search(r"at t = ([0-9.eE+-]+) s", p.stdout)
@@ -93,7 +95,7 @@ def summary_rows(infos, runs):
                      "on" if info["stiffening"] else "off",
                      "%.4g (%.2f s)" % (p2, t2), "%.4g (%.2f s)" % (p3, t3),
                      "%.4g" % u2[-1], "%.4g" % u3[-1], "%.2e" % info["energy_error"],
-                     "%.1f" % info["wall"], status, "generic"])
+                     "%.1f" % info["wall"], status, info["engine"]])
     return rows
 
 
@@ -170,7 +172,7 @@ def update_references(kanegen):
     extra = ["--t-end", repr(REF_T_END), "--output-dt", repr(REF_OUTPUT_DT), "--integrator", REF_INTEGRATOR,
              "--rtol", repr(REF_RTOL), "--atol", repr(REF_ATOL)]
     for model, scenario, _ in SCENES:
-        info = run_scene(kanegen, model, scenario, tmp, extra)
+        info = run_scene(kanegen, model, scenario, tmp, extra, engine="generic")
         if not info["completed"]:
             raise SystemExit("scenes.py: reference run %s stopped: %s" % (scenario, info["stop"]))
         r = plot_run.read_run(info["csv"])
@@ -192,6 +194,8 @@ def main(argv=None):
     p.add_argument("--kanegen", default=os.path.join(ROOT, "build", "release", "runtime", "kanegen"))
     p.add_argument("--out", default=os.path.join(ROOT, "out"))
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    p.add_argument("--engine", choices=["generic", "generated"], default="generated",
+                   help="equations of motion: the code generated for each bundled model (default) or the generic engine")
     p.add_argument("--docs-figures", action="store_true", help="copy the figures to docs/figures/")
     p.add_argument("--update-references", action="store_true", help="rewrite tests/data/scenes/*.csv")
     a = p.parse_args(argv)
@@ -200,7 +204,7 @@ def main(argv=None):
     os.makedirs(a.out, exist_ok=True)
     t0 = time.time()
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
-        futures = [pool.submit(run_scene, a.kanegen, m, s, a.out) for m, s, _ in SCENES]
+        futures = [pool.submit(run_scene, a.kanegen, m, s, a.out, engine=a.engine) for m, s, _ in SCENES]
         infos = [f.result() for f in futures]
     for info, (_, _, stiff) in zip(infos, SCENES):
         info["stiffening"] = stiff
