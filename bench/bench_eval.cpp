@@ -9,6 +9,7 @@
 
 #include "double_pendulum/kinematics.hpp"
 #include "engine_test_models.hpp"
+#include "test_beam_support.hpp"
 #include "kane_beam/kinematics.hpp"
 #include "space_manipulator/kinematics.hpp"
 #include "two_segment_beam/kinematics.hpp"
@@ -73,22 +74,8 @@ void BM_RightHandSide(benchmark::State& state, const char* name, Engine engine) 
 
 // Modal data of a 100-element beam with 24 modes: every family takes the subspace-iteration path.
 void BM_ModalData100(benchmark::State& state) {
-  Body b;
-  b.name = "beam100";
-  b.kind = BodyKind::Beam;
-  BeamSegment seg;
-  seg.length = 10.0;
-  seg.elements = 100;
-  seg.E = 6.895e10;
-  seg.G = 2.6519e10;
-  seg.rho = 2766.67;
-  seg.A = 3.84e-4;
-  seg.I2 = seg.I3 = 1.5e-7;
-  seg.J = 2.2e-7;
-  seg.k2 = seg.k3 = 2.09;
-  b.segments.push_back(seg);
-  b.modes = {4, 4, 8, 8};
-  b.mass_model = BeamMassModel::Consistent;
+  const Body b = beam_test::beam_body("beam100", 10.0, beam_test::kane_section(), 100, BeamMassModel::Consistent,
+                                      {4, 4, 8, 8});
   for (auto _ : state) {
     const BeamModalData d = build_modal_data(b);
     benchmark::DoNotOptimize(d.K.data());

@@ -77,6 +77,25 @@ struct DofTable {
   }
 };
 
+// A joint DOF's mode and, as it is free or prescribed, its coordinate and speed or its profile.
+// False for a DOF locked at zero: the identity, left out of the joint.
+template <class Dof>
+bool resolve_dof(const Model& m, const DofSpec& d, SpeedKind kind, int k, Dof& dof, DofTable& t) {
+  dof.mode = d.mode;
+  if (d.mode == DofMode::Locked) {
+    dof.locked_value = d.initial;
+    return dof.locked_value != 0.0;
+  }
+  if (d.mode == DofMode::Free) {
+    dof.coord = t.coord(dof.name, d.initial);
+    dof.speed = t.speed(dof.name, kind, k, false, d.initial_rate);
+  } else {
+    dof.profile = find_profile(m, d);
+    dof.speed = t.speed(dof.name, kind, k, true, 0.0);
+  }
+  return true;
+}
+
 // Three free rotations: Euler parameters, the initial orientation from the initial angles in the
 // joint's rotation order, the initial rates read as omega-hat components in n^{k*}.
 void add_euler_parameters(const Joint& joint, int k, BodyModel& bm, DofTable& t) {
@@ -102,40 +121,17 @@ void add_rotations(const Model& m, const Joint& joint, int k, BodyModel& bm, Dof
     const DofSpec& d = joint.rotation[a];
     JointAngle ang;
     ang.axis = a;
-    ang.mode = d.mode;
     ang.name = joint.name + ".r" + kAxisNames[a];
-    if (d.mode == DofMode::Locked) {
-      ang.locked_value = d.initial;
-      if (ang.locked_value == 0.0) continue;  // a zero locked angle is the identity
-    } else if (d.mode == DofMode::Free) {
-      ang.coord = t.coord(ang.name, d.initial);
-      ang.speed = t.speed(ang.name, SpeedKind::Rotation, k, false, d.initial_rate);
-    } else {
-      ang.profile = find_profile(m, d);
-      ang.speed = t.speed(ang.name, SpeedKind::Rotation, k, true, 0.0);
-    }
-    bm.angles.push_back(ang);
+    if (resolve_dof(m, d, SpeedKind::Rotation, k, ang, t)) bm.angles.push_back(ang);
   }
 }
 
 void add_translations(const Model& m, const Joint& joint, int k, BodyModel& bm, DofTable& t) {
   for (int a = 0; a < 3; ++a) {
-    const DofSpec& d = joint.translation[a];
     JointTranslation tr;
     tr.axis = a;
-    tr.mode = d.mode;
     tr.name = joint.name + ".t" + kAxisNames[a];
-    if (d.mode == DofMode::Locked) {
-      tr.locked_value = d.initial;
-      if (tr.locked_value == 0.0) continue;
-    } else if (d.mode == DofMode::Free) {
-      tr.coord = t.coord(tr.name, d.initial);
-      tr.speed = t.speed(tr.name, SpeedKind::Translation, k, false, d.initial_rate);
-    } else {
-      tr.profile = find_profile(m, d);
-      tr.speed = t.speed(tr.name, SpeedKind::Translation, k, true, 0.0);
-    }
-    bm.translations.push_back(tr);
+    if (resolve_dof(m, joint.translation[a], SpeedKind::Translation, k, tr, t)) bm.translations.push_back(tr);
   }
 }
 
