@@ -1,12 +1,18 @@
 // The command line as a user meets it: exit status, messages, and no partial output on bad input.
 #include <catch2/catch.hpp>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include <yaml-cpp/yaml.h>
 
@@ -137,6 +143,40 @@ TEST_CASE("kanegen eval --json: b, f and the energies of the double pendulum aga
   CHECK(j["potential_energy"].as<double>() == Approx(V).margin(tol * std::abs(V)));
   CHECK(j["strain_energy"].as<double>() == 0.0);
   CHECK(j["speeds"][0].as<std::string>() == "shoulder.r2");
+}
+
+TEST_CASE("kanegen simulate: Ctrl-C stops the run cleanly, exit 1, the partial file says why", "[cli]") {
+  namespace fs = std::filesystem;
+  const std::string csv = kOut + "interrupted.csv", partial = kOut + "interrupted.partial.csv";
+  fs::remove(csv);
+  fs::remove(partial);
+  // A run long enough to be interrupted: rkf78 at rtol 1e-12 over the 30 s spin-up.
+  const std::string model = kModels + "space_manipulator.yaml";
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    std::freopen("/dev/null", "w", stdout);
+    execl(KANEGEN_CLI, KANEGEN_CLI, "simulate", model.c_str(), "--scenario", "spin_up", "--out", csv.c_str(),
+          "--integrator", "rkf78", "--rtol", "1e-12", "--quiet", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait until rows are written (the writer flushes at least once a second), then interrupt.
+  bool running = false;
+  for (int i = 0; i < 600 && !running; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    running = fs::exists(partial) && fs::file_size(partial) > 1000;
+  }
+  REQUIRE(running);
+  kill(pid, SIGINT);
+  int status = 0;
+  REQUIRE(waitpid(pid, &status, 0) == pid);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 1);
+  CHECK_FALSE(fs::exists(csv));
+  std::ifstream in(partial);
+  std::string line, last;
+  while (std::getline(in, line)) last = line;
+  CHECK(last.find("# failed: stopped on request at t = ") == 0);
 }
 
 TEST_CASE("every bad model file: kanegen check exits 2 and names the file and line", "[cli]") {
