@@ -74,7 +74,7 @@ def _fingerprint(model):
         if b["n_modes"]:
             checks.append(("%s.modal_coord == %d && %s.modal_speed == %d" % (bb, b["modal_coord"], bb, b["modal_speed"]),
                            what + ": modal coordinates"))
-            checks.append(("%s.membrane.size() == %d && (%s.modal->damping.size() == %d) == %s" % (
+            checks.append(("%s.modal->membrane.size() == %d && (%s.modal->damping.size() == %d) == %s" % (
                 bb, b["n_membrane_elements"], bb, b["n_modes"], "true" if b["has_damping"] else "false"),
                 what + ": membrane elements, damping"))
         for member in ("angles", "translations"):

@@ -122,7 +122,7 @@ void print(const Model& m, const MultibodyModel& mb, std::ostream& out) {
         out << (j ? ", " : "") << str(zero_pattern(b.modal->G_axial[j]));
       out << "],\n";
     }
-    out << "     \"n_membrane_elements\": " << b.membrane.size() << ", \"has_damping\": "
+    out << "     \"n_membrane_elements\": " << (b.modal ? b.modal->membrane.size() : 0) << ", \"has_damping\": "
         << (b.modal && b.modal->damping.size() == b.n_modes ? "true" : "false") << "}"
         << (i + 1 < mb.bodies.size() ? "," : "") << "\n";
   }

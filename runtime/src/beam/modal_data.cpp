@@ -234,11 +234,13 @@ FamilyMatrices family_matrices(const Body& body, ModeFamily family, double axial
   return out;
 }
 
-BeamModalData build_modal_data(const Body& body, const BeamModelOptions& opt) {
-  const std::vector<BeamElement> elements = beam::discretise(body);
-  const int E = static_cast<int>(elements.size());
+namespace {
 
-  BeamModalData d;
+// --- The stages of build_modal_data(), in order. ---
+
+// Nodes and shear parameters, kept for shape_at() at arbitrary arc lengths.
+void set_geometry(const Body& body, const std::vector<BeamElement>& elements, BeamModalData& d) {
+  const int E = static_cast<int>(elements.size());
   d.body = body.name;
   d.length = body.beam_length();
   d.node_x.resize(E + 1);
@@ -248,8 +250,10 @@ BeamModalData build_modal_data(const Body& body, const BeamModelOptions& opt) {
     d.element_lambda2.push_back(e.lambda2);
     d.element_lambda3.push_back(e.lambda3);
   }
+}
 
-  // Mode counts, checked before any work.
+// Mode counts per family, checked before any work, and the eta layout (family offsets).
+void lay_out_families(const Body& body, int E, BeamModalData& d) {
   int offset = 0;
   for (ModeFamily f : kFamilies) {
     const int want = mode_count(body.modes, f);
@@ -275,7 +279,13 @@ BeamModalData build_modal_data(const Body& body, const BeamModelOptions& opt) {
   d.M = Eigen::MatrixXd::Zero(M, M);
   d.damping = Eigen::VectorXd::Zero(M);
   d.modes.resize(M);
+}
 
+// The kept modes of every family (eigenvectors, or the analytic ones) into the nodal modal
+// matrix X, with the modal mass and stiffness blocks and the frequencies.
+void solve_families(const Body& body, const std::vector<BeamElement>& elements, const BeamModelOptions& opt,
+                    BeamModalData& d) {
+  const int E = static_cast<int>(elements.size());
   for (ModeFamily f : kFamilies) {
     const int fi = static_cast<int>(f);
     const int count = d.family_count[fi];
@@ -301,14 +311,16 @@ BeamModalData build_modal_data(const Body& body, const BeamModelOptions& opt) {
     else
       d.K.block(off, off, count, count) = V.transpose() * a.K * V;
   }
-  for (int r = 0; r < M; ++r) d.damping(r) = 2.0 * body.modal_damping * d.modes[r].omega;
+  for (int r = 0; r < d.n_modes; ++r) d.damping(r) = 2.0 * body.modal_damping * d.modes[r].omega;
+}
 
-  // Mass points and their shape data (eqs. A6, A7): phi = S X_e, psi = R X_e with X_e the 12
-  // rows of the element's two nodes (consecutive in the node-major X).
+// Mass points and their shape data (eqs. A6, A7): phi = S X_e, psi = R X_e with X_e the 12
+// rows of the element's two nodes (consecutive in the node-major X).
+void build_mass_points(const std::vector<BeamElement>& elements, BeamMassModel mass_model, BeamModalData& d) {
   beam::Matrix3x12 S, R;
   for (const BeamElement& e : elements) {
     const auto Xe = d.X.middleRows(6 * e.index, 12);
-    for (const beam::ElementMassPoint& p : beam::element_mass_points(e, body.mass_model)) {
+    for (const beam::ElementMassPoint& p : beam::element_mass_points(e, mass_model)) {
       beam::element_shape(e, p.xi, S, R);
       MassPoint mp;
       mp.mass = p.mass;
@@ -320,27 +332,44 @@ BeamModalData build_modal_data(const Body& body, const BeamModelOptions& opt) {
       d.points.push_back(std::move(mp));
     }
   }
+}
 
-  // Geometric stiffness (eq. B6 and formulation note 3.2): the axial force of element e in
-  // axial mode r (unit eta_r) is F_e = (EA/L)(X(u1 at B, r) - X(u1 at A, r)); then
-  // G_r = sum_e F_e X_e^T Gbar_e X_e, which only has bending rows and columns.
+// Geometric stiffness (eq. B6 and formulation note 3.2): the axial force of element e in
+// axial mode r (unit eta_r) is F_e = (EA/L)(X(u1 at B, r) - X(u1 at A, r)); then
+// G_r = sum_e F_e X_e^T Gbar_e X_e, which only has bending rows and columns. The per-element
+// terms are the membrane elements, projected once here for both uses.
+void build_geometric_stiffness(const std::vector<BeamElement>& elements, BeamModalData& d) {
+  const int M = d.n_modes;
   const int na = d.family_count[static_cast<int>(ModeFamily::Axial)];
   const int a0 = d.family_offset[static_cast<int>(ModeFamily::Axial)];
-  if (opt.include_geometric && na > 0) {
-    d.G_axial.assign(na, Eigen::MatrixXd::Zero(M, M));
-    Eigen::MatrixXd XtG(M, 12), Ye(M, M);
-    for (const BeamElement& e : elements) {
-      const auto Xe = d.X.middleRows(6 * e.index, 12);
-      const beam::Matrix12 ge = beam::element_geometric(e);
-      XtG.noalias() = Xe.transpose() * ge;
-      Ye.noalias() = XtG * Xe;
-      for (int j = 0; j < na; ++j) {
-        const double Fe = e.EA / e.length * (Xe(6, a0 + j) - Xe(0, a0 + j));
-        d.G_axial[j] += Fe * Ye;
-      }
-    }
-    for (auto& G : d.G_axial) G = 0.5 * (G + G.transpose()).eval();  // exact symmetry
+  d.G_axial.assign(na, Eigen::MatrixXd::Zero(M, M));
+  Eigen::MatrixXd XtG(M, 12);
+  for (const BeamElement& e : elements) {
+    const auto Xe = d.X.middleRows(6 * e.index, 12);
+    BeamModalData::MembraneElement me;
+    me.EA_over_L = e.EA / e.length;
+    me.d = Xe.row(6) - Xe.row(0);
+    XtG.noalias() = Xe.transpose() * beam::element_geometric(e);
+    me.Gbar.resize(M, M);
+    me.Gbar.noalias() = XtG * Xe;
+    for (int j = 0; j < na; ++j) d.G_axial[j] += (me.EA_over_L * me.d(a0 + j)) * me.Gbar;
+    d.membrane.push_back(std::move(me));
   }
+  for (auto& G : d.G_axial) G = 0.5 * (G + G.transpose()).eval();  // exact symmetry
+}
+
+}  // namespace
+
+BeamModalData build_modal_data(const Body& body, const BeamModelOptions& opt) {
+  const std::vector<BeamElement> elements = beam::discretise(body);
+  BeamModalData d;
+  set_geometry(body, elements, d);
+  lay_out_families(body, static_cast<int>(elements.size()), d);
+  solve_families(body, elements, opt, d);
+  build_mass_points(elements, body.mass_model, d);
+  // Without axial modes G_axial stays empty, as before; the membrane elements serve the
+  // per-element energies, which need no kept axial mode.
+  if (opt.include_geometric) build_geometric_stiffness(elements, d);
   return d;
 }
 

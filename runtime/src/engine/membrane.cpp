@@ -26,7 +26,7 @@ void add_membrane_forces(const BodyModel& bm, MembraneEnergy kind, const Eigen::
   // Per element: the element's elongation d.eta + s/2 with s = eta^T Gbar eta; `Cubic` keeps only
   // the paper's U^G = N s / 2 (N = EA/L d.eta), `Full` the whole EA/(2L) (d.eta + s/2)^2.
   const bool full = kind == MembraneEnergy::Full;
-  for (const BodyModel::MembraneElement& me : bm.membrane) {
+  for (const BeamModalData::MembraneElement& me : bm.modal->membrane) {
     Ge.noalias() = me.Gbar * eta;
     const double du = me.d.dot(eta);
     const double s = eta.dot(Ge);

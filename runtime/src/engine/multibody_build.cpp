@@ -1,7 +1,6 @@
 // Builds the engine's constant model: DOF maps, modal data, resolved loads, initial state.
 #include <Eigen/Geometry>
 
-#include "kanegen/beam/beam_element.hpp"
 #include "kanegen/engine/multibody.hpp"
 #include "kanegen/model/errors.hpp"
 #include "rotations.hpp"
@@ -46,17 +45,6 @@ MultibodyModel build_multibody(const Model& m) {
       bm.modal = std::make_shared<BeamModalData>(build_modal_data(body));
       bm.points = bm.modal->points;
       bm.n_modes = bm.modal->n_modes;
-      // Per-element membrane data from the nodal modal matrix (node-major u1,u2,u3,t1,t2,t3).
-      const std::vector<beam::BeamElement> elems = beam::discretise(body);
-      const Eigen::MatrixXd& X = bm.modal->X;
-      for (const beam::BeamElement& e : elems) {
-        BodyModel::MembraneElement me;
-        me.EA_over_L = e.EA / e.length;
-        const Eigen::MatrixXd Xe = X.middleRows(6 * e.index, 12);
-        me.d = Xe.row(6) - Xe.row(0);
-        me.Gbar = Xe.transpose() * beam::element_geometric(e) * Xe;
-        bm.membrane.push_back(std::move(me));
-      }
     } else {
       MassPoint p;
       p.mass = body.mass;

@@ -63,6 +63,15 @@ struct BeamModalData {
   // over the axial modes r, G(eta) = sum_r eta_r G_r. G_axial[j] belongs to eta index
   // family_offset[Axial] + j. Each is symmetric M x M and non-zero only in the bending blocks.
   std::vector<Eigen::MatrixXd> G_axial;
+  // The same elements' membrane data, for the per-element membrane energies (`full`, `cubic`):
+  // element e's elongation is d.eta + s/2 with s = eta^T Gbar eta (eqs. B4-B6). Kept here so that
+  // the beam is discretised once (the engine and the export read it). Empty without geometry.
+  struct MembraneElement {
+    double EA_over_L = 0.0;
+    Eigen::VectorXd d;      // M: axial elongation u1^B - u1^A per unit eta (eq. B6)
+    Eigen::MatrixXd Gbar;   // M x M: X_e^T Gbar_e X_e (bending blocks only)
+  };
+  std::vector<MembraneElement> membrane;
 
   // Finite-element data kept for evaluation at arbitrary s (nodes x_0 = 0 .. x_E = length).
   std::vector<double> node_x;
@@ -84,7 +93,7 @@ struct FamilyMatrices {
 };
 
 struct BeamModelOptions {
-  bool include_geometric = true;  // build G_axial
+  bool include_geometric = true;  // build G_axial and the membrane elements
   // false: families with more than 64 DOFs use subspace iteration on the banded matrices (fast);
   // true: always the dense generalized eigensolver (the reference the tests compare with).
   bool dense_eigensolver = false;

@@ -93,14 +93,6 @@ struct BodyModel {
   int modal_coord = -1;           // first modal coordinate in q
   int modal_speed = -1;           // first modal extended speed
   std::shared_ptr<const BeamModalData> modal;  // null for rigid bodies
-  // Membrane strain energy per element in modal form: the element's elongation is
-  // d.eta + s/2 with s = eta^T Gbar eta (Gbar: its geometric stiffness per unit force, eq. B4).
-  struct MembraneElement {
-    double EA_over_L = 0.0;
-    Eigen::VectorXd d;      // M: axial elongation u1^B - u1^A per unit eta (eq. B6)
-    Eigen::MatrixXd Gbar;   // M x M: X_e^T Gbar_e X_e (bending blocks only)
-  };
-  std::vector<MembraneElement> membrane;
   std::shared_ptr<const BodyInvariants> invariants;  // the same mass points, integrated once
 };
 
