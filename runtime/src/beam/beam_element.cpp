@@ -62,8 +62,9 @@ std::vector<BeamElement> discretise(const Body& beam) {
     require_positive(seg, "J", seg.J);
     require_non_negative(seg, "k2", seg.k2);
     require_non_negative(seg, "k3", seg.k3);
-    // G enters the torsion stiffness always and the shear parameters when k > 0.
-    require_positive(seg, "G", seg.G);
+    // G enters only the torsion stiffness and the shear parameters (k > 0); a beam without
+    // either may omit it (models/README.md; the loader reports it missing where it is needed).
+    if (beam.modes.torsion > 0 || seg.k2 > 0.0 || seg.k3 > 0.0) require_positive(seg, "G", seg.G);
     if (seg.elements < 1) {
       SourceLocation w = seg.where;
       w.key_path += ".elements";

@@ -1,5 +1,6 @@
 // kanegen modes MODEL: natural frequencies per beam and mode family (finite elements, and the
 // analytic Euler-Bernoulli / bar solution where the beam is uniform).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -29,6 +30,18 @@ int run_modes(const std::string& path, const std::string& body_name, bool json, 
     first_body = false;
     bool first_family = true;
     for (ModeFamily f : {ModeFamily::Axial, ModeFamily::Torsion, ModeFamily::Bending12, ModeFamily::Bending13}) {
+      // A segment may omit G when the beam has neither torsion modes nor shear (models/README.md):
+      // its torsion stiffness is then unknown, not zero, so no torsion frequencies are listed.
+      const bool no_G = std::any_of(b.segments.begin(), b.segments.end(), [](const BeamSegment& s) { return !(s.G > 0); });
+      if (f == ModeFamily::Torsion && no_G) {
+        if (json)
+          std::printf("%s\n    \"%s\": {\"kept\": 0, \"fe_rad_s\": [], \"analytic_rad_s\": []}", first_family ? "" : ",",
+                      to_string(f));
+        else
+          std::printf("  %-10s not computed: a segment gives no shear modulus G\n", to_string(f));
+        first_family = false;
+        continue;
+      }
       const FamilyMatrices fm = family_matrices(b, f);
       const int n_kept = mode_count(b.modes, f);
       const int n = std::min<int>(static_cast<int>(fm.omega.size()), std::max(count, n_kept));
