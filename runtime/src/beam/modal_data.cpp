@@ -252,9 +252,8 @@ void set_geometry(const Body& body, const std::vector<BeamElement>& elements, Be
   }
 }
 
-// Mode counts per family, checked before any work, and the eta layout (family offsets).
-void lay_out_families(const Body& body, int E, BeamModalData& d) {
-  int offset = 0;
+// Mode counts per family, checked before any work.
+void check_mode_counts(const Body& body, int E) {
   for (ModeFamily f : kFamilies) {
     const int want = mode_count(body.modes, f);
     const int have = beam::family_dofs_per_node(f) * E;
@@ -268,9 +267,138 @@ void lay_out_families(const Body& body, int E, BeamModalData& d) {
                            " degrees of freedom",
                        "0 to " + std::to_string(have) + " (or more elements)");
     }
-    d.family_offset[static_cast<int>(f)] = offset;
-    d.family_count[static_cast<int>(f)] = want;
-    offset += want;
+  }
+}
+
+// The element that holds arc length s, chosen as BeamModalData::shape_at does.
+int element_at(const std::vector<BeamElement>& elements, double s) {
+  int e = 0;
+  while (e + 1 < static_cast<int>(elements.size()) && elements[e + 1].x0 <= s) ++e;
+  return e;
+}
+
+// Unit point loads of family f at arc length s as generalized nodal forces: the virtual work of
+// a force e along n_c is (S e_c) . delta e, of a moment R's row (eqs. A1, A2). Axial: force n1;
+// torsion: moment n1; bending12: force n2, moment n3; bending13: force n3, moment n2.
+void add_unit_loads(const std::vector<BeamElement>& elements, ModeFamily f, double s, Eigen::MatrixXd& F) {
+  struct Row { bool moment; int row; };
+  static const Row kRows[4][2] = {{{false, 0}, {false, -1}},
+                                  {{true, 0}, {false, -1}},
+                                  {{false, 1}, {true, 2}},
+                                  {{false, 2}, {true, 1}}};
+  const BeamElement& e = elements[element_at(elements, s)];
+  const double xi = std::min(1.0, std::max(0.0, (s - e.x0) / e.length));
+  beam::Matrix3x12 S, R;
+  beam::element_shape(e, xi, S, R);
+  const int nd = beam::family_dofs_per_node(f);
+  const std::array<int, 2> comps = beam::family_components(f);
+  for (const Row& r : kRows[static_cast<int>(f)]) {
+    if (r.row < 0) continue;
+    F.conservativeResize(F.rows(), F.cols() + 1);
+    F.col(F.cols() - 1).setZero();
+    for (int node = 0; node < 2; ++node) {
+      const int global_node = e.index + node;
+      if (global_node == 0) continue;  // the clamped root takes the load itself
+      for (int c = 0; c < nd; ++c)
+        F((global_node - 1) * nd + c, F.cols() - 1) = (r.moment ? R : S)(r.row, 6 * node + comps[c]);
+    }
+  }
+}
+
+Eigen::MatrixXd static_shapes(const std::vector<BeamElement>& elements, ModeFamily f, const Eigen::MatrixXd& K,
+                              const std::vector<double>& arc_lengths) {
+  Eigen::MatrixXd F(K.rows(), 0);
+  for (double s : arc_lengths) add_unit_loads(elements, f, s, F);
+  if (F.cols() == 0) return F;
+  // Banded in node order, as in subspace_lowest_modes: no fill-reducing permutation needed.
+  const Eigen::SparseMatrix<double> Ks = K.sparseView();
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> llt(Ks);
+  if (llt.info() != Eigen::Success) throw std::runtime_error("attachment modes: family stiffness not positive definite");
+  return llt.solve(F);
+}
+
+// Appends the attachment modes to a family's modes fm (M-orthonormal): the static shapes are
+// M-projected off fm.V (twice: one classical Gram-Schmidt pass loses orthogonality to rounding),
+// their independent part kept, and the reduced eigenproblem of the enlarged basis solved, so that
+// the basis is modal again (diagonal modal mass and stiffness, ascending). Its lowest Ritz pairs
+// are the eigenmodes (to their own accuracy); the others are above every kept eigenvalue (a
+// vector M-orthogonal to the lowest n eigenvectors has a Rayleigh quotient >= lambda_n+1), so
+// the attachment modes come last. Returns how many were added.
+int append_attachment_modes(const beam::FamilyAssembly& a, const Eigen::MatrixXd& shapes, FamilyModes& fm) {
+  Eigen::MatrixXd Rs = shapes;
+  for (Eigen::Index j = 0; j < Rs.cols(); ++j) {
+    // Unit M-norm first, so that force and moment shapes (different units) compare.
+    const double n = std::sqrt(Rs.col(j).dot(a.M * Rs.col(j)));
+    if (n > 0 && std::isfinite(n)) Rs.col(j) /= n;
+    else Rs.col(j).setZero();  // a load at the clamped root: no deformation
+  }
+  for (int pass = 0; pass < 2; ++pass) Rs -= fm.V * (fm.V.transpose() * (a.M * Rs));
+  Eigen::MatrixXd C = Rs.transpose() * (a.M * Rs);
+  C = 0.5 * (C + C.transpose()).eval();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> gram(C);
+  // Kept directions: at least 1e-7 of a unit shape outside the span (eigenvalue 1e-14); the
+  // projection's rounding is ~1e-16 of it, and a shape the eigenmodes already span (all DOFs
+  // kept, a repeated point, the root) falls below and is dropped.
+  std::vector<Eigen::Index> keep;
+  for (Eigen::Index j = 0; j < C.rows(); ++j)
+    if (gram.eigenvalues()(j) > 1e-14) keep.push_back(j);
+  const int n_eigen = static_cast<int>(fm.V.cols());
+  const int n_attach = static_cast<int>(keep.size());
+  if (n_attach == 0) return 0;
+  Eigen::MatrixXd B(fm.V.rows(), n_eigen + n_attach);
+  B.leftCols(n_eigen) = fm.V;
+  for (int j = 0; j < n_attach; ++j)
+    B.col(n_eigen + j) = Rs * gram.eigenvectors().col(keep[j]) / std::sqrt(gram.eigenvalues()(keep[j]));
+  Eigen::MatrixXd Kr = B.transpose() * a.K * B, Mr = B.transpose() * a.M * B;
+  Kr = 0.5 * (Kr + Kr.transpose()).eval();
+  Mr = 0.5 * (Mr + Mr.transpose()).eval();
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Kr, Mr, Eigen::ComputeEigenvectors);
+  if (es.info() != Eigen::Success) throw std::runtime_error("attachment modes: reduced eigenproblem failed");
+  fm.V = B * es.eigenvectors();
+  fm.lambda = es.eigenvalues();
+  return n_attach;
+}
+
+// One family's basis and its modal blocks.
+struct FamilyBasis {
+  Eigen::MatrixXd V;  // family DOFs x count, signs fixed
+  Eigen::VectorXd lambda;
+  Eigen::MatrixXd K, M;  // modal blocks
+  int n_attach = 0;
+};
+
+FamilyBasis family_basis(const Body& body, const std::vector<BeamElement>& elements, ModeFamily f,
+                         const BeamModelOptions& opt, const std::vector<double>& node_x) {
+  FamilyBasis out;
+  const int count = mode_count(body.modes, f);
+  if (count == 0) return out;
+  const beam::FamilyAssembly a = beam::assemble_family(elements, f, body.mass_model);
+  FamilyModes fm = opt.analytic_modes ? analytic_family_modes(body, f, count, node_x)
+                                      : lowest_modes(a.K, a.M, count, opt.dense_eigensolver);
+  if (body.attachment_modes != AttachmentModes::None && !body.attachment_points.empty())
+    out.n_attach = append_attachment_modes(a, static_shapes(elements, f, a.K, body.attachment_points), fm);
+  for (Eigen::Index j = 0; j < fm.V.cols(); ++j) fix_sign(fm.V.col(j));
+  // The modal mass is always the sum over the mass points (a.M is built from them).
+  out.M = fm.V.transpose() * a.M * fm.V;
+  if (opt.analytic_modes && out.n_attach == 0)
+    out.K = fm.lambda.asDiagonal();
+  else
+    out.K = fm.V.transpose() * a.K * fm.V;
+  out.V = std::move(fm.V);
+  out.lambda = std::move(fm.lambda);
+  return out;
+}
+
+// The families' bases into the eta layout: the nodal modal matrix X, the modal mass and
+// stiffness blocks, the frequencies and the damping.
+void lay_out_families(const Body& body, int E, const FamilyBasis (&bases)[4], BeamModalData& d) {
+  int offset = 0;
+  for (ModeFamily f : kFamilies) {
+    const int fi = static_cast<int>(f);
+    d.family_offset[fi] = offset;
+    d.family_count[fi] = static_cast<int>(bases[fi].V.cols());
+    d.family_attachment[fi] = bases[fi].n_attach;
+    offset += d.family_count[fi];
   }
   const int M = offset;
   d.n_modes = M;
@@ -279,39 +407,22 @@ void lay_out_families(const Body& body, int E, BeamModalData& d) {
   d.M = Eigen::MatrixXd::Zero(M, M);
   d.damping = Eigen::VectorXd::Zero(M);
   d.modes.resize(M);
-}
-
-// The kept modes of every family (eigenvectors, or the analytic ones) into the nodal modal
-// matrix X, with the modal mass and stiffness blocks and the frequencies.
-void solve_families(const Body& body, const std::vector<BeamElement>& elements, const BeamModelOptions& opt,
-                    BeamModalData& d) {
-  const int E = static_cast<int>(elements.size());
   for (ModeFamily f : kFamilies) {
     const int fi = static_cast<int>(f);
-    const int count = d.family_count[fi];
+    const FamilyBasis& b = bases[fi];
+    const int count = d.family_count[fi], off = d.family_offset[fi];
     if (count == 0) continue;
-    const beam::FamilyAssembly a = beam::assemble_family(elements, f, body.mass_model);
     const int nd = beam::family_dofs_per_node(f);
     const std::array<int, 2> comps = beam::family_components(f);
-    const int off = d.family_offset[fi];
-    FamilyModes fm = opt.analytic_modes ? analytic_family_modes(body, f, count, d.node_x)
-                                        : lowest_modes(a.K, a.M, count, opt.dense_eigensolver);
-    Eigen::MatrixXd& V = fm.V;
     for (int j = 0; j < count; ++j) {
-      auto v = V.col(j);
-      fix_sign(v);
-      d.modes[off + j] = {f, j, std::sqrt(std::max(0.0, fm.lambda(j)))};
+      d.modes[off + j] = {f, j, std::sqrt(std::max(0.0, b.lambda(j))), j >= count - b.n_attach};
       for (int node = 1; node <= E; ++node)
-        for (int c = 0; c < nd; ++c) d.X(6 * node + comps[c], off + j) = v((node - 1) * nd + c);
+        for (int c = 0; c < nd; ++c) d.X(6 * node + comps[c], off + j) = b.V((node - 1) * nd + c, j);
     }
-    // The modal mass is always the sum over the mass points (a.M is built from them).
-    d.M.block(off, off, count, count) = V.transpose() * a.M * V;
-    if (opt.analytic_modes)
-      d.K.block(off, off, count, count) = fm.lambda.asDiagonal();
-    else
-      d.K.block(off, off, count, count) = V.transpose() * a.K * V;
+    d.M.block(off, off, count, count) = b.M;
+    d.K.block(off, off, count, count) = b.K;
   }
-  for (int r = 0; r < d.n_modes; ++r) d.damping(r) = 2.0 * body.modal_damping * d.modes[r].omega;
+  for (int r = 0; r < M; ++r) d.damping(r) = 2.0 * body.modal_damping * d.modes[r].omega;
 }
 
 // Mass points and their shape data (eqs. A6, A7): phi = S X_e, psi = R X_e with X_e the 12
@@ -360,12 +471,21 @@ void build_geometric_stiffness(const std::vector<BeamElement>& elements, BeamMod
 
 }  // namespace
 
+Eigen::MatrixXd attachment_shapes(const Body& body, ModeFamily family, const std::vector<double>& arc_lengths) {
+  const std::vector<BeamElement> elements = beam::discretise(body);
+  const beam::FamilyAssembly a = beam::assemble_family(elements, family, body.mass_model);
+  return static_shapes(elements, family, a.K, arc_lengths);
+}
+
 BeamModalData build_modal_data(const Body& body, const BeamModelOptions& opt) {
   const std::vector<BeamElement> elements = beam::discretise(body);
   BeamModalData d;
   set_geometry(body, elements, d);
-  lay_out_families(body, static_cast<int>(elements.size()), d);
-  solve_families(body, elements, opt, d);
+  const int E = static_cast<int>(elements.size());
+  check_mode_counts(body, E);
+  FamilyBasis bases[4];
+  for (ModeFamily f : kFamilies) bases[static_cast<int>(f)] = family_basis(body, elements, f, opt, d.node_x);
+  lay_out_families(body, E, bases, d);
   build_mass_points(elements, body.mass_model, d);
   // Without axial modes G_axial stays empty, as before; the membrane elements serve the
   // per-element energies, which need no kept axial mode.

@@ -36,7 +36,7 @@ const std::vector<std::string> kTopKeys = {"name",     "gravity", "options", "bo
                                            "profiles", "loads",   "sensors", "scenarios"};
 const std::vector<std::string> kRigidKeys = {"name", "type", "mass", "com", "inertia", "points"};
 const std::vector<std::string> kBeamKeys = {"name",     "type",  "mass_model", "modal_damping",
-                                            "segments", "modes", "points"};
+                                            "segments", "modes", "points",     "attachment_modes"};
 const std::vector<std::string> kSegmentKeys = {"length", "E", "G", "rho", "A", "I2", "I3", "J", "k2", "k3", "elements"};
 const std::vector<std::string> kModeKeys = {"axial", "torsion", "bending_12", "bending_13"};
 const std::vector<std::string> kJointKeys = {"name", "parent", "child", "at", "orientation", "rotation_order",
@@ -101,6 +101,7 @@ class Loader {
     }
     order_bodies();
     if (YamlReader::has(root, "loads")) read_loads(root["loads"]);
+    collect_attachment_points();
     if (YamlReader::has(root, "sensors")) read_sensors(root["sensors"]);
     if (YamlReader::has(root, "scenarios")) read_scenarios(root["scenarios"]);
     return std::move(m_);
@@ -389,7 +390,8 @@ class Loader {
                     {{"segments", "a beam body"},
                      {"modes", "a beam body"},
                      {"mass_model", "a beam body"},
-                     {"modal_damping", "a beam body"}});
+                     {"modal_damping", "a beam body"},
+                     {"attachment_modes", "a beam body"}});
       b.mass = r_.positive(r_.required(n, path, "mass", "the mass in kg (> 0)"), key_path(path, "mass"));
       if (YamlReader::has(n, "com")) b.com = r_.vec3(n["com"], key_path(path, "com"));
       b.inertia = read_inertia(r_.required(n, path, "inertia", "the inertia about the centre of mass in kg m^2"),
@@ -409,6 +411,13 @@ class Loader {
               : BeamMassModel::Consistent;
     if (YamlReader::has(n, "modal_damping"))
       b.modal_damping = r_.non_negative(n["modal_damping"], key_path(path, "modal_damping"));
+    if (YamlReader::has(n, "attachment_modes")) {
+      const std::string a = choice(n["attachment_modes"], key_path(path, "attachment_modes"),
+                                   {"none", "children", "children_and_loads"}, "attachment-mode set");
+      b.attachment_modes = a == "none"       ? AttachmentModes::None
+                           : a == "children" ? AttachmentModes::Children
+                                             : AttachmentModes::ChildrenAndLoads;
+    }
 
     const std::string sp = key_path(path, "segments");
     const YAML::Node segs = r_.required(n, path, "segments", "a list of beam segments");
@@ -697,6 +706,21 @@ class Loader {
       if (order[k] != static_cast<int>(k)) m_.renumbered = true;
     }
     m_.tree = make_tree_array(parent);
+  }
+
+  // Where each beam's attachment modes apply their unit loads: its children's connection points,
+  // and with children_and_loads its loads' points, in file order.
+  void collect_attachment_points() {
+    for (const Joint& j : m_.joints) {
+      if (!j.on_beam) continue;
+      Body& parent = m_.bodies[static_cast<std::size_t>(m_.body_number(j.parent) - 1)];
+      if (parent.attachment_modes != AttachmentModes::None) parent.attachment_points.push_back(j.arc_length);
+    }
+    for (const Load& l : m_.loads) {
+      Body& b = m_.bodies[static_cast<std::size_t>(m_.body_number(l.body) - 1)];
+      if (b.is_beam() && b.attachment_modes == AttachmentModes::ChildrenAndLoads)
+        b.attachment_points.push_back(l.point.x());
+    }
   }
 
   // --- loads, sensors, scenarios -------------------------------------------------------------

@@ -4,7 +4,8 @@
 //
 // Conventions (formulation note 3.3): the beam lies along n1 of its body frame n^k, root at the
 // origin, clamped there. Modal coordinates eta are ordered by family, each family by ascending
-// frequency: [axial..., torsion..., bending12..., bending13...]. Modes are mass-normalised
+// frequency: [axial..., torsion..., bending12..., bending13...]. A family's attachment modes
+// (Body::attachment_modes) come after its eigenmodes, also by ascending (Ritz) frequency. Modes are mass-normalised
 // (X^T M X = I) with a deterministic sign: the component of largest magnitude is positive.
 // Displacements u = (u1,u2,u3), rotations theta = (theta1,theta2,theta3) in n^k; bending12 moves
 // u2 and theta3 (theta3 = u2' without shear), bending13 moves u3 and theta2 (theta2 = -u3').
@@ -25,6 +26,10 @@ struct ModeInfo {
   ModeFamily family = ModeFamily::Axial;
   int index_in_family = 0;  // 0-based
   double omega = 0.0;       // natural frequency, rad/s (finite elements, at rest, no stiffening)
+  // An attachment mode: a Ritz vector of the static shapes under the unit loads at the beam's
+  // attachment points, made M- and K-orthogonal to the eigenmodes; omega is its Ritz frequency
+  // (above every kept eigenfrequency of the family). They follow the eigenmodes in each family.
+  bool attachment = false;
 };
 
 using Matrix3X = Eigen::Matrix<double, 3, Eigen::Dynamic>;
@@ -53,7 +58,8 @@ struct BeamModalData {
   int n_modes = 0;                      // M_k
   std::vector<ModeInfo> modes;          // size M_k, in eta order
   int family_offset[4] = {0, 0, 0, 0};  // first eta index of each family
-  int family_count[4] = {0, 0, 0, 0};
+  int family_count[4] = {0, 0, 0, 0};   // eigenmodes + attachment modes
+  int family_attachment[4] = {0, 0, 0, 0};  // of which attachment modes (the last ones)
 
   std::vector<MassPoint> points;        // the paper's sums over elements run over these
   Eigen::MatrixXd K;                    // modal stiffness (M x M): X^T Kbar X = diag(omega^2)
@@ -92,6 +98,10 @@ struct FamilyMatrices {
   Eigen::VectorXd omega;  // all natural frequencies, ascending, rad/s
 };
 
+// The static attachment shapes of one family: columns K^-1 f for the unit loads at each arc
+// length (clamped family DOFs, as family_matrices). For tests and the modal data.
+Eigen::MatrixXd attachment_shapes(const Body& beam, ModeFamily family, const std::vector<double>& arc_lengths);
+
 struct BeamModelOptions {
   bool include_geometric = true;  // build G_axial and the membrane elements
   // false: families with more than 64 DOFs use subspace iteration on the banded matrices (fast);
@@ -105,7 +115,10 @@ struct BeamModelOptions {
 };
 
 // Builds the modal data of a beam body. Throws ModelError (with the body's source location) if
-// more modes are requested in a family than its discretisation has.
+// more modes are requested in a family than its discretisation has. In every family that keeps
+// at least one eigenmode, attachment modes are added for each of body.attachment_points (unit
+// force along n1 for axial, unit moment about n1 for torsion, unit force and unit moment of the
+// plane for each bending family), less any that the basis spans already.
 BeamModalData build_modal_data(const Body& beam, const BeamModelOptions& opt = {});
 
 // All finite-element frequencies of one family (clamped-free), no reduction. `axial_force` adds

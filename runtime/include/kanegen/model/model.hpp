@@ -91,6 +91,9 @@ struct Joint {
 // Bodies.
 enum class BodyKind { Rigid, Beam };
 enum class BeamMassModel { Lumped, Consistent };  // Lumped: the paper's mass at element centres
+// Static attachment modes added to a beam's eigenmodes (component mode synthesis): none, at the
+// connection points of its children, or there and at the points of the loads acting on it.
+enum class AttachmentModes { None, Children, ChildrenAndLoads };
 
 struct BeamSegment {
   double length = 0.0;  // m
@@ -135,6 +138,11 @@ struct Body {
   ModeCounts modes;
   BeamMassModel mass_model = BeamMassModel::Lumped;
   double modal_damping = 0.0;  // damping ratio applied to every kept mode (0 = none)
+  AttachmentModes attachment_modes = AttachmentModes::Children;
+  // Arc lengths where the attachment modes apply their unit loads, filled by the loader from the
+  // children's joints (and the loads); duplicates are harmless (the beam layer drops dependent
+  // shapes).
+  std::vector<double> attachment_points;
   std::vector<NamedPoint> points;
   SourceLocation where;
 
