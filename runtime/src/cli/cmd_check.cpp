@@ -33,6 +33,14 @@ int run_check(const std::string& path, const std::string& scenario) {
                   i + 1, b.name.c_str(), b.beam_length(), b.segments.size(), elements,
                   b.mass_model == BeamMassModel::Lumped ? "lumped" : "consistent", b.modes.axial, b.modes.torsion,
                   b.modes.bending12, b.modes.bending13, b.file_index + 1);
+      const BeamModalData& md = *mb.bodies[i].modal;
+      const int* a = md.family_attachment;
+      if (a[0] + a[1] + a[2] + a[3] > 0) {
+        std::printf("                      + attachment modes axial %d torsion %d bending_12 %d bending_13 %d (at s =",
+                    a[0], a[1], a[2], a[3]);
+        for (double s : b.attachment_points) std::printf(" %g", s);
+        std::printf(" m)\n");
+      }
     } else {
       std::printf("  %zu %-14s rigid  mass %g kg, com [%g, %g, %g] m (file entry %d)\n", i + 1, b.name.c_str(), b.mass,
                   b.com.x(), b.com.y(), b.com.z(), b.file_index + 1);

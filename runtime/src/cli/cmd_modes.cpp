@@ -29,6 +29,9 @@ int run_modes(const std::string& path, const std::string& body_name, bool json, 
       std::printf("body %s (beam, length %g m)\n", b.name.c_str(), b.beam_length());
     first_body = false;
     bool first_family = true;
+    // The attachment modes exist only in the reduced basis (Ritz vectors of static shapes), so
+    // their frequencies come from the modal data, not from the family's eigenproblem.
+    const BeamModalData md = build_modal_data(b);
     for (ModeFamily f : {ModeFamily::Axial, ModeFamily::Torsion, ModeFamily::Bending12, ModeFamily::Bending13}) {
       // A segment may omit G when the beam has neither torsion modes nor shear (models/README.md):
       // its torsion stiffness is then unknown, not zero, so no torsion frequencies are listed.
@@ -46,14 +49,21 @@ int run_modes(const std::string& path, const std::string& body_name, bool json, 
       const int n_kept = mode_count(b.modes, f);
       const int n = std::min<int>(static_cast<int>(fm.omega.size()), std::max(count, n_kept));
       const std::vector<double> exact = analytic_frequencies(b, f, n);
+      const int fi = static_cast<int>(f);
+      const int n_att = md.family_attachment[fi];
+      const int att0 = md.family_offset[fi] + md.family_count[fi] - n_att;
       if (json) {
         std::printf("%s\n    \"%s\": {\"kept\": %d, \"fe_rad_s\": [", first_family ? "" : ",", to_string(f), n_kept);
         for (int i = 0; i < n; ++i) std::printf("%s%.17g", i ? ", " : "", fm.omega[i]);
         std::printf("], \"analytic_rad_s\": [");
         for (size_t i = 0; i < exact.size(); ++i) std::printf("%s%.17g", i ? ", " : "", exact[i]);
+        std::printf("], \"attachment_rad_s\": [");
+        for (int i = 0; i < n_att; ++i) std::printf("%s%.17g", i ? ", " : "", md.modes[att0 + i].omega);
         std::printf("]}");
       } else {
-        std::printf("  %-10s kept %d of %ld\n", to_string(f), n_kept, static_cast<long>(fm.omega.size()));
+        std::printf("  %-10s kept %d of %ld", to_string(f), n_kept, static_cast<long>(fm.omega.size()));
+        if (n_att > 0) std::printf(", and %d attachment mode%s", n_att, n_att > 1 ? "s" : "");
+        std::printf("\n");
         std::printf("      n      FE rad/s        FE Hz%s\n", exact.empty() ? "" : "   analytic rad/s    FE/analytic-1");
         for (int i = 0; i < n; ++i) {
           std::printf("  %s %3d  %12.6g %12.6g", i < n_kept ? "*" : " ", i + 1, fm.omega[i], fm.omega[i] / kTwoPi);
@@ -61,6 +71,9 @@ int run_modes(const std::string& path, const std::string& body_name, bool json, 
             std::printf("   %12.6g   %+12.3e", exact[i], fm.omega[i] / exact[i] - 1.0);
           std::printf("\n");
         }
+        for (int i = 0; i < n_att; ++i)
+          std::printf("  * a%-2d %12.6g %12.6g   (attachment mode: Ritz frequency)\n", i + 1, md.modes[att0 + i].omega,
+                      md.modes[att0 + i].omega / kTwoPi);
       }
       first_family = false;
     }
@@ -73,7 +86,10 @@ int run_modes(const std::string& path, const std::string& body_name, bool json, 
     w.key_path = "--body";
     throw ModelError(w, "no beam named '" + body_name + "' in the model", "the name of a body of type beam");
   }
-  if (!json) std::printf("(* = kept in the modal model; analytic: uniform beams, shear and rotary inertia neglected)\n");
+  if (!json)
+    std::printf("(* = kept in the modal model; a = attachment modes: static shapes under unit loads at the beam's\n"
+                " children (attachment_modes), orthogonal to the eigenmodes; analytic: uniform beams, shear and rotary\n"
+                " inertia neglected)\n");
   return kExitOk;
 }
 
