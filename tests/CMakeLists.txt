@@ -14,6 +14,10 @@ target_compile_definitions(kanegen_tests PRIVATE
 add_dependencies(kanegen_tests kanegen)
 # Generated code compiled into the tests, and the generator's own tests (generator/generated.cmake).
 include(${PROJECT_SOURCE_DIR}/generator/generated.cmake)
+# A tree with attachment modes (issue 14): generated like the models above but kept out of the
+# golden comparison, whose list lives with the generator (being rewritten).
+kanegen_generate_model(kanegen_tests NAME attachment_tree MODEL ${CMAKE_CURRENT_SOURCE_DIR}/data/models/generated/attachment_tree.yaml
+                       OUTPUT_DIR ${KANEGEN_GENERATED_DIR})
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 # Tests tagged [slow] (whole scenes) get the ctest label "slow": the sanitizer run leaves them out.
 catch_discover_tests(kanegen_tests TEST_SPEC "~[slow]" TEST_PREFIX "unit:" PROPERTIES TIMEOUT 600)

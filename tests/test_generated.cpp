@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "attachment_tree/kinematics.hpp"
 #include "double_pendulum/kinematics.hpp"
 #include "engine_test_models.hpp"
 #include "flexible_tree/kinematics.hpp"
@@ -121,6 +122,7 @@ const std::string kFlexibleTree = std::string(KANEGEN_TEST_DATA) + "/models/gene
 const std::string kFloating = std::string(KANEGEN_TEST_DATA) + "/models/generated/free_floating_tree.yaml";
 const std::string kManipulator = std::string(KANEGEN_SOURCE_DIR) + "/models/space_manipulator.yaml";
 const std::string kTwoSegment = std::string(KANEGEN_SOURCE_DIR) + "/models/two_segment_beam.yaml";
+const std::string kAttachmentTree = std::string(KANEGEN_TEST_DATA) + "/models/generated/attachment_tree.yaml";
 
 }  // namespace
 
@@ -209,6 +211,27 @@ TEST_CASE("generated Kane's equations: B, F, b, f, energies", "[generated]") {
     compare_dynamics<g::GeneratedModel, g::Dynamics>(kFlexibleTree, without, 10.0);
     compare_dynamics<g::GeneratedModel, g::Dynamics>(kFlexibleTree, cubic, 10.0);
   }
+}
+
+TEST_CASE("generated code with attachment modes equals the generic engine", "[generated][attachment]") {
+  // The generator prunes by mode family; attachment modes are modes of their family, so the
+  // zero patterns it relies on (checked at construction) hold and the results agree to rounding.
+  const Model m = load_model(kAttachmentTree);
+  const MultibodyModel mb = build_multibody(m);
+  int attachment = 0;
+  for (const BodyModel& bm : mb.bodies)
+    if (bm.modal)
+      for (const ModeInfo& mi : bm.modal->modes) attachment += mi.attachment;
+  // beam1: 6 at the child and 6 at the load; beam2: 6 at its tip (child and load there: one set).
+  REQUIRE(attachment == 18);
+  namespace g = kanegen::generated::attachment_tree;
+  compare_with_engine<g::GeneratedModel, g::Kinematics>(kAttachmentTree, Stage::Full, 10.0);
+  EvalOptions with, without, full;
+  without.geometric_stiffening = false;
+  full.membrane = MembraneEnergy::Full;
+  compare_dynamics<g::GeneratedModel, g::Dynamics>(kAttachmentTree, with, 10.0);
+  compare_dynamics<g::GeneratedModel, g::Dynamics>(kAttachmentTree, without, 10.0);
+  compare_dynamics<g::GeneratedModel, g::Dynamics>(kAttachmentTree, full, 10.0);
 }
 
 TEST_CASE("generated code through the registry fills MultibodyData like evaluate", "[generated]") {

@@ -1,6 +1,6 @@
 // GENERATED FILE: do not edit. Regenerate with `python3 -m kanegen_gen generate` (generator/README.md).
 // Model: flexible_tree
-// Model content hash (SHA-256): 70870c4b44817587ea1ead64ba2cf469209391e5965450cd9750185581fdf8a7
+// Model content hash (SHA-256): 4b0f729ebdd3045178d3cc5b905257c357d868315a72161172c604e277a21523
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
 // Operations (sympy.count_ops after CSE): kinematics 680 (before CSE 4838), dynamics 5197
 //

@@ -38,7 +38,10 @@ def flexible_chain(n):
              "name: flexchain%d" % n, "gravity: [0, 0, -9.81]", "options:", "  geometric_stiffening: true", "",
              "bodies:"]
     for k in range(1, n + 1):
+        # Eigenmodes only, so the benchmarks keep measuring the structure of bench/RESULTS.md
+        # (attachment modes would complete each 2-element beam's basis: 9 modes instead of 5).
         lines += ["  - name: beam%d" % k, "    type: beam", "    mass_model: lumped", "    modal_damping: 0.0",
+                  "    attachment_modes: none",
                   "    modes: {axial: 1, torsion: 0, bending_12: 2, bending_13: 2}",
                   "    segments:",
                   "      - {length: 1.0, E: 7.0e10, G: 2.7e10, rho: 2700.0, A: 1.0e-4, I2: 1.0e-9, I3: 1.0e-9,",

@@ -1,6 +1,7 @@
 # The flexible_tree of tests/engine_test_models.hpp (lumped mass) as a model file, for the
 # generated-code tests: a rigid hub (free r3, prescribed t2) carrying a clamped beam, a second
 # beam on a revolute joint at an interior point of the first, and a rigid tip mass on the second.
+# Eigenmodes only (attachment_modes: none): attachment_tree.yaml is the same tree with them.
 name: flexible_tree
 gravity: [0, 0, -9.81]
 
@@ -13,6 +14,7 @@ bodies:
   - name: beam1
     type: beam
     mass_model: lumped
+    attachment_modes: none
     modes: {axial: 1, torsion: 1, bending_12: 2, bending_13: 2}
     segments:
       - {length: 1.2, E: 7.0e10, G: 2.7e10, rho: 2700, A: 1.0e-3, I2: 1.0e-7, I3: 2.0e-7, J: 3.0e-7,
@@ -22,6 +24,7 @@ bodies:
   - name: beam2
     type: beam
     mass_model: lumped
+    attachment_modes: none
     modes: {axial: 1, torsion: 1, bending_12: 2, bending_13: 2}
     segments:
       - {length: 1.5, E: 7.0e10, G: 2.7e10, rho: 2700, A: 1.0e-3, I2: 1.0e-7, I3: 2.0e-7, J: 3.0e-7,
