@@ -5,7 +5,8 @@
 # it (update them with the command in generator/README.md).
 set(KANEGEN_TEST_GENERATED_MODELS
     flexible_tree ${CMAKE_CURRENT_SOURCE_DIR}/data/models/generated/flexible_tree.yaml
-    free_floating_tree ${CMAKE_CURRENT_SOURCE_DIR}/data/models/generated/free_floating_tree.yaml)
+    free_floating_tree ${CMAKE_CURRENT_SOURCE_DIR}/data/models/generated/free_floating_tree.yaml
+    attachment_tree ${CMAKE_CURRENT_SOURCE_DIR}/data/models/generated/attachment_tree.yaml)
 set(KANEGEN_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
 set(_golden_names ${KANEGEN_BUNDLED_MODEL_NAMES})
 list(LENGTH KANEGEN_TEST_GENERATED_MODELS _n)

@@ -1,7 +1,6 @@
 // Builds the engine's constant model: DOF maps, modal data, resolved loads, initial state.
 #include <Eigen/Geometry>
 
-#include "kanegen/beam/beam_element.hpp"
 #include "kanegen/engine/multibody.hpp"
 #include "kanegen/model/errors.hpp"
 #include "rotations.hpp"
@@ -19,7 +18,8 @@ const Profile* find_profile(const Model& m, const DofSpec& d) {
   return &it->second;
 }
 
-// The body's mass points and, for a beam, its modal data (the beam layer discretises it once).
+// The body's mass points and, for a beam, its modal data (the beam layer discretises it once and
+// owns the membrane data).
 void build_body(const Body& body, const Joint& joint, const Model& m, BodyModel& bm) {
   bm.name = body.name;
   bm.parent = m.body_number(joint.parent);
@@ -32,17 +32,6 @@ void build_body(const Body& body, const Joint& joint, const Model& m, BodyModel&
     bm.modal = std::make_shared<BeamModalData>(build_modal_data(body));
     bm.points = bm.modal->points;
     bm.n_modes = bm.modal->n_modes;
-    // Per-element membrane data from the nodal modal matrix (node-major u1,u2,u3,t1,t2,t3).
-    const std::vector<beam::BeamElement> elems = beam::discretise(body);
-    const Eigen::MatrixXd& X = bm.modal->X;
-    for (const beam::BeamElement& e : elems) {
-      BodyModel::MembraneElement me;
-      me.EA_over_L = e.EA / e.length;
-      const Eigen::MatrixXd Xe = X.middleRows(6 * e.index, 12);
-      me.d = Xe.row(6) - Xe.row(0);
-      me.Gbar = Xe.transpose() * beam::element_geometric(e) * Xe;
-      bm.membrane.push_back(std::move(me));
-    }
   } else {
     MassPoint p;
     p.mass = body.mass;

@@ -1,0 +1,1315 @@
+// GENERATED FILE: do not edit. Regenerate with `python3 -m kanegen_gen generate` (generator/README.md).
+// Model: attachment_tree
+// Model content hash (SHA-256): 644b2975a5079c3c1051fbeaef022244a3d130468c5f60706bc905c6dd5abaa9
+// Generator: kanegen_gen 0.1.0, sympy 1.11.1
+// Operations (sympy.count_ops after CSE): kinematics 1019 (before CSE 12083), dynamics 18362
+#include "attachment_tree/kinematics.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "kanegen/engine/zero_pattern.hpp"
+
+namespace kanegen::generated::attachment_tree {
+
+GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
+  const auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("generated code for model 'attachment_tree': ") + what + " differs");
+  };
+  require(static_cast<int>(mb.bodies.size()) == 4, "number of bodies");
+  require(static_cast<int>(mb.loads.size()) == 2, "number of applied loads");
+  require(mb.gravity == Vec3(0.0, 0.0, -9.81), "gravity");
+  require(mb.nq == 31, "nq");
+  require(mb.nu == 32, "nu");
+  require(mb.ny == 31, "ny");
+  require(mb.np == 1, "np");
+  require(mb.bodies[0].invariants && invariant_pattern_within(*mb.bodies[0].invariants,
+          "001000000001100010001"),
+          "body 1 (hub): inertia invariants non-zero where the generated code leaves them out");
+  require(mb.bodies[1].invariants && invariant_pattern_within(*mb.bodies[1].invariants,
+          "100100100100000000000010010010010010010001001001001001001100000000100000000100000000100000000000"
+          "000000000000000000000000000100000000100000000100000000100000000100000000100000000000100000000100"
+          "000000100000000100000000100000000100100000000100000000100000000000000000000000000000000000000100"
+          "000000100000000100000000100000000100000000100000000000100000000100000000100000000100000000100000"
+          "000100100000000100000000100000000000000000000000000000000000000100000000100000000100000000100000"
+          "000100000000100000000000100000000100000000100000000100000000100000000100100000000100000000100000"
+          "000000000000000000000000000000000100000000100000000100000000100000000100000000100000000000100000"
+          "000100000000100000000100000000100000000100000000000000000000000000000000000000000000000000000000"
+          "000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000"
+          "000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000"
+          "000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000"
+          "000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000"
+          "000000000000000000000000000000000000000000000000010000000010000000010000000000000000000000000000"
+          "000000000010000000010000000010000000010000000010000000010000000000010000000010000000010000000010"
+          "000000010000000010010000000010000000010000000000000000000000000000000000000010000000010000000010"
+          "000000010000000010000000010000000000010000000010000000010000000010000000010000000010010000000010"
+          "000000010000000000000000000000000000000000000010000000010000000010000000010000000010000000010000"
+          "000000010000000010000000010000000010000000010000000010010000000010000000010000000000000000000000"
+          "000000000000000010000000010000000010000000010000000010000000010000000000010000000010000000010000"
+          "000010000000010000000010010000000010000000010000000000000000000000000000000000000010000000010000"
+          "000010000000010000000010000000010000000000010000000010000000010000000010000000010000000010010000"
+          "000010000000010000000000000000000000000000000000000010000000010000000010000000010000000010000000"
+          "010000000000010000000010000000010000000010000000010000000010001000000001000000001000000000000000"
+          "000000000000000000000001000000001000000001000000001000000001000000001000000000001000000001000000"
+          "001000000001000000001000000001001000000001000000001000000000000000000000000000000000000001000000"
+          "001000000001000000001000000001000000001000000000001000000001000000001000000001000000001000000001"
+          "001000000001000000001000000000000000000000000000000000000001000000001000000001000000001000000001"
+          "000000001000000000001000000001000000001000000001000000001000000001001000000001000000001000000000"
+          "000000000000000000000000000001000000001000000001000000001000000001000000001000000000001000000001"
+          "000000001000000001000000001000000001001000000001000000001000000000000000000000000000000000000001"
+          "000000001000000001000000001000000001000000001000000000001000000001000000001000000001000000001000"
+          "000001001000000001000000001000000000000000000000000000000000000001000000001000000001000000001000"
+          "000001000000001000000000001000000001000000001000000001000000001000000001100010001000000000100100"
+          "100001001001001001001010010010010010010000000000000000000001001001001001001010010010010010010000"
+          "000000000000000001001001001001001010010010010010010000000000000000000001001001001001001010010010"
+          "010010010000000000000000000001001001001001001010010010010010010000000000000000000000000000000000"
+          "000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000"
+          "000000000000000000000000000000000001001001000000000000000000000000000100100100100100100001001001"
+          "000000000000000000000000000100100100100100100001001001000000000000000000000000000100100100100100"
+          "100001001001000000000000000000000000000100100100100100100001001001000000000000000000000000000100"
+          "100100100100100001001001000000000000000000000000000100100100100100100010010010000000000100100100"
+          "100100100000000000000000000010010010000000000100100100100100100000000000000000000010010010000000"
+          "000100100100100100100000000000000000000010010010000000000100100100100100100000000000000000000010"
+          "010010000000000100100100100100100000000000000000000010010010000000000100100100100100100000000000"
+          "000000000101000000000000000011000000000000000111000000000000000000111000000000000000111000000000"
+          "000000101000000000000000000101111000000000000011111000000000000111111000000000000111111000000000"
+          "000111011000000000000111111000000000000000000101101000000000000011111000000000000111111000000000"
+          "000111100000000000000111011000000000000111111000000000000000000001001001001001001010010010010010"
+          "010000000000000000000001001001001001001010010010010010010000000000000000000001001001001001001010"
+          "010010010010010000000000000000000000000000000000000000000000000000000000000000000000000000000000"
+          "000000000000000000000000000000000000000000000000000000000000000000000000000000000001001001000000"
+          "000000000000000000000100100100100100100001001001000000000000000000000000000100100100100100100001"
+          "001001000000000000000000000000000100100100100100100001001001000000000000000000000000000100100100"
+          "100100100001001001000000000000000000000000000100100100100100100001001001000000000000000000000000"
+          "000100100100100100100010010010000000000100100100100100100000000000000000000010010010000000000100"
+          "100100100100100000000000000000000010010010000000000100100100100100100000000000000000000010010010"
+          "000000000100100100100100100000000000000000000010010010000000000100100100100100100000000000000000"
+          "000010010010000000000100100100100100100000000000000000000000000000000000000000000000000001010000"
+          "001010000001010010100000010100000010100000010100000010100000010100000001000100001000100001000100"
+          "001000100001000100001000100000000000000000000000000000000000000000000000000000000000000000000000"
+          "000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000"
+          "000000000000000010010010010010010001001001001001001000000000000000000010010010010010010001001001"
+          "001001001000000000000000000010010010010010010001001001001001001000000000010010010000000000000000"
+          "000100100100100100100000000000010010010000000000000000000100100100100100100000000000010010010000"
+          "000000000000000100100100100100100000000000010010010000000000000000000100100100100100100000000000"
+          "010010010000000000000000000100100100100100100000000000010010010000000000000000000100100100100100"
+          "100000000000001001001100100100100100100000000000000000000000000000001001001100100100100100100000"
+          "000000000000000000000000001001001100100100100100100000000000000000000000000000001001001100100100"
+          "100100100000000000000000000000000000001001001100100100100100100000000000000000000000000000001001"
+          "001100100100100100100000000000000000000"),
+          "body 2 (beam1): inertia invariants non-zero where the generated code leaves them out");
+  require(mb.bodies[2].invariants && invariant_pattern_within(*mb.bodies[2].invariants,
+          "100100100000000010010010001001001001100000000100000000100000000000000000000000000000100000000100"
+          "000000100000000000100000000100000000100000000100100000000100000000000000000000000000000100000000"
+          "100000000100000000000100000000100000000100000000100100000000100000000000000000000000000000100000"
+          "000100000000100000000000100000000100000000100000000100000000000000000000000000000000000000000000"
+          "000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000"
+          "000000000000000000000000000000000000000000000000000000000000010000000010000000000000000000000000"
+          "000010000000010000000010000000000010000000010000000010000000010010000000010000000000000000000000"
+          "000000010000000010000000010000000000010000000010000000010000000010010000000010000000000000000000"
+          "000000000010000000010000000010000000000010000000010000000010000000010001000000001000000000000000"
+          "000000000000001000000001000000001000000000001000000001000000001000000001001000000001000000000000"
+          "000000000000000001000000001000000001000000000001000000001000000001000000001001000000001000000000"
+          "000000000000000000001000000001000000001000000000001000000001000000001000000001001000000001000000"
+          "000000000000000000000001000000001000000001000000000001000000001000000001000000001100010001000000"
+          "100100001001001010010010010000000000000001001001010010010010000000000000001001001010010010010000"
+          "000000000001001001010010010010000000000000000000000000000000000000000000000000000000000000000000"
+          "001001000000000000000100100100100001001000000000000000100100100100001001000000000000000100100100"
+          "100010010000000100100100000000000000010010000000100100100000000000000010010000000100100100000000"
+          "000000010010000000100100100000000000000110000000001100000000000100000000000100000000000111000000"
+          "001110000000011100000000000111100000001111000000011110000000111100000000000000100100101001001001"
+          "000000000000000100100101001001001000000000000000000000000000000000000000000000000000000000000000"
+          "000000100100000000000000010010010010000100100000000000000010010010010000100100000000000000010010"
+          "010010001001000000010010010000000000000001001000000010010010000000000000001001000000010010010000"
+          "000000000001001000000010010010000000000000000000000000000000000000101000000101001010000001010000"
+          "001010000000100010000100010000100010000100010000000000000000000000000000000000000000000000000000"
+          "000000000000000000000000000001001001000100100100100000000000001001001000100100100100000001001000"
+          "000000010010010010000000001001000000000010010010010000000001001000000000010010010010000000000100"
+          "110010010000000000000000000000100110010010000000000000000000000100110010010000000000000000000000"
+          "1001100100100000000000000"),
+          "body 3 (beam2): inertia invariants non-zero where the generated code leaves them out");
+  require(mb.bodies[3].invariants && invariant_pattern_within(*mb.bodies[3].invariants,
+          "100100000000100010001"),
+          "body 4 (tip): inertia invariants non-zero where the generated code leaves them out");
+  require(mb.bodies[1].modal && pattern_within(zero_pattern(mb.bodies[1].modal->K),
+          "100000000000000000111000000000000000111000000000000000000110000000000000000110000000000000000111"
+          "000000000000000000111111000000000000111111000000000000111111000000000000111111000000000000111111"
+          "000000000000111111000000000000000000111111000000000000111111000000000000111111000000000000111111"
+          "000000000000111111000000000000111111"),
+          "body 2 (beam1): modal stiffness non-zero where the generated code leaves it out");
+  require(mb.bodies[1].modal->G_axial.size() == 3, "body 2 (beam1): number of axial G matrices");
+  require(pattern_within(zero_pattern(mb.bodies[1].modal->G_axial[0]),
+          "000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000"
+          "000000000000000000111111000000000000111111000000000000111111000000000000111111000000000000111111"
+          "000000000000111111000000000000000000111111000000000000111111000000000000111111000000000000111111"
+          "000000000000111111000000000000111111"),
+          "body 2 (beam1): axial G matrix 0 non-zero where the generated code leaves it out");
+  require(pattern_within(zero_pattern(mb.bodies[1].modal->G_axial[1]),
+          "000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000"
+          "000000000000000000111111000000000000111111000000000000111111000000000000111111000000000000111111"
+          "000000000000111111000000000000000000111111000000000000111111000000000000111111000000000000111111"
+          "000000000000111111000000000000111111"),
+          "body 2 (beam1): axial G matrix 1 non-zero where the generated code leaves it out");
+  require(pattern_within(zero_pattern(mb.bodies[1].modal->G_axial[2]),
+          "000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000"
+          "000000000000000000111111000000000000111111000000000000111111000000000000111111000000000000111111"
+          "000000000000111111000000000000000000111111000000000000111111000000000000111111000000000000111111"
+          "000000000000111111000000000000111111"),
+          "body 2 (beam1): axial G matrix 2 non-zero where the generated code leaves it out");
+  require(mb.bodies[2].modal && pattern_within(zero_pattern(mb.bodies[2].modal->K),
+          "100000000001100000000000110000000001100000000000111000000001100000000011100000000000111100000001"
+          "1110000000111100000001111"),
+          "body 3 (beam2): modal stiffness non-zero where the generated code leaves it out");
+  require(mb.bodies[2].modal->G_axial.size() == 2, "body 3 (beam2): number of axial G matrices");
+  require(pattern_within(zero_pattern(mb.bodies[2].modal->G_axial[0]),
+          "000000000000000000000000000000000000000000000000111000000001110000000011100000000000111100000001"
+          "1110000000111100000001111"),
+          "body 3 (beam2): axial G matrix 0 non-zero where the generated code leaves it out");
+  require(pattern_within(zero_pattern(mb.bodies[2].modal->G_axial[1]),
+          "000000000000000000000000000000000000000000000000111000000001110000000011100000000000111100000001"
+          "1110000000111100000001111"),
+          "body 3 (beam2): axial G matrix 1 non-zero where the generated code leaves it out");
+  require(mb.loads[0].body == 2 && mb.loads[0].kind == LoadKind::Force && mb.loads[0].frame == LoadFrame::Body && (mb.loads[0].profile != nullptr) == true, "applied load 1 (body, force or torque, frame, profile)");
+  require(mb.loads[1].body == 3 && mb.loads[1].kind == LoadKind::Torque && mb.loads[1].frame == LoadFrame::World && (mb.loads[1].profile != nullptr) == false, "applied load 2 (body, force or torque, frame, profile)");
+  require(mb.bodies[0].parent == 0 && mb.bodies[0].n_modes == 0 && mb.bodies[0].flexible == false && mb.bodies[0].quaternion == false, "body 1 (hub): parent, modes, kind, quaternion");
+  require(mb.bodies[0].joint_on_beam == false && mb.bodies[0].angles.size() == 1 && mb.bodies[0].translations.size() == 1, "body 1 (hub): joint structure");
+  require(mb.bodies[0].angles[0].axis == 2 && mb.bodies[0].angles[0].mode == DofMode::Free && mb.bodies[0].angles[0].coord == 0 && mb.bodies[0].angles[0].speed == 0, "body 1 (hub): hub_joint.r3");
+  require(mb.bodies[0].translations[0].axis == 1 && mb.bodies[0].translations[0].mode == DofMode::Prescribed && mb.bodies[0].translations[0].coord == -1 && mb.bodies[0].translations[0].speed == 2, "body 1 (hub): hub_joint.t2");
+  require(mb.bodies[1].parent == 1 && mb.bodies[1].n_modes == 18 && mb.bodies[1].flexible == true && mb.bodies[1].quaternion == false, "body 2 (beam1): parent, modes, kind, quaternion");
+  require(mb.bodies[1].joint_on_beam == false && mb.bodies[1].angles.size() == 0 && mb.bodies[1].translations.size() == 0, "body 2 (beam1): joint structure");
+  require(mb.bodies[1].modal_coord == 2 && mb.bodies[1].modal_speed == 3, "body 2 (beam1): modal coordinates");
+  require(mb.bodies[1].modal->membrane.size() == 5 && (mb.bodies[1].modal->damping.size() == 18) == true, "body 2 (beam1): membrane elements, damping");
+  require(mb.bodies[2].parent == 2 && mb.bodies[2].n_modes == 11 && mb.bodies[2].flexible == true && mb.bodies[2].quaternion == false, "body 3 (beam2): parent, modes, kind, quaternion");
+  require(mb.bodies[2].joint_on_beam == true && mb.bodies[2].angles.size() == 1 && mb.bodies[2].translations.size() == 0, "body 3 (beam2): joint structure");
+  require(mb.bodies[2].modal_coord == 20 && mb.bodies[2].modal_speed == 21, "body 3 (beam2): modal coordinates");
+  require(mb.bodies[2].modal->membrane.size() == 4 && (mb.bodies[2].modal->damping.size() == 11) == true, "body 3 (beam2): membrane elements, damping");
+  require(mb.bodies[2].angles[0].axis == 1 && mb.bodies[2].angles[0].mode == DofMode::Free && mb.bodies[2].angles[0].coord == 1 && mb.bodies[2].angles[0].speed == 1, "body 3 (beam2): elbow.r2");
+  require(mb.bodies[2].joint_shape.phi(0, 3) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(0, 4) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(0, 5) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(0, 6) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(0, 7) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(0, 8) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(0, 9) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(0, 10) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(0, 11) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(0, 12) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(0, 13) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(0, 14) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(0, 15) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(0, 16) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(0, 17) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(1, 0) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(1, 1) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(1, 2) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(1, 3) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(1, 4) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(1, 5) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(1, 12) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(1, 13) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(1, 14) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(1, 15) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(1, 16) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(1, 17) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(2, 0) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(2, 1) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(2, 2) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(2, 3) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(2, 4) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(2, 5) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(2, 6) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(2, 7) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(2, 8) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(2, 9) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(2, 10) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.phi(2, 11) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(0, 0) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(0, 1) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(0, 2) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(0, 6) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(0, 7) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(0, 8) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(0, 9) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(0, 10) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(0, 11) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(0, 12) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(0, 13) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(0, 14) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(0, 15) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(0, 16) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(0, 17) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(1, 0) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(1, 1) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(1, 2) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(1, 3) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(1, 4) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(1, 5) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(1, 6) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(1, 7) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(1, 8) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(1, 9) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(1, 10) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(1, 11) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(2, 0) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(2, 1) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(2, 2) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(2, 3) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(2, 4) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(2, 5) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(2, 12) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(2, 13) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(2, 14) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(2, 15) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(2, 16) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[2].joint_shape.psi(2, 17) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
+  require(mb.bodies[3].parent == 3 && mb.bodies[3].n_modes == 0 && mb.bodies[3].flexible == false && mb.bodies[3].quaternion == false, "body 4 (tip): parent, modes, kind, quaternion");
+  require(mb.bodies[3].joint_on_beam == true && mb.bodies[3].angles.size() == 0 && mb.bodies[3].translations.size() == 0, "body 4 (tip): joint structure");
+  require(mb.bodies[3].joint_shape.phi(0, 2) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.phi(0, 3) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.phi(0, 4) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.phi(0, 5) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.phi(0, 6) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.phi(0, 7) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.phi(0, 8) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.phi(0, 9) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.phi(0, 10) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.phi(1, 0) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.phi(1, 1) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.phi(1, 2) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.phi(1, 3) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.phi(1, 7) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.phi(1, 8) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.phi(1, 9) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.phi(1, 10) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.phi(2, 0) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.phi(2, 1) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.phi(2, 2) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.phi(2, 3) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.phi(2, 4) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.phi(2, 5) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.phi(2, 6) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(0, 0) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(0, 1) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(0, 4) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(0, 5) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(0, 6) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(0, 7) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(0, 8) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(0, 9) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(0, 10) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(1, 0) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(1, 1) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(1, 2) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(1, 3) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(1, 4) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(1, 5) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(1, 6) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(2, 0) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(2, 1) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(2, 2) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(2, 3) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(2, 7) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(2, 8) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(2, 9) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+  require(mb.bodies[3].joint_shape.psi(2, 10) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
+}
+
+void GeneratedModel::kinematics(double t, const double* q, const double* y, Kinematics& out) const {
+  const ProfileSample ps_tr1_0 = kanegen::evaluate(*mb_.bodies[0].translations[0].profile, t);
+  out.ud_p[0] = ps_tr1_0.qdd;
+  out.u[0] = y[0];
+  out.u[1] = y[1];
+  out.u[2] = ps_tr1_0.qd;
+  out.u[3] = y[2];
+  out.u[4] = y[3];
+  out.u[5] = y[4];
+  out.u[6] = y[5];
+  out.u[7] = y[6];
+  out.u[8] = y[7];
+  out.u[9] = y[8];
+  out.u[10] = y[9];
+  out.u[11] = y[10];
+  out.u[12] = y[11];
+  out.u[13] = y[12];
+  out.u[14] = y[13];
+  out.u[15] = y[14];
+  out.u[16] = y[15];
+  out.u[17] = y[16];
+  out.u[18] = y[17];
+  out.u[19] = y[18];
+  out.u[20] = y[19];
+  out.u[21] = y[20];
+  out.u[22] = y[21];
+  out.u[23] = y[22];
+  out.u[24] = y[23];
+  out.u[25] = y[24];
+  out.u[26] = y[25];
+  out.u[27] = y[26];
+  out.u[28] = y[27];
+  out.u[29] = y[28];
+  out.u[30] = y[29];
+  out.u[31] = y[30];
+  const double u_0 = out.u[0];
+  const double u_1 = out.u[1];
+  const double u_2 = out.u[2];
+  const double u_3 = out.u[3];
+  const double u_4 = out.u[4];
+  const double u_5 = out.u[5];
+  const double u_6 = out.u[6];
+  const double u_7 = out.u[7];
+  const double u_8 = out.u[8];
+  const double u_9 = out.u[9];
+  const double u_10 = out.u[10];
+  const double u_11 = out.u[11];
+  const double u_12 = out.u[12];
+  const double u_13 = out.u[13];
+  const double u_14 = out.u[14];
+  const double u_15 = out.u[15];
+  const double u_16 = out.u[16];
+  const double u_17 = out.u[17];
+  const double u_18 = out.u[18];
+  const double u_19 = out.u[19];
+  const double u_20 = out.u[20];
+  const double u_21 = out.u[21];
+  const double u_22 = out.u[22];
+  const double u_23 = out.u[23];
+  const double u_24 = out.u[24];
+  const double u_25 = out.u[25];
+  const double u_26 = out.u[26];
+  const double u_27 = out.u[27];
+  const double u_28 = out.u[28];
+  const double u_29 = out.u[29];
+  const double u_30 = out.u[30];
+  const double u_31 = out.u[31];
+  const double jphi3_0_0 = mb_.bodies[2].joint_shape.phi(0, 0);
+  const double jphi3_0_1 = mb_.bodies[2].joint_shape.phi(0, 1);
+  const double jphi3_0_2 = mb_.bodies[2].joint_shape.phi(0, 2);
+  const double jphi3_1_6 = mb_.bodies[2].joint_shape.phi(1, 6);
+  const double jphi3_1_7 = mb_.bodies[2].joint_shape.phi(1, 7);
+  const double jphi3_1_8 = mb_.bodies[2].joint_shape.phi(1, 8);
+  const double jphi3_1_9 = mb_.bodies[2].joint_shape.phi(1, 9);
+  const double jphi3_1_10 = mb_.bodies[2].joint_shape.phi(1, 10);
+  const double jphi3_1_11 = mb_.bodies[2].joint_shape.phi(1, 11);
+  const double jphi3_2_12 = mb_.bodies[2].joint_shape.phi(2, 12);
+  const double jphi3_2_13 = mb_.bodies[2].joint_shape.phi(2, 13);
+  const double jphi3_2_14 = mb_.bodies[2].joint_shape.phi(2, 14);
+  const double jphi3_2_15 = mb_.bodies[2].joint_shape.phi(2, 15);
+  const double jphi3_2_16 = mb_.bodies[2].joint_shape.phi(2, 16);
+  const double jphi3_2_17 = mb_.bodies[2].joint_shape.phi(2, 17);
+  const double jphi4_0_0 = mb_.bodies[3].joint_shape.phi(0, 0);
+  const double jphi4_0_1 = mb_.bodies[3].joint_shape.phi(0, 1);
+  const double jphi4_1_4 = mb_.bodies[3].joint_shape.phi(1, 4);
+  const double jphi4_1_5 = mb_.bodies[3].joint_shape.phi(1, 5);
+  const double jphi4_1_6 = mb_.bodies[3].joint_shape.phi(1, 6);
+  const double jphi4_2_7 = mb_.bodies[3].joint_shape.phi(2, 7);
+  const double jphi4_2_8 = mb_.bodies[3].joint_shape.phi(2, 8);
+  const double jphi4_2_9 = mb_.bodies[3].joint_shape.phi(2, 9);
+  const double jphi4_2_10 = mb_.bodies[3].joint_shape.phi(2, 10);
+  const double jpsi3_0_3 = mb_.bodies[2].joint_shape.psi(0, 3);
+  const double jpsi3_0_4 = mb_.bodies[2].joint_shape.psi(0, 4);
+  const double jpsi3_0_5 = mb_.bodies[2].joint_shape.psi(0, 5);
+  const double jpsi3_1_12 = mb_.bodies[2].joint_shape.psi(1, 12);
+  const double jpsi3_1_13 = mb_.bodies[2].joint_shape.psi(1, 13);
+  const double jpsi3_1_14 = mb_.bodies[2].joint_shape.psi(1, 14);
+  const double jpsi3_1_15 = mb_.bodies[2].joint_shape.psi(1, 15);
+  const double jpsi3_1_16 = mb_.bodies[2].joint_shape.psi(1, 16);
+  const double jpsi3_1_17 = mb_.bodies[2].joint_shape.psi(1, 17);
+  const double jpsi3_2_6 = mb_.bodies[2].joint_shape.psi(2, 6);
+  const double jpsi3_2_7 = mb_.bodies[2].joint_shape.psi(2, 7);
+  const double jpsi3_2_8 = mb_.bodies[2].joint_shape.psi(2, 8);
+  const double jpsi3_2_9 = mb_.bodies[2].joint_shape.psi(2, 9);
+  const double jpsi3_2_10 = mb_.bodies[2].joint_shape.psi(2, 10);
+  const double jpsi3_2_11 = mb_.bodies[2].joint_shape.psi(2, 11);
+  const double jpsi4_0_2 = mb_.bodies[3].joint_shape.psi(0, 2);
+  const double jpsi4_0_3 = mb_.bodies[3].joint_shape.psi(0, 3);
+  const double jpsi4_1_7 = mb_.bodies[3].joint_shape.psi(1, 7);
+  const double jpsi4_1_8 = mb_.bodies[3].joint_shape.psi(1, 8);
+  const double jpsi4_1_9 = mb_.bodies[3].joint_shape.psi(1, 9);
+  const double jpsi4_1_10 = mb_.bodies[3].joint_shape.psi(1, 10);
+  const double jpsi4_2_4 = mb_.bodies[3].joint_shape.psi(2, 4);
+  const double jpsi4_2_5 = mb_.bodies[3].joint_shape.psi(2, 5);
+  const double jpsi4_2_6 = mb_.bodies[3].joint_shape.psi(2, 6);
+  const double pq_tr1_0 = ps_tr1_0.q;
+  const double q_0 = q[0];
+  const double q_1 = q[1];
+  const double q_2 = q[2];
+  const double q_3 = q[3];
+  const double q_4 = q[4];
+  const double q_5 = q[5];
+  const double q_6 = q[6];
+  const double q_7 = q[7];
+  const double q_8 = q[8];
+  const double q_9 = q[9];
+  const double q_10 = q[10];
+  const double q_11 = q[11];
+  const double q_12 = q[12];
+  const double q_13 = q[13];
+  const double q_14 = q[14];
+  const double q_15 = q[15];
+  const double q_16 = q[16];
+  const double q_17 = q[17];
+  const double q_18 = q[18];
+  const double q_19 = q[19];
+  const double q_20 = q[20];
+  const double q_21 = q[21];
+  const double q_22 = q[22];
+  const double q_23 = q[23];
+  const double q_24 = q[24];
+  const double q_25 = q[25];
+  const double q_26 = q[26];
+  const double q_27 = q[27];
+  const double q_28 = q[28];
+  const double q_29 = q[29];
+  const double q_30 = q[30];
+
+  // Body 1 (hub): 3 operations.
+  const double tb0_0 = std::cos(q_0);
+  const double tb0_1 = std::sin(q_0);
+  const double R0_00 = tb0_0;
+  const double R0_01 = -tb0_1;
+  const double R0_10 = tb0_1;
+  const double R0_11 = tb0_0;
+  const double p0_1 = pq_tr1_0;
+  const double w0_2 = u_0;
+  const double v0_1 = u_2;
+  out.R_WB[0](0, 0) = R0_00;
+  out.R_WB[0](0, 1) = R0_01;
+  out.R_WB[0](0, 2) = 0;
+  out.R_WB[0](1, 0) = R0_10;
+  out.R_WB[0](1, 1) = R0_11;
+  out.R_WB[0](1, 2) = 0;
+  out.R_WB[0](2, 0) = 0;
+  out.R_WB[0](2, 1) = 0;
+  out.R_WB[0](2, 2) = 1.0;
+  out.p_WBo[0][0] = 0;
+  out.p_WBo[0][1] = p0_1;
+  out.p_WBo[0][2] = 0;
+  out.w_WB[0][0] = 0;
+  out.w_WB[0][1] = 0;
+  out.w_WB[0][2] = w0_2;
+  out.v_WBo[0][0] = 0;
+  out.v_WBo[0][1] = v0_1;
+  out.v_WBo[0][2] = 0;
+  out.a_bias[0][0] = 0;
+  out.a_bias[0][1] = 0;
+  out.a_bias[0][2] = 0;
+  out.alpha_bias[0][0] = 0;
+  out.alpha_bias[0][1] = 0;
+  out.alpha_bias[0][2] = 0;
+  out.W[0].setZero();
+  out.V[0].setZero();
+  out.W[0](2, 0) = 1.0;
+  out.V[0](1, 2) = 1.0;
+
+  // Body 2 (beam1): 17 operations.
+  const double tb1_0 = 0.3*R0_00;
+  const double tb1_1 = 0.3*R0_10;
+  const double tb1_2 = (w0_2)*(w0_2);
+  const double R1_00 = 0.955336489125606*R0_00;
+  const double R1_01 = R0_01;
+  const double R1_02 = 0.29552020666133955*R0_00;
+  const double R1_10 = 0.955336489125606*R0_10;
+  const double R1_11 = R0_11;
+  const double R1_12 = 0.29552020666133955*R0_10;
+  const double p1_0 = tb1_0;
+  const double p1_1 = p0_1 + tb1_1;
+  const double w1_2 = w0_2;
+  const double v1_0 = -tb1_1*w0_2;
+  const double v1_1 = tb1_0*w0_2 + v0_1;
+  const double a1_0 = -tb1_0*tb1_2;
+  const double a1_1 = -tb1_1*tb1_2;
+  const double V1_0_0 = -tb1_1;
+  const double V1_0_1 = tb1_0;
+  out.R_WB[1](0, 0) = R1_00;
+  out.R_WB[1](0, 1) = R1_01;
+  out.R_WB[1](0, 2) = R1_02;
+  out.R_WB[1](1, 0) = R1_10;
+  out.R_WB[1](1, 1) = R1_11;
+  out.R_WB[1](1, 2) = R1_12;
+  out.R_WB[1](2, 0) = -0.29552020666133955;
+  out.R_WB[1](2, 1) = 0;
+  out.R_WB[1](2, 2) = 0.955336489125606;
+  out.p_WBo[1][0] = p1_0;
+  out.p_WBo[1][1] = p1_1;
+  out.p_WBo[1][2] = 0;
+  out.w_WB[1][0] = 0;
+  out.w_WB[1][1] = 0;
+  out.w_WB[1][2] = w1_2;
+  out.v_WBo[1][0] = v1_0;
+  out.v_WBo[1][1] = v1_1;
+  out.v_WBo[1][2] = 0;
+  out.a_bias[1][0] = a1_0;
+  out.a_bias[1][1] = a1_1;
+  out.a_bias[1][2] = 0;
+  out.alpha_bias[1][0] = 0;
+  out.alpha_bias[1][1] = 0;
+  out.alpha_bias[1][2] = 0;
+  out.W[1].setZero();
+  out.V[1].setZero();
+  out.W[1](2, 0) = 1.0;
+  out.V[1](0, 0) = V1_0_0;
+  out.V[1](1, 0) = V1_0_1;
+  out.V[1](1, 2) = 1.0;
+
+  // Body 3 (beam2): 463 operations.
+  const double tb2_0 = std::sin(q_1);
+  const double tb2_1 = jpsi3_1_12*q_14 + jpsi3_1_13*q_15 + jpsi3_1_14*q_16 + jpsi3_1_15*q_17 + jpsi3_1_16*q_18 + jpsi3_1_17*q_19;
+  const double tb2_2 = std::sin(tb2_1);
+  const double tb2_3 = jpsi3_0_3*q_5 + jpsi3_0_4*q_6 + jpsi3_0_5*q_7;
+  const double tb2_4 = std::cos(tb2_3);
+  const double tb2_5 = std::cos(tb2_1);
+  const double tb2_6 = tb2_4*tb2_5;
+  const double tb2_7 = std::sin(tb2_3);
+  const double tb2_8 = tb2_5*tb2_7;
+  const double tb2_9 = R1_00*tb2_2 - R1_01*tb2_8 + R1_02*tb2_6;
+  const double tb2_10 = std::cos(q_1);
+  const double tb2_11 = jpsi3_2_10*q_12 + jpsi3_2_11*q_13 + jpsi3_2_6*q_8 + jpsi3_2_7*q_9 + jpsi3_2_8*q_10 + jpsi3_2_9*q_11;
+  const double tb2_12 = std::cos(tb2_11);
+  const double tb2_13 = R1_00*tb2_5;
+  const double tb2_14 = std::sin(tb2_11);
+  const double tb2_15 = tb2_14*tb2_4;
+  const double tb2_16 = tb2_12*tb2_7;
+  const double tb2_17 = tb2_15 + tb2_16*tb2_2;
+  const double tb2_18 = tb2_14*tb2_7;
+  const double tb2_19 = tb2_12*tb2_2*tb2_4;
+  const double tb2_20 = tb2_18 - tb2_19;
+  const double tb2_21 = R1_01*tb2_17 + R1_02*tb2_20 + tb2_12*tb2_13;
+  const double tb2_22 = tb2_15*tb2_2;
+  const double tb2_23 = tb2_16 + tb2_22;
+  const double tb2_24 = tb2_12*tb2_4 - tb2_18*tb2_2;
+  const double tb2_25 = R1_01*tb2_24 + R1_02*tb2_23 - tb2_13*tb2_14;
+  const double tb2_26 = R1_10*tb2_2 - R1_11*tb2_8 + R1_12*tb2_6;
+  const double tb2_27 = R1_10*tb2_5;
+  const double tb2_28 = R1_11*tb2_17 + R1_12*tb2_20 + tb2_12*tb2_27;
+  const double tb2_29 = R1_11*tb2_24 + R1_12*tb2_23 - tb2_14*tb2_27;
+  const double tb2_30 = 0.29552020666133955*tb2_2;
+  const double tb2_31 = -tb2_30 + 0.955336489125606*tb2_4*tb2_5;
+  const double tb2_32 = 0.29552020666133955*tb2_5;
+  const double tb2_33 = -tb2_12*tb2_32 + 0.955336489125606*tb2_14*tb2_7 - 0.955336489125606*tb2_19;
+  const double tb2_34 = tb2_14*tb2_32 + 0.955336489125606*tb2_16 + 0.955336489125606*tb2_22;
+  const double tb2_35 = jphi3_0_0*q_2;
+  const double tb2_36 = jphi3_0_1*q_3;
+  const double tb2_37 = jphi3_0_2*q_4;
+  const double tb2_38 = tb2_35 + tb2_36 + tb2_37 + 1.4;
+  const double tb2_39 = jphi3_1_10*q_12 + jphi3_1_11*q_13 + jphi3_1_6*q_8 + jphi3_1_7*q_9 + jphi3_1_8*q_10 + jphi3_1_9*q_11;
+  const double tb2_40 = jphi3_2_12*q_14;
+  const double tb2_41 = jphi3_2_13*q_15;
+  const double tb2_42 = jphi3_2_14*q_16;
+  const double tb2_43 = jphi3_2_15*q_17;
+  const double tb2_44 = jphi3_2_16*q_18;
+  const double tb2_45 = jphi3_2_17*q_19;
+  const double tb2_46 = tb2_40 + tb2_41 + tb2_42 + tb2_43 + tb2_44 + tb2_45;
+  const double tb2_47 = R1_00*tb2_38 + R1_01*tb2_39 + R1_02*tb2_46;
+  const double tb2_48 = R1_10*tb2_38 + R1_11*tb2_39 + R1_12*tb2_46;
+  const double tb2_49 = tb2_25*u_1;
+  const double tb2_50 = jpsi3_2_10*u_13 + jpsi3_2_11*u_14 + jpsi3_2_6*u_9 + jpsi3_2_7*u_10 + jpsi3_2_8*u_11 + jpsi3_2_9*u_12;
+  const double tb2_51 = jpsi3_0_3*u_6;
+  const double tb2_52 = jpsi3_0_4*u_7;
+  const double tb2_53 = jpsi3_0_5*u_8;
+  const double tb2_54 = tb2_51 + tb2_52 + tb2_53;
+  const double tb2_55 = tb2_2*tb2_50 + tb2_54;
+  const double tb2_56 = jpsi3_1_12*u_15 + jpsi3_1_13*u_16 + jpsi3_1_14*u_17 + jpsi3_1_15*u_18 + jpsi3_1_16*u_19 + jpsi3_1_17*u_20;
+  const double tb2_57 = tb2_56*tb2_7;
+  const double tb2_58 = tb2_50*tb2_6 + tb2_57;
+  const double tb2_59 = tb2_4*tb2_56;
+  const double tb2_60 = -tb2_50*tb2_8 + tb2_59;
+  const double tb2_61 = R1_00*tb2_55 + R1_01*tb2_60 + R1_02*tb2_58;
+  const double tb2_62 = tb2_29*u_1;
+  const double tb2_63 = R1_10*tb2_55 + R1_11*tb2_60 + R1_12*tb2_58;
+  const double tb2_64 = tb2_30*tb2_50 - 0.955336489125606*tb2_4*tb2_5*tb2_50 + 0.29552020666133955*tb2_51 + 0.29552020666133955*tb2_52 + 0.29552020666133955*tb2_53 - 0.955336489125606*tb2_56*tb2_7 - w1_2;
+  const double tb2_65 = jphi3_0_0*u_3;
+  const double tb2_66 = jphi3_0_1*u_4;
+  const double tb2_67 = jphi3_0_2*u_5;
+  const double tb2_68 = tb2_65 + tb2_66 + tb2_67;
+  const double tb2_69 = jphi3_1_10*u_13 + jphi3_1_11*u_14 + jphi3_1_6*u_9 + jphi3_1_7*u_10 + jphi3_1_8*u_11 + jphi3_1_9*u_12;
+  const double tb2_70 = jphi3_2_12*u_15;
+  const double tb2_71 = jphi3_2_13*u_16;
+  const double tb2_72 = jphi3_2_14*u_17;
+  const double tb2_73 = jphi3_2_15*u_18;
+  const double tb2_74 = jphi3_2_16*u_19;
+  const double tb2_75 = jphi3_2_17*u_20;
+  const double tb2_76 = tb2_70 + tb2_71 + tb2_72 + tb2_73 + tb2_74 + tb2_75;
+  const double tb2_77 = R1_00*tb2_68 + R1_01*tb2_69 + R1_02*tb2_76;
+  const double tb2_78 = R1_10*tb2_68 + R1_11*tb2_69 + R1_12*tb2_76;
+  const double tb2_79 = tb2_5*tb2_56;
+  const double tb2_80 = tb2_50*((tb2_4)*(tb2_4)*tb2_79 + (tb2_7)*(tb2_7)*tb2_79);
+  const double tb2_81 = tb2_50*(tb2_2*tb2_56*tb2_7 - tb2_54*tb2_6) - tb2_54*tb2_57;
+  const double tb2_82 = tb2_54*tb2_59;
+  const double tb2_83 = tb2_50*(-tb2_2*tb2_59 - tb2_54*tb2_8);
+  const double tb2_84 = tb2_82 + tb2_83;
+  const double tb2_85 = tb2_34*u_1;
+  const double tb2_86 = -tb2_64;
+  const double tb2_87 = 2.0*w1_2;
+  const double tb2_88 = (w1_2)*(w1_2);
+  const double tb2_89 = R1_01*tb2_4 + R1_02*tb2_7;
+  const double tb2_90 = R1_11*tb2_4 + R1_12*tb2_7;
+  const double tb2_91 = 0.955336489125606*tb2_7;
+  const double R2_00 = -tb2_0*tb2_9 + tb2_10*tb2_21;
+  const double R2_01 = tb2_25;
+  const double R2_02 = tb2_0*tb2_21 + tb2_10*tb2_9;
+  const double R2_10 = -tb2_0*tb2_26 + tb2_10*tb2_28;
+  const double R2_11 = tb2_29;
+  const double R2_12 = tb2_0*tb2_28 + tb2_10*tb2_26;
+  const double R2_20 = -tb2_0*tb2_31 + tb2_10*tb2_33;
+  const double R2_21 = tb2_34;
+  const double R2_22 = tb2_0*tb2_33 + tb2_10*tb2_31;
+  const double p2_0 = p1_0 + tb2_47;
+  const double p2_1 = p1_1 + tb2_48;
+  const double p2_2 = -0.29552020666133955*tb2_35 - 0.29552020666133955*tb2_36 - 0.29552020666133955*tb2_37 + 0.955336489125606*tb2_40 + 0.955336489125606*tb2_41 + 0.955336489125606*tb2_42 + 0.955336489125606*tb2_43 + 0.955336489125606*tb2_44 + 0.955336489125606*tb2_45 - 0.41372828932587535;
+  const double w2_0 = tb2_49 + tb2_61;
+  const double w2_1 = tb2_62 + tb2_63;
+  const double w2_2 = tb2_34*u_1 - tb2_64;
+  const double v2_0 = -tb2_48*w1_2 + tb2_77 + v1_0;
+  const double v2_1 = tb2_47*w1_2 + tb2_78 + v1_1;
+  const double v2_2 = -0.29552020666133955*tb2_65 - 0.29552020666133955*tb2_66 - 0.29552020666133955*tb2_67 + 0.955336489125606*tb2_70 + 0.955336489125606*tb2_71 + 0.955336489125606*tb2_72 + 0.955336489125606*tb2_73 + 0.955336489125606*tb2_74 + 0.955336489125606*tb2_75;
+  const double al2_0 = R1_00*tb2_80 + R1_01*tb2_81 + R1_02*tb2_84 - tb2_62*tb2_86 + tb2_63*tb2_85 - tb2_63*w1_2;
+  const double al2_1 = R1_10*tb2_80 + R1_11*tb2_81 + R1_12*tb2_84 + tb2_49*tb2_86 - tb2_61*tb2_85 + tb2_61*w1_2;
+  const double al2_2 = -tb2_49*tb2_63 + tb2_61*tb2_62 - 0.29552020666133955*tb2_80 + 0.955336489125606*tb2_82 + 0.955336489125606*tb2_83;
+  const double a2_0 = a1_0 - tb2_47*tb2_88 - tb2_78*tb2_87;
+  const double a2_1 = a1_1 - tb2_48*tb2_88 + tb2_77*tb2_87;
+  const double W2_1_0 = tb2_25;
+  const double W2_1_1 = tb2_29;
+  const double W2_1_2 = tb2_34;
+  const double W2_6_0 = R1_00*jpsi3_0_3;
+  const double W2_6_1 = R1_10*jpsi3_0_3;
+  const double W2_6_2 = -0.29552020666133955*jpsi3_0_3;
+  const double W2_7_0 = R1_00*jpsi3_0_4;
+  const double W2_7_1 = R1_10*jpsi3_0_4;
+  const double W2_7_2 = -0.29552020666133955*jpsi3_0_4;
+  const double W2_8_0 = R1_00*jpsi3_0_5;
+  const double W2_8_1 = R1_10*jpsi3_0_5;
+  const double W2_8_2 = -0.29552020666133955*jpsi3_0_5;
+  const double W2_9_0 = jpsi3_2_6*tb2_9;
+  const double W2_9_1 = jpsi3_2_6*tb2_26;
+  const double W2_9_2 = jpsi3_2_6*tb2_31;
+  const double W2_10_0 = jpsi3_2_7*tb2_9;
+  const double W2_10_1 = jpsi3_2_7*tb2_26;
+  const double W2_10_2 = jpsi3_2_7*tb2_31;
+  const double W2_11_0 = jpsi3_2_8*tb2_9;
+  const double W2_11_1 = jpsi3_2_8*tb2_26;
+  const double W2_11_2 = jpsi3_2_8*tb2_31;
+  const double W2_12_0 = jpsi3_2_9*tb2_9;
+  const double W2_12_1 = jpsi3_2_9*tb2_26;
+  const double W2_12_2 = jpsi3_2_9*tb2_31;
+  const double W2_13_0 = jpsi3_2_10*tb2_9;
+  const double W2_13_1 = jpsi3_2_10*tb2_26;
+  const double W2_13_2 = jpsi3_2_10*tb2_31;
+  const double W2_14_0 = jpsi3_2_11*tb2_9;
+  const double W2_14_1 = jpsi3_2_11*tb2_26;
+  const double W2_14_2 = jpsi3_2_11*tb2_31;
+  const double W2_15_0 = jpsi3_1_12*tb2_89;
+  const double W2_15_1 = jpsi3_1_12*tb2_90;
+  const double W2_15_2 = jpsi3_1_12*tb2_91;
+  const double W2_16_0 = jpsi3_1_13*tb2_89;
+  const double W2_16_1 = jpsi3_1_13*tb2_90;
+  const double W2_16_2 = jpsi3_1_13*tb2_91;
+  const double W2_17_0 = jpsi3_1_14*tb2_89;
+  const double W2_17_1 = jpsi3_1_14*tb2_90;
+  const double W2_17_2 = jpsi3_1_14*tb2_91;
+  const double W2_18_0 = jpsi3_1_15*tb2_89;
+  const double W2_18_1 = jpsi3_1_15*tb2_90;
+  const double W2_18_2 = jpsi3_1_15*tb2_91;
+  const double W2_19_0 = jpsi3_1_16*tb2_89;
+  const double W2_19_1 = jpsi3_1_16*tb2_90;
+  const double W2_19_2 = jpsi3_1_16*tb2_91;
+  const double W2_20_0 = jpsi3_1_17*tb2_89;
+  const double W2_20_1 = jpsi3_1_17*tb2_90;
+  const double W2_20_2 = jpsi3_1_17*tb2_91;
+  const double V2_0_0 = V1_0_0 - tb2_48;
+  const double V2_0_1 = V1_0_1 + tb2_47;
+  const double V2_3_0 = R1_00*jphi3_0_0;
+  const double V2_3_1 = R1_10*jphi3_0_0;
+  const double V2_3_2 = -0.29552020666133955*jphi3_0_0;
+  const double V2_4_0 = R1_00*jphi3_0_1;
+  const double V2_4_1 = R1_10*jphi3_0_1;
+  const double V2_4_2 = -0.29552020666133955*jphi3_0_1;
+  const double V2_5_0 = R1_00*jphi3_0_2;
+  const double V2_5_1 = R1_10*jphi3_0_2;
+  const double V2_5_2 = -0.29552020666133955*jphi3_0_2;
+  const double V2_9_0 = R1_01*jphi3_1_6;
+  const double V2_9_1 = R1_11*jphi3_1_6;
+  const double V2_10_0 = R1_01*jphi3_1_7;
+  const double V2_10_1 = R1_11*jphi3_1_7;
+  const double V2_11_0 = R1_01*jphi3_1_8;
+  const double V2_11_1 = R1_11*jphi3_1_8;
+  const double V2_12_0 = R1_01*jphi3_1_9;
+  const double V2_12_1 = R1_11*jphi3_1_9;
+  const double V2_13_0 = R1_01*jphi3_1_10;
+  const double V2_13_1 = R1_11*jphi3_1_10;
+  const double V2_14_0 = R1_01*jphi3_1_11;
+  const double V2_14_1 = R1_11*jphi3_1_11;
+  const double V2_15_0 = R1_02*jphi3_2_12;
+  const double V2_15_1 = R1_12*jphi3_2_12;
+  const double V2_15_2 = 0.955336489125606*jphi3_2_12;
+  const double V2_16_0 = R1_02*jphi3_2_13;
+  const double V2_16_1 = R1_12*jphi3_2_13;
+  const double V2_16_2 = 0.955336489125606*jphi3_2_13;
+  const double V2_17_0 = R1_02*jphi3_2_14;
+  const double V2_17_1 = R1_12*jphi3_2_14;
+  const double V2_17_2 = 0.955336489125606*jphi3_2_14;
+  const double V2_18_0 = R1_02*jphi3_2_15;
+  const double V2_18_1 = R1_12*jphi3_2_15;
+  const double V2_18_2 = 0.955336489125606*jphi3_2_15;
+  const double V2_19_0 = R1_02*jphi3_2_16;
+  const double V2_19_1 = R1_12*jphi3_2_16;
+  const double V2_19_2 = 0.955336489125606*jphi3_2_16;
+  const double V2_20_0 = R1_02*jphi3_2_17;
+  const double V2_20_1 = R1_12*jphi3_2_17;
+  const double V2_20_2 = 0.955336489125606*jphi3_2_17;
+  out.R_WB[2](0, 0) = R2_00;
+  out.R_WB[2](0, 1) = R2_01;
+  out.R_WB[2](0, 2) = R2_02;
+  out.R_WB[2](1, 0) = R2_10;
+  out.R_WB[2](1, 1) = R2_11;
+  out.R_WB[2](1, 2) = R2_12;
+  out.R_WB[2](2, 0) = R2_20;
+  out.R_WB[2](2, 1) = R2_21;
+  out.R_WB[2](2, 2) = R2_22;
+  out.p_WBo[2][0] = p2_0;
+  out.p_WBo[2][1] = p2_1;
+  out.p_WBo[2][2] = p2_2;
+  out.w_WB[2][0] = w2_0;
+  out.w_WB[2][1] = w2_1;
+  out.w_WB[2][2] = w2_2;
+  out.v_WBo[2][0] = v2_0;
+  out.v_WBo[2][1] = v2_1;
+  out.v_WBo[2][2] = v2_2;
+  out.a_bias[2][0] = a2_0;
+  out.a_bias[2][1] = a2_1;
+  out.a_bias[2][2] = 0;
+  out.alpha_bias[2][0] = al2_0;
+  out.alpha_bias[2][1] = al2_1;
+  out.alpha_bias[2][2] = al2_2;
+  out.W[2].setZero();
+  out.V[2].setZero();
+  out.W[2](2, 0) = 1.0;
+  out.W[2](0, 1) = W2_1_0;
+  out.W[2](1, 1) = W2_1_1;
+  out.W[2](2, 1) = W2_1_2;
+  out.W[2](0, 6) = W2_6_0;
+  out.W[2](1, 6) = W2_6_1;
+  out.W[2](2, 6) = W2_6_2;
+  out.W[2](0, 7) = W2_7_0;
+  out.W[2](1, 7) = W2_7_1;
+  out.W[2](2, 7) = W2_7_2;
+  out.W[2](0, 8) = W2_8_0;
+  out.W[2](1, 8) = W2_8_1;
+  out.W[2](2, 8) = W2_8_2;
+  out.W[2](0, 9) = W2_9_0;
+  out.W[2](1, 9) = W2_9_1;
+  out.W[2](2, 9) = W2_9_2;
+  out.W[2](0, 10) = W2_10_0;
+  out.W[2](1, 10) = W2_10_1;
+  out.W[2](2, 10) = W2_10_2;
+  out.W[2](0, 11) = W2_11_0;
+  out.W[2](1, 11) = W2_11_1;
+  out.W[2](2, 11) = W2_11_2;
+  out.W[2](0, 12) = W2_12_0;
+  out.W[2](1, 12) = W2_12_1;
+  out.W[2](2, 12) = W2_12_2;
+  out.W[2](0, 13) = W2_13_0;
+  out.W[2](1, 13) = W2_13_1;
+  out.W[2](2, 13) = W2_13_2;
+  out.W[2](0, 14) = W2_14_0;
+  out.W[2](1, 14) = W2_14_1;
+  out.W[2](2, 14) = W2_14_2;
+  out.W[2](0, 15) = W2_15_0;
+  out.W[2](1, 15) = W2_15_1;
+  out.W[2](2, 15) = W2_15_2;
+  out.W[2](0, 16) = W2_16_0;
+  out.W[2](1, 16) = W2_16_1;
+  out.W[2](2, 16) = W2_16_2;
+  out.W[2](0, 17) = W2_17_0;
+  out.W[2](1, 17) = W2_17_1;
+  out.W[2](2, 17) = W2_17_2;
+  out.W[2](0, 18) = W2_18_0;
+  out.W[2](1, 18) = W2_18_1;
+  out.W[2](2, 18) = W2_18_2;
+  out.W[2](0, 19) = W2_19_0;
+  out.W[2](1, 19) = W2_19_1;
+  out.W[2](2, 19) = W2_19_2;
+  out.W[2](0, 20) = W2_20_0;
+  out.W[2](1, 20) = W2_20_1;
+  out.W[2](2, 20) = W2_20_2;
+  out.V[2](0, 0) = V2_0_0;
+  out.V[2](1, 0) = V2_0_1;
+  out.V[2](1, 2) = 1.0;
+  out.V[2](0, 3) = V2_3_0;
+  out.V[2](1, 3) = V2_3_1;
+  out.V[2](2, 3) = V2_3_2;
+  out.V[2](0, 4) = V2_4_0;
+  out.V[2](1, 4) = V2_4_1;
+  out.V[2](2, 4) = V2_4_2;
+  out.V[2](0, 5) = V2_5_0;
+  out.V[2](1, 5) = V2_5_1;
+  out.V[2](2, 5) = V2_5_2;
+  out.V[2](0, 9) = V2_9_0;
+  out.V[2](1, 9) = V2_9_1;
+  out.V[2](0, 10) = V2_10_0;
+  out.V[2](1, 10) = V2_10_1;
+  out.V[2](0, 11) = V2_11_0;
+  out.V[2](1, 11) = V2_11_1;
+  out.V[2](0, 12) = V2_12_0;
+  out.V[2](1, 12) = V2_12_1;
+  out.V[2](0, 13) = V2_13_0;
+  out.V[2](1, 13) = V2_13_1;
+  out.V[2](0, 14) = V2_14_0;
+  out.V[2](1, 14) = V2_14_1;
+  out.V[2](0, 15) = V2_15_0;
+  out.V[2](1, 15) = V2_15_1;
+  out.V[2](2, 15) = V2_15_2;
+  out.V[2](0, 16) = V2_16_0;
+  out.V[2](1, 16) = V2_16_1;
+  out.V[2](2, 16) = V2_16_2;
+  out.V[2](0, 17) = V2_17_0;
+  out.V[2](1, 17) = V2_17_1;
+  out.V[2](2, 17) = V2_17_2;
+  out.V[2](0, 18) = V2_18_0;
+  out.V[2](1, 18) = V2_18_1;
+  out.V[2](2, 18) = V2_18_2;
+  out.V[2](0, 19) = V2_19_0;
+  out.V[2](1, 19) = V2_19_1;
+  out.V[2](2, 19) = V2_19_2;
+  out.V[2](0, 20) = V2_20_0;
+  out.V[2](1, 20) = V2_20_1;
+  out.V[2](2, 20) = V2_20_2;
+
+  // Body 4 (tip): 536 operations.
+  const double tb3_0 = jpsi4_2_4*q_24 + jpsi4_2_5*q_25 + jpsi4_2_6*q_26;
+  const double tb3_1 = std::cos(tb3_0);
+  const double tb3_2 = jpsi4_1_10*q_30 + jpsi4_1_7*q_27 + jpsi4_1_8*q_28 + jpsi4_1_9*q_29;
+  const double tb3_3 = std::cos(tb3_2);
+  const double tb3_4 = R2_00*tb3_3;
+  const double tb3_5 = jpsi4_0_2*q_22 + jpsi4_0_3*q_23;
+  const double tb3_6 = std::cos(tb3_5);
+  const double tb3_7 = std::sin(tb3_0);
+  const double tb3_8 = tb3_6*tb3_7;
+  const double tb3_9 = std::sin(tb3_2);
+  const double tb3_10 = std::sin(tb3_5);
+  const double tb3_11 = tb3_1*tb3_10;
+  const double tb3_12 = tb3_11*tb3_9 + tb3_8;
+  const double tb3_13 = tb3_10*tb3_7;
+  const double tb3_14 = -tb3_1*tb3_6*tb3_9 + tb3_13;
+  const double tb3_15 = tb3_11 + tb3_8*tb3_9;
+  const double tb3_16 = tb3_1*tb3_6 - tb3_13*tb3_9;
+  const double tb3_17 = tb3_3*tb3_6;
+  const double tb3_18 = tb3_10*tb3_3;
+  const double tb3_19 = R2_00*tb3_9 - R2_01*tb3_18 + R2_02*tb3_17;
+  const double tb3_20 = R2_10*tb3_3;
+  const double tb3_21 = R2_10*tb3_9 - R2_11*tb3_18 + R2_12*tb3_17;
+  const double tb3_22 = R2_20*tb3_3;
+  const double tb3_23 = R2_20*tb3_9 - R2_21*tb3_18 + R2_22*tb3_17;
+  const double tb3_24 = jphi4_0_0*q_20 + jphi4_0_1*q_21 + 1.5;
+  const double tb3_25 = jphi4_1_4*q_24 + jphi4_1_5*q_25 + jphi4_1_6*q_26;
+  const double tb3_26 = jphi4_2_10*q_30 + jphi4_2_7*q_27 + jphi4_2_8*q_28 + jphi4_2_9*q_29;
+  const double tb3_27 = R2_00*tb3_24 + R2_01*tb3_25 + R2_02*tb3_26;
+  const double tb3_28 = R2_10*tb3_24 + R2_11*tb3_25 + R2_12*tb3_26;
+  const double tb3_29 = R2_20*tb3_24 + R2_21*tb3_25 + R2_22*tb3_26;
+  const double tb3_30 = jpsi4_2_4*u_25 + jpsi4_2_5*u_26 + jpsi4_2_6*u_27;
+  const double tb3_31 = jpsi4_0_2*u_23 + jpsi4_0_3*u_24;
+  const double tb3_32 = tb3_30*tb3_9 + tb3_31;
+  const double tb3_33 = jpsi4_1_10*u_31 + jpsi4_1_7*u_28 + jpsi4_1_8*u_29 + jpsi4_1_9*u_30;
+  const double tb3_34 = tb3_10*tb3_33;
+  const double tb3_35 = tb3_17*tb3_30 + tb3_34;
+  const double tb3_36 = -tb3_18*tb3_30 + tb3_33*tb3_6;
+  const double tb3_37 = R2_00*tb3_32 + R2_01*tb3_36 + R2_02*tb3_35;
+  const double tb3_38 = R2_10*tb3_32 + R2_11*tb3_36 + R2_12*tb3_35;
+  const double tb3_39 = R2_20*tb3_32 + R2_21*tb3_36 + R2_22*tb3_35;
+  const double tb3_40 = -tb3_28*w2_2 + tb3_29*w2_1;
+  const double tb3_41 = jphi4_0_0*u_21 + jphi4_0_1*u_22;
+  const double tb3_42 = jphi4_1_4*u_25 + jphi4_1_5*u_26 + jphi4_1_6*u_27;
+  const double tb3_43 = jphi4_2_10*u_31 + jphi4_2_7*u_28 + jphi4_2_8*u_29 + jphi4_2_9*u_30;
+  const double tb3_44 = R2_00*tb3_41 + R2_01*tb3_42 + R2_02*tb3_43;
+  const double tb3_45 = tb3_29*w2_0;
+  const double tb3_46 = R2_10*tb3_41 + R2_11*tb3_42 + R2_12*tb3_43;
+  const double tb3_47 = -tb3_27*w2_1 + tb3_28*w2_0;
+  const double tb3_48 = R2_20*tb3_41 + R2_21*tb3_42 + R2_22*tb3_43;
+  const double tb3_49 = tb3_3*tb3_33;
+  const double tb3_50 = tb3_30*((tb3_10)*(tb3_10)*tb3_49 + tb3_49*(tb3_6)*(tb3_6));
+  const double tb3_51 = tb3_30*(tb3_10*tb3_33*tb3_9 - tb3_17*tb3_31) - tb3_31*tb3_34;
+  const double tb3_52 = tb3_33*tb3_6;
+  const double tb3_53 = tb3_30*(-tb3_18*tb3_31 - tb3_52*tb3_9) + tb3_31*tb3_52;
+  const double tb3_54 = 2.0*tb3_48;
+  const double tb3_55 = 2.0*w2_2;
+  const double tb3_56 = tb3_27*w2_2 - tb3_45;
+  const double tb3_57 = R2_01*tb3_6 + R2_02*tb3_10;
+  const double tb3_58 = R2_11*tb3_6 + R2_12*tb3_10;
+  const double tb3_59 = R2_21*tb3_6 + R2_22*tb3_10;
+  const double R3_00 = R2_01*tb3_12 + R2_02*tb3_14 + tb3_1*tb3_4;
+  const double R3_01 = R2_01*tb3_16 + R2_02*tb3_15 - tb3_4*tb3_7;
+  const double R3_02 = tb3_19;
+  const double R3_10 = R2_11*tb3_12 + R2_12*tb3_14 + tb3_1*tb3_20;
+  const double R3_11 = R2_11*tb3_16 + R2_12*tb3_15 - tb3_20*tb3_7;
+  const double R3_12 = tb3_21;
+  const double R3_20 = R2_21*tb3_12 + R2_22*tb3_14 + tb3_1*tb3_22;
+  const double R3_21 = R2_21*tb3_16 + R2_22*tb3_15 - tb3_22*tb3_7;
+  const double R3_22 = tb3_23;
+  const double p3_0 = p2_0 + tb3_27;
+  const double p3_1 = p2_1 + tb3_28;
+  const double p3_2 = p2_2 + tb3_29;
+  const double w3_0 = tb3_37 + w2_0;
+  const double w3_1 = tb3_38 + w2_1;
+  const double w3_2 = tb3_39 + w2_2;
+  const double v3_0 = tb3_40 + tb3_44 + v2_0;
+  const double v3_1 = tb3_27*w2_2 - tb3_45 + tb3_46 + v2_1;
+  const double v3_2 = tb3_47 + tb3_48 + v2_2;
+  const double al3_0 = R2_00*tb3_50 + R2_01*tb3_51 + R2_02*tb3_53 + al2_0 - tb3_38*w2_2 + tb3_39*w2_1;
+  const double al3_1 = R2_10*tb3_50 + R2_11*tb3_51 + R2_12*tb3_53 + al2_1 + tb3_37*w2_2 - tb3_39*w2_0;
+  const double al3_2 = R2_20*tb3_50 + R2_21*tb3_51 + R2_22*tb3_53 + al2_2 - tb3_37*w2_1 + tb3_38*w2_0;
+  const double a3_0 = a2_0 + al2_1*tb3_29 - al2_2*tb3_28 - tb3_46*tb3_55 + tb3_47*w2_1 + tb3_54*w2_1 - tb3_56*w2_2;
+  const double a3_1 = a2_1 - al2_0*tb3_29 + al2_2*tb3_27 + tb3_40*w2_2 + tb3_44*tb3_55 - tb3_47*w2_0 - tb3_54*w2_0;
+  const double a3_2 = al2_0*tb3_28 - al2_1*tb3_27 - tb3_40*w2_1 - 2.0*tb3_44*w2_1 + 2.0*tb3_46*w2_0 + tb3_56*w2_0;
+  const double W3_1_0 = W2_1_0;
+  const double W3_1_1 = W2_1_1;
+  const double W3_1_2 = W2_1_2;
+  const double W3_6_0 = W2_6_0;
+  const double W3_6_1 = W2_6_1;
+  const double W3_6_2 = W2_6_2;
+  const double W3_7_0 = W2_7_0;
+  const double W3_7_1 = W2_7_1;
+  const double W3_7_2 = W2_7_2;
+  const double W3_8_0 = W2_8_0;
+  const double W3_8_1 = W2_8_1;
+  const double W3_8_2 = W2_8_2;
+  const double W3_9_0 = W2_9_0;
+  const double W3_9_1 = W2_9_1;
+  const double W3_9_2 = W2_9_2;
+  const double W3_10_0 = W2_10_0;
+  const double W3_10_1 = W2_10_1;
+  const double W3_10_2 = W2_10_2;
+  const double W3_11_0 = W2_11_0;
+  const double W3_11_1 = W2_11_1;
+  const double W3_11_2 = W2_11_2;
+  const double W3_12_0 = W2_12_0;
+  const double W3_12_1 = W2_12_1;
+  const double W3_12_2 = W2_12_2;
+  const double W3_13_0 = W2_13_0;
+  const double W3_13_1 = W2_13_1;
+  const double W3_13_2 = W2_13_2;
+  const double W3_14_0 = W2_14_0;
+  const double W3_14_1 = W2_14_1;
+  const double W3_14_2 = W2_14_2;
+  const double W3_15_0 = W2_15_0;
+  const double W3_15_1 = W2_15_1;
+  const double W3_15_2 = W2_15_2;
+  const double W3_16_0 = W2_16_0;
+  const double W3_16_1 = W2_16_1;
+  const double W3_16_2 = W2_16_2;
+  const double W3_17_0 = W2_17_0;
+  const double W3_17_1 = W2_17_1;
+  const double W3_17_2 = W2_17_2;
+  const double W3_18_0 = W2_18_0;
+  const double W3_18_1 = W2_18_1;
+  const double W3_18_2 = W2_18_2;
+  const double W3_19_0 = W2_19_0;
+  const double W3_19_1 = W2_19_1;
+  const double W3_19_2 = W2_19_2;
+  const double W3_20_0 = W2_20_0;
+  const double W3_20_1 = W2_20_1;
+  const double W3_20_2 = W2_20_2;
+  const double W3_23_0 = R2_00*jpsi4_0_2;
+  const double W3_23_1 = R2_10*jpsi4_0_2;
+  const double W3_23_2 = R2_20*jpsi4_0_2;
+  const double W3_24_0 = R2_00*jpsi4_0_3;
+  const double W3_24_1 = R2_10*jpsi4_0_3;
+  const double W3_24_2 = R2_20*jpsi4_0_3;
+  const double W3_25_0 = jpsi4_2_4*tb3_19;
+  const double W3_25_1 = jpsi4_2_4*tb3_21;
+  const double W3_25_2 = jpsi4_2_4*tb3_23;
+  const double W3_26_0 = jpsi4_2_5*tb3_19;
+  const double W3_26_1 = jpsi4_2_5*tb3_21;
+  const double W3_26_2 = jpsi4_2_5*tb3_23;
+  const double W3_27_0 = jpsi4_2_6*tb3_19;
+  const double W3_27_1 = jpsi4_2_6*tb3_21;
+  const double W3_27_2 = jpsi4_2_6*tb3_23;
+  const double W3_28_0 = jpsi4_1_7*tb3_57;
+  const double W3_28_1 = jpsi4_1_7*tb3_58;
+  const double W3_28_2 = jpsi4_1_7*tb3_59;
+  const double W3_29_0 = jpsi4_1_8*tb3_57;
+  const double W3_29_1 = jpsi4_1_8*tb3_58;
+  const double W3_29_2 = jpsi4_1_8*tb3_59;
+  const double W3_30_0 = jpsi4_1_9*tb3_57;
+  const double W3_30_1 = jpsi4_1_9*tb3_58;
+  const double W3_30_2 = jpsi4_1_9*tb3_59;
+  const double W3_31_0 = jpsi4_1_10*tb3_57;
+  const double W3_31_1 = jpsi4_1_10*tb3_58;
+  const double W3_31_2 = jpsi4_1_10*tb3_59;
+  const double V3_0_0 = V2_0_0 - tb3_28;
+  const double V3_0_1 = V2_0_1 + tb3_27;
+  const double V3_1_0 = W2_1_1*tb3_29 - W2_1_2*tb3_28;
+  const double V3_1_1 = -W2_1_0*tb3_29 + W2_1_2*tb3_27;
+  const double V3_1_2 = W2_1_0*tb3_28 - W2_1_1*tb3_27;
+  const double V3_3_0 = V2_3_0;
+  const double V3_3_1 = V2_3_1;
+  const double V3_3_2 = V2_3_2;
+  const double V3_4_0 = V2_4_0;
+  const double V3_4_1 = V2_4_1;
+  const double V3_4_2 = V2_4_2;
+  const double V3_5_0 = V2_5_0;
+  const double V3_5_1 = V2_5_1;
+  const double V3_5_2 = V2_5_2;
+  const double V3_6_0 = W2_6_1*tb3_29 - W2_6_2*tb3_28;
+  const double V3_6_1 = -W2_6_0*tb3_29 + W2_6_2*tb3_27;
+  const double V3_6_2 = W2_6_0*tb3_28 - W2_6_1*tb3_27;
+  const double V3_7_0 = W2_7_1*tb3_29 - W2_7_2*tb3_28;
+  const double V3_7_1 = -W2_7_0*tb3_29 + W2_7_2*tb3_27;
+  const double V3_7_2 = W2_7_0*tb3_28 - W2_7_1*tb3_27;
+  const double V3_8_0 = W2_8_1*tb3_29 - W2_8_2*tb3_28;
+  const double V3_8_1 = -W2_8_0*tb3_29 + W2_8_2*tb3_27;
+  const double V3_8_2 = W2_8_0*tb3_28 - W2_8_1*tb3_27;
+  const double V3_9_0 = V2_9_0 + W2_9_1*tb3_29 - W2_9_2*tb3_28;
+  const double V3_9_1 = V2_9_1 - W2_9_0*tb3_29 + W2_9_2*tb3_27;
+  const double V3_9_2 = W2_9_0*tb3_28 - W2_9_1*tb3_27;
+  const double V3_10_0 = V2_10_0 + W2_10_1*tb3_29 - W2_10_2*tb3_28;
+  const double V3_10_1 = V2_10_1 - W2_10_0*tb3_29 + W2_10_2*tb3_27;
+  const double V3_10_2 = W2_10_0*tb3_28 - W2_10_1*tb3_27;
+  const double V3_11_0 = V2_11_0 + W2_11_1*tb3_29 - W2_11_2*tb3_28;
+  const double V3_11_1 = V2_11_1 - W2_11_0*tb3_29 + W2_11_2*tb3_27;
+  const double V3_11_2 = W2_11_0*tb3_28 - W2_11_1*tb3_27;
+  const double V3_12_0 = V2_12_0 + W2_12_1*tb3_29 - W2_12_2*tb3_28;
+  const double V3_12_1 = V2_12_1 - W2_12_0*tb3_29 + W2_12_2*tb3_27;
+  const double V3_12_2 = W2_12_0*tb3_28 - W2_12_1*tb3_27;
+  const double V3_13_0 = V2_13_0 + W2_13_1*tb3_29 - W2_13_2*tb3_28;
+  const double V3_13_1 = V2_13_1 - W2_13_0*tb3_29 + W2_13_2*tb3_27;
+  const double V3_13_2 = W2_13_0*tb3_28 - W2_13_1*tb3_27;
+  const double V3_14_0 = V2_14_0 + W2_14_1*tb3_29 - W2_14_2*tb3_28;
+  const double V3_14_1 = V2_14_1 - W2_14_0*tb3_29 + W2_14_2*tb3_27;
+  const double V3_14_2 = W2_14_0*tb3_28 - W2_14_1*tb3_27;
+  const double V3_15_0 = V2_15_0 + W2_15_1*tb3_29 - W2_15_2*tb3_28;
+  const double V3_15_1 = V2_15_1 - W2_15_0*tb3_29 + W2_15_2*tb3_27;
+  const double V3_15_2 = V2_15_2 + W2_15_0*tb3_28 - W2_15_1*tb3_27;
+  const double V3_16_0 = V2_16_0 + W2_16_1*tb3_29 - W2_16_2*tb3_28;
+  const double V3_16_1 = V2_16_1 - W2_16_0*tb3_29 + W2_16_2*tb3_27;
+  const double V3_16_2 = V2_16_2 + W2_16_0*tb3_28 - W2_16_1*tb3_27;
+  const double V3_17_0 = V2_17_0 + W2_17_1*tb3_29 - W2_17_2*tb3_28;
+  const double V3_17_1 = V2_17_1 - W2_17_0*tb3_29 + W2_17_2*tb3_27;
+  const double V3_17_2 = V2_17_2 + W2_17_0*tb3_28 - W2_17_1*tb3_27;
+  const double V3_18_0 = V2_18_0 + W2_18_1*tb3_29 - W2_18_2*tb3_28;
+  const double V3_18_1 = V2_18_1 - W2_18_0*tb3_29 + W2_18_2*tb3_27;
+  const double V3_18_2 = V2_18_2 + W2_18_0*tb3_28 - W2_18_1*tb3_27;
+  const double V3_19_0 = V2_19_0 + W2_19_1*tb3_29 - W2_19_2*tb3_28;
+  const double V3_19_1 = V2_19_1 - W2_19_0*tb3_29 + W2_19_2*tb3_27;
+  const double V3_19_2 = V2_19_2 + W2_19_0*tb3_28 - W2_19_1*tb3_27;
+  const double V3_20_0 = V2_20_0 + W2_20_1*tb3_29 - W2_20_2*tb3_28;
+  const double V3_20_1 = V2_20_1 - W2_20_0*tb3_29 + W2_20_2*tb3_27;
+  const double V3_20_2 = V2_20_2 + W2_20_0*tb3_28 - W2_20_1*tb3_27;
+  const double V3_21_0 = R2_00*jphi4_0_0;
+  const double V3_21_1 = R2_10*jphi4_0_0;
+  const double V3_21_2 = R2_20*jphi4_0_0;
+  const double V3_22_0 = R2_00*jphi4_0_1;
+  const double V3_22_1 = R2_10*jphi4_0_1;
+  const double V3_22_2 = R2_20*jphi4_0_1;
+  const double V3_25_0 = R2_01*jphi4_1_4;
+  const double V3_25_1 = R2_11*jphi4_1_4;
+  const double V3_25_2 = R2_21*jphi4_1_4;
+  const double V3_26_0 = R2_01*jphi4_1_5;
+  const double V3_26_1 = R2_11*jphi4_1_5;
+  const double V3_26_2 = R2_21*jphi4_1_5;
+  const double V3_27_0 = R2_01*jphi4_1_6;
+  const double V3_27_1 = R2_11*jphi4_1_6;
+  const double V3_27_2 = R2_21*jphi4_1_6;
+  const double V3_28_0 = R2_02*jphi4_2_7;
+  const double V3_28_1 = R2_12*jphi4_2_7;
+  const double V3_28_2 = R2_22*jphi4_2_7;
+  const double V3_29_0 = R2_02*jphi4_2_8;
+  const double V3_29_1 = R2_12*jphi4_2_8;
+  const double V3_29_2 = R2_22*jphi4_2_8;
+  const double V3_30_0 = R2_02*jphi4_2_9;
+  const double V3_30_1 = R2_12*jphi4_2_9;
+  const double V3_30_2 = R2_22*jphi4_2_9;
+  const double V3_31_0 = R2_02*jphi4_2_10;
+  const double V3_31_1 = R2_12*jphi4_2_10;
+  const double V3_31_2 = R2_22*jphi4_2_10;
+  out.R_WB[3](0, 0) = R3_00;
+  out.R_WB[3](0, 1) = R3_01;
+  out.R_WB[3](0, 2) = R3_02;
+  out.R_WB[3](1, 0) = R3_10;
+  out.R_WB[3](1, 1) = R3_11;
+  out.R_WB[3](1, 2) = R3_12;
+  out.R_WB[3](2, 0) = R3_20;
+  out.R_WB[3](2, 1) = R3_21;
+  out.R_WB[3](2, 2) = R3_22;
+  out.p_WBo[3][0] = p3_0;
+  out.p_WBo[3][1] = p3_1;
+  out.p_WBo[3][2] = p3_2;
+  out.w_WB[3][0] = w3_0;
+  out.w_WB[3][1] = w3_1;
+  out.w_WB[3][2] = w3_2;
+  out.v_WBo[3][0] = v3_0;
+  out.v_WBo[3][1] = v3_1;
+  out.v_WBo[3][2] = v3_2;
+  out.a_bias[3][0] = a3_0;
+  out.a_bias[3][1] = a3_1;
+  out.a_bias[3][2] = a3_2;
+  out.alpha_bias[3][0] = al3_0;
+  out.alpha_bias[3][1] = al3_1;
+  out.alpha_bias[3][2] = al3_2;
+  out.W[3].setZero();
+  out.V[3].setZero();
+  out.W[3](2, 0) = 1.0;
+  out.W[3](0, 1) = W3_1_0;
+  out.W[3](1, 1) = W3_1_1;
+  out.W[3](2, 1) = W3_1_2;
+  out.W[3](0, 6) = W3_6_0;
+  out.W[3](1, 6) = W3_6_1;
+  out.W[3](2, 6) = W3_6_2;
+  out.W[3](0, 7) = W3_7_0;
+  out.W[3](1, 7) = W3_7_1;
+  out.W[3](2, 7) = W3_7_2;
+  out.W[3](0, 8) = W3_8_0;
+  out.W[3](1, 8) = W3_8_1;
+  out.W[3](2, 8) = W3_8_2;
+  out.W[3](0, 9) = W3_9_0;
+  out.W[3](1, 9) = W3_9_1;
+  out.W[3](2, 9) = W3_9_2;
+  out.W[3](0, 10) = W3_10_0;
+  out.W[3](1, 10) = W3_10_1;
+  out.W[3](2, 10) = W3_10_2;
+  out.W[3](0, 11) = W3_11_0;
+  out.W[3](1, 11) = W3_11_1;
+  out.W[3](2, 11) = W3_11_2;
+  out.W[3](0, 12) = W3_12_0;
+  out.W[3](1, 12) = W3_12_1;
+  out.W[3](2, 12) = W3_12_2;
+  out.W[3](0, 13) = W3_13_0;
+  out.W[3](1, 13) = W3_13_1;
+  out.W[3](2, 13) = W3_13_2;
+  out.W[3](0, 14) = W3_14_0;
+  out.W[3](1, 14) = W3_14_1;
+  out.W[3](2, 14) = W3_14_2;
+  out.W[3](0, 15) = W3_15_0;
+  out.W[3](1, 15) = W3_15_1;
+  out.W[3](2, 15) = W3_15_2;
+  out.W[3](0, 16) = W3_16_0;
+  out.W[3](1, 16) = W3_16_1;
+  out.W[3](2, 16) = W3_16_2;
+  out.W[3](0, 17) = W3_17_0;
+  out.W[3](1, 17) = W3_17_1;
+  out.W[3](2, 17) = W3_17_2;
+  out.W[3](0, 18) = W3_18_0;
+  out.W[3](1, 18) = W3_18_1;
+  out.W[3](2, 18) = W3_18_2;
+  out.W[3](0, 19) = W3_19_0;
+  out.W[3](1, 19) = W3_19_1;
+  out.W[3](2, 19) = W3_19_2;
+  out.W[3](0, 20) = W3_20_0;
+  out.W[3](1, 20) = W3_20_1;
+  out.W[3](2, 20) = W3_20_2;
+  out.W[3](0, 23) = W3_23_0;
+  out.W[3](1, 23) = W3_23_1;
+  out.W[3](2, 23) = W3_23_2;
+  out.W[3](0, 24) = W3_24_0;
+  out.W[3](1, 24) = W3_24_1;
+  out.W[3](2, 24) = W3_24_2;
+  out.W[3](0, 25) = W3_25_0;
+  out.W[3](1, 25) = W3_25_1;
+  out.W[3](2, 25) = W3_25_2;
+  out.W[3](0, 26) = W3_26_0;
+  out.W[3](1, 26) = W3_26_1;
+  out.W[3](2, 26) = W3_26_2;
+  out.W[3](0, 27) = W3_27_0;
+  out.W[3](1, 27) = W3_27_1;
+  out.W[3](2, 27) = W3_27_2;
+  out.W[3](0, 28) = W3_28_0;
+  out.W[3](1, 28) = W3_28_1;
+  out.W[3](2, 28) = W3_28_2;
+  out.W[3](0, 29) = W3_29_0;
+  out.W[3](1, 29) = W3_29_1;
+  out.W[3](2, 29) = W3_29_2;
+  out.W[3](0, 30) = W3_30_0;
+  out.W[3](1, 30) = W3_30_1;
+  out.W[3](2, 30) = W3_30_2;
+  out.W[3](0, 31) = W3_31_0;
+  out.W[3](1, 31) = W3_31_1;
+  out.W[3](2, 31) = W3_31_2;
+  out.V[3](0, 0) = V3_0_0;
+  out.V[3](1, 0) = V3_0_1;
+  out.V[3](0, 1) = V3_1_0;
+  out.V[3](1, 1) = V3_1_1;
+  out.V[3](2, 1) = V3_1_2;
+  out.V[3](1, 2) = 1.0;
+  out.V[3](0, 3) = V3_3_0;
+  out.V[3](1, 3) = V3_3_1;
+  out.V[3](2, 3) = V3_3_2;
+  out.V[3](0, 4) = V3_4_0;
+  out.V[3](1, 4) = V3_4_1;
+  out.V[3](2, 4) = V3_4_2;
+  out.V[3](0, 5) = V3_5_0;
+  out.V[3](1, 5) = V3_5_1;
+  out.V[3](2, 5) = V3_5_2;
+  out.V[3](0, 6) = V3_6_0;
+  out.V[3](1, 6) = V3_6_1;
+  out.V[3](2, 6) = V3_6_2;
+  out.V[3](0, 7) = V3_7_0;
+  out.V[3](1, 7) = V3_7_1;
+  out.V[3](2, 7) = V3_7_2;
+  out.V[3](0, 8) = V3_8_0;
+  out.V[3](1, 8) = V3_8_1;
+  out.V[3](2, 8) = V3_8_2;
+  out.V[3](0, 9) = V3_9_0;
+  out.V[3](1, 9) = V3_9_1;
+  out.V[3](2, 9) = V3_9_2;
+  out.V[3](0, 10) = V3_10_0;
+  out.V[3](1, 10) = V3_10_1;
+  out.V[3](2, 10) = V3_10_2;
+  out.V[3](0, 11) = V3_11_0;
+  out.V[3](1, 11) = V3_11_1;
+  out.V[3](2, 11) = V3_11_2;
+  out.V[3](0, 12) = V3_12_0;
+  out.V[3](1, 12) = V3_12_1;
+  out.V[3](2, 12) = V3_12_2;
+  out.V[3](0, 13) = V3_13_0;
+  out.V[3](1, 13) = V3_13_1;
+  out.V[3](2, 13) = V3_13_2;
+  out.V[3](0, 14) = V3_14_0;
+  out.V[3](1, 14) = V3_14_1;
+  out.V[3](2, 14) = V3_14_2;
+  out.V[3](0, 15) = V3_15_0;
+  out.V[3](1, 15) = V3_15_1;
+  out.V[3](2, 15) = V3_15_2;
+  out.V[3](0, 16) = V3_16_0;
+  out.V[3](1, 16) = V3_16_1;
+  out.V[3](2, 16) = V3_16_2;
+  out.V[3](0, 17) = V3_17_0;
+  out.V[3](1, 17) = V3_17_1;
+  out.V[3](2, 17) = V3_17_2;
+  out.V[3](0, 18) = V3_18_0;
+  out.V[3](1, 18) = V3_18_1;
+  out.V[3](2, 18) = V3_18_2;
+  out.V[3](0, 19) = V3_19_0;
+  out.V[3](1, 19) = V3_19_1;
+  out.V[3](2, 19) = V3_19_2;
+  out.V[3](0, 20) = V3_20_0;
+  out.V[3](1, 20) = V3_20_1;
+  out.V[3](2, 20) = V3_20_2;
+  out.V[3](0, 21) = V3_21_0;
+  out.V[3](1, 21) = V3_21_1;
+  out.V[3](2, 21) = V3_21_2;
+  out.V[3](0, 22) = V3_22_0;
+  out.V[3](1, 22) = V3_22_1;
+  out.V[3](2, 22) = V3_22_2;
+  out.V[3](0, 25) = V3_25_0;
+  out.V[3](1, 25) = V3_25_1;
+  out.V[3](2, 25) = V3_25_2;
+  out.V[3](0, 26) = V3_26_0;
+  out.V[3](1, 26) = V3_26_1;
+  out.V[3](2, 26) = V3_26_2;
+  out.V[3](0, 27) = V3_27_0;
+  out.V[3](1, 27) = V3_27_1;
+  out.V[3](2, 27) = V3_27_2;
+  out.V[3](0, 28) = V3_28_0;
+  out.V[3](1, 28) = V3_28_1;
+  out.V[3](2, 28) = V3_28_2;
+  out.V[3](0, 29) = V3_29_0;
+  out.V[3](1, 29) = V3_29_1;
+  out.V[3](2, 29) = V3_29_2;
+  out.V[3](0, 30) = V3_30_0;
+  out.V[3](1, 30) = V3_30_1;
+  out.V[3](2, 30) = V3_30_2;
+  out.V[3](0, 31) = V3_31_0;
+  out.V[3](1, 31) = V3_31_1;
+  out.V[3](2, 31) = V3_31_2;
+}
+
+}  // namespace kanegen::generated::attachment_tree
