@@ -329,6 +329,19 @@ def reduction(model):
     return Reduction(free=free, prescribed=runs(model.prescribed_speeds(), pos), tail=tail)
 
 
+def mass_pattern(model, bodies):
+    """b's structural pattern (ny x ny, symmetric, row-major): the entries of B that some body's
+    assembly writes, at the free speeds' positions in y. Everything else in b stays the zero of
+    out.B.setZero(), so a factorisation may eliminate over this pattern alone."""
+    pos = {s.index: s.index_in_set for s in model.speeds if not s.prescribed}
+    pattern = [[False] * model.ny for _ in range(model.ny)]
+    for bd in bodies:
+        for r, c, _ in bd.B:
+            if r in pos and c in pos:
+                pattern[pos[r]][pos[c]] = pattern[pos[c]][pos[r]] = True
+    return pattern
+
+
 @dataclass
 class DynamicsContext:
     bodies: List[BodyDynamics]
@@ -336,6 +349,7 @@ class DynamicsContext:
     gravity: Optional[List[float]]  # None when gravity is zero
     loads: List[LoadTerms]
     reduction: Reduction
+    mass_pattern: List[List[bool]]  # b's structural non-zeros, row-major
     uses_opt: bool
     uses_cmath: bool
     ops: int
@@ -358,7 +372,8 @@ def dynamics_context(model, topo, outs, syms):
         loads.append(LoadTerms(index=i, k=l.body, body=b.name, force=l.kind == "force", world=l.frame == "world",
                                profile=l.has_profile, M=b.n_modes, modal_coord=b.modal_coord, modal_speed=b.modal_speed))
     return DynamicsContext(bodies=bodies, reads=reads, gravity=None if model.gravity_zero else list(model.gravity),
-                           loads=loads, reduction=reduction(model), uses_opt=any(bd.has_membrane for bd in bodies),
+                           loads=loads, reduction=reduction(model),
+                           mass_pattern=mass_pattern(model, bodies), uses_opt=any(bd.has_membrane for bd in bodies),
                            uses_cmath=emit.needs_cmath([e for bd in bodies for _, e in bd.temps + bd.assigned
                                                         + bd.inertia.temps + bd.inertia.assigned]),
                            ops=sum(bd.ops for bd in bodies))

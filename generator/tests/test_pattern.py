@@ -1,0 +1,85 @@
+"""The structural pattern of b emitted in kinematics.hpp (GeneratedModel::kMassPattern): the
+entries of B that the assembly writes, at the free speeds' positions in y."""
+
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import unittest
+from types import SimpleNamespace
+
+from kanegen_gen import dynamics
+
+from .helpers import FLEXIBLE_TREE, KANE_BEAM, ROOT, export_tool, have_tool
+
+
+def _speed(index, prescribed, index_in_set):
+    return SimpleNamespace(index=index, prescribed=prescribed, index_in_set=index_in_set)
+
+
+class MassPattern(unittest.TestCase):
+    def test_free_speeds_only_symmetric(self):
+        # Extended speeds 0..3, speed 1 prescribed: y = (u0, u2, u3).
+        model = SimpleNamespace(ny=3, speeds=[_speed(0, False, 0), _speed(1, True, 0), _speed(2, False, 1),
+                                              _speed(3, False, 2)])
+        bodies = [SimpleNamespace(B=[(0, 0, None), (0, 1, None), (1, 1, None)]),
+                  SimpleNamespace(B=[(0, 3, None), (2, 2, None), (3, 3, None)])]
+        self.assertEqual(dynamics.mass_pattern(model, bodies),
+                         [[True, False, True], [False, True, False], [True, False, True]])
+
+    def test_nothing_written_nothing_in_the_pattern(self):
+        model = SimpleNamespace(ny=2, speeds=[_speed(0, False, 0), _speed(1, False, 1)])
+        self.assertEqual(dynamics.mass_pattern(model, []), [[False, False], [False, False]])
+
+
+def _header_pattern(text):
+    block = re.search(r"kMassPattern\{\{\n(.*?)\n  \}\};", text, re.S).group(1)
+    return [[c == "1" for c in re.findall(r"[01]", row)] for row in block.split("\n")]
+
+
+def _written(dynamics_cpp):
+    return {(int(r), int(c)) for r, c in re.findall(r"out\.B\((\d+), (\d+)\) \+=", dynamics_cpp)}
+
+
+@unittest.skipUnless(have_tool(), "kanegen-export not built (ctest sets KANEGEN_EXPORT)")
+class EmittedPattern(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.files = {}
+        env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "generator"))
+        for name, path in (("kane_beam", KANE_BEAM), ("flexible_tree", FLEXIBLE_TREE)):
+            out = os.path.join(cls.tmp.name, name)
+            subprocess.run([sys.executable, "-m", "kanegen_gen", "generate", path, "--out", out,
+                            "--export-tool", export_tool()], check=True, env=env, stdout=subprocess.PIPE)
+            for f in ("kinematics.hpp", "dynamics.cpp"):
+                with open(os.path.join(out, f)) as fh:
+                    cls.files[(name, f)] = fh.read()
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def test_kane_beam_is_block_diagonal_by_mode_family(self):
+        # The hub's speed is prescribed; y holds the beam's modes: families of 2, 3 and 3 modes that
+        # the invariants' zero pattern leaves uncoupled.
+        p = _header_pattern(self.files[("kane_beam", "kinematics.hpp")])
+        family = [0, 0, 1, 1, 1, 2, 2, 2]
+        self.assertEqual(p, [[family[i] == family[j] for j in range(8)] for i in range(8)])
+
+    def test_pattern_is_what_the_assembly_writes(self):
+        # flexible_tree: free speeds 0, 1, 3..14 around the prescribed speed 2.
+        for name, free in (("kane_beam", list(range(1, 9))), ("flexible_tree", [0, 1] + list(range(3, 15)))):
+            p = _header_pattern(self.files[(name, "kinematics.hpp")])
+            pos = {u: i for i, u in enumerate(free)}
+            expected = [[False] * len(free) for _ in free]
+            for r, c in _written(self.files[(name, "dynamics.cpp")]):
+                if r in pos and c in pos:
+                    expected[pos[r]][pos[c]] = expected[pos[c]][pos[r]] = True
+            self.assertEqual(p, expected, name)
+            self.assertTrue(all(p[i][i] for i in range(len(free))), name)
+
+
+if __name__ == "__main__":
+    unittest.main()
