@@ -10,6 +10,7 @@
 #include "kanegen/engine/evaluator.hpp"
 #include "kanegen/engine/generated_registry.hpp"
 #include "kanegen/engine/kane_solve.hpp"
+#include "kanegen/engine/sparse_ldlt.hpp"
 
 namespace kanegen {
 
@@ -44,7 +45,8 @@ class GeneratedEvaluator final : public Evaluator {
   GeneratedModel generated_;
   std::unique_ptr<Dynamics> work_;  // on the heap: fixed-size and large for big trees
   Energies energies_;
-  detail::SmallCholesky<std::decay_t<decltype(Dynamics::b)>::RowsAtCompileTime> llt_;
+  // Over b's structural pattern, which the generator emits with the assembly that writes b.
+  detail::SparseLdlt<std::decay_t<decltype(Dynamics::b)>::RowsAtCompileTime, GeneratedModel::kMassPattern> llt_;
 };
 
 template <class GeneratedModel, class Dynamics, int kBodies>

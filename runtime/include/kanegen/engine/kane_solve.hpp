@@ -1,7 +1,8 @@
 #pragma once
 // Solving the reduced system b y' = f by Cholesky, with the diagnoses both engines give: the
-// factorisation is the engine's (Eigen's LLT for the generic engine's run-time sizes, SmallCholesky
-// unrolled by the compiler for generated code), the checks are the same.
+// factorisation is the engine's (Eigen's LLT for the generic engine's run-time sizes; for generated
+// code SparseLdlt over b's emitted structural pattern, sparse_ldlt.hpp, or the dense SmallCholesky),
+// the checks are the same.
 #include <cmath>
 #include <sstream>
 #include <string>
