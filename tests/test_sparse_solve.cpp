@@ -194,6 +194,9 @@ TEST_CASE("sparse LDL^T: the diagnoses of the dense solve", "[sparse]") {
   Eigen::Matrix<double, 7, 1> f_nan = f;
   f_nan[3] = std::numeric_limits<double>::infinity();
   CHECK_THAT(failure_of(b, f_nan), Catch::Contains("non-finite"));
+  Eigen::Matrix<double, 7, 7> b_nan = b;
+  b_nan(4, 5) = b_nan(5, 4) = std::numeric_limits<double>::quiet_NaN();  // inside the pattern
+  CHECK_THAT(failure_of(b_nan, f), Catch::Contains("non-finite"));
   Eigen::Matrix<double, 7, 7> indefinite = b;
   indefinite(4, 4) = -1.0;
   CHECK_THAT(failure_of(indefinite, f), Catch::Contains("not positive definite"));

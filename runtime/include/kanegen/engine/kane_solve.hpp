@@ -85,13 +85,20 @@ void factor_solve(const SmallCholesky<N>& c, const F& f, Eigen::Ref<Eigen::Vecto
   c.solve(f, x);
 }
 
+// Whether the entries of b that the factorisation reads are finite (all of them, unless the
+// factorisation knows b's structural zeros: sparse_ldlt.hpp).
+template <class Factor, class BMatrix>
+bool factor_input_finite(const Factor&, const BMatrix& b) {
+  return b.allFinite();
+}
+
 // Factorises b and solves for ydot. False, with `failure` set (the only allocation), if b or f is
 // not finite, b is not positive definite, or b is singular to working precision.
 template <class Factor, class BMatrix, class FVector>
 bool cholesky_solve(Factor& fac, const BMatrix& b, const FVector& f, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) {
   // A finite state can still be out of range (an explicit step past its stability limit): say so
   // rather than report the NaNs it makes in b as a singular matrix.
-  if (!b.allFinite() || !f.allFinite()) {
+  if (!factor_input_finite(fac, b) || !f.allFinite()) {
     failure = "non-finite generalized mass matrix b or forces f: the state has grown out of range "
               "(an unstable step or a divergent motion)";
     return false;

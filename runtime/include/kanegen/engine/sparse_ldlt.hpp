@@ -192,6 +192,19 @@ class SparseLdlt {
     inv_d_ = inv_d;
     return positive;
   }
+  // True if every entry of b in the pattern's lower triangle and on the diagonal is finite: the ones
+  // compute() reads (b is symmetric, and outside the pattern the assembly leaves its zeros).
+  // 0 * x is 0 for a finite x and NaN otherwise, and a sum of zeros cannot overflow.
+  bool finite(const Matrix& b) const {
+    double zero = 0.0;
+    unroll(
+        [&](auto I) {
+          constexpr LdltOp op = kFactor[decltype(I)::value];
+          if constexpr (op.kind == LdltOp::Load) zero += 0.0 * b(op.a, op.b);
+        },
+        std::make_index_sequence<kStored>{});
+    return zero == 0.0;
+  }
   // The diagonal of the Cholesky factor L D^(1/2) (elimination order): sqrt of the pivots.
   Vector diagonal() const {
     Vector d;
@@ -232,6 +245,10 @@ class SparseLdlt {
 template <int N, const SparsityPattern<N>& P>
 bool factor(SparseLdlt<N, P>& c, const Eigen::Matrix<double, N, N>& b) {
   return c.compute(b);
+}
+template <int N, const SparsityPattern<N>& P>
+bool factor_input_finite(const SparseLdlt<N, P>& c, const Eigen::Matrix<double, N, N>& b) {
+  return c.finite(b);
 }
 template <int N, const SparsityPattern<N>& P>
 Eigen::Matrix<double, N, 1> factor_diagonal(const SparseLdlt<N, P>& c) {
