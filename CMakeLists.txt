@@ -47,6 +47,19 @@ endif()
 
 add_subdirectory(runtime)
 
+# The Python module (python/): on when pybind11 is found; the sanitizer build's module could not be
+# loaded by an uninstrumented python, so it is off there.
+if(KANEGEN_SANITIZE)
+  set(_kanegen_python_default OFF)
+else()
+  set(_kanegen_python_default ON)
+endif()
+option(KANEGEN_BUILD_PYTHON "Build the Python module (pybind11) when pybind11 is found" ${_kanegen_python_default})
+set(KANEGEN_PYTHON_MODULE_BUILT OFF)
+if(KANEGEN_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 option(KANEGEN_BUILD_BENCH "Build the benchmarks (Google Benchmark)" ON)
 if(KANEGEN_BUILD_BENCH)
   add_subdirectory(bench)
