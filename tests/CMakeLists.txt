@@ -43,3 +43,16 @@ add_test(NAME embed:example
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/embed-example -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
                  -DGENERATOR=${CMAKE_GENERATOR} -P ${PROJECT_SOURCE_DIR}/examples/embed/run_example.cmake)
 set_tests_properties(embed:example PROPERTIES LABELS slow TIMEOUT 900)
+
+# The Python module (python/, tests/python/): pytest against the CLI of this build. Not in the
+# sanitizer build (KANEGEN_BUILD_PYTHON is off there: its module cannot be loaded by an uninstrumented
+# python). A run that collects no test exits 5, which ctest reports as a failure.
+if(KANEGEN_PYTHON_MODULE_BUILT)
+  set(_pytest ${KANEGEN_PYTHON} -m pytest -q -p no:cacheprovider --strict-markers -rs ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set(_pyenv "KANEGEN_BUILD_DIR=${PROJECT_BINARY_DIR};KANEGEN_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+  add_test(NAME python:module COMMAND ${_pytest} -m "not slow")
+  set_tests_properties(python:module PROPERTIES LABELS python TIMEOUT 600 ENVIRONMENT "${_pyenv}")
+  # kanegen.build() compiles a project (tens of seconds).
+  add_test(NAME python:build COMMAND ${_pytest} -m slow)
+  set_tests_properties(python:build PROPERTIES LABELS "python;slow" TIMEOUT 900 ENVIRONMENT "${_pyenv}")
+endif()
