@@ -58,6 +58,7 @@ struct PyModel {
   Model model;
   std::string scenario;
   std::shared_ptr<const MultibodyModel> mb;
+  EvalOptions eval_options;  // scenario_options(model, scenario).eval, once
   std::map<Engine, std::unique_ptr<Evaluator>> evaluators;
 
   Evaluator& evaluator(Engine e) {
@@ -73,6 +74,7 @@ std::shared_ptr<PyModel> load_file(const std::string& path, const std::string& s
   if (!scenario.empty()) m->model = with_scenario(m->model, scenario);
   m->scenario = scenario;
   m->mb = std::make_shared<const MultibodyModel>(build_multibody(m->model));
+  m->eval_options = scenario_options(m->model, scenario).eval;
   return m;
 }
 
@@ -83,20 +85,32 @@ struct Evaluation {
   double kinetic = 0, strain = 0, potential = 0;
 };
 
-Evaluation evaluate_at(PyModel& m, double t, const std::optional<Eigen::VectorXd>& q, const std::optional<Eigen::VectorXd>& y,
-                const std::string& engine, std::optional<bool> stiffening) {
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// q or y as a view onto the caller's array (no copy when it is already contiguous float64), or the
+// initial state for None.
+Eigen::Map<const Eigen::VectorXd> state_vector(const py::object& v, const Array& held, const Eigen::VectorXd& initial,
+                                               const char* what, const char* names) {
+  if (v.is_none()) return {initial.data(), initial.size()};
+  if (held.ndim() != 1 || held.shape(0) != initial.size())
+    throw py::value_error(std::string(what) + " must have shape (" + std::to_string(initial.size()) + ",) (Model." +
+                          names + ")");
+  return {held.data(), initial.size()};
+}
+
+Evaluation evaluate_at(PyModel& m, double t, const py::object& q, const py::object& y, const std::string& engine,
+                       std::optional<bool> stiffening) {
   const MultibodyModel& mb = *m.mb;
-  if (q && q->size() != mb.nq)
-    throw std::invalid_argument("q has " + std::to_string(q->size()) + " entries; the model has " +
-                                std::to_string(mb.nq) + " coordinates (Model.coordinate_names)");
-  if (y && y->size() != mb.ny)
-    throw std::invalid_argument("y has " + std::to_string(y->size()) + " entries; the model has " +
-                                std::to_string(mb.ny) + " free speeds (Model.speed_names)");
+  const Array qa = q.is_none() ? Array() : Array::ensure(q);
+  const Array ya = y.is_none() ? Array() : Array::ensure(y);
+  if ((!q.is_none() && !qa) || (!y.is_none() && !ya)) throw py::value_error("q and y must be arrays of numbers");
+  const auto qv = state_vector(q, qa, mb.q0, "q", "coordinate_names");
+  const auto yv = state_vector(y, ya, mb.y0, "y", "speed_names");
   // The options `kanegen eval` uses: the scenario's (and the model's), stiffening overridden.
-  EvalOptions opt = scenario_options(m.model, m.scenario).eval;
+  EvalOptions opt = m.eval_options;
   if (stiffening) opt.geometric_stiffening = *stiffening;
   Evaluator& ev = m.evaluator(engine_named(engine));
-  ev.evaluate(t, q ? *q : mb.q0, y ? *y : mb.y0, opt);
+  ev.evaluate(t, qv, yv, opt);
   const EvaluationView& v = ev.view();
   return {t, v.b, v.f, v.energies->kinetic, v.energies->strain, v.energies->potential};
 }
@@ -135,7 +149,7 @@ class InterruptObserver final : public SimulationObserver {
 // (bench/python_overhead.py: the cost of the Python call around it).
 double time_eval(PyModel& m, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& y, const std::string& engine,
                  long n) {
-  EvalOptions opt = scenario_options(m.model, m.scenario).eval;
+  const EvalOptions opt = m.eval_options;
   Evaluator& ev = m.evaluator(engine_named(engine));
   const auto t0 = std::chrono::steady_clock::now();
   double sink = 0;

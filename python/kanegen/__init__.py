@@ -19,7 +19,6 @@ import shutil
 import subprocess
 import sys
 
-import numpy as np
 
 from . import _kanegen
 from ._kanegen import ModelError, StopSource, Evaluation
@@ -60,15 +59,6 @@ def _engine_name(model, engine):
     if engine not in ("generic", "generated"):
         raise ValueError(f'engine must be "generic", "generated" or a kanegen.Engine, not {engine!r}')
     return engine
-
-
-def _vector(v, n, what):
-    if v is None:
-        return None
-    a = np.ascontiguousarray(v, dtype=np.float64)
-    if a.shape != (n,):
-        raise ValueError(f"{what} must have shape ({n},), not {a.shape}")
-    return a
 
 
 class Run:
@@ -131,6 +121,7 @@ class Model:
 
     def __init__(self, impl):
         self._m = impl
+        self._engines = {"generic": "generic", "generated": "generated"}
 
     def __getattr__(self, name):
         if name.startswith("_"):
@@ -159,9 +150,9 @@ class Model:
         model's code, found by the file's content hash) or an Engine from kanegen.build().
         stiffening: None = the model's (scenario's) option, as ``kanegen eval``; False = --no-stiffening.
         The evaluator is made once per engine and reused, so calls in a loop allocate only the results."""
-        m = self._m
-        return m._eval(float(t), _vector(q, len(m.coordinate_names), "q"), _vector(y, len(m.speed_names), "y"),
-                       _engine_name(m, engine), stiffening)
+        # The checks of q and y (shape, dtype) are the C++ side's; this stays a thin call for loops.
+        name = self._engines.get(engine) if isinstance(engine, str) else None
+        return self._m._eval(t, q, y, name or _engine_name(self._m, engine), stiffening)
 
     def simulate(self, scenario=None, t_end=None, integrator=None, rtol=None, atol=None, engine="generic",
                  stiffening=None, progress=False, output_dt=None, stop=None):
