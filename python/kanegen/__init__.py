@@ -221,7 +221,8 @@ def build(path, cache_dir=None, jobs=None, verbose=False):
     shared library linked to the runtime this module uses. The library is cached under
     cache_dir (default $XDG_CACHE_HOME/kanegen or ~/.cache/kanegen), in a folder named by the SHA-256 of
     the model file's bytes: a second call (in any process) for the same content loads it without
-    compiling (Engine.from_cache is then True). A bad model file raises ModelError before anything is built;
+    compiling (Engine.from_cache is then True). jobs: parallel compile jobs (default: every core);
+    verbose: the build's output on stderr. A bad model file raises ModelError before anything is built;
     a failed compilation raises RuntimeError with the build log's path."""
     path = os.path.abspath(os.fspath(path))
     model = load(path)  # bad input stops here, with the loader's message
@@ -242,7 +243,9 @@ def build(path, cache_dir=None, jobs=None, verbose=False):
 def _compile(path, digest, cache, library, jobs, verbose):
     prefix = _prefix()
     project = os.path.join(_HERE, "build_project")
-    work = cache + ".build"
+    # One build folder per process, so that two processes building the same model do not share one;
+    # removed after a successful build, kept (with its build.log) after a failed one.
+    work = f"{cache}.build-{os.getpid()}"
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     # The model file is copied next to the build: the library is for these exact bytes.
@@ -279,3 +282,4 @@ def _compile(path, digest, cache, library, jobs, verbose):
         os.rename(staging, cache)
     except OSError:  # another process finished first: its library is the same
         shutil.rmtree(staging, ignore_errors=True)
+    shutil.rmtree(work, ignore_errors=True)

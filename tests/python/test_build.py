@@ -69,8 +69,9 @@ def test_build_then_cache(source_dir, prefix, tmp_path, monkeypatch):
 
     # Second call, a new process, another directory: from the cache, no compiler run (no build folder
     # is made again; seconds, not the tens of seconds of a compilation).
-    build_dir_mark = engine.library.rsplit("/", 2)[0] + "/" + m.content_hash + ".build"
-    mtime = os.path.getmtime(build_dir_mark)
+    cache_root = os.path.dirname(os.path.dirname(engine.library))
+    assert os.listdir(cache_root) == [m.content_hash]  # the build folder is gone after a good build
+    mtime = os.path.getmtime(engine.library)
     other = tmp_path / "other"
     other.mkdir()
     t0 = time.perf_counter()
@@ -78,10 +79,14 @@ def test_build_then_cache(source_dir, prefix, tmp_path, monkeypatch):
                           "import kanegen, sys; e = kanegen.build(sys.argv[1]); "
                           "m = kanegen.load(sys.argv[1]); m.eval(0.0, engine=e); print(e.from_cache)", path],
                          cwd=other, check=True, capture_output=True, text=True,
-                         env={**os.environ, "PYTHONPATH": os.path.dirname(os.path.dirname(kanegen.__file__))})
+                         # No cmake, no compiler on PATH: a build attempt would fail.
+                         env={**os.environ, "PATH": str(other),
+                              "PYTHONPATH": os.path.dirname(os.path.dirname(kanegen.__file__))})
     elapsed = time.perf_counter() - t0
     assert out.stdout.strip() == "True"
-    assert os.path.getmtime(build_dir_mark) == mtime
+    # No compilation: no build folder appeared and the library was not rewritten.
+    assert os.listdir(cache_root) == [m.content_hash]
+    assert os.path.getmtime(engine.library) == mtime
     assert elapsed < 10.0
 
     # Another engine for this model is refused.
