@@ -1,12 +1,10 @@
 // The evaluation interface: the generic engine behind it, the one place where an engine is chosen,
-// and what the driver computes from any engine's results (actuator forces, coordinate rates,
-// sensors).
+// and what the driver computes from any engine's results (actuator forces, sensors).
 #include "kanegen/engine/evaluator.hpp"
 
 #include <sstream>
 #include <stdexcept>
 
-#include <Eigen/Geometry>
 
 #include "kanegen/engine/generated_registry.hpp"
 #include "kanegen/engine/kane_solve.hpp"
@@ -73,30 +71,6 @@ double prescribed_forces(const MultibodyModel& model, const EvaluationView& v, c
     power += l * v.u[ei];
   }
   return power;
-}
-
-void coordinate_rates(const MultibodyModel& model, const Eigen::Ref<const Eigen::VectorXd>& u,
-                      const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> qdot) {
-  for (const BodyModel& bm : model.bodies) {
-    if (bm.quaternion) {
-      // q' = 1/2 (0, omega-hat) (x) q with omega-hat in n^{k*} (the fixed side of the relative rotation).
-      const int c = bm.quat_coord;
-      const Eigen::Quaterniond qq(q[c], q[c + 1], q[c + 2], q[c + 3]);
-      const Vec3 w = u.segment<3>(bm.quat_speed);
-      const Eigen::Quaterniond wq(0.0, w.x(), w.y(), w.z());
-      const Eigen::Quaterniond r = wq * qq;
-      qdot[c] = 0.5 * r.w();
-      qdot[c + 1] = 0.5 * r.x();
-      qdot[c + 2] = 0.5 * r.y();
-      qdot[c + 3] = 0.5 * r.z();
-    } else {
-      for (const JointAngle& ang : bm.angles)
-        if (ang.coord >= 0) qdot[ang.coord] = u[ang.speed];
-    }
-    for (const JointTranslation& tr : bm.translations)
-      if (tr.coord >= 0) qdot[tr.coord] = u[tr.speed];
-    for (int r = 0; r < bm.n_modes; ++r) qdot[bm.modal_coord + r] = u[bm.modal_speed + r];
-  }
 }
 
 Vec3 sensor_value(const MultibodyModel& model, const EvaluationView& v, const MultibodyModel::ResolvedSensor& s,

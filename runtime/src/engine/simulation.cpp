@@ -9,11 +9,37 @@
 #include <sstream>
 #include <utility>
 
+#include <Eigen/Geometry>
+
 namespace kanegen {
 
 MultibodySystem::MultibodySystem(Evaluator& ev, EvalOptions opt, StopToken stop)
     : model_(ev.model()), ev_(ev), opt_(opt), stop_(std::move(stop)),
-      ydot_(Eigen::VectorXd::Zero(model_.ny)), lambda_(Eigen::VectorXd::Zero(model_.np)) {}
+      ydot_(Eigen::VectorXd::Zero(model_.ny)), lambda_(Eigen::VectorXd::Zero(model_.np)) {
+  for (const BodyModel& bm : model_.bodies) {
+    if (bm.quaternion) quaternion_bodies_.push_back(&bm);
+    for (const JointAngle& ang : bm.angles)
+      if (ang.coord >= 0) rate_copies_.emplace_back(ang.coord, ang.speed);
+    for (const JointTranslation& tr : bm.translations)
+      if (tr.coord >= 0) rate_copies_.emplace_back(tr.coord, tr.speed);
+    for (int r = 0; r < bm.n_modes; ++r) rate_copies_.emplace_back(bm.modal_coord + r, bm.modal_speed + r);
+  }
+}
+
+// The same as coordinate_rates(model, u, q, qdot), from the flattened map.
+void MultibodySystem::rates_of_coordinates(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                           Eigen::Ref<Eigen::VectorXd> qdot) const {
+  const auto& u = ev_.view().u;
+  for (const auto& [coord, speed] : rate_copies_) qdot[coord] = u[speed];
+  for (const BodyModel* bm : quaternion_bodies_) {
+    // q' = 1/2 (0, omega-hat) (x) q with omega-hat in n^{k*} (the fixed side of the relative rotation).
+    const int c = bm->quat_coord;
+    const Eigen::Quaterniond qq(q[c], q[c + 1], q[c + 2], q[c + 3]);
+    const Vec3 w = u.segment<3>(bm->quat_speed);
+    const Eigen::Quaterniond r = Eigen::Quaterniond(0.0, w.x(), w.y(), w.z()) * qq;
+    qdot.segment<4>(c) = 0.5 * Eigen::Vector4d(r.w(), r.x(), r.y(), r.z());
+  }
+}
 
 Eigen::VectorXd MultibodySystem::initial_state() const {
   Eigen::VectorXd x(state_size());
@@ -36,7 +62,7 @@ bool MultibodySystem::rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, 
   if (ny > 0 && !ev_.solve(ydot_, failure_)) return false;
   const EvaluationView& v = ev_.view();
   power_prescribed_ = prescribed_forces(model_, v, ydot_, lambda_);
-  coordinate_rates(model_, v.u, q, xdot.head(nq));
+  rates_of_coordinates(q, xdot.head(nq));
   xdot.segment(nq, ny) = ydot_;
   xdot[nq + ny] = power_prescribed_ + v.energies->power_loads + v.energies->power_damping;
   if (!xdot.allFinite()) {

@@ -101,11 +101,6 @@ std::unique_ptr<Evaluator> make_evaluator(const MultibodyModel& model, Engine en
 double prescribed_forces(const MultibodyModel& model, const EvaluationView& v, const Eigen::Ref<const Eigen::VectorXd>& ydot,
                          Eigen::Ref<Eigen::VectorXd> lambda);
 
-// Time derivatives of the coordinates from the extended speeds u (angles, Euler parameters,
-// translations, modes).
-void coordinate_rates(const MultibodyModel& model, const Eigen::Ref<const Eigen::VectorXd>& u,
-                      const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> qdot);
-
 // Value of a sensor after an evaluation at coordinates q: deflection (body frame) or world position.
 Vec3 sensor_value(const MultibodyModel& model, const EvaluationView& v, const MultibodyModel::ResolvedSensor& s,
                   const Eigen::Ref<const Eigen::VectorXd>& q);

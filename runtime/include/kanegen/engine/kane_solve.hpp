@@ -42,6 +42,7 @@ class SmallCholesky {
   }
   // The diagonal of the Cholesky factor L D^(1/2): sqrt of the pivots.
   Vector diagonal() const { return L_.diagonal().cwiseSqrt(); }
+  Vector pivots() const { return L_.diagonal(); }
   // x = b^-1 f: L z = f, D w = z, L^T x = w.
   template <class F>
   void solve(const F& f, Eigen::Ref<Eigen::VectorXd> out) const {
@@ -67,7 +68,12 @@ inline bool factor(Eigen::LLT<Eigen::MatrixXd>& llt, const Eigen::MatrixXd& b) {
   llt.compute(b);
   return llt.info() == Eigen::Success;
 }
-inline auto factor_diagonal(const Eigen::LLT<Eigen::MatrixXd>& llt) { return llt.matrixLLT().diagonal(); }
+// (max / min of the Cholesky factor's diagonal)^2: a lower bound of cond_2(b).
+inline double factor_condition_bound(const Eigen::LLT<Eigen::MatrixXd>& llt) {
+  const auto d = llt.matrixLLT().diagonal();
+  const double r = d.maxCoeff() / d.minCoeff();
+  return r * r;
+}
 inline void factor_solve(const Eigen::LLT<Eigen::MatrixXd>& llt, const Eigen::VectorXd& f, Eigen::Ref<Eigen::VectorXd> x) {
   x = f;
   llt.solveInPlace(x);
@@ -77,8 +83,9 @@ bool factor(SmallCholesky<N>& c, const Eigen::Matrix<double, N, N>& b) {
   return c.compute(b);
 }
 template <int N>
-Eigen::Matrix<double, N, 1> factor_diagonal(const SmallCholesky<N>& c) {
-  return c.diagonal();
+double factor_condition_bound(const SmallCholesky<N>& c) {
+  const Eigen::Matrix<double, N, 1> d = c.pivots();  // the squares of the Cholesky diagonal: no roots needed
+  return d.maxCoeff() / d.minCoeff();
 }
 template <int N, class F>
 void factor_solve(const SmallCholesky<N>& c, const F& f, Eigen::Ref<Eigen::VectorXd> x) {
@@ -109,12 +116,10 @@ bool cholesky_solve(Factor& fac, const BMatrix& b, const FVector& f, Eigen::Ref<
   }
   // Eigen's rcond() estimate allocates, so the hot path uses the ratio of the Cholesky factor's
   // diagonal: its square is a lower bound of cond_2(b) and exposes a b singular to working precision.
-  const auto L_diag = factor_diagonal(fac);
-  const double ratio = L_diag.maxCoeff() / L_diag.minCoeff();
-  if (!(ratio * ratio < 1e15)) {
+  const double bound = factor_condition_bound(fac);
+  if (!(bound < 1e15)) {
     std::ostringstream s;
-    s << "generalized mass matrix b is singular to working precision (condition number at least " << ratio * ratio
-      << ")";
+    s << "generalized mass matrix b is singular to working precision (condition number at least " << bound << ")";
     failure = s.str();
     return false;
   }

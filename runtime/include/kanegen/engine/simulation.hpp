@@ -6,6 +6,7 @@
 // touches no process-wide state: files, progress bars and signal handling are observers and the
 // caller's (the command line's).
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -40,11 +41,17 @@ class MultibodySystem {
   OdeSystem ode();
 
  private:
+  void rates_of_coordinates(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> qdot) const;
+
   const MultibodyModel& model_;
   Evaluator& ev_;
   EvalOptions opt_;
   StopToken stop_;
   Eigen::VectorXd ydot_, lambda_;
+  // coordinate_rates() flattened once: q'[coord] = u[speed] for angles, translations and modes, and
+  // the bodies with Euler parameters; a small model's rhs is otherwise dominated by the tree walk.
+  std::vector<std::pair<int, int>> rate_copies_;
+  std::vector<const BodyModel*> quaternion_bodies_;
   double power_prescribed_ = 0;
   std::string failure_;
 };

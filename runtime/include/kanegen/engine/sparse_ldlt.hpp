@@ -12,6 +12,7 @@
 // subtree never has a larger degree than the subtree's root, and leaves come later in paper
 // order, so the ties to the higher index eliminate leaves first (Featherstone's LTDL order) and
 // there is no fill; block-diagonal patterns (beam mode families) have none either.
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <utility>
@@ -201,6 +202,7 @@ class SparseLdlt {
     return zero == 0.0;
   }
   // The diagonal of the Cholesky factor L D^(1/2) (elimination order): sqrt of the pivots.
+  double pivot(int j) const { return a_[j]; }
   Vector diagonal() const {
     Vector d;
     for (int j = 0; j < N; ++j) d[j] = a_[j];
@@ -245,9 +247,15 @@ template <int N, const SparsityPattern<N>& P>
 bool factor_input_finite(const SparseLdlt<N, P>& c, const Eigen::Matrix<double, N, N>& b) {
   return c.finite(b);
 }
+// The pivots are the squares of the Cholesky diagonal: their ratio is the bound, no roots needed.
 template <int N, const SparsityPattern<N>& P>
-Eigen::Matrix<double, N, 1> factor_diagonal(const SparseLdlt<N, P>& c) {
-  return c.diagonal();
+double factor_condition_bound(const SparseLdlt<N, P>& c) {
+  double lo = c.pivot(0), hi = lo;
+  for (int j = 1; j < N; ++j) {
+    lo = std::min(lo, c.pivot(j));
+    hi = std::max(hi, c.pivot(j));
+  }
+  return hi / lo;
 }
 template <int N, const SparsityPattern<N>& P, class F>
 void factor_solve(const SparseLdlt<N, P>& c, const F& f, Eigen::Ref<Eigen::VectorXd> x) {
