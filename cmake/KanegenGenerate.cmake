@@ -42,7 +42,14 @@ function(kanegen_generate_model target)
     DEPENDS ${_export_dep} ${G_MODEL} ${_gen_sources}
     COMMENT "kanegen_gen: generating ${G_NAME}"
     VERBATIM)
-  target_sources(${target} PRIVATE ${G_OUTPUT_DIR}/${G_NAME}/kinematics.cpp ${G_OUTPUT_DIR}/${G_NAME}/dynamics.cpp
-                 ${G_OUTPUT_DIR}/${G_NAME}/registry.cpp)
+  set(_sources ${G_OUTPUT_DIR}/${G_NAME}/kinematics.cpp ${G_OUTPUT_DIR}/${G_NAME}/dynamics.cpp
+               ${G_OUTPUT_DIR}/${G_NAME}/registry.cpp)
+  target_sources(${target} PRIVATE ${_sources})
+  if(KANEGEN_SANITIZE)
+    # Straight-line functions of thousands of statements: optimising them with ASan's instrumentation
+    # takes GCC minutes per file (attachment_tree's dynamics.cpp: 9.5 min at -O2, with or without
+    # -g; 20 s at -O0). Unoptimised code is what a sanitizer checks best anyway.
+    set_source_files_properties(${_sources} TARGET_DIRECTORY ${target} PROPERTIES COMPILE_OPTIONS "-O0;-g0")
+  endif()
   target_include_directories(${target} PRIVATE ${G_OUTPUT_DIR})
 endfunction()
