@@ -238,14 +238,27 @@ namespace {
 
 // --- The stages of build_modal_data(), in order. ---
 
+// Arc lengths of the nodes: the elements' starts and the tip.
+std::vector<double> node_positions(const std::vector<BeamElement>& elements, double length) {
+  std::vector<double> x;
+  for (const BeamElement& e : elements) x.push_back(e.x0);
+  x.push_back(length);
+  return x;
+}
+
+// The element holding arc length s (the last one starting at or before it; the last element at
+// the tip), for shape_at() and the attachment loads alike.
+int element_holding(const std::vector<double>& node_x, double s) {
+  const int E = static_cast<int>(node_x.size()) - 1;
+  const int e = static_cast<int>(std::upper_bound(node_x.begin(), node_x.end(), s) - node_x.begin()) - 1;
+  return std::min(std::max(e, 0), E - 1);
+}
+
 // Nodes and shear parameters, kept for shape_at() at arbitrary arc lengths.
 void set_geometry(const Body& body, const std::vector<BeamElement>& elements, BeamModalData& d) {
-  const int E = static_cast<int>(elements.size());
   d.body = body.name;
   d.length = body.beam_length();
-  d.node_x.resize(E + 1);
-  for (int i = 0; i < E; ++i) d.node_x[i] = elements[i].x0;
-  d.node_x[E] = d.length;
+  d.node_x = node_positions(elements, d.length);
   for (const BeamElement& e : elements) {
     d.element_lambda2.push_back(e.lambda2);
     d.element_lambda3.push_back(e.lambda3);
@@ -270,23 +283,17 @@ void check_mode_counts(const Body& body, int E) {
   }
 }
 
-// The element that holds arc length s, chosen as BeamModalData::shape_at does.
-int element_at(const std::vector<BeamElement>& elements, double s) {
-  int e = 0;
-  while (e + 1 < static_cast<int>(elements.size()) && elements[e + 1].x0 <= s) ++e;
-  return e;
-}
-
 // Unit point loads of family f at arc length s as generalized nodal forces: the virtual work of
 // a force e along n_c is (S e_c) . delta e, of a moment R's row (eqs. A1, A2). Axial: force n1;
 // torsion: moment n1; bending12: force n2, moment n3; bending13: force n3, moment n2.
-void add_unit_loads(const std::vector<BeamElement>& elements, ModeFamily f, double s, Eigen::MatrixXd& F) {
+void add_unit_loads(const std::vector<BeamElement>& elements, const std::vector<double>& node_x, ModeFamily f, double s,
+                    Eigen::MatrixXd& F) {
   struct Row { bool moment; int row; };
   static const Row kRows[4][2] = {{{false, 0}, {false, -1}},
                                   {{true, 0}, {false, -1}},
                                   {{false, 1}, {true, 2}},
                                   {{false, 2}, {true, 1}}};
-  const BeamElement& e = elements[element_at(elements, s)];
+  const BeamElement& e = elements[element_holding(node_x, s)];
   const double xi = std::min(1.0, std::max(0.0, (s - e.x0) / e.length));
   beam::Matrix3x12 S, R;
   beam::element_shape(e, xi, S, R);
@@ -305,10 +312,10 @@ void add_unit_loads(const std::vector<BeamElement>& elements, ModeFamily f, doub
   }
 }
 
-Eigen::MatrixXd static_shapes(const std::vector<BeamElement>& elements, ModeFamily f, const Eigen::MatrixXd& K,
-                              const std::vector<double>& arc_lengths) {
+Eigen::MatrixXd static_shapes(const std::vector<BeamElement>& elements, const std::vector<double>& node_x, ModeFamily f,
+                              const Eigen::MatrixXd& K, const std::vector<double>& arc_lengths) {
   Eigen::MatrixXd F(K.rows(), 0);
-  for (double s : arc_lengths) add_unit_loads(elements, f, s, F);
+  for (double s : arc_lengths) add_unit_loads(elements, node_x, f, s, F);
   if (F.cols() == 0) return F;
   // Banded in node order, as in subspace_lowest_modes: no fill-reducing permutation needed.
   const Eigen::SparseMatrix<double> Ks = K.sparseView();
@@ -376,7 +383,7 @@ FamilyBasis family_basis(const Body& body, const std::vector<BeamElement>& eleme
   FamilyModes fm = opt.analytic_modes ? analytic_family_modes(body, f, count, node_x)
                                       : lowest_modes(a.K, a.M, count, opt.dense_eigensolver);
   if (body.attachment_modes != AttachmentModes::None && !body.attachment_points.empty())
-    out.n_attach = append_attachment_modes(a, static_shapes(elements, f, a.K, body.attachment_points), fm);
+    out.n_attach = append_attachment_modes(a, static_shapes(elements, node_x, f, a.K, body.attachment_points), fm);
   for (Eigen::Index j = 0; j < fm.V.cols(); ++j) fix_sign(fm.V.col(j));
   // The modal mass is always the sum over the mass points (a.M is built from them).
   out.M = fm.V.transpose() * a.M * fm.V;
@@ -474,7 +481,7 @@ void build_geometric_stiffness(const std::vector<BeamElement>& elements, BeamMod
 Eigen::MatrixXd attachment_shapes(const Body& body, ModeFamily family, const std::vector<double>& arc_lengths) {
   const std::vector<BeamElement> elements = beam::discretise(body);
   const beam::FamilyAssembly a = beam::assemble_family(elements, family, body.mass_model);
-  return static_shapes(elements, family, a.K, arc_lengths);
+  return static_shapes(elements, node_positions(elements, body.beam_length()), family, a.K, arc_lengths);
 }
 
 BeamModalData build_modal_data(const Body& body, const BeamModelOptions& opt) {
@@ -501,8 +508,7 @@ void BeamModalData::shape_at(double s, Eigen::Ref<Matrix3X> phi, Eigen::Ref<Matr
     throw std::out_of_range("shape_at: arc length " + std::to_string(s) + " outside [0, " +
                             std::to_string(length) + "] of body '" + body + "'");
   s = std::min(std::max(s, 0.0), length);
-  int e = static_cast<int>(std::upper_bound(node_x.begin(), node_x.end(), s) - node_x.begin()) - 1;
-  e = std::min(std::max(e, 0), E - 1);
+  const int e = element_holding(node_x, s);
   beam::BeamElement el;
   el.index = e;
   el.x0 = node_x[e];

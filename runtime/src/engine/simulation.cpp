@@ -157,7 +157,8 @@ class RunMonitor {
         sum_.quaternion_drift = std::max(sum_.quaternion_drift, std::abs(x.segment<4>(bm.quat_coord).norm() - 1.0));
     const double rel = relative_deflection(x.head(model_.nq));
     sum_.max_relative_deflection = std::max(sum_.max_relative_deflection, rel);
-    fill_row(t, x, sys, E - E0_);
+    balance_ = E - E0_;
+    fill_row(t, x, sys);
     if (rel > opt_.deflection_limit) {
       std::ostringstream s;
       s << "small-deformation assumption violated at t = " << t << " s: tip deflection " << rel
@@ -168,7 +169,7 @@ class RunMonitor {
     return true;
   }
   const std::vector<double>& row() const { return row_; }
-  double energy_balance_error() const { return row_[row_.size() - model_.np - 1]; }
+  double energy_balance_error() const { return balance_; }
 
  private:
   struct Beam {
@@ -184,7 +185,7 @@ class RunMonitor {
     return rel;
   }
 
-  void fill_row(double t, const Eigen::Ref<const Eigen::VectorXd>& x, const MultibodySystem& sys, double balance) {
+  void fill_row(double t, const Eigen::Ref<const Eigen::VectorXd>& x, const MultibodySystem& sys) {
     const Energies& e = *sys.view().energies;
     size_t c = 0;
     row_[c++] = t;
@@ -193,7 +194,7 @@ class RunMonitor {
       const Vec3 v = sensor_value(model_, sys.view(), s, x.head(model_.nq));
       for (int a = 0; a < 3; ++a) row_[c++] = v[a];
     }
-    for (double v : {e.kinetic, e.strain, e.potential, x[model_.nq + model_.ny], balance}) row_[c++] = v;
+    for (double v : {e.kinetic, e.strain, e.potential, x[model_.nq + model_.ny], balance_}) row_[c++] = v;
     for (int j = 0; j < model_.np; ++j) row_[c++] = sys.lambda()[j];
   }
 
@@ -202,7 +203,8 @@ class RunMonitor {
   SimulationSummary& sum_;
   std::vector<double> row_;
   std::vector<Beam> beams_;
-  double E0_ = 0.0;
+  double E0_ = 0.0;      // T + U - W at t0
+  double balance_ = 0.0;  // its change at the last output: the energy balance error
 };
 
 }  // namespace

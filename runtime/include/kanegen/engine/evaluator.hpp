@@ -10,6 +10,7 @@
 //   generated: the code generated for the model file (generated_evaluator.hpp, found in
 //              GeneratedRegistry by the file's content hash), fixed-size workspaces
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <Eigen/Cholesky>
@@ -60,17 +61,17 @@ class Evaluator {
   virtual double condition_estimate() const = 0;
   virtual Engine engine() const = 0;
 
-  const EvaluationView& view() const { return *view_; }
+  const EvaluationView& view() const { return *view_; }  // set by every evaluator's constructor
   const MultibodyModel& model() const { return model_; }
 
  protected:
   explicit Evaluator(const MultibodyModel& model) : model_(model) {}
   // Called once by the derived class's constructor, when its workspace has its final addresses.
-  void set_view(const EvaluationView& v) { view_ = std::make_unique<EvaluationView>(v); }
+  void set_view(const EvaluationView& v) { view_.emplace(v); }
 
  private:
   const MultibodyModel& model_;
-  std::unique_ptr<EvaluationView> view_;
+  std::optional<EvaluationView> view_;  // Eigen maps cannot be re-seated: built once, in place
 };
 
 // The generic engine behind the interface; data() gives the tree walk's whole workspace (partial
