@@ -39,11 +39,10 @@ target_link_libraries(kanegen_pyruntime
 
 # The bundled models' generated code (generated once, by runtime/CMakeLists.txt's kanegen_models),
 # compiled into the module so that engine="generated" finds them as the CLI does.
-# They are compiled with default visibility, unlike the pybind11 code (hidden): their registry.cpp
-# must reach the one GeneratedRegistry (an inline function's static, a process-wide unique symbol)
-# that the runtime's make_evaluator() reads. registry_access.cpp is the module's way to it, for the same reason.
+# Their registry.cpp registers them in the one GeneratedRegistry, which lives in
+# libkanegen_pyruntime.so (GeneratedRegistry::instance() is defined out of line there).
 get_target_property(_model_sources kanegen_models SOURCES)
-add_library(kanegen_pymodels OBJECT ${_model_sources} registry_access.cpp)
+add_library(kanegen_pymodels OBJECT ${_model_sources})
 add_dependencies(kanegen_pymodels kanegen_models)
 set_target_properties(kanegen_pymodels PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(kanegen_pymodels PRIVATE ${CMAKE_BINARY_DIR}/generated)

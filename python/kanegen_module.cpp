@@ -13,7 +13,8 @@
 
 #include <chrono>
 #include <cstdio>
-#include <map>
+#include <array>
+#include <cstddef>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -26,6 +27,7 @@
 
 #include "kanegen/beam/modal_data.hpp"
 #include "kanegen/engine/evaluator.hpp"
+#include "kanegen/engine/generated_registry.hpp"
 #include "kanegen/engine/multibody.hpp"
 #include "kanegen/engine/observer.hpp"
 #include "kanegen/engine/simulation.hpp"
@@ -39,39 +41,31 @@ namespace py = pybind11;
 
 namespace kanegen::python {
 
-// registry_access.cpp (default visibility: the process's one GeneratedRegistry).
-bool registered_hash(const std::string& content_hash);
-std::vector<std::string> registered_names();
-
 namespace {
-
-kanegen::Engine engine_named(const std::string& name) {
-  if (name == "generic") return Engine::Generic;
-  if (name == "generated") return Engine::Generated;
-  throw std::invalid_argument("engine must be \"generic\" or \"generated\" (or an engine from kanegen.build()), not \"" +
-                              name + "\"");
-}
 
 // A loaded model: the model data, its multibody form and, per engine, one evaluator reused by every
 // eval() call (make_evaluator() allocates; evaluate() does not).
 struct PyModel {
-  Model model;
+  Model base;   // as loaded: another scenario applies to this, not on top of `scenario`'s profiles
+  Model model;  // with `scenario` applied
   std::string scenario;
   std::shared_ptr<const MultibodyModel> mb;
   EvalOptions eval_options;  // scenario_options(model, scenario).eval, once
-  std::map<Engine, std::unique_ptr<Evaluator>> evaluators;
+  std::array<std::unique_ptr<Evaluator>, 2> evaluators;  // by Engine, made on first use
 
   Evaluator& evaluator(Engine e) {
-    auto it = evaluators.find(e);
-    if (it == evaluators.end()) it = evaluators.emplace(e, make_evaluator(*mb, e)).first;
-    return *it->second;
+    std::unique_ptr<Evaluator>& ev = evaluators[static_cast<std::size_t>(e)];
+    if (!ev) ev = make_evaluator(*mb, e);
+    return *ev;
   }
+  // The model with scenario `name` applied to the file as loaded.
+  Model with(const std::string& name) const { return name.empty() ? base : with_scenario(base, name); }
 };
 
 std::shared_ptr<PyModel> load_file(const std::string& path, const std::string& scenario) {
   auto m = std::make_shared<PyModel>();
-  m->model = load_model(path);
-  if (!scenario.empty()) m->model = with_scenario(m->model, scenario);
+  m->base = load_model(path);
+  m->model = m->with(scenario);
   m->scenario = scenario;
   m->mb = std::make_shared<const MultibodyModel>(build_multibody(m->model));
   m->eval_options = scenario_options(m->model, scenario).eval;
@@ -109,23 +103,27 @@ Evaluation evaluate_at(PyModel& m, double t, const py::object& q, const py::obje
   // The options `kanegen eval` uses: the scenario's (and the model's), stiffening overridden.
   EvalOptions opt = m.eval_options;
   if (stiffening) opt.geometric_stiffening = *stiffening;
-  Evaluator& ev = m.evaluator(engine_named(engine));
+  Evaluator& ev = m.evaluator(engine_from_string(engine));
   ev.evaluate(t, qv, yv, opt);
   const EvaluationView& v = ev.view();
   return {t, v.b, v.f, v.energies->kinetic, v.energies->strain, v.energies->potential};
 }
 
-// Polls Python's signal handlers at output times (the GIL is taken only for that).
+// Polls Python's signal handlers at output times, at most every 50 ms (taking the GIL costs a
+// fast run more than its steps), and ends the run on a raised exception by returning false: the
+// caller's StopSource is the caller's, not ours to trip.
 class InterruptObserver final : public SimulationObserver {
  public:
-  InterruptObserver(StopSource stop, bool progress, double t_end) : stop_(std::move(stop)), progress_(progress), t_end_(t_end) {}
+  InterruptObserver(bool progress, double t_end) : progress_(progress), t_end_(t_end) {}
   bool observe(const OutputSample& s) override {
+    const auto now = std::chrono::steady_clock::now();
+    if (now < next_poll_ && !(progress_ && s.t >= next_report_)) return true;
+    next_poll_ = now + std::chrono::milliseconds(50);
     py::gil_scoped_acquire gil;
     if (PyErr_CheckSignals() != 0) {
-      // KeyboardInterrupt (or whatever a handler raised): keep it for after simulate().
+      // KeyboardInterrupt (or whatever a handler raised): kept, and raised after simulate().
       error_ = std::make_unique<py::error_already_set>();
-      stop_.request_stop();
-      return true;  // the stop request ends the run at the next step, reported as "stop requested"
+      return false;
     }
     if (progress_ && s.t >= next_report_) {
       std::fprintf(stderr, "\rkanegen: t = %.4g of %.4g s", s.t, t_end_);
@@ -134,15 +132,16 @@ class InterruptObserver final : public SimulationObserver {
     }
     return true;
   }
+  std::string stop_reason() const override { return "interrupted (a Python signal handler raised)"; }
   void end(const SimulationSummary&) override {
     if (progress_) std::fprintf(stderr, "\n");
   }
   std::unique_ptr<py::error_already_set> error_;
 
  private:
-  StopSource stop_;
   bool progress_;
   double t_end_, next_report_ = 0;
+  std::chrono::steady_clock::time_point next_poll_{};
 };
 
 // Seconds per evaluate() call of the same evaluator Model.eval() uses, timed in C++ over n calls
@@ -150,7 +149,7 @@ class InterruptObserver final : public SimulationObserver {
 double time_eval(PyModel& m, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& y, const std::string& engine,
                  long n) {
   const EvalOptions opt = m.eval_options;
-  Evaluator& ev = m.evaluator(engine_named(engine));
+  Evaluator& ev = m.evaluator(engine_from_string(engine));
   const auto t0 = std::chrono::steady_clock::now();
   double sink = 0;
   for (long i = 0; i < n; ++i) {
@@ -196,24 +195,26 @@ py::tuple run_simulation(PyModel& m, const std::string& scenario_arg, std::optio
   PyModel* run_model = &m;
   if (scenario != m.scenario) {
     other = std::make_shared<PyModel>();
-    other->model = with_scenario(m.model, scenario);
+    other->base = m.base;
+    other->model = m.with(scenario);
     other->scenario = scenario;
     other->mb = std::make_shared<const MultibodyModel>(build_multibody(other->model));
     run_model = other.get();
   }
   // The same mapping and overrides as `kanegen simulate` (cmd_simulate.cpp).
-  SimulationOptions opt = scenario_options(run_model->model, scenario);
-  if (t_end) opt.t_end = *t_end;
-  if (output_dt) opt.output_dt = *output_dt;
-  if (!integrator.empty()) opt.integrator.method = integrator;
-  if (rtol) opt.integrator.rtol = *rtol;
-  if (atol) opt.integrator.atol = *atol;
-  if (stiffening) opt.eval.geometric_stiffening = *stiffening;
-  const std::unique_ptr<Evaluator> ev = make_evaluator(*run_model->mb, engine_named(engine));
+  RunOverrides overrides;
+  overrides.t_end = t_end;
+  overrides.output_dt = output_dt;
+  overrides.integrator = integrator;
+  overrides.rtol = rtol;
+  overrides.atol = atol;
+  overrides.geometric_stiffening = stiffening;
+  const SimulationOptions opt = scenario_options(run_model->model, scenario, overrides);
+  const std::unique_ptr<Evaluator> ev = make_evaluator(*run_model->mb, engine_from_string(engine));
 
   StopSource source = stop ? stop->source : StopSource();
   RunRecorder recorder;
-  InterruptObserver interrupt(source, progress, opt.t_end);
+  InterruptObserver interrupt(progress, opt.t_end);
   SimulationSummary summary;
   {
     py::gil_scoped_release release;
@@ -241,12 +242,12 @@ py::dict modes(const PyModel& m, bool all) {
   for (const Body& b : m.model.bodies) {
     if (!b.is_beam()) continue;
     py::dict fam;
-    for (ModeFamily f : {ModeFamily::Axial, ModeFamily::Torsion, ModeFamily::Bending12, ModeFamily::Bending13}) {
-      const FamilyMatrices fm = family_matrices(b, f);
-      const int n = all ? static_cast<int>(fm.omega.size()) : std::min<int>(fm.omega.size(), mode_count(b.modes, f));
+    for (const FamilyFrequencies& ff : beam_frequencies(b)) {  // the frequencies of `kanegen modes`
+      const int size = static_cast<int>(ff.omega.size());
+      const int n = all ? size : std::min(size, ff.kept);
       py::array_t<double> w(n);
-      for (int i = 0; i < n; ++i) w.mutable_at(i) = fm.omega[i];
-      fam[to_string(f)] = w;
+      for (int i = 0; i < n; ++i) w.mutable_at(i) = ff.omega[i];
+      fam[to_string(ff.family)] = w;
     }
     out[b.name.c_str()] = fam;
   }
@@ -256,7 +257,7 @@ py::dict modes(const PyModel& m, bool all) {
 py::dict run_study(const PyModel& m, const std::string& scenario, std::optional<double> t_end, const std::string& engine,
                const std::vector<double>& tolerances_arg, const std::vector<std::string>& integrators, bool quick,
                int repeats) {
-  const Model model = scenario.empty() || scenario == m.scenario ? m.model : with_scenario(m.model, scenario);
+  const Model model = scenario.empty() || scenario == m.scenario ? m.model : m.with(scenario);
   const std::string sc = scenario.empty() ? m.scenario : scenario;
   const SimulationOptions run = scenario_options(model, sc);
   const MultibodyModel mb = build_multibody(model);
@@ -268,7 +269,7 @@ py::dict run_study(const PyModel& m, const std::string& scenario, std::optional<
   opt.repeats = quick ? 1 : repeats;
   opt.atol_ratio = run.integrator.atol / run.integrator.rtol;
   opt.eval = run.eval;
-  opt.engine = engine_named(engine);
+  opt.engine = engine_from_string(engine);
   make_evaluator(mb, opt.engine);  // a missing generated engine is reported before any run
   const std::vector<double> tolerances = tolerances_arg.empty() ? study::default_tolerances(quick) : tolerances_arg;
   std::vector<study::RunSetup> plan = study::default_plan(mb, opt, tolerances, quick);
@@ -300,7 +301,7 @@ py::dict run_study(const PyModel& m, const std::string& scenario, std::optional<
     max_err.mutable_at(i) = r.max_error;
     final_err.mutable_at(i) = r.final_error;
     energy.mutable_at(i) = r.energy_error;
-    energy_rel.mutable_at(i) = r.energy_scale > 0 ? r.energy_error / r.energy_scale : 0.0;
+    energy_rel.mutable_at(i) = r.relative_energy_error();
     steps.mutable_at(i) = r.stats.steps;
     rejected.mutable_at(i) = r.stats.rejected;
     evals.mutable_at(i) = r.stats.rhs_evals;
@@ -327,16 +328,17 @@ py::dict run_study(const PyModel& m, const std::string& scenario, std::optional<
 // GeneratedRegistry while it is loaded. The library stays loaded for the life of the process (its
 // factory is in the registry). Returns whether the model file's hash is now registered.
 bool load_engine_library(const std::string& path, const std::string& content_hash) {
-  if (registered_hash(content_hash)) return true;
+  const GeneratedRegistry& registry = GeneratedRegistry::instance();
+  if (registry.find_by_hash(content_hash) != nullptr) return true;
   void* h = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!h) {
     const char* e = dlerror();
     throw std::runtime_error("cannot load " + path + ": " + (e ? e : "unknown error"));
   }
-  return registered_hash(content_hash);
+  return registry.find_by_hash(content_hash) != nullptr;
 }
 
-std::vector<std::string> generated_models() { return registered_names(); }
+std::vector<std::string> generated_models() { return GeneratedRegistry::instance().model_names(); }
 
 }  // namespace
 

@@ -60,8 +60,6 @@ Model load(const std::string& path, const std::string& scenario) {
   return m;
 }
 
-Engine engine_named(const std::string& name) { return name == "generated" ? Engine::Generated : Engine::Generic; }
-
 MembraneEnergy membrane_energy(const std::string& name) {
   if (name == "cubic") return MembraneEnergy::Cubic;
   if (name == "full") return MembraneEnergy::Full;

@@ -27,8 +27,8 @@ int run_child(const std::vector<std::string>& argv, const std::vector<std::pair<
 // Loads a model and applies a scenario when `scenario` is not empty.
 Model load(const std::string& path, const std::string& scenario);
 
-// The values of the --engine and --membrane options (checked by CLI11 against the same names).
-Engine engine_named(const std::string& name);
+// The value of the --membrane option (checked by CLI11 against the same names); --engine's is
+// engine_from_string() (evaluator.hpp).
 MembraneEnergy membrane_energy(const std::string& name);
 
 void add_check(CLI::App& app, std::function<int()>& run);

@@ -100,7 +100,7 @@ int run_eval(const std::string& model_path, const std::string& state_path, const
   }
   EvalOptions opt = scenario_options(m, scenario).eval;
   if (no_stiffening) opt.geometric_stiffening = false;
-  const std::unique_ptr<Evaluator> ev = make_evaluator(mb, engine_named(engine));
+  const std::unique_ptr<Evaluator> ev = make_evaluator(mb, engine_from_string(engine));
   ev->evaluate(t, q, y, opt);
   const EvaluationView& d = ev->view();
   const Energies& e = *d.energies;

@@ -29,14 +29,9 @@ int run_modes(const std::string& path, const std::string& body_name, bool json, 
       std::printf("body %s (beam, length %g m)\n", b.name.c_str(), b.beam_length());
     first_body = false;
     bool first_family = true;
-    // The attachment modes exist only in the reduced basis (Ritz vectors of static shapes), so
-    // their frequencies come from the modal data, not from the family's eigenproblem.
-    const BeamModalData md = build_modal_data(b);
-    for (ModeFamily f : {ModeFamily::Axial, ModeFamily::Torsion, ModeFamily::Bending12, ModeFamily::Bending13}) {
-      // A segment may omit G when the beam has neither torsion modes nor shear (models/README.md):
-      // its torsion stiffness is then unknown, not zero, so no torsion frequencies are listed.
-      const bool no_G = std::any_of(b.segments.begin(), b.segments.end(), [](const BeamSegment& s) { return !(s.G > 0); });
-      if (f == ModeFamily::Torsion && no_G) {
+    for (const FamilyFrequencies& ff : beam_frequencies(b)) {
+      const ModeFamily f = ff.family;
+      if (!ff.computed) {
         if (json)
           std::printf("%s\n    \"%s\": {\"kept\": 0, \"fe_rad_s\": [], \"analytic_rad_s\": []}", first_family ? "" : ",",
                       to_string(f));
@@ -45,35 +40,33 @@ int run_modes(const std::string& path, const std::string& body_name, bool json, 
         first_family = false;
         continue;
       }
-      const FamilyMatrices fm = family_matrices(b, f);
-      const int n_kept = mode_count(b.modes, f);
-      const int n = std::min<int>(static_cast<int>(fm.omega.size()), std::max(count, n_kept));
+      const Eigen::VectorXd& omega = ff.omega;
+      const int n_kept = ff.kept;
+      const int n = std::min<int>(static_cast<int>(omega.size()), std::max(count, n_kept));
       const std::vector<double> exact = analytic_frequencies(b, f, n);
-      const int fi = static_cast<int>(f);
-      const int n_att = md.family_attachment[fi];
-      const int att0 = md.family_offset[fi] + md.family_count[fi] - n_att;
+      const std::vector<double>& att = ff.attachment_omega;
+      const int n_att = static_cast<int>(att.size());
       if (json) {
         std::printf("%s\n    \"%s\": {\"kept\": %d, \"fe_rad_s\": [", first_family ? "" : ",", to_string(f), n_kept);
-        for (int i = 0; i < n; ++i) std::printf("%s%.17g", i ? ", " : "", fm.omega[i]);
+        for (int i = 0; i < n; ++i) std::printf("%s%.17g", i ? ", " : "", omega[i]);
         std::printf("], \"analytic_rad_s\": [");
         for (size_t i = 0; i < exact.size(); ++i) std::printf("%s%.17g", i ? ", " : "", exact[i]);
         std::printf("], \"attachment_rad_s\": [");
-        for (int i = 0; i < n_att; ++i) std::printf("%s%.17g", i ? ", " : "", md.modes[att0 + i].omega);
+        for (int i = 0; i < n_att; ++i) std::printf("%s%.17g", i ? ", " : "", att[i]);
         std::printf("]}");
       } else {
-        std::printf("  %-10s kept %d of %ld", to_string(f), n_kept, static_cast<long>(fm.omega.size()));
+        std::printf("  %-10s kept %d of %ld", to_string(f), n_kept, static_cast<long>(omega.size()));
         if (n_att > 0) std::printf(", and %d attachment mode%s", n_att, n_att > 1 ? "s" : "");
         std::printf("\n");
         std::printf("      n      FE rad/s        FE Hz%s\n", exact.empty() ? "" : "   analytic rad/s    FE/analytic-1");
         for (int i = 0; i < n; ++i) {
-          std::printf("  %s %3d  %12.6g %12.6g", i < n_kept ? "*" : " ", i + 1, fm.omega[i], fm.omega[i] / kTwoPi);
+          std::printf("  %s %3d  %12.6g %12.6g", i < n_kept ? "*" : " ", i + 1, omega[i], omega[i] / kTwoPi);
           if (i < static_cast<int>(exact.size()))
-            std::printf("   %12.6g   %+12.3e", exact[i], fm.omega[i] / exact[i] - 1.0);
+            std::printf("   %12.6g   %+12.3e", exact[i], omega[i] / exact[i] - 1.0);
           std::printf("\n");
         }
         for (int i = 0; i < n_att; ++i)
-          std::printf("  * a%-2d %12.6g %12.6g   (attachment mode: Ritz frequency)\n", i + 1, md.modes[att0 + i].omega,
-                      md.modes[att0 + i].omega / kTwoPi);
+          std::printf("  * a%-2d %12.6g %12.6g   (attachment mode: Ritz frequency)\n", i + 1, att[i], att[i] / kTwoPi);
       }
       first_family = false;
     }

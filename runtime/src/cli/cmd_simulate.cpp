@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <optional>
 
 #include "cli_common.hpp"
 #include "kanegen/engine/simulation.hpp"
@@ -23,26 +24,28 @@ struct SimulateArgs {
 
 // The scenario's options with the command line's overrides.
 SimulationOptions run_options(const Model& m, const SimulateArgs& a) {
-  SimulationOptions opt = scenario_options(m, a.scenario);
-  if (a.t_end > 0) opt.t_end = a.t_end;
-  if (a.output_dt > 0) opt.output_dt = a.output_dt;
-  if (!a.integrator.empty()) opt.integrator.method = a.integrator;
-  if (a.rtol > 0) opt.integrator.rtol = a.rtol;
-  if (a.atol > 0) opt.integrator.atol = a.atol;
-  if (a.max_step > 0) opt.integrator.max_step = a.max_step;
-  if (a.fixed_step > 0) opt.integrator.fixed_step = a.fixed_step;
-  if (a.max_order > 0) opt.integrator.max_order = a.max_order;
-  if (a.no_stiffening) opt.eval.geometric_stiffening = false;
-  if (!a.membrane.empty()) opt.eval.membrane = membrane_energy(a.membrane);
-  opt.deflection_limit = a.deflection_limit;
-  return opt;
+  // A zero or negative value on the command line means "the scenario's".
+  const auto given = [](double v) { return v > 0 ? std::optional<double>(v) : std::nullopt; };
+  RunOverrides o;
+  o.t_end = given(a.t_end);
+  o.output_dt = given(a.output_dt);
+  o.integrator = a.integrator;
+  o.rtol = given(a.rtol);
+  o.atol = given(a.atol);
+  o.max_step = given(a.max_step);
+  o.fixed_step = given(a.fixed_step);
+  o.max_order = a.max_order;
+  if (a.no_stiffening) o.geometric_stiffening = false;
+  if (!a.membrane.empty()) o.membrane = membrane_energy(a.membrane);
+  o.deflection_limit = a.deflection_limit;
+  return scenario_options(m, a.scenario, o);
 }
 
 int run_simulate(const SimulateArgs& a) {
   const Model m = load(a.model, a.scenario);
   const MultibodyModel mb = build_multibody(m);
   const SimulationOptions opt = run_options(m, a);
-  const Engine engine = engine_named(a.engine);
+  const Engine engine = engine_from_string(a.engine);
   const std::unique_ptr<Evaluator> ev = make_evaluator(mb, engine);
   CsvObserver csv(a.out);
   ProgressBar bar(opt.t_end);
@@ -57,7 +60,7 @@ int run_simulate(const SimulateArgs& a) {
               m.name.c_str(), a.scenario.empty() ? "(no scenario)" : a.scenario.c_str(), to_string(engine),
               opt.integrator.method.c_str(), opt.eval.geometric_stiffening ? "on" : "off",
               ok ? "completed" : "STOPPED", s.result.t_reached, st.steps, st.rejected, st.rhs_evals, st.wall_seconds,
-              s.energy_error, s.energy_scale > 0 ? s.energy_error / s.energy_scale : 0.0, s.energy_scale,
+              s.energy_error, s.relative_energy_error(), s.energy_scale,
               s.max_condition, s.max_relative_deflection);
   if (s.quaternion_drift > 0) std::printf("; quaternion norm drift %.2e", s.quaternion_drift);
   std::printf("\n");

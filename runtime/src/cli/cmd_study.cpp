@@ -61,7 +61,7 @@ int run_study(const StudyArgs& a) {
   opt.repeats = a.quick ? 1 : a.repeats;
   opt.atol_ratio = run.integrator.atol / run.integrator.rtol;
   opt.eval = run.eval;
-  opt.engine = engine_named(a.engine);
+  opt.engine = engine_from_string(a.engine);
   make_evaluator(mb, opt.engine);  // throws (exit 2) if no generated code is linked for the model
   if (opt.output_dt > opt.t_end) throw std::invalid_argument("--output-dt must not exceed the end time");
   std::error_code ec;

@@ -13,6 +13,12 @@ namespace kanegen {
 
 const char* to_string(Engine e) { return e == Engine::Generated ? "generated" : "generic"; }
 
+Engine engine_from_string(const std::string& name) {
+  if (name == "generic") return Engine::Generic;
+  if (name == "generated") return Engine::Generated;
+  throw std::invalid_argument("engine must be \"generic\" or \"generated\", not \"" + name + "\"");
+}
+
 EvaluationView::EvaluationView(const MultibodyModel& model, const double* u_, const double* ud_p_, const double* B_,
                                const double* F_, const double* b_, const double* f_, const Mat3* R_WB_,
                                const Vec3* p_WBo_, const Energies* energies_)

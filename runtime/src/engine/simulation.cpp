@@ -97,6 +97,22 @@ SimulationOptions scenario_options(const Model& m, const std::string& scenario) 
   return opt;
 }
 
+SimulationOptions scenario_options(const Model& m, const std::string& scenario, const RunOverrides& o) {
+  SimulationOptions opt = scenario_options(m, scenario);
+  if (o.t_end) opt.t_end = *o.t_end;
+  if (o.output_dt) opt.output_dt = *o.output_dt;
+  if (!o.integrator.empty()) opt.integrator.method = o.integrator;
+  if (o.rtol) opt.integrator.rtol = *o.rtol;
+  if (o.atol) opt.integrator.atol = *o.atol;
+  if (o.max_step) opt.integrator.max_step = *o.max_step;
+  if (o.fixed_step) opt.integrator.fixed_step = *o.fixed_step;
+  if (o.max_order > 0) opt.integrator.max_order = o.max_order;
+  if (o.geometric_stiffening) opt.eval.geometric_stiffening = *o.geometric_stiffening;
+  if (o.membrane) opt.eval.membrane = *o.membrane;
+  if (o.deflection_limit) opt.deflection_limit = *o.deflection_limit;
+  return opt;
+}
+
 std::vector<std::string> output_columns(const MultibodyModel& model) {
   std::vector<std::string> c{"t"};
   for (const std::string& n : model.coord_names) c.push_back(n);

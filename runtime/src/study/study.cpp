@@ -202,7 +202,7 @@ void write_run_row(std::ostream& o, const char* role, const RunRecord& r, const 
     << format_g(r.cpu_seconds) << ','
     << r.stats.steps << ',' << r.stats.rejected << ',' << r.stats.rhs_evals << ',' << format_g(r.max_error) << ','
     << format_g(r.final_error) << ',' << format_g(r.energy_error) << ','
-    << format_g(r.energy_scale > 0 ? r.energy_error / r.energy_scale : 0.0) << ',' << status_text(r) << '\n';
+    << format_g(r.relative_energy_error()) << ',' << status_text(r) << '\n';
 }
 
 void check_written(std::ofstream& f, const std::string& path) {
@@ -234,7 +234,7 @@ std::string format_table(const std::vector<RunRecord>& runs) {
     const std::string tol = r.setup.fixed_step() ? "h=" + format_g(r.setup.tolerance) : format_g(r.setup.tolerance);
     std::snprintf(line, sizeof line, "%-12s %10s %9.4f %9.4f %9ld %8ld %11ld %11.3e %11.3e %10.2e  %s\n",
                   r.setup.method.c_str(), tol.c_str(), r.wall_seconds, r.cpu_seconds, r.stats.steps, r.stats.rejected, r.stats.rhs_evals, r.max_error,
-                  r.final_error, r.energy_scale > 0 ? r.energy_error / r.energy_scale : 0.0,
+                  r.final_error, r.relative_energy_error(),
                   r.completed() ? "completed" : ("stopped: " + r.diagnosis).c_str());
     s << line;
   }

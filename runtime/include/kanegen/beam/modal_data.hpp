@@ -128,6 +128,19 @@ BeamModalData build_modal_data(const Body& beam, const BeamModelOptions& opt = {
 // bending13 (u3, t2).
 FamilyMatrices family_matrices(const Body& beam, ModeFamily family, double axial_force = 0.0);
 
+// A beam's natural frequencies in one family, as `kanegen modes` and the Python module report them.
+struct FamilyFrequencies {
+  ModeFamily family = ModeFamily::Axial;
+  // False for torsion when a segment gives no shear modulus G (allowed when the beam keeps neither
+  // torsion modes nor shear): the torsion stiffness is then unknown, not zero.
+  bool computed = true;
+  int kept = 0;                          // eigenmodes kept in the modal model
+  Eigen::VectorXd omega;                 // every finite-element frequency, ascending, rad/s
+  std::vector<double> attachment_omega;  // Ritz frequencies of the family's attachment modes, rad/s
+};
+// The four families in the order axial, torsion, bending12, bending13.
+std::vector<FamilyFrequencies> beam_frequencies(const Body& beam);
+
 // Analytic Euler-Bernoulli / bar frequencies of a uniform clamped-free beam (shear and rotary
 // inertia neglected), the alternative the paper mentions. Empty when the beam is not uniform.
 std::vector<double> analytic_frequencies(const Body& beam, ModeFamily family, int count);

@@ -23,6 +23,8 @@ namespace kanegen {
 // Which code forms b and f.
 enum class Engine { Generic, Generated };
 const char* to_string(Engine e);
+// "generic" or "generated"; std::invalid_argument for anything else.
+Engine engine_from_string(const std::string& name);
 
 // Views of what an evaluation leaves. Valid as long as the evaluator lives; the values are those of
 // the last evaluate() call.

@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -23,32 +24,20 @@ struct GeneratedEntry {
   std::function<std::unique_ptr<Evaluator>(const MultibodyModel&)> make;
 };
 
+// Defined out of line (generated_registry.cpp): one registry per process however many shared
+// libraries include this header (the Python module, the model libraries of kanegen.build()), and
+// thread-safe, since a library may register while another thread makes an evaluator.
 class GeneratedRegistry {
  public:
-  static GeneratedRegistry& instance() {
-    static GeneratedRegistry registry;
-    return registry;
-  }
-  void add(GeneratedEntry e) {
-    const std::string key = e.content_hash;
-    entries_[key] = std::move(e);
-  }
-  const GeneratedEntry* find_by_hash(const std::string& content_hash) const {
-    auto it = entries_.find(content_hash);
-    return it == entries_.end() ? nullptr : &it->second;
-  }
-  const GeneratedEntry* find_by_name(const std::string& model_name) const {
-    for (const auto& kv : entries_)
-      if (kv.second.model_name == model_name) return &kv.second;
-    return nullptr;
-  }
-  std::vector<std::string> model_names() const {
-    std::vector<std::string> names;
-    for (const auto& kv : entries_) names.push_back(kv.second.model_name);
-    return names;
-  }
+  static GeneratedRegistry& instance();
+  void add(GeneratedEntry e);
+  // Entries are never removed: the pointers stay valid for the life of the process.
+  const GeneratedEntry* find_by_hash(const std::string& content_hash) const;
+  const GeneratedEntry* find_by_name(const std::string& model_name) const;
+  std::vector<std::string> model_names() const;
 
  private:
+  mutable std::mutex mutex_;
   std::map<std::string, GeneratedEntry> entries_;
 };
 

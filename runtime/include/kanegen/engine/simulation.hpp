@@ -5,6 +5,7 @@
 // plugged in, and cancellation through a StopToken the caller owns. The driver writes nothing and
 // touches no process-wide state: files, progress bars and signal handling are observers and the
 // caller's (the command line's).
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -72,6 +73,17 @@ struct SimulationOptions {
 // unknown scenario name.
 SimulationOptions scenario_options(const Model& m, const std::string& scenario = "");
 
+// What a caller (the command line, the Python module) changes of a scenario's run options; unset
+// entries keep the scenario's.
+struct RunOverrides {
+  std::optional<double> t_end, output_dt, rtol, atol, max_step, fixed_step, deflection_limit;
+  std::string integrator;  // empty: the scenario's
+  int max_order = 0;       // 0: the scenario's (the method's own)
+  std::optional<bool> geometric_stiffening;
+  std::optional<MembraneEnergy> membrane;
+};
+SimulationOptions scenario_options(const Model& m, const std::string& scenario, const RunOverrides& o);
+
 struct SimulationSummary {
   IntegrationResult result;
   double energy_error = 0;        // max |T + U - W - E0| over the output times, J
@@ -82,6 +94,7 @@ struct SimulationSummary {
   long outputs = 0;               // output times observed (t0 included)
   std::string stop_reason;        // set when a monitor, an observer or a stop request ended the run
   bool completed() const { return result.status == IntegrationStatus::Completed; }
+  double relative_energy_error() const { return energy_scale > 0 ? energy_error / energy_scale : 0.0; }
   std::string diagnosis() const;  // stop_reason, or result.diagnosis
 };
 

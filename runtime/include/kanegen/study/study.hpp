@@ -50,7 +50,8 @@ struct RunRecord {
   IntegrationStats stats;
   IntegrationStatus status = IntegrationStatus::Failed;
   std::string diagnosis;    // empty when completed
-  double energy_error = 0, energy_scale = 0;
+  double energy_error = 0, energy_scale = 0;  // as in SimulationSummary
+  double relative_energy_error() const { return energy_scale > 0 ? energy_error / energy_scale : 0.0; }
   double max_error = std::numeric_limits<double>::quiet_NaN();    // m; NaN when not completed
   double final_error = std::numeric_limits<double>::quiet_NaN();  // m
   TipSeries tips;
