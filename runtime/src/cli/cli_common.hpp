@@ -38,5 +38,7 @@ void add_simulate(CLI::App& app, std::function<int()>& run);
 void add_plot(CLI::App&, std::function<int()>&);
 void add_study(CLI::App& app, std::function<int()>& run);
 void add_generate(CLI::App& app, std::function<int()>& run);
+void add_linearize(CLI::App& app, std::function<int()>& run);
+void add_campbell(CLI::App& app, std::function<int()>& run);
 
 }  // namespace kanegen::cli

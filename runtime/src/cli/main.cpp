@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   kanegen::cli::add_plot(app, run);
   kanegen::cli::add_study(app, run);
   kanegen::cli::add_generate(app, run);
+  kanegen::cli::add_linearize(app, run);
+  kanegen::cli::add_campbell(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
