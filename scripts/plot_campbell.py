@@ -66,9 +66,9 @@ def main(argv):
     rmin, rmax = all_rates[0], all_rates[-1]
     fig, ax = plt.subplots(figsize=(8, 5.5))
     # Per-revolution lines nP up to the frequency range.
-    # Lines whose label would sit in the first tenth of the rate axis are left out (they crowd it).
-    for n in range(1, 13):
-        if rmax <= 0 or fmax / n < rmin + 0.1 * (rmax - rmin):
+    # At most 8, and none whose label would sit in the first quarter of the rate axis (they crowd it).
+    for n in range(1, 9):
+        if rmax <= 0 or fmax / n < rmin + 0.25 * (rmax - rmin):
             break
         ax.plot([rmin, rmax], [n * rmin, n * rmax], color="0.6", lw=0.8, ls="--", zorder=1)
         xe, ye = (rmax, n * rmax) if n * rmax <= fmax else (fmax / n, fmax)
