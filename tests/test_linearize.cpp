@@ -13,6 +13,7 @@
 #include <string>
 
 #include "cli_run.hpp"
+#include "engine_test_models.hpp"
 #include "kanegen/analysis/campbell.hpp"
 #include "kanegen/analysis/linearize.hpp"
 #include "kanegen/beam/modal_data.hpp"
@@ -72,6 +73,47 @@ const Mode& mode_labelled(const Linearization& lin, const std::string& label) {
 }
 
 }  // namespace
+
+// A compound pendulum (mass 1 kg, centre of mass 1 m from the pivot, Iyy 0.1 kg m^2 about it, g =
+// 9.81): hanging, omega^2 = m g l / (Iyy + m l^2); inverted, the same with the sign reversed: a real
+// pair +-sqrt(9.81 / 1.1), unstable. With a torque above m g l there is no equilibrium at all.
+TEST_CASE("linearize: a pendulum's hanging and inverted equilibria, and none under a large torque", "[linearize]") {
+  Model m = kanegen::test::pendulum_chain({{1.0, 1.0, 0.1, 0.0}}, 9.81);
+  const double w2 = 9.81 / 1.1;
+  for (double start : {1.2, -1.2}) {  // Ry(theta) turns n1 towards -z: theta = pi/2 hangs
+    m.joints[0].rotation[1].initial = start;
+    const MultibodyModel mb = build_multibody(m);
+    GenericEvaluator ev(mb);
+    MultibodySystem sys(ev, {});
+    const SteadyState ss = steady_state(sys, 0.0, sys.initial_state());
+    REQUIRE(ss.converged);
+    const double theta = ss.x[0];
+    const Linearization lin = linearize(sys, 0.0, ss.x);
+    REQUIRE(lin.modes.size() == 1);
+    const Mode& md = lin.modes[0];
+    std::printf("pendulum from %+.1f rad: theta %.12f rad after %d iterations, omega^2 %.12f (expected %+.12f)%s\n", start,
+                theta, ss.iterations, md.omega_squared, theta > 0 ? w2 : -w2, md.unstable ? ", unstable" : "");
+    CHECK(std::abs(std::abs(theta) - M_PI / 2) < 1e-12);
+    // Central differences: O(h^2) of the pendulum's cos = ~1e-11 relative.
+    CHECK(md.omega_squared == Approx(theta > 0 ? w2 : -w2).epsilon(1e-9));
+    CHECK(md.unstable == (theta < 0));
+    CHECK(md.real == (theta < 0));
+    CHECK(md.label == "j1.r2");
+  }
+  Load torque;
+  torque.name = "push";
+  torque.kind = LoadKind::Torque;
+  torque.body = "link1";
+  torque.value = Vec3(0, 20.0, 0);  // N m, above m g l = 9.81 N m
+  m.loads.push_back(torque);
+  const MultibodyModel mb = build_multibody(m);
+  GenericEvaluator ev(mb);
+  MultibodySystem sys(ev, {});
+  const SteadyState ss = steady_state(sys, 0.0, sys.initial_state());
+  std::printf("pendulum under 20 N m: %s\n", ss.failure.c_str());
+  CHECK_FALSE(ss.converged);
+  CHECK_FALSE(ss.failure.empty());
+}
 
 TEST_CASE("linearize: the Kane beam at rest has the frequencies of kanegen modes", "[linearize]") {
   const Model m = kane_beam();
