@@ -203,7 +203,8 @@ void add_linearize(CLI::App& app, std::function<int()>& run) {
                                  "prescribed rates of this time; default the scenario's end time)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--steady", a->steady, "Linearise about the steady state: free coordinates at rest relative to the "
-                                       "prescribed motion held at its rate (Newton's method on y' = 0)");
+                                       "prescribed motion held at its rate (Newton's method on y' = 0 from the model's initial "
+                                       "coordinates: the equilibrium nearest them)");
   cmd->add_option("--engine", a->engine, "Equations of motion from the generic engine (default) or the generated code")
       ->check(CLI::IsMember({"generic", "generated"}));
   cmd->add_flag("--no-stiffening", a->no_stiffening, "Without geometric stiffening");
