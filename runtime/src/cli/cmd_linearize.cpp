@@ -141,7 +141,7 @@ int run_linearize(const LinearizeArgs& a) {
   SimulationOptions opt = scenario_options(m, a.scenario);
   if (a.no_stiffening) opt.eval.geometric_stiffening = false;
   m.options.geometric_stiffening = opt.eval.geometric_stiffening;
-  const Engine engine = engine_named(a.engine);
+  const Engine engine = engine_from_string(a.engine);
   OperatingPoint op;
   // --steady: the rates at --at T if given, else at the end of the scenario's run (a spin-up's final rate).
   const double T = a.at >= 0 ? a.at : opt.t_end;

@@ -53,7 +53,9 @@ bool MultibodySystem::rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, 
     failure_ = "stop requested";
     return false;
   }
-  if (!x.allFinite()) {
+  // One sum instead of a test per entry: it is not finite if an entry is not (or, harmlessly, if
+  // finite entries near 1e308 overflow it, which no physical state reaches).
+  if (!std::isfinite(x.sum())) {
     failure_ = "non-finite state";
     return false;
   }
@@ -65,7 +67,7 @@ bool MultibodySystem::rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, 
   rates_of_coordinates(q, xdot.head(nq));
   xdot.segment(nq, ny) = ydot_;
   xdot[nq + ny] = power_prescribed_ + v.energies->power_loads + v.energies->power_damping;
-  if (!xdot.allFinite()) {
+  if (!std::isfinite(xdot.sum())) {
     failure_ = "non-finite derivative";
     return false;
   }

@@ -101,29 +101,40 @@ bool factor_input_finite(const Factor&, const BMatrix& b) {
 
 // Factorises b and solves for ydot. False, with `failure` set (the only allocation), if b or f is
 // not finite, b is not positive definite, or b is singular to working precision.
+//
+// Finiteness is not tested up front (on a small model that costs as much as the factorisation): a
+// NaN or infinity among the entries the factorisation reads reaches a pivot (d_i = a_ii - sum_j
+// l_ij^2 d_j) or the pivots' ratio, and one in f reaches ydot, so each failure below is then told
+// apart from a genuinely singular b by testing the inputs.
 template <class Factor, class BMatrix, class FVector>
 bool cholesky_solve(Factor& fac, const BMatrix& b, const FVector& f, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) {
   // A finite state can still be out of range (an explicit step past its stability limit): say so
   // rather than report the NaNs it makes in b as a singular matrix.
-  if (!factor_input_finite(fac, b) || !f.allFinite()) {
+  const auto out_of_range = [&] {
+    if (factor_input_finite(fac, b) && f.allFinite()) return false;
     failure = "non-finite generalized mass matrix b or forces f: the state has grown out of range "
               "(an unstable step or a divergent motion)";
-    return false;
-  }
+    return true;
+  };
   if (!factor(fac, b)) {
-    failure = "generalized mass matrix b is not positive definite (singular configuration or non-physical inertia)";
+    if (!out_of_range())
+      failure = "generalized mass matrix b is not positive definite (singular configuration or non-physical inertia)";
     return false;
   }
   // Eigen's rcond() estimate allocates, so the hot path uses the ratio of the Cholesky factor's
   // diagonal: its square is a lower bound of cond_2(b) and exposes a b singular to working precision.
   const double bound = factor_condition_bound(fac);
   if (!(bound < 1e15)) {
-    std::ostringstream s;
-    s << "generalized mass matrix b is singular to working precision (condition number at least " << bound << ")";
-    failure = s.str();
+    if (!out_of_range()) {
+      std::ostringstream s;
+      s << "generalized mass matrix b is singular to working precision (condition number at least " << bound << ")";
+      failure = s.str();
+    }
     return false;
   }
   factor_solve(fac, f, ydot);
+  // The sum is not finite if any entry is not (an infinity or NaN); it branches once, not per entry.
+  if (!std::isfinite(ydot.sum()) && out_of_range()) return false;
   return true;
 }
 
