@@ -276,7 +276,7 @@ py::dict run_study(const PyModel& m, const std::string& scenario, std::optional<
     std::vector<study::RunSetup> kept;
     for (const study::RunSetup& s : plan)
       for (const std::string& n : integrators)
-        if (s.method == n) kept.push_back(s);
+        if (s.method == n || s.label() == n) kept.push_back(s);
     plan = kept;
   }
   study::Reference ref;
@@ -292,7 +292,7 @@ py::dict run_study(const PyModel& m, const std::string& scenario, std::optional<
   py::array_t<long> steps(n), rejected(n), evals(n);
   for (py::ssize_t i = 0; i < n; ++i) {
     const study::RunRecord& r = runs[i];
-    method.push_back(r.setup.method);
+    method.push_back(r.setup.label());
     status.push_back(to_string(r.status));
     tol.mutable_at(i) = r.setup.tolerance;
     wall.mutable_at(i) = r.wall_seconds;

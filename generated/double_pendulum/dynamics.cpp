@@ -12,73 +12,74 @@
 
 namespace kanegen::generated::double_pendulum {
 
-Dynamics::Dynamics(const GeneratedModel&) {}
-
-void GeneratedModel::evaluate(double t, const double* q, const double* y, const EvalOptions&, Dynamics& out) const {
+template <class T>
+void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOptions&, DynamicsT<T>& out) const {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
+  using Vec3T = Eigen::Matrix<T, 3, 1>;
   kinematics(t, q, y, out.kin);
-  const Kinematics& kin = out.kin;
+  const KinematicsT<T>& kin = out.kin;
   out.B.setZero();
   out.F.setZero();
   out.kinetic = out.strain = out.potential = out.power_damping = out.power_loads = 0.0;
-  const Vec3 gravity(0.0, 0.0, -9.81);
-  const double R0_20 = kin.R_WB[0](2, 0);
-  const double R0_22 = kin.R_WB[0](2, 2);
-  const double R1_00 = kin.R_WB[1](0, 0);
-  const double R1_02 = kin.R_WB[1](0, 2);
-  const double R1_20 = kin.R_WB[1](2, 0);
-  const double R1_22 = kin.R_WB[1](2, 2);
-  const double V1_0_0 = kin.V[1](0, 0);
-  const double V1_0_2 = kin.V[1](2, 0);
-  const double a1_0 = kin.a_bias[1][0];
-  const double a1_2 = kin.a_bias[1][2];
-  const double w0_1 = kin.w_WB[0][1];
-  const double w1_1 = kin.w_WB[1][1];
+  const Vec3T gravity(0.0, 0.0, -9.81);
+  const auto R0_20 = kin.R_WB[0](2, 0);
+  const auto R0_22 = kin.R_WB[0](2, 2);
+  const auto R1_00 = kin.R_WB[1](0, 0);
+  const auto R1_02 = kin.R_WB[1](0, 2);
+  const auto R1_20 = kin.R_WB[1](2, 0);
+  const auto R1_22 = kin.R_WB[1](2, 2);
+  const auto V1_0_0 = kin.V[1](0, 0);
+  const auto V1_0_2 = kin.V[1](2, 0);
+  const auto a1_0 = kin.a_bias[1][0];
+  const auto a1_2 = kin.a_bias[1][2];
+  const auto w0_1 = kin.w_WB[0][1];
+  const auto w1_1 = kin.w_WB[1][1];
 
   {  // Body 1 (link1): 4 operations for P, acc, w_B, g_B.
     const BodyModel& bm = mb_.bodies[0];
     const BodyInvariants& inv = *bm.invariants;
-    const double wB0_1_0 = w0_1;
-    const double gB0_0_0 = -9.81*R0_20;
-    const double gB0_2_0 = -9.81*R0_22;
-    const Vec3 w_B(0, wB0_1_0, 0);
+    const T wB0_1_0 = w0_1;
+    const T gB0_0_0 = -9.81*R0_20;
+    const T gB0_2_0 = -9.81*R0_22;
+    const Vec3T w_B(0, wB0_1_0, 0);
     // M_k(eta) and h_k over the invariants' possibly non-zero entries: 25 operations.
-    const double wB_0 = w_B[0];
-    const double wB_1 = w_B[1];
-    const double wB_2 = w_B[2];
-    const double i0_Js_0_0 = inv.J_slab(0, 0);
-    const double i0_Js_1_1 = inv.J_slab(1, 1);
-    const double i0_Js_2_2 = inv.J_slab(2, 2);
-    const double i0_X0_0_0 = inv.X0(0, 0);
-    const double i0_c0_0_0 = inv.c0[0];
-    const double tm0_0 = i0_Js_1_1 + i0_X0_0_0;
-    const double tm0_1 = i0_c0_0_0*wB_0;
-    const double tm0_2 = i0_Js_2_2 + i0_X0_0_0;
-    const double tm0_3 = wB_0*wB_2;
-    const double c_0 = i0_c0_0_0;
-    const double J_11 = tm0_0;
-    const double h_0 = -i0_c0_0_0*(wB_1)*(wB_1) - i0_c0_0_0*(wB_2)*(wB_2);
-    const double h_1 = tm0_1*wB_1;
-    const double h_2 = tm0_1*wB_2;
-    const double h_3 = -tm0_0*wB_1*wB_2 + tm0_2*wB_1*wB_2;
-    const double h_4 = i0_Js_0_0*tm0_3 - tm0_2*tm0_3;
-    const double h_5 = -i0_Js_0_0*wB_0*wB_1 + tm0_0*wB_0*wB_1;
-    const Vec3 c_B(c_0, 0, 0);
+    const T wB_0 = w_B[0];
+    const T wB_1 = w_B[1];
+    const T wB_2 = w_B[2];
+    const auto i0_Js_0_0 = inv.J_slab(0, 0);
+    const auto i0_Js_1_1 = inv.J_slab(1, 1);
+    const auto i0_Js_2_2 = inv.J_slab(2, 2);
+    const auto i0_X0_0_0 = inv.X0(0, 0);
+    const auto i0_c0_0_0 = inv.c0[0];
+    const T tm0_0 = i0_Js_1_1 + i0_X0_0_0;
+    const T tm0_1 = i0_c0_0_0*wB_0;
+    const T tm0_2 = i0_Js_2_2 + i0_X0_0_0;
+    const T tm0_3 = wB_0*wB_2;
+    const T c_0 = i0_c0_0_0;
+    const T J_11 = tm0_0;
+    const T h_0 = -i0_c0_0_0*(wB_1)*(wB_1) - i0_c0_0_0*(wB_2)*(wB_2);
+    const T h_1 = tm0_1*wB_1;
+    const T h_2 = tm0_1*wB_2;
+    const T h_3 = -tm0_0*wB_1*wB_2 + tm0_2*wB_1*wB_2;
+    const T h_4 = i0_Js_0_0*tm0_3 - tm0_2*tm0_3;
+    const T h_5 = -i0_Js_0_0*wB_0*wB_1 + tm0_0*wB_0*wB_1;
+    const Vec3T c_B(c_0, 0, 0);
     // Kane's sums over the non-zero entries of P (the body's path speeds to (v, omega, eta') in body
     // components), M_k and acc only; B gets its upper triangle here.
-    Eigen::Matrix<double, 6, 1> gen;
+    Eigen::Matrix<T, 6, 1> gen;
     gen[0] = -h_0;
     gen[1] = -h_1;
     gen[2] = -h_2;
     gen[3] = -h_3;
     gen[4] = -h_4;
     gen[5] = -h_5;
-    const double ptm0_4 = J_11;
+    const T ptm0_4 = J_11;
     out.B(0, 0) += ptm0_4;
-    const Vec3 g_B(gB0_0_0, 0, gB0_2_0);
-    gen.head<3>() += inv.mass * g_B;
-    gen.segment<3>(3) += c_B.cross(g_B);
+    const Vec3T g_B(gB0_0_0, 0, gB0_2_0);
+    gen.template head<3>() += inv.mass * g_B;
+    gen.template segment<3>(3) += c_B.cross(g_B);
     out.F[0] += gen[4];
-    const double nu4 = kin.u[0];
+    const T nu4 = kin.u[0];
     out.kinetic += 0.5 * (J_11*(nu4)*(nu4));
     out.potential -= gravity.dot(inv.mass * kin.p_WBo[0] + kin.R_WB[0] * c_B);
   }
@@ -86,73 +87,76 @@ void GeneratedModel::evaluate(double t, const double* q, const double* y, const 
   {  // Body 2 (link2): 16 operations for P, acc, w_B, g_B.
     const BodyModel& bm = mb_.bodies[1];
     const BodyInvariants& inv = *bm.invariants;
-    const double P1_0_0 = R1_00*V1_0_0 + R1_20*V1_0_2;
-    const double P1_2_0 = R1_02*V1_0_0 + R1_22*V1_0_2;
-    const double acc1_0_0 = R1_00*a1_0 + R1_20*a1_2;
-    const double acc1_2_0 = R1_02*a1_0 + R1_22*a1_2;
-    const double wB1_1_0 = w1_1;
-    const double gB1_0_0 = -9.81*R1_20;
-    const double gB1_2_0 = -9.81*R1_22;
-    const Vec3 w_B(0, wB1_1_0, 0);
+    const T P1_0_0 = R1_00*V1_0_0 + R1_20*V1_0_2;
+    const T P1_2_0 = R1_02*V1_0_0 + R1_22*V1_0_2;
+    const T acc1_0_0 = R1_00*a1_0 + R1_20*a1_2;
+    const T acc1_2_0 = R1_02*a1_0 + R1_22*a1_2;
+    const T wB1_1_0 = w1_1;
+    const T gB1_0_0 = -9.81*R1_20;
+    const T gB1_2_0 = -9.81*R1_22;
+    const Vec3T w_B(0, wB1_1_0, 0);
     // M_k(eta) and h_k over the invariants' possibly non-zero entries: 25 operations.
-    const double wB_0 = w_B[0];
-    const double wB_1 = w_B[1];
-    const double wB_2 = w_B[2];
-    const double i1_Js_0_0 = inv.J_slab(0, 0);
-    const double i1_Js_1_1 = inv.J_slab(1, 1);
-    const double i1_Js_2_2 = inv.J_slab(2, 2);
-    const double i1_X0_0_0 = inv.X0(0, 0);
-    const double i1_c0_0_0 = inv.c0[0];
-    const double tm1_0 = i1_Js_1_1 + i1_X0_0_0;
-    const double tm1_1 = i1_c0_0_0*wB_0;
-    const double tm1_2 = i1_Js_2_2 + i1_X0_0_0;
-    const double tm1_3 = wB_0*wB_2;
-    const double c_0 = i1_c0_0_0;
-    const double J_11 = tm1_0;
-    const double h_0 = -i1_c0_0_0*(wB_1)*(wB_1) - i1_c0_0_0*(wB_2)*(wB_2);
-    const double h_1 = tm1_1*wB_1;
-    const double h_2 = tm1_1*wB_2;
-    const double h_3 = -tm1_0*wB_1*wB_2 + tm1_2*wB_1*wB_2;
-    const double h_4 = i1_Js_0_0*tm1_3 - tm1_2*tm1_3;
-    const double h_5 = -i1_Js_0_0*wB_0*wB_1 + tm1_0*wB_0*wB_1;
-    const Vec3 c_B(c_0, 0, 0);
+    const T wB_0 = w_B[0];
+    const T wB_1 = w_B[1];
+    const T wB_2 = w_B[2];
+    const auto i1_Js_0_0 = inv.J_slab(0, 0);
+    const auto i1_Js_1_1 = inv.J_slab(1, 1);
+    const auto i1_Js_2_2 = inv.J_slab(2, 2);
+    const auto i1_X0_0_0 = inv.X0(0, 0);
+    const auto i1_c0_0_0 = inv.c0[0];
+    const T tm1_0 = i1_Js_1_1 + i1_X0_0_0;
+    const T tm1_1 = i1_c0_0_0*wB_0;
+    const T tm1_2 = i1_Js_2_2 + i1_X0_0_0;
+    const T tm1_3 = wB_0*wB_2;
+    const T c_0 = i1_c0_0_0;
+    const T J_11 = tm1_0;
+    const T h_0 = -i1_c0_0_0*(wB_1)*(wB_1) - i1_c0_0_0*(wB_2)*(wB_2);
+    const T h_1 = tm1_1*wB_1;
+    const T h_2 = tm1_1*wB_2;
+    const T h_3 = -tm1_0*wB_1*wB_2 + tm1_2*wB_1*wB_2;
+    const T h_4 = i1_Js_0_0*tm1_3 - tm1_2*tm1_3;
+    const T h_5 = -i1_Js_0_0*wB_0*wB_1 + tm1_0*wB_0*wB_1;
+    const Vec3T c_B(c_0, 0, 0);
     // Kane's sums over the non-zero entries of P (the body's path speeds to (v, omega, eta') in body
     // components), M_k and acc only; B gets its upper triangle here.
-    const double p0_0 = P1_0_0;
-    const double p2_0 = P1_2_0;
-    const double a0 = acc1_0_0;
-    const double a2 = acc1_2_0;
-    Eigen::Matrix<double, 6, 1> gen;
+    const T p0_0 = P1_0_0;
+    const T p2_0 = P1_2_0;
+    const T a0 = acc1_0_0;
+    const T a2 = acc1_2_0;
+    Eigen::Matrix<T, 6, 1> gen;
     gen[0] = -a0*inv.mass - h_0;
     gen[1] = -h_1;
     gen[2] = -a2*inv.mass - h_2;
     gen[3] = -h_3;
     gen[4] = a2*c_0 - h_4;
     gen[5] = -h_5;
-    const double ptm0_0 = inv.mass*p0_0;
-    const double ptm0_2 = -c_0 + inv.mass*p2_0;
-    const double ptm0_4 = J_11 - c_0*p2_0;
-    const double ptm1_4 = J_11;
+    const T ptm0_0 = inv.mass*p0_0;
+    const T ptm0_2 = -c_0 + inv.mass*p2_0;
+    const T ptm0_4 = J_11 - c_0*p2_0;
+    const T ptm1_4 = J_11;
     out.B(0, 0) += p0_0*ptm0_0 + p2_0*ptm0_2 + ptm0_4;
     out.B(0, 1) += ptm0_4;
     out.B(1, 1) += ptm1_4;
-    const Vec3 g_B(gB1_0_0, 0, gB1_2_0);
-    gen.head<3>() += inv.mass * g_B;
-    gen.segment<3>(3) += c_B.cross(g_B);
+    const Vec3T g_B(gB1_0_0, 0, gB1_2_0);
+    gen.template head<3>() += inv.mass * g_B;
+    gen.template segment<3>(3) += c_B.cross(g_B);
     out.F[0] += gen[0]*p0_0 + gen[2]*p2_0 + gen[4];
     out.F[1] += gen[4];
-    const double nu0 = kin.u[0]*p0_0;
-    const double nu2 = kin.u[0]*p2_0;
-    const double nu4 = kin.u[0] + kin.u[1];
+    const T nu0 = kin.u[0]*p0_0;
+    const T nu2 = kin.u[0]*p2_0;
+    const T nu4 = kin.u[0] + kin.u[1];
     out.kinetic += 0.5 * (J_11*(nu4)*(nu4) - 2.0*c_0*nu2*nu4 + inv.mass*(nu0)*(nu0) + inv.mass*(nu2)*(nu2));
     out.potential -= gravity.dot(inv.mass * kin.p_WBo[1] + kin.R_WB[1] * c_B);
   }
 
-  out.B.triangularView<Eigen::StrictlyLower>() = out.B.transpose();
+  out.B.template triangularView<Eigen::StrictlyLower>() = out.B.transpose();
 
   // Reduced system: b y' = f with the prescribed accelerations on the right-hand side.
-  out.b = out.B.bottomRightCorner<kNy, kNy>();
-  out.f = out.F.tail<kNy>();
+  out.b = out.B.template bottomRightCorner<kNy, kNy>();
+  out.f = out.F.template tail<kNy>();
 }
+
+template void GeneratedModel::evaluate<double>(double, const double*, const double*, const EvalOptions&, DynamicsT<double>&) const;
+template void GeneratedModel::evaluate<Dual>(double, const Dual*, const Dual*, const EvalOptions&, DynamicsT<Dual>&) const;
 
 }  // namespace kanegen::generated::double_pendulum

@@ -36,22 +36,24 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[1].angles[0].axis == 1 && mb.bodies[1].angles[0].mode == DofMode::Free && mb.bodies[1].angles[0].coord == 1 && mb.bodies[1].angles[0].speed == 1, "body 2 (link2): elbow.r2");
 }
 
-void GeneratedModel::kinematics(double, const double* q, const double* y, Kinematics& out) const {
+template <class T>
+void GeneratedModel::kinematics(double, const T* q, const T* y, KinematicsT<T>& out) const {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   out.u[0] = y[0];
   out.u[1] = y[1];
-  const double u_0 = out.u[0];
-  const double u_1 = out.u[1];
-  const double q_0 = q[0];
-  const double q_1 = q[1];
+  const T u_0 = out.u[0];
+  const T u_1 = out.u[1];
+  const T q_0 = q[0];
+  const T q_1 = q[1];
 
   // Body 1 (link1): 3 operations.
-  const double tb0_0 = std::cos(q_0);
-  const double tb0_1 = std::sin(q_0);
-  const double R0_00 = tb0_0;
-  const double R0_02 = tb0_1;
-  const double R0_20 = -tb0_1;
-  const double R0_22 = tb0_0;
-  const double w0_1 = u_0;
+  const T tb0_0 = cos(q_0);
+  const T tb0_1 = sin(q_0);
+  const T R0_00 = tb0_0;
+  const T R0_02 = tb0_1;
+  const T R0_20 = -tb0_1;
+  const T R0_22 = tb0_0;
+  const T w0_1 = u_0;
   out.R_WB[0](0, 0) = R0_00;
   out.R_WB[0](0, 1) = 0;
   out.R_WB[0](0, 2) = R0_02;
@@ -81,22 +83,22 @@ void GeneratedModel::kinematics(double, const double* q, const double* y, Kinema
   out.W[0](1, 0) = 1.0;
 
   // Body 2 (link2): 24 operations.
-  const double tb1_0 = std::cos(q_1);
-  const double tb1_1 = std::sin(q_1);
-  const double tb1_2 = (w0_1)*(w0_1);
-  const double R1_00 = R0_00*tb1_0 - R0_02*tb1_1;
-  const double R1_02 = R0_00*tb1_1 + R0_02*tb1_0;
-  const double R1_20 = R0_20*tb1_0 - R0_22*tb1_1;
-  const double R1_22 = R0_20*tb1_1 + R0_22*tb1_0;
-  const double p1_0 = R0_00;
-  const double p1_2 = R0_20;
-  const double w1_1 = u_1 + w0_1;
-  const double v1_0 = R0_20*w0_1;
-  const double v1_2 = -R0_00*w0_1;
-  const double a1_0 = -R0_00*tb1_2;
-  const double a1_2 = -R0_20*tb1_2;
-  const double V1_0_0 = R0_20;
-  const double V1_0_2 = -R0_00;
+  const T tb1_0 = cos(q_1);
+  const T tb1_1 = sin(q_1);
+  const T tb1_2 = (w0_1)*(w0_1);
+  const T R1_00 = R0_00*tb1_0 - R0_02*tb1_1;
+  const T R1_02 = R0_00*tb1_1 + R0_02*tb1_0;
+  const T R1_20 = R0_20*tb1_0 - R0_22*tb1_1;
+  const T R1_22 = R0_20*tb1_1 + R0_22*tb1_0;
+  const T p1_0 = R0_00;
+  const T p1_2 = R0_20;
+  const T w1_1 = u_1 + w0_1;
+  const T v1_0 = R0_20*w0_1;
+  const T v1_2 = -R0_00*w0_1;
+  const T a1_0 = -R0_00*tb1_2;
+  const T a1_2 = -R0_20*tb1_2;
+  const T V1_0_0 = R0_20;
+  const T V1_0_2 = -R0_00;
   out.R_WB[1](0, 0) = R1_00;
   out.R_WB[1](0, 1) = 0;
   out.R_WB[1](0, 2) = R1_02;
@@ -128,5 +130,8 @@ void GeneratedModel::kinematics(double, const double* q, const double* y, Kinema
   out.V[1](0, 0) = V1_0_0;
   out.V[1](2, 0) = V1_0_2;
 }
+
+template void GeneratedModel::kinematics<double>(double, const double*, const double*, KinematicsT<double>&) const;
+template void GeneratedModel::kinematics<Dual>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
 
 }  // namespace kanegen::generated::double_pendulum

@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "kanegen/engine/dual.hpp"
 #include "kanegen/engine/multibody.hpp"
 
 namespace kanegen::generated::free_floating_tree {
@@ -26,40 +27,51 @@ constexpr int kNp = 0;
 constexpr const char* kModelName = "free_floating_tree";
 constexpr const char* kContentHash = "f14156c00e3c377c60ae67640875dd999a9c734937a241183fe1a76b1756bc46";
 
-// Per body (index k-1), as in MultibodyData.
-struct Kinematics {
-  Eigen::Matrix<double, kNu, 1> u;  // extended speeds (free from y, prescribed from profiles)
-  Eigen::Matrix<double, kNp, 1> ud_p;  // prescribed accelerations
-  std::array<Eigen::Matrix3d, kBodies> R_WB;
-  std::array<Eigen::Vector3d, kBodies> p_WBo, w_WB, v_WBo, a_bias, alpha_bias;
-  std::array<Eigen::Matrix<double, 3, kNu>, kBodies> W, V;
+// Per body (index k-1), as in MultibodyData. T: double, or kanegen::Dual for the exact Jacobian
+// (values and one directional derivative).
+template <class T>
+struct KinematicsT {
+  Eigen::Matrix<T, kNu, 1> u;  // extended speeds (free from y, prescribed from profiles)
+  Eigen::Matrix<T, kNp, 1> ud_p;  // prescribed accelerations
+  std::array<Eigen::Matrix<T, 3, 3>, kBodies> R_WB;
+  std::array<Eigen::Matrix<T, 3, 1>, kBodies> p_WBo, w_WB, v_WBo, a_bias, alpha_bias;
+  std::array<Eigen::Matrix<T, 3, kNu>, kBodies> W, V;
 };
+using Kinematics = KinematicsT<double>;
 
 class GeneratedModel;
 
 // Kane's equations over the extended speeds and the reduced system, as in MultibodyData.
-struct Dynamics {
-  explicit Dynamics(const GeneratedModel& model);  // fixed-size: nothing to size
-  Kinematics kin;
-  Eigen::Matrix<double, kNu, kNu> B;
-  Eigen::Matrix<double, kNu, 1> F;
-  Eigen::Matrix<double, kNy, kNy> b;
-  Eigen::Matrix<double, kNy, 1> f;
-  double kinetic = 0, strain = 0, potential = 0, power_damping = 0, power_loads = 0;
+template <class T>
+struct DynamicsT {
+  explicit DynamicsT(const GeneratedModel&) {}  // fixed-size: nothing to size
+  KinematicsT<T> kin;
+  Eigen::Matrix<T, kNu, kNu> B;
+  Eigen::Matrix<T, kNu, 1> F;
+  Eigen::Matrix<T, kNy, kNy> b;
+  Eigen::Matrix<T, kNy, 1> f;
+  T kinetic = 0, strain = 0, potential = 0, power_damping = 0, power_loads = 0;
 };
+using Dynamics = DynamicsT<double>;
+using DualDynamics = DynamicsT<Dual>;
 
 class GeneratedModel {
  public:
+  static constexpr int kStateNq = kNq, kStateNy = kNy;  // for code templated on the model
   // Throws std::invalid_argument if `mb` does not have the structure this code was generated for.
   // `mb` must outlive this object.
   explicit GeneratedModel(const MultibodyModel& mb);
 
   // R_WB, p_WBo, w_WB, v_WBo, bias accelerations, W, V of every body at (t, q, y). Allocates nothing.
-  void kinematics(double t, const double* q, const double* y, Kinematics& out) const;
+  // Instantiated for T = double and T = Dual (kinematics.cpp).
+  template <class T>
+  void kinematics(double t, const T* q, const T* y, KinematicsT<T>& out) const;
 
   // Kinematics, then B, F, the reduced b, f and the energies, as kanegen::evaluate (invariants
-  // method) with the same options. Allocates nothing.
-  void evaluate(double t, const double* q, const double* y, const EvalOptions& opt, Dynamics& out) const;
+  // method) with the same options. Allocates nothing. With T = Dual, q and y carry a direction and
+  // every result its derivative along it. Instantiated for double and Dual (dynamics.cpp).
+  template <class T>
+  void evaluate(double t, const T* q, const T* y, const EvalOptions& opt, DynamicsT<T>& out) const;
 
   const MultibodyModel& model() const { return mb_; }
 

@@ -64,7 +64,9 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[1].modal->membrane.size() == 10 && (mb.bodies[1].modal->damping.size() == 8) == true, "body 2 (beam): membrane elements, damping");
 }
 
-void GeneratedModel::kinematics(double t, const double*, const double* y, Kinematics& out) const {
+template <class T>
+void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& out) const {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   const ProfileSample ps_ang1_0 = kanegen::evaluate(*mb_.bodies[0].angles[0].profile, t);
   out.ud_p[0] = ps_ang1_0.qdd;
   out.u[0] = ps_ang1_0.qd;
@@ -76,17 +78,17 @@ void GeneratedModel::kinematics(double t, const double*, const double* y, Kinema
   out.u[6] = y[5];
   out.u[7] = y[6];
   out.u[8] = y[7];
-  const double u_0 = out.u[0];
-  const double pq_ang1_0 = ps_ang1_0.q;
+  const T u_0 = out.u[0];
+  const T pq_ang1_0 = ps_ang1_0.q;
 
   // Body 1 (hub): 3 operations.
-  const double tb0_0 = std::cos(pq_ang1_0);
-  const double tb0_1 = std::sin(pq_ang1_0);
-  const double R0_00 = tb0_0;
-  const double R0_01 = -tb0_1;
-  const double R0_10 = tb0_1;
-  const double R0_11 = tb0_0;
-  const double w0_2 = u_0;
+  const T tb0_0 = cos(pq_ang1_0);
+  const T tb0_1 = sin(pq_ang1_0);
+  const T R0_00 = tb0_0;
+  const T R0_01 = -tb0_1;
+  const T R0_10 = tb0_1;
+  const T R0_11 = tb0_0;
+  const T w0_2 = u_0;
   out.R_WB[0](0, 0) = R0_00;
   out.R_WB[0](0, 1) = R0_01;
   out.R_WB[0](0, 2) = 0;
@@ -116,11 +118,11 @@ void GeneratedModel::kinematics(double t, const double*, const double* y, Kinema
   out.W[0](2, 0) = 1.0;
 
   // Body 2 (beam): 0 operations.
-  const double R1_00 = R0_00;
-  const double R1_01 = R0_01;
-  const double R1_10 = R0_10;
-  const double R1_11 = R0_11;
-  const double w1_2 = w0_2;
+  const T R1_00 = R0_00;
+  const T R1_01 = R0_01;
+  const T R1_10 = R0_10;
+  const T R1_11 = R0_11;
+  const T w1_2 = w0_2;
   out.R_WB[1](0, 0) = R1_00;
   out.R_WB[1](0, 1) = R1_01;
   out.R_WB[1](0, 2) = 0;
@@ -149,5 +151,8 @@ void GeneratedModel::kinematics(double t, const double*, const double* y, Kinema
   out.V[1].setZero();
   out.W[1](2, 0) = 1.0;
 }
+
+template void GeneratedModel::kinematics<double>(double, const double*, const double*, KinematicsT<double>&) const;
+template void GeneratedModel::kinematics<Dual>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
 
 }  // namespace kanegen::generated::kane_beam

@@ -78,7 +78,9 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[0].modal->membrane.size() == 16 && (mb.bodies[0].modal->damping.size() == 12) == true, "body 1 (beam): membrane elements, damping");
 }
 
-void GeneratedModel::kinematics(double, const double*, const double* y, Kinematics& out) const {
+template <class T>
+void GeneratedModel::kinematics(double, const T*, const T* y, KinematicsT<T>& out) const {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   out.u[0] = y[0];
   out.u[1] = y[1];
   out.u[2] = y[2];
@@ -120,5 +122,8 @@ void GeneratedModel::kinematics(double, const double*, const double* y, Kinemati
   out.W[0].setZero();
   out.V[0].setZero();
 }
+
+template void GeneratedModel::kinematics<double>(double, const double*, const double*, KinematicsT<double>&) const;
+template void GeneratedModel::kinematics<Dual>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
 
 }  // namespace kanegen::generated::two_segment_beam

@@ -21,7 +21,12 @@ TEMPLATES = os.environ.get("KANEGEN_TEMPLATES") or os.path.join(
 
 
 class Printer(CXX17CodePrinter):
-    """C++ with integer powers multiplied out and every double written so it reads back exactly."""
+    """C++ with integer powers multiplied out and every double written so it reads back exactly.
+    Functions are printed unqualified (sin, not std::sin): the generated code is templated on the
+    scalar (double, or kanegen::Dual for the exact Jacobian) and brings std's in with a
+    using-declaration (MATH_USING), so argument-dependent lookup finds the dual ones."""
+
+    _ns = ""
 
     def _print_Pow(self, expr):
         b, e = expr.base, expr.exp
@@ -34,9 +39,9 @@ class Printer(CXX17CodePrinter):
             f = "(" + self._print(b) + ")"
             return "(1.0/(%s))" % "*".join([f] * -int(e))
         if e == sp.Rational(1, 2):
-            return "std::sqrt(%s)" % self._print(b)
+            return "sqrt(%s)" % self._print(b)
         if e == sp.Rational(-1, 2):
-            return "(1.0/std::sqrt(%s))" % self._print(b)
+            return "(1.0/sqrt(%s))" % self._print(b)
         return super()._print_Pow(expr)
 
     def _print_Float(self, expr):
@@ -50,6 +55,9 @@ class Printer(CXX17CodePrinter):
 
 
 _printer = Printer()
+
+# What the templated generated functions declare before using the elementary functions.
+MATH_USING = "using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;"
 
 
 @dataclass(frozen=True)
@@ -128,4 +136,5 @@ def render(template, **ctx):
                              trim_blocks=True, lstrip_blocks=True, undefined=jinja2.StrictUndefined)
     env.filters["cxx"] = cxx
     env.filters["string_lines"] = string_lines
+    env.globals["math_using"] = MATH_USING
     return env.get_template(template).render(generator_version=VERSION, sympy_version=sp.__version__, **ctx)

@@ -8,6 +8,7 @@
 #include <random>
 #include <string>
 
+#include "kanegen/engine/jacobian.hpp"
 #include "kanegen/engine/simulation.hpp"
 #include "kanegen/model/loader.hpp"
 
@@ -68,6 +69,8 @@ int main() {
     const std::unique_ptr<Evaluator> generated = make_evaluator(mb, Engine::Generated);
     MultibodySystem generic_sys(*generic, opt), generated_sys(*generated, opt);
     Eigen::VectorXd x = generic_sys.initial_state(), xd(generic_sys.state_size());
+    StateJacobian jac(generated_sys);
+    Eigen::MatrixXd J(generated_sys.state_size(), generated_sys.state_size());
     x.head(mb.nq) = q;
     x.segment(mb.nq, mb.ny) = y;
     struct Check {
@@ -84,6 +87,8 @@ int main() {
         {"generated evaluator", allocations_of([&] { generated->evaluate(0.7, q, y, opt); })},
         {"rhs, generic engine", allocations_of([&] { generic_sys.rhs(0.7, x, xd); })},
         {"rhs, generated engine", allocations_of([&] { generated_sys.rhs(0.7, x, xd); })},
+        {"exact Jacobian, generated", allocations_of([&] { jac.compute(0.7, x, J, JacobianMethod::Exact); })},
+        {"central-difference Jacobian", allocations_of([&] { jac.compute(0.7, x, J, JacobianMethod::CentralDifference); })},
     };
     for (const Check& c : checks) {
       std::printf("%-18s %-26s %ld allocations in 10 calls\n", name, c.what, c.n);

@@ -105,7 +105,7 @@ int run_study(const StudyArgs& a) {
     std::vector<study::RunSetup> kept;
     for (const study::RunSetup& s : plan)
       for (const std::string& n : a.integrators)
-        if (s.method == n) kept.push_back(s);
+        if (s.method == n || s.label() == n) kept.push_back(s);
     plan = kept;
   }
   const study::Reference ref = study::reference(mb, opt);
@@ -114,7 +114,7 @@ int run_study(const StudyArgs& a) {
               ref.a.setup.method.c_str(), ref.a.setup.tolerance, ref.a.wall_seconds, ref.b.setup.method.c_str(),
               ref.b.setup.tolerance, ref.difference.max, ref.difference.final);
   const std::vector<study::RunRecord> runs = study::work_precision(mb, opt, plan, ref, [](const study::RunRecord& r) {
-    std::fprintf(stderr, "  %s %g: %.3f s%s\n", r.setup.method.c_str(), r.setup.tolerance, r.wall_seconds,
+    std::fprintf(stderr, "  %s %g: %.3f s%s\n", r.setup.label().c_str(), r.setup.tolerance, r.wall_seconds,
                  r.completed() ? "" : " (stopped)");
   });
   std::printf("%s", study::format_table(runs).c_str());

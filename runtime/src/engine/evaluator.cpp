@@ -33,6 +33,26 @@ bool GenericEvaluator::solve(Eigen::Ref<Eigen::VectorXd> ydot, std::string& fail
   return detail::cholesky_solve(llt_, data_.b, data_.f, ydot, failure);
 }
 
+void GenericEvaluator::solve_again(const Eigen::Ref<const Eigen::VectorXd>& rhs, Eigen::Ref<Eigen::VectorXd> x) const {
+  x = rhs;
+  if (model().ny > 0) llt_.solveInPlace(x);
+}
+
+EvaluationTangent::EvaluationTangent(const MultibodyModel& model)
+    : u(Eigen::VectorXd::Zero(model.nu)), ud_p(Eigen::VectorXd::Zero(model.np)),
+      B(Eigen::MatrixXd::Zero(model.nu, model.nu)), F(Eigen::VectorXd::Zero(model.nu)),
+      b(Eigen::MatrixXd::Zero(model.ny, model.ny)), f(Eigen::VectorXd::Zero(model.ny)) {}
+
+void Evaluator::evaluate_tangent(double, const Eigen::Ref<const Eigen::VectorXd>&, const Eigen::Ref<const Eigen::VectorXd>&,
+                                 const Eigen::Ref<const Eigen::VectorXd>&, const Eigen::Ref<const Eigen::VectorXd>&,
+                                 const EvalOptions&, EvaluationTangent&) {
+  throw std::logic_error(std::string("no exact derivative for the ") + to_string(engine()) + " engine");
+}
+
+void Evaluator::solve_again(const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref<Eigen::VectorXd>) const {
+  throw std::logic_error("solve_again: not implemented by this evaluator");
+}
+
 double GenericEvaluator::condition_estimate() const { return model().ny > 0 ? 1.0 / llt_.rcond() : 1.0; }
 
 namespace {

@@ -37,4 +37,51 @@ void add_membrane_forces(const BodyModel& bm, MembraneEnergy kind, const Eigen::
   }
 }
 
+namespace {
+
+// Ge = G eta and eta^T Ge over the model's double matrix G and a dual eta.
+Dual product(const Eigen::MatrixXd& G, const Eigen::Ref<const DualVector>& eta, Eigen::Ref<DualVector> Ge) {
+  const Eigen::Index n = eta.size();
+  Dual s = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    Dual gi = 0.0;
+    for (Eigen::Index j = 0; j < n; ++j) gi += G(i, j) * eta[j];
+    Ge[i] = gi;
+    s += eta[i] * gi;
+  }
+  return s;
+}
+
+}  // namespace
+
+void add_membrane_forces(const BodyModel& bm, MembraneEnergy kind, const Eigen::Ref<const DualVector>& eta,
+                         Eigen::Ref<DualVector> g, Dual& strain, Eigen::Ref<DualVector> Ge) {
+  const Eigen::Index n = eta.size();
+  if (kind == MembraneEnergy::Condensed) {
+    const BeamModalData& md = *bm.modal;
+    const int a0 = md.family_offset[static_cast<int>(ModeFamily::Axial)];
+    for (size_t j = 0; j < md.G_axial.size(); ++j) {
+      const int r = a0 + static_cast<int>(j);
+      const double k = md.K(r, r);
+      const Dual q = product(md.G_axial[j], eta, Ge);
+      const Dual N = k * eta[r] + 0.5 * q;
+      g[r] += 0.5 * q;
+      const Dual Nk = N / k;
+      for (Eigen::Index i = 0; i < n; ++i) g[i] += Nk * Ge[i];
+      strain += 0.5 * eta[r] * q + q * q / (8.0 * k);
+    }
+    return;
+  }
+  const bool full = kind == MembraneEnergy::Full;
+  for (const BeamModalData::MembraneElement& me : bm.modal->membrane) {
+    const Dual s = product(me.Gbar, eta, Ge);
+    Dual du = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) du += me.d[i] * eta[i];
+    const Dual N = me.EA_over_L * (du + (full ? 0.5 * s : Dual(0.0)));
+    const Dual hs = (0.5 * me.EA_over_L) * s;
+    for (Eigen::Index i = 0; i < n; ++i) g[i] += N * Ge[i] + hs * me.d[i];
+    strain += 0.5 * me.EA_over_L * du * s + (full ? 0.125 * me.EA_over_L * s * s : Dual(0.0));
+  }
+}
+
 }  // namespace kanegen

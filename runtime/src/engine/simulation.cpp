@@ -2,6 +2,7 @@
 // observers, cancellation.
 #include "kanegen/engine/simulation.hpp"
 
+#include "kanegen/engine/jacobian.hpp"
 #include "kanegen/model/loader.hpp"
 
 #include <algorithm>
@@ -38,6 +39,28 @@ void MultibodySystem::rates_of_coordinates(const Eigen::Ref<const Eigen::VectorX
     const Vec3 w = u.segment<3>(bm->quat_speed);
     const Eigen::Quaterniond r = Eigen::Quaterniond(0.0, w.x(), w.y(), w.z()) * qq;
     qdot.segment<4>(c) = 0.5 * Eigen::Vector4d(r.w(), r.x(), r.y(), r.z());
+  }
+}
+
+MultibodySystem::~MultibodySystem() = default;
+
+void MultibodySystem::rates_of_coordinates_tangent(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                   const Eigen::Ref<const Eigen::VectorXd>& dq,
+                                                   const Eigen::Ref<const Eigen::VectorXd>& du,
+                                                   Eigen::Ref<Eigen::VectorXd> dqdot) const {
+  const auto& u = ev_.view().u;
+  for (const auto& [coord, speed] : rate_copies_) dqdot[coord] = du[speed];
+  for (const BodyModel* bm : quaternion_bodies_) {
+    // d[1/2 (0, w) (x) q] = 1/2 [(0, dw) (x) q + (0, w) (x) dq]
+    const int c = bm->quat_coord;
+    const Eigen::Quaterniond qq(q[c], q[c + 1], q[c + 2], q[c + 3]);
+    const Eigen::Quaterniond dqq(dq[c], dq[c + 1], dq[c + 2], dq[c + 3]);
+    const Vec3 w = u.segment<3>(bm->quat_speed);
+    const Vec3 dw = du.segment<3>(bm->quat_speed);
+    const Eigen::Quaterniond r1 = Eigen::Quaterniond(0.0, dw.x(), dw.y(), dw.z()) * qq;
+    const Eigen::Quaterniond r2 = Eigen::Quaterniond(0.0, w.x(), w.y(), w.z()) * dqq;
+    dqdot.segment<4>(c) = 0.5 * (Eigen::Vector4d(r1.w(), r1.x(), r1.y(), r1.z()) +
+                                 Eigen::Vector4d(r2.w(), r2.x(), r2.y(), r2.z()));
   }
 }
 
@@ -79,6 +102,14 @@ OdeSystem MultibodySystem::ode() {
     return rhs(t, x, xd);
   };
   sys.last_failure = [this]() { return failure_; };
+  if (ev_.exact_derivative()) {
+    if (!jacobian_) jacobian_ = std::make_unique<StateJacobian>(*this);
+    sys.jacobian = [this](double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::MatrixXd> J) {
+      if (jacobian_->compute(t, x, J, JacobianMethod::Exact)) return true;
+      failure_ = jacobian_->failure();
+      return false;
+    };
+  }
   return sys;
 }
 

@@ -147,7 +147,7 @@ void integrate_cvode(Run& run, const Eigen::VectorXd& x, bool bdf) {
   ok = ok && CVodeSetUserData(s.mem, &data) == CV_SUCCESS;
   ok = ok && CVodeSStolerances(s.mem, opt.rtol, opt.atol) == CV_SUCCESS;
   ok = ok && CVodeSetLinearSolver(s.mem, s.solver, s.matrix) == CV_SUCCESS;
-  if (run.sys.jacobian) ok = ok && CVodeSetJacFn(s.mem, jacobian_callback) == CV_SUCCESS;
+  if (run.sys.jacobian && opt.jacobian == "exact") ok = ok && CVodeSetJacFn(s.mem, jacobian_callback) == CV_SUCCESS;
   ok = ok && CVodeSetStopTime(s.mem, run.t_end) == CV_SUCCESS;
   ok = ok && CVodeSetMaxNumSteps(s.mem, opt.max_steps) == CV_SUCCESS;
   if (opt.max_order > 0) ok = ok && CVodeSetMaxOrd(s.mem, opt.max_order) == CV_SUCCESS;

@@ -97,6 +97,9 @@ IntegrationResult integrate(const OdeSystem& sys, Eigen::VectorXd x0, double t0,
       throw std::invalid_argument("integrate: output time #" + std::to_string(k) + " = " + fmt(tk) +
                                   " is not finite, before t0 = " + fmt(t0) + " or before the previous one");
   }
+  if (opt.jacobian != "exact" && opt.jacobian != "difference")
+    throw std::invalid_argument("integrate: unknown jacobian option '" + opt.jacobian +
+                                "' (expected exact or difference)");
   if (!(opt.rtol > 0) || !(opt.atol > 0) || opt.initial_step < 0 || opt.max_step < 0 || opt.min_step < 0 ||
       opt.max_steps <= 0 || (opt.method == "rk4" && !(opt.fixed_step > 0)))
     throw std::invalid_argument(

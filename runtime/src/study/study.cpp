@@ -59,6 +59,7 @@ RunRecord run(const MultibodyModel& model, const StudyOptions& opt, const RunSet
   so.eval = opt.eval;
   so.deflection_limit = opt.deflection_limit;
   so.integrator.method = setup.method;
+  so.integrator.jacobian = setup.jacobian;
   so.integrator.max_steps = opt.max_steps;
   if (setup.fixed_step()) {
     so.integrator.fixed_step = setup.tolerance;
@@ -161,6 +162,8 @@ std::vector<RunSetup> default_plan(const MultibodyModel& model, const StudyOptio
             : std::vector<std::string>{"dopri5", "cash-karp54", "rkf78", "cvode-bdf", "cvode-adams"};
   for (const std::string& m : adaptive)
     for (double tol : tolerances) plan.push_back({m, tol});
+  if (opt.engine == Engine::Generated)
+    for (double tol : tolerances) plan.push_back({"cvode-bdf", tol, "difference"});
   // Classical RK4 on y' = lambda y is stable for |h lambda| <= 2.83 on the imaginary axis (undamped modes)
   // and 2.785 on the negative real axis: the smaller over the highest kept frequency is the largest
   // usable step (a rigid model: the output interval).
@@ -197,12 +200,12 @@ namespace {
 void write_run_row(std::ostream& o, const char* role, const RunRecord& r, const StudyOptions& opt) {
   const bool fixed = r.setup.fixed_step();
   const double rtol = fixed ? std::nan("") : r.setup.tolerance;
-  o << role << ',' << r.setup.method << ',' << format_g(rtol) << ',' << format_g(fixed ? std::nan("") : rtol * opt.atol_ratio)
+  o << role << ',' << r.setup.label() << ',' << format_g(rtol) << ',' << format_g(fixed ? std::nan("") : rtol * opt.atol_ratio)
     << ',' << format_g(fixed ? r.setup.tolerance : std::nan("")) << ',' << format_g(r.wall_seconds) << ','
     << format_g(r.cpu_seconds) << ','
     << r.stats.steps << ',' << r.stats.rejected << ',' << r.stats.rhs_evals << ',' << format_g(r.max_error) << ','
     << format_g(r.final_error) << ',' << format_g(r.energy_error) << ','
-    << format_g(r.energy_scale > 0 ? r.energy_error / r.energy_scale : 0.0) << ',' << status_text(r) << '\n';
+    << format_g(r.energy_scale > 0 ? r.energy_error / r.energy_scale : 0.0) << ',' << status_text(r) << ',' << r.stats.jac_evals << '\n';
 }
 
 void check_written(std::ofstream& f, const std::string& path) {
@@ -217,7 +220,7 @@ void write_study_csv(const std::string& path, const std::vector<RunRecord>& runs
   std::ofstream f(path);
   if (!f) throw std::runtime_error("cannot write " + path);
   f << "role,integrator,rtol,atol,step_s,wall_s,cpu_s,steps,rejected,rhs_evals,max_error_m,final_error_m,energy_error_J,"
-       "energy_error_rel,status\n";
+       "energy_error_rel,status,jac_evals\n";
   write_run_row(f, "reference", ref.a, opt);
   write_run_row(f, "reference", ref.b, opt);
   for (const RunRecord& r : runs) write_run_row(f, "study", r, opt);
@@ -227,13 +230,15 @@ void write_study_csv(const std::string& path, const std::vector<RunRecord>& runs
 std::string format_table(const std::vector<RunRecord>& runs) {
   std::ostringstream s;
   char line[512];
-  std::snprintf(line, sizeof line, "%-12s %10s %9s %9s %9s %8s %11s %11s %11s %10s  %s\n", "integrator", "rtol/step",
-                "wall s", "cpu s", "steps", "rejected", "rhs evals", "max err m", "final err m", "energy rel", "status");
+  std::snprintf(line, sizeof line, "%-12s %10s %9s %9s %9s %8s %11s %9s %11s %11s %10s  %s\n", "integrator", "rtol/step",
+                "wall s", "cpu s", "steps", "rejected", "rhs evals", "jac evals", "max err m", "final err m", "energy rel",
+                "status");
   s << line;
   for (const RunRecord& r : runs) {
     const std::string tol = r.setup.fixed_step() ? "h=" + format_g(r.setup.tolerance) : format_g(r.setup.tolerance);
-    std::snprintf(line, sizeof line, "%-12s %10s %9.4f %9.4f %9ld %8ld %11ld %11.3e %11.3e %10.2e  %s\n",
-                  r.setup.method.c_str(), tol.c_str(), r.wall_seconds, r.cpu_seconds, r.stats.steps, r.stats.rejected, r.stats.rhs_evals, r.max_error,
+    std::snprintf(line, sizeof line, "%-12s %10s %9.4f %9.4f %9ld %8ld %11ld %9ld %11.3e %11.3e %10.2e  %s\n",
+                  r.setup.label().c_str(), tol.c_str(), r.wall_seconds, r.cpu_seconds, r.stats.steps, r.stats.rejected,
+                  r.stats.rhs_evals, r.stats.jac_evals, r.max_error,
                   r.final_error, r.energy_scale > 0 ? r.energy_error / r.energy_scale : 0.0,
                   r.completed() ? "completed" : ("stopped: " + r.diagnosis).c_str());
     s << line;

@@ -42,6 +42,18 @@ struct EvaluationView {
   const Energies* energies;
 };
 
+// The derivatives of an evaluation's results along a direction (dq, dy) of (q, y), from an
+// evaluator with an exact derivative (Evaluator::exact_derivative()). Sized by the constructor.
+struct EvaluationTangent {
+  explicit EvaluationTangent(const MultibodyModel& model);
+  Eigen::VectorXd u, ud_p;  // nu, np
+  Eigen::MatrixXd B;        // nu x nu
+  Eigen::VectorXd F;        // nu
+  Eigen::MatrixXd b;        // ny x ny
+  Eigen::VectorXd f;        // ny
+  double power_loads = 0, power_damping = 0;
+};
+
 class Evaluator {
  public:
   virtual ~Evaluator() = default;
@@ -60,6 +72,20 @@ class Evaluator {
   // output times, not for the integration's own evaluations.
   virtual double condition_estimate() const = 0;
   virtual Engine engine() const = 0;
+
+  // Whether evaluate_tangent() is available: forward-mode dual numbers through the generated code
+  // (exact to rounding). The generic engine has none.
+  virtual bool exact_derivative() const { return false; }
+  // The derivatives of B, F, b, f, u, ud_p and the load and damping powers at (t, q, y) along
+  // (dq, dy), into `out`. Leaves the view (the double results of the last evaluate()) as it was.
+  // Allocates nothing. Throws std::logic_error where exact_derivative() is false.
+  virtual void evaluate_tangent(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                const Eigen::Ref<const Eigen::VectorXd>& y, const Eigen::Ref<const Eigen::VectorXd>& dq,
+                                const Eigen::Ref<const Eigen::VectorXd>& dy, const EvalOptions& opt,
+                                EvaluationTangent& out);
+  // x = b^-1 rhs with the factorisation of the last successful solve() (size ny). Allocates nothing.
+  // Both engines have it; the default throws std::logic_error.
+  virtual void solve_again(const Eigen::Ref<const Eigen::VectorXd>& rhs, Eigen::Ref<Eigen::VectorXd> x) const;
 
   const EvaluationView& view() const { return *view_; }  // set by every evaluator's constructor
   const MultibodyModel& model() const { return model_; }
@@ -84,6 +110,7 @@ class GenericEvaluator final : public Evaluator {
   bool solve(Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override;
   double condition_estimate() const override;
   Engine engine() const override { return Engine::Generic; }
+  void solve_again(const Eigen::Ref<const Eigen::VectorXd>& rhs, Eigen::Ref<Eigen::VectorXd> x) const override;
   const MultibodyData& data() const { return data_; }
 
  private:

@@ -3,10 +3,12 @@
 // generated GeneratedModel::evaluate behind the Evaluator interface. Its view maps straight onto the
 // generated fixed-size workspace (Dynamics), so nothing is copied per call. One definition for every
 // generated model.
+#include <array>
 #include <memory>
 #include <string>
 #include <type_traits>
 
+#include "kanegen/engine/dual.hpp"
 #include "kanegen/engine/evaluator.hpp"
 #include "kanegen/engine/generated_registry.hpp"
 #include "kanegen/engine/kane_solve.hpp"
@@ -14,12 +16,23 @@
 
 namespace kanegen {
 
+namespace detail {
+// DynamicsT<double> -> DynamicsT<Dual>: the generated workspace for the forward-mode derivative.
+template <class D>
+struct DualOf;
+template <template <class> class DT>
+struct DualOf<DT<double>> {
+  using type = DT<Dual>;
+};
+}  // namespace detail
+
 template <class GeneratedModel, class Dynamics>
 class GeneratedEvaluator final : public Evaluator {
  public:
   // Throws std::invalid_argument if `mb` has another structure than the one generated for.
   explicit GeneratedEvaluator(const MultibodyModel& mb)
-      : Evaluator(mb), generated_(mb), work_(std::make_unique<Dynamics>(generated_)) {
+      : Evaluator(mb), generated_(mb), work_(std::make_unique<Dynamics>(generated_)),
+        dual_(std::make_unique<DualWork>(generated_)) {
     const Dynamics& w = *work_;
     set_view(EvaluationView(mb, w.kin.u.data(), w.kin.ud_p.data(), w.B.data(), w.F.data(), w.b.data(), w.f.data(),
                             w.kin.R_WB.data(), w.kin.p_WBo.data(), &energies_));
@@ -38,12 +51,44 @@ class GeneratedEvaluator final : public Evaluator {
     return model().ny > 0 ? 1.0 / Eigen::LLT<Eigen::MatrixXd>(work_->b).rcond() : 1.0;
   }
   Engine engine() const override { return Engine::Generated; }
+  bool exact_derivative() const override { return true; }
+  void evaluate_tangent(double t, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& y,
+                        const Eigen::Ref<const Eigen::VectorXd>& dq, const Eigen::Ref<const Eigen::VectorXd>& dy,
+                        const EvalOptions& opt, EvaluationTangent& out) override {
+    DualWork& w = *dual_;
+    for (int i = 0; i < kNq; ++i) w.q[i] = Dual(q[i], dq[i]);
+    for (int i = 0; i < kNy; ++i) w.y[i] = Dual(y[i], dy[i]);
+    generated_.evaluate(t, w.q.data(), w.y.data(), opt, w.dyn);
+    const auto& d = w.dyn;
+    for (int i = 0; i < d.kin.u.size(); ++i) out.u[i] = d.kin.u[i].d;
+    for (int i = 0; i < d.kin.ud_p.size(); ++i) out.ud_p[i] = d.kin.ud_p[i].d;
+    for (int j = 0; j < d.B.cols(); ++j)
+      for (int i = 0; i < d.B.rows(); ++i) out.B(i, j) = d.B(i, j).d;
+    for (int i = 0; i < d.F.size(); ++i) out.F[i] = d.F[i].d;
+    for (int j = 0; j < d.b.cols(); ++j)
+      for (int i = 0; i < d.b.rows(); ++i) out.b(i, j) = d.b(i, j).d;
+    for (int i = 0; i < d.f.size(); ++i) out.f[i] = d.f[i].d;
+    out.power_loads = d.power_loads.d;
+    out.power_damping = d.power_damping.d;
+  }
+  void solve_again(const Eigen::Ref<const Eigen::VectorXd>& rhs, Eigen::Ref<Eigen::VectorXd> x) const override {
+    if (kNy > 0) detail::factor_solve(llt_, rhs, x);
+  }
   // The generated workspace (kinematics, partial velocities, B, F), for tests.
   const Dynamics& dynamics() const { return *work_; }
 
  private:
+  static constexpr int kNq = GeneratedModel::kStateNq, kNy = GeneratedModel::kStateNy;
+  using DualDynamics = typename detail::DualOf<Dynamics>::type;
+  struct DualWork {
+    explicit DualWork(const GeneratedModel& g) : dyn(g) {}
+    std::array<Dual, kNq> q{};
+    std::array<Dual, kNy> y{};
+    DualDynamics dyn;
+  };
   GeneratedModel generated_;
   std::unique_ptr<Dynamics> work_;  // on the heap: fixed-size and large for big trees
+  std::unique_ptr<DualWork> dual_;  // the same for the dual numbers of evaluate_tangent()
   Energies energies_;
   // Over b's structural pattern, which the generator emits with the assembly that writes b.
   detail::SparseLdlt<std::decay_t<decltype(Dynamics::b)>::RowsAtCompileTime, GeneratedModel::kMassPattern> llt_;

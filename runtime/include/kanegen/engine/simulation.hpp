@@ -5,6 +5,7 @@
 // plugged in, and cancellation through a StopToken the caller owns. The driver writes nothing and
 // touches no process-wide state: files, progress bars and signal handling are observers and the
 // caller's (the command line's).
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,12 +20,17 @@
 
 namespace kanegen {
 
+class StateJacobian;
+
 // Right-hand side of the equations of motion from an evaluator (either engine). rhs() allocates
 // nothing.
 class MultibodySystem {
  public:
   // `ev` must outlive the system. A stop requested through `stop` makes rhs() fail with "stop requested".
   MultibodySystem(Evaluator& ev, EvalOptions opt, StopToken stop = {});
+  ~MultibodySystem();
+  MultibodySystem(const MultibodySystem&) = delete;
+  MultibodySystem& operator=(const MultibodySystem&) = delete;
   int state_size() const { return model_.nq + model_.ny + 1; }
   Eigen::VectorXd initial_state() const;
   // x' = F(t, x); false (with failure()) if b is not positive definite or the state is not finite.
@@ -38,7 +44,18 @@ class MultibodySystem {
   double power_prescribed() const { return power_prescribed_; }
   // Condition estimate (1-norm) of b at the last rhs() call (allocates: for output times).
   double condition_estimate() const { return ev_.condition_estimate(); }
+  // The ODE: rhs, and the exact Jacobian (StateJacobian, JacobianMethod::Exact) where the evaluator
+  // has an exact derivative (the generated engine); CVODE uses it unless IntegratorOptions::jacobian
+  // says "difference".
   OdeSystem ode();
+
+  Evaluator& evaluator() { return ev_; }
+  const EvalOptions& eval_options() const { return opt_; }
+  // The derivative of the coordinate rates along (dq, du) at q and the speeds of the last rhs()
+  // call: q' is linear in u and, for Euler parameters, bilinear in (u, q).
+  void rates_of_coordinates_tangent(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                    const Eigen::Ref<const Eigen::VectorXd>& dq,
+                                    const Eigen::Ref<const Eigen::VectorXd>& du, Eigen::Ref<Eigen::VectorXd> dqdot) const;
 
  private:
   void rates_of_coordinates(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> qdot) const;
@@ -54,6 +71,7 @@ class MultibodySystem {
   std::vector<const BodyModel*> quaternion_bodies_;
   double power_prescribed_ = 0;
   std::string failure_;
+  std::unique_ptr<StateJacobian> jacobian_;  // made by ode() where the evaluator has an exact derivative
 };
 
 // What a run does, apart from which engine evaluates and who observes. The defaults here are the

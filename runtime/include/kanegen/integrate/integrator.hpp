@@ -36,6 +36,9 @@ struct IntegratorOptions {
   // are A-stable and damp it instead.
   int max_order = 0;
   long max_steps = 10'000'000;
+  // CVODE only: "exact" uses OdeSystem::jacobian where the system has one (else CVODE's difference
+  // quotients), "difference" always CVODE's difference-quotient Jacobian.
+  std::string jacobian = "exact";
 };
 
 struct IntegrationStats {

@@ -29,7 +29,12 @@ struct TipSeries {
 struct RunSetup {
   std::string method;
   double tolerance = 1e-8;  // rtol; for rk4 the fixed step, s
+  // CVODE: IntegratorOptions::jacobian ("exact": the generated engine's exact Jacobian where there is
+  // one; "difference": CVODE's difference quotients).
+  std::string jacobian = "exact";
   bool fixed_step() const { return method == "rk4"; }
+  // The integrator column: the method, "-dq" appended for a CVODE run told to use difference quotients.
+  std::string label() const { return jacobian == "difference" ? method + "-dq" : method; }
 };
 
 struct StudyOptions {
@@ -90,7 +95,9 @@ FrequencyRange kept_frequencies(const MultibodyModel& model);
 
 // The runs of a study: every adaptive method of integrator_names() at `tolerances`, and rk4 at steps
 // around its stability limit 2.78 / omega_max (1.2, 0.8, 0.4, 0.2, 0.1 times it), skipping steps that
-// would need more than opt.max_steps. quick: dopri5, rkf78, cvode-bdf and rk4 only.
+// would need more than opt.max_steps. quick: dopri5, rkf78, cvode-bdf and rk4 only. With the
+// generated engine (which has the exact Jacobian that cvode-bdf then uses) also cvode-bdf with
+// CVODE's difference-quotient Jacobian ("cvode-bdf-dq") at the same tolerances, for comparison.
 std::vector<double> default_tolerances(bool quick);
 std::vector<RunSetup> default_plan(const MultibodyModel& model, const StudyOptions& opt,
                                    const std::vector<double>& tolerances, bool quick);
@@ -102,7 +109,8 @@ std::vector<RunRecord> work_precision(const MultibodyModel& model, const StudyOp
 
 // study.csv: one row per run (role "study") and the two references (role "reference", their error
 // columns are the difference between them). Columns: role, integrator, rtol, atol, step_s, wall_s, cpu_s, steps,
-// rejected, rhs_evals, max_error_m, final_error_m, energy_error_J, energy_error_rel, status.
+// rejected, rhs_evals, max_error_m, final_error_m, energy_error_J, energy_error_rel, status, jac_evals
+// (Jacobian evaluations, user or difference-quotient; 0 for the explicit methods).
 void write_study_csv(const std::string& path, const std::vector<RunRecord>& runs, const Reference& ref,
                      const StudyOptions& opt);
 std::string format_table(const std::vector<RunRecord>& runs);
