@@ -16,7 +16,7 @@ class Printer(unittest.TestCase):
         x, y = sp.symbols("x y", real=True)
         self.assertEqual(emit.cxx(x ** 2), "(x)*(x)")
         self.assertEqual(emit.cxx(x ** -2), "(1.0/((x)*(x)))")
-        self.assertEqual(emit.cxx(sp.sqrt(x + y)), "std::sqrt(x + y)")
+        self.assertEqual(emit.cxx(sp.sqrt(x + y)), "sqrt(x + y)")  # unqualified: found for double and Dual
         self.assertNotIn("pow", emit.cxx((x + y) ** 3 * sp.cos(x) ** 2))
 
     def test_doubles_read_back_exactly(self):

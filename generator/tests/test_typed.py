@@ -113,13 +113,13 @@ class GeneratedCode(unittest.TestCase):
 
     def test_reduced_system_is_block_copies(self):
         beam = self.files[("kane_beam", "dynamics.cpp")]
-        self.assertIn("out.b = out.B.bottomRightCorner<kNy, kNy>();", beam)
-        self.assertIn("out.f = out.F.tail<kNy>();", beam)
-        self.assertIn("out.f.segment<8>(0).noalias() -= out.B.block<8, 1>(1, 0) * kin.ud_p.segment<1>(0);", beam)
+        self.assertIn("out.b = out.B.template bottomRightCorner<kNy, kNy>();", beam)
+        self.assertIn("out.f = out.F.template tail<kNy>();", beam)
+        self.assertIn("out.f.template segment<8>(0).noalias() -= out.B.template block<8, 1>(1, 0) * kin.ud_p.template segment<1>(0);", beam)
         tree = self.files[("flexible_tree", "dynamics.cpp")]
         # Free speeds 0, 1 and 3..14 around the prescribed 2: four blocks of b, two segments of f.
-        self.assertIn("out.b.block<2, 12>(0, 2) = out.B.block<2, 12>(0, 3);", tree)
-        self.assertIn("out.f.segment<12>(2) = out.F.segment<12>(3);", tree)
+        self.assertIn("out.b.template block<2, 12>(0, 2) = out.B.template block<2, 12>(0, 3);", tree)
+        self.assertIn("out.f.template segment<12>(2) = out.F.template segment<12>(3);", tree)
         for text in (beam, tree):
             self.assertNotRegex(text, r"out\.b\(\d+, \d+\) =")
             self.assertNotRegex(text, r"out\.f\[\d+\] =")
@@ -129,7 +129,7 @@ class GeneratedCode(unittest.TestCase):
             self.assertNotIn("(void)", text, (name, f))
             self.assertNotIn("#include <vector>", text, (name, f))
             if "#include <cmath>" in text:
-                self.assertRegex(text, r"std::(sin|cos|sqrt|pow)\(", (name, f))
+                self.assertRegex(text, r"(?<![\w:])(sin|cos|sqrt|pow)\(", (name, f))  # unqualified (docs/generator.md)
         self.assertIn("#include <cmath>", self.files[("flexible_tree", "kinematics.cpp")])
 
     def test_no_long_literals(self):
