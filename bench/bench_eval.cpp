@@ -8,6 +8,7 @@
 
 #include <array>
 #include <random>
+#include <utility>
 #include <string>
 #include <type_traits>
 
@@ -18,6 +19,7 @@
 #include "space_manipulator/kinematics.hpp"
 #include "two_segment_beam/kinematics.hpp"
 #include "kanegen/beam/modal_data.hpp"
+#include "kanegen/engine/jacobian.hpp"
 #include "kanegen/engine/kane_solve.hpp"
 #include "kanegen/engine/simulation.hpp"
 #include "kanegen/engine/sparse_ldlt.hpp"
@@ -76,6 +78,66 @@ void BM_RightHandSide(benchmark::State& state, const char* name, Engine engine) 
     sys.rhs(0.3, x, xd);
     benchmark::DoNotOptimize(xd.data());
   }
+}
+
+// The state Jacobian of the generated engine: exact (one F and nq + ny dual-number tangents) or
+// central differences (2n + 1 F); against it "jacobian/forward_difference/" is n + 1 F, the cost of
+// the one-sided difference quotients CVODE forms itself.
+enum class JacobianBench { Exact, Central, ForwardDifferenceCost };
+
+void BM_Jacobian(benchmark::State& state, const char* name, JacobianBench kind) {
+  Fixture fx(name);
+  const std::unique_ptr<Evaluator> ev = make_evaluator(fx.mb, Engine::Generated);
+  MultibodySystem sys(*ev, {});
+  StateJacobian jac(sys);
+  const int n = sys.state_size();
+  Eigen::VectorXd x = sys.initial_state(), xd(n);
+  x.head(fx.mb.nq) = fx.q;
+  x.segment(fx.mb.nq, fx.mb.ny) = fx.y;
+  Eigen::MatrixXd J(n, n);
+  for (auto _ : state) {
+    switch (kind) {
+      case JacobianBench::Exact:
+        jac.compute(0.3, x, J, JacobianMethod::Exact);
+        break;
+      case JacobianBench::Central:
+        jac.compute(0.3, x, J, JacobianMethod::CentralDifference);
+        break;
+      case JacobianBench::ForwardDifferenceCost:
+        for (int j = 0; j <= n; ++j) {
+          sys.rhs(0.3, x, xd);
+          J.col(j % n) = xd;
+        }
+        break;
+    }
+    benchmark::DoNotOptimize(J.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["n"] = n;
+}
+
+// CVODE BDF on the stiff variants (models/stiff/, generated for the benchmark only), the first
+// 0.5 s of a scenario (as docs/numerics.md, "Stiff cases"): with the exact Jacobian or CVODE's
+// difference quotients.
+void BM_CvodeStiff(benchmark::State& state, const char* name, const char* scenario, const char* jacobian) {
+  const Model m = with_scenario(load_model(std::string(KANEGEN_SOURCE_DIR) + "/models/stiff/" + name + ".yaml"), scenario);
+  const MultibodyModel mb = build_multibody(m);
+  const std::unique_ptr<Evaluator> ev = make_evaluator(mb, Engine::Generated);
+  SimulationOptions opt = scenario_options(m, scenario);
+  opt.t_end = 0.5;
+  opt.integrator.method = "cvode-bdf";
+  opt.integrator.jacobian = jacobian;
+  SimulationSummary s;
+  for (auto _ : state) {
+    s = simulate(*ev, opt);
+    benchmark::DoNotOptimize(s.result.t_reached);
+  }
+  if (!s.completed()) state.SkipWithError(s.diagnosis().c_str());
+  state.counters["steps"] = static_cast<double>(s.result.stats.steps);
+  state.counters["rejected"] = static_cast<double>(s.result.stats.rejected);
+  state.counters["rhs_evals"] = static_cast<double>(s.result.stats.rhs_evals);
+  state.counters["jac_evals"] = static_cast<double>(s.result.stats.jac_evals);
+  state.counters["n"] = static_cast<double>(mb.nq + mb.ny + 1);
 }
 
 // Modal data of a 100-element beam with 24 modes: every family takes the subspace-iteration path.
@@ -174,7 +236,19 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark((std::string("evaluate/invariants/") + m).c_str(), BM_Evaluate, m, KaneMethod::Invariants);
     benchmark::RegisterBenchmark((std::string("rhs/generic/") + m).c_str(), BM_RightHandSide, m, Engine::Generic);
     benchmark::RegisterBenchmark((std::string("rhs/generated/") + m).c_str(), BM_RightHandSide, m, Engine::Generated);
+    benchmark::RegisterBenchmark((std::string("jacobian/exact/") + m).c_str(), BM_Jacobian, m, JacobianBench::Exact);
+    benchmark::RegisterBenchmark((std::string("jacobian/central/") + m).c_str(), BM_Jacobian, m, JacobianBench::Central);
+    benchmark::RegisterBenchmark((std::string("jacobian/forward_difference/") + m).c_str(), BM_Jacobian, m,
+                                 JacobianBench::ForwardDifferenceCost);
   }
+  const std::pair<const char*, const char*> stiff[] = {
+      {"kane_beam_axial", "spin_up_6"},       {"kane_beam_bending10", "spin_up_6"},
+      {"kane_beam_stiff1000", "spin_up_6"},   {"space_manipulator_axial", "spin_up_deploy"},
+      {"space_manipulator_bending10", "spin_up_deploy"}, {"space_manipulator_stiff1000", "spin_up_deploy"}};
+  for (const auto& [m, sc] : stiff)
+    for (const char* jac : {"exact", "difference"})
+      benchmark::RegisterBenchmark((std::string("cvode_bdf/") + jac + "/" + m).c_str(), BM_CvodeStiff, m, sc, jac)
+          ->Unit(benchmark::kMillisecond);
 #define KANEGEN_BENCH_EVALUATE(model)                                                                    \
   benchmark::RegisterBenchmark("evaluate/generated/" #model,                                            \
                                BM_EvaluateGenerated<generated::model::GeneratedModel, generated::model::Dynamics>, \

@@ -13,6 +13,7 @@
 #include "kanegen/engine/jacobian.hpp"
 #include "kanegen/engine/simulation.hpp"
 #include "kanegen/model/loader.hpp"
+#include "kanegen/study/study.hpp"
 
 namespace {
 
@@ -204,4 +205,19 @@ TEST_CASE("exact Jacobian against Richardson-extrapolated central differences", 
     WARN(rel << ": worst |J_richardson - J_exact| / |J_exact| = " << worst);
     CHECK(worst <= 1e-9);
   }
+}
+
+TEST_CASE("study plan: cvode-bdf with difference quotients beside the exact Jacobian, generated engine only", "[jacobian]") {
+  const Model m = load_model(source_path("models/kane_beam.yaml"));
+  const MultibodyModel mb = build_multibody(m);
+  study::StudyOptions opt;
+  const auto count_dq = [&](Engine e) {
+    opt.engine = e;
+    int n = 0;
+    for (const study::RunSetup& s : study::default_plan(mb, opt, {1e-6, 1e-7}, true))
+      if (s.label() == "cvode-bdf-dq") n += s.method == "cvode-bdf" && s.jacobian == "difference";
+    return n;
+  };
+  CHECK(count_dq(Engine::Generic) == 0);
+  CHECK(count_dq(Engine::Generated) == 2);
 }
