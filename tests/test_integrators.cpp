@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <limits>
 #include <cstdlib>
 #include <string>
@@ -208,7 +209,15 @@ TEST_CASE("output times: the observer sees exactly the requested times, t0 first
     CHECK(result.t_reached == 1.0);
     // The states belong to those times: rk4 with h = 0.1/64 has error T w^5 h^4/120 ~ 2.4e-8 at T = 1, the
     // adaptive ones stay far below that at tol 1e-8 (bound of the oscillator test: steps * 2 tol (1 + w)).
-    CHECK(max_error < 1e-6);
+    // gen-alpha-fixed is second order: T c w^3 h^2 = 5.2e-5 at rho = 0.8 (its own test below), with 10 % margin.
+    const double rho = opt.rho_inf, c = (rho * rho - rho + 1) / (3 * (1 + rho) * (1 + rho));
+    const double h = opt.fixed_step;
+    // gen-alpha (order 2, adaptive) is held to the oscillator test's bound, steps * 2 tol (1 + w).
+    const double bound = method == "gen-alpha-fixed" ? 1.1 * c * w * w * w * h * h
+                         : method == "gen-alpha"     ? static_cast<double>(result.stats.steps) * 2 * 1e-8 * (1 + w)
+                                                     : 1e-6;
+    CAPTURE(max_error, bound, result.stats.steps);
+    CHECK(max_error < bound);
   }
   SECTION("an output time equal to t0 is observed once") {
     std::vector<double> seen;
@@ -387,7 +396,9 @@ TEST_CASE("failure diagnosis: a NaN from rhs is a failure with the time, for eve
     CHECK_THAT(r.diagnosis, Catch::Contains("non-finite"));
     CHECK(time_in(r.diagnosis) > 0.5);  // the first evaluation that returned NaN
     CHECK(time_in(r.diagnosis) < 1.0);
-    CHECK(r.t_reached <= 0.5);          // the last good state precedes it
+    // The last good state precedes it. Generalized-alpha evaluates F only at t_n + alpha_f h, inside the step, so a
+    // step ending past 0.5 can be accepted on evaluations before 0.5: its bound is the failing evaluation.
+    CHECK(r.t_reached <= (method.rfind("gen-alpha", 0) == 0 ? time_in(r.diagnosis) : 0.5));
     CHECK_FALSE(saw_nan);
   }
   SECTION("a non-finite initial state is diagnosed before any step") {
@@ -417,7 +428,7 @@ TEST_CASE("failure diagnosis: rhs returning false quotes last_failure, for every
     CHECK_THAT(r.diagnosis, Catch::Contains("right-hand side failed at t = "));
     CHECK_THAT(r.diagnosis, Catch::Contains("mass matrix singular (cond 1e17)"));
     CHECK(time_in(r.diagnosis) > 0.5);
-    CHECK(r.t_reached <= 0.5);
+    CHECK(r.t_reached <= (method.rfind("gen-alpha", 0) == 0 ? time_in(r.diagnosis) : 0.5));  // as above
   }
 }
 
@@ -485,5 +496,194 @@ TEST_CASE("failure diagnosis: a failing user Jacobian is reported with its reaso
     CHECK(time_in(r.diagnosis) < 1);
     CHECK(r.t_reached == 0);
     CHECK(r.stats.steps == 0);
+  }
+}
+
+// ---- Implicit one-step methods: ARKODE ESDIRK and generalized-alpha (issue 16) ----
+
+namespace {
+
+// Least-squares slope of log(errors) against log(tols).
+double log_log_slope(const std::vector<double>& tols, const std::vector<double>& errors) {
+  double mx = 0, my = 0;
+  const double m = static_cast<double>(tols.size());
+  for (std::size_t i = 0; i < tols.size(); ++i) {
+    mx += std::log(tols[i]) / m;
+    my += std::log(errors[i]) / m;
+  }
+  double sxy = 0, sxx = 0;
+  for (std::size_t i = 0; i < tols.size(); ++i) {
+    sxy += (std::log(tols[i]) - mx) * (std::log(errors[i]) - my);
+    sxx += (std::log(tols[i]) - mx) * (std::log(tols[i]) - mx);
+  }
+  return sxy / sxx;
+}
+
+}  // namespace
+
+TEST_CASE("harmonic oscillator: the ESDIRK methods' global error follows rtol from 1e-4 to 1e-8",
+          "[integrate][integrators]") {
+  // An earlier ARKODE back end reached only 3e-4 at rtol 1e-8 on this problem: the error did not follow the
+  // tolerance. Two properties are checked for each table, at rtol = atol = 1e-4 .. 1e-8, outputs every 0.05 s
+  // (dense output between steps, so the interpolant is tested too):
+  // 1. The bound of the explicit methods' test above: ARKODE's error test, like CVODE's, keeps the weighted RMS of
+  //    the embedded estimate <= 1 with weights tol (1 + |x_i|); the estimate is that of the lower-order embedded
+  //    method, so it bounds the propagated solution's local error asymptotically, and the isometric flow adds the
+  //    local errors: global error <= steps * 2 (1 + w) tol.
+  // 2. The slope: h is chosen so that the embedded (order q - 1) estimate ~ h^q ~ tol, and the order-q solution's
+  //    global error ~ h^q ~ tol: slope 1 in theory, like dopri5; [0.7, 1.3] allows for the discrete step sequence.
+  //    A method whose error ignores tol (the old back end) has slope ~ 0.
+  const double w = 2 * kPi, t_end = 5;
+  const std::vector<double> tols = {1e-4, 1e-5, 1e-6, 1e-7, 1e-8};
+  for (const std::string method : {"arkode-esdirk3", "arkode-esdirk4", "arkode-esdirk5"}) {
+    CAPTURE(method);
+    std::vector<double> errors;
+    for (double tol : tols) {
+      const OscillatorRun run = run_oscillator(with_method(method, tol), w, t_end, 100);
+      REQUIRE(run.result.status == IntegrationStatus::Completed);
+      CHECK(run.observed == 101);
+      const double bound = static_cast<double>(run.result.stats.steps) * 2 * tol * (1 + w);
+      CAPTURE(tol, run.result.stats.steps, run.result.stats.rejected, run.result.stats.rhs_evals, run.max_error, bound);
+      CHECK(run.max_error < bound);
+      errors.push_back(run.max_error);
+    }
+    const double slope = log_log_slope(tols, errors);
+    CAPTURE(errors[0], errors[1], errors[2], errors[3], errors[4], slope);
+    CHECK(slope > 0.7);
+    CHECK(slope < 1.3);
+  }
+}
+
+TEST_CASE("stiff linear system: the ESDIRK methods step over the fast mode, with the user Jacobian",
+          "[integrate][integrators]") {
+  // The fast mode (-1e6) is far outside any explicit stability region; an L-stable ESDIRK follows the slow mode
+  // e^-t with few steps (cvode-bdf: O(100)). Bound as for CVODE in the test above (contractive flow, weighted RMS
+  // error test with weights <= 2 tol): steps * sqrt(2) * 2 tol.
+  const double t_end = 1, tol = 1e-8;
+  for (const std::string method : {"arkode-esdirk3", "arkode-esdirk4", "arkode-esdirk5"}) {
+    CAPTURE(method);
+    long jacobian_calls = 0;
+    const StiffRun run = run_stiff(with_method(method, tol), true, &jacobian_calls, t_end);
+    REQUIRE(run.result.status == IntegrationStatus::Completed);
+    CAPTURE(run.result.stats.steps, run.result.stats.rejected, run.max_error);
+    CHECK(run.result.stats.steps < 1000);
+    CHECK(run.max_error < run.result.stats.steps * std::sqrt(2.0) * 2 * tol);
+    CHECK(jacobian_calls > 0);
+    CHECK(run.result.stats.jac_evals == jacobian_calls);
+    // Without the user Jacobian: ARKODE's difference quotients, the same accuracy.
+    const StiffRun fd = run_stiff(with_method(method, tol), false, nullptr, t_end);
+    REQUIRE(fd.result.status == IntegrationStatus::Completed);
+    CHECK(fd.result.stats.jac_evals > 0);
+    CHECK(fd.max_error < fd.result.stats.steps * std::sqrt(2.0) * 2 * tol);
+  }
+}
+
+TEST_CASE("harmonic oscillator: gen-alpha-fixed is second order with the error of its leading term",
+          "[integrate][integrators]") {
+  // The principal root of the step map on x' = i w x is exp(z) + c z^3 + O(z^4), z = i w h,
+  // c = (rho^2 - rho + 1) / (3 (1 + rho)^2) (generalized_alpha.cpp). c is real, so c z^3 is a phase error of
+  // c (w h)^3 per step (the amplitude error is O((w h)^4)); the isometric flow adds them up over T / h steps:
+  //   e(h) = T c w^3 h^2   to leading order.
+  // The start xd_0 = F + delta h x'' and the spurious root (|.| < 1, excited at O(h^2)) contribute at higher order;
+  // at w h <= 0.013 the relative correction is below 2 %. Output times are multiples of h.
+  const double w = 2 * kPi, t_end = 5;
+  for (double rho : {1.0, 0.8, 0.5}) {
+    CAPTURE(rho);
+    const double c = (rho * rho - rho + 1) / (3 * (1 + rho) * (1 + rho));
+    std::vector<double> errors;
+    for (double h : {2e-3, 1e-3}) {
+      IntegratorOptions opt = with_method("gen-alpha-fixed");
+      opt.fixed_step = h;
+      opt.rho_inf = rho;
+      const OscillatorRun run = run_oscillator(opt, w, t_end, 100);
+      REQUIRE(run.result.status == IntegrationStatus::Completed);
+      CHECK(run.result.stats.steps == std::lround(t_end / h));
+      const double predicted = t_end * c * std::pow(w, 3) * h * h;
+      CAPTURE(h, run.max_error, predicted);
+      CHECK(run.max_error == Approx(predicted).epsilon(0.03));
+      errors.push_back(run.max_error);
+    }
+    CHECK(errors[0] / errors[1] == Approx(4).epsilon(0.03));  // halving h divides the error by 2^2
+  }
+}
+
+TEST_CASE("gen-alpha-fixed damps an unresolved mode by rho_inf per step", "[integrate][integrators]") {
+  // x'' = -w^2 x with w h = 1e4: the step does not resolve the mode. As u = x + i v / w obeys u' = -i w u, the
+  // method on the oscillator is the method on that scalar equation (it commutes with linear maps), whose step from
+  // (u, wd = h u') is, from the formulas of generalized_alpha.cpp with z = -i w h,
+  //   wd' = (z u + (z af (1 - g) - (1 - am)) wd) / (am - z af g),   u' = u + (1 - g) wd + g wd'.
+  // 1. The code (Newton on the real 2 x 2 system, finite-difference Jacobian) must follow this recurrence: the
+  //    amplitude |u| after 40 steps within 1e-3 of it (the Newton tolerance is 1 % of atol = 1e-12).
+  // 2. Both roots of the recurrence tend to -rho_inf as |z| -> infinity, a double root: |u_n| ~ n rho^n, so the
+  //    decay from step 20 to 40, per step, lies in [rho, rho 2^(1/20)] = [rho, 1.035 rho] (the roots at |z| = 1e4
+  //    are within 0.006 of rho). rho = 1 (trapezoidal rule) does not damp; rho = 0 annihilates the mode.
+  const double w = 1e4, h = 1;
+  for (double rho : {0.0, 0.5, 0.8, 0.95, 1.0}) {
+    CAPTURE(rho);
+    const double af = 1 / (1 + rho), am = (3 - rho) / (2 * (1 + rho)), g = 0.5 + am - af;
+    const std::complex<double> z(0, -w * h);
+    std::complex<double> u = 1, wd = z;  // wd = h u'(0)
+    std::vector<double> predicted = {1};
+    for (int n = 1; n <= 40; ++n) {
+      const std::complex<double> wd_new = (z * u + (z * af * (1 - g) - (1 - am)) * wd) / (am - z * af * g);
+      u += (1 - g) * wd + g * wd_new;
+      wd = wd_new;
+      predicted.push_back(std::abs(u));
+    }
+    IntegratorOptions opt = with_method("gen-alpha-fixed", 1e-12);
+    opt.fixed_step = h;
+    opt.rho_inf = rho;
+    std::vector<double> amplitude;
+    const auto observe = [&](double, const Eigen::Ref<const Eigen::VectorXd>& x) {
+      amplitude.push_back(std::hypot(x[0], x[1] / w));
+      return true;
+    };
+    Eigen::VectorXd x0(2);
+    x0 << 1, 0;
+    const IntegrationResult r = kanegen::integrate(oscillator(w), x0, 0, uniform_times(40 * h, 40), opt, observe);
+    REQUIRE(r.status == IntegrationStatus::Completed);
+    REQUIRE(amplitude.size() == 41);
+    for (int n : {1, 2, 5, 20, 40}) {
+      CAPTURE(n, amplitude[n], predicted[n]);
+      CHECK(std::abs(amplitude[n] - predicted[n]) <= 1e-3 * predicted[n] + 1e-11);
+    }
+    if (rho == 0) {
+      CHECK(amplitude[5] < 1e-6);
+      continue;
+    }
+    const double per_step = std::pow(amplitude[40] / amplitude[20], 1.0 / 20);
+    CAPTURE(per_step);
+    CHECK(per_step >= rho * (1 - 1e-3));
+    CHECK(per_step <= rho * 1.036);
+  }
+}
+
+TEST_CASE("gen-alpha: adaptive steps, the error follows rtol at order 2", "[integrate][integrators]") {
+  // The local error estimate c h^3 x''' is kept <= 1 in the weighted RMS norm, so h ~ tol^(1/3) and the global
+  // error ~ h^2 ~ tol^(2/3): slope 2/3 in theory, [0.5, 0.85] allowed. Bound as above: steps * 2 (1 + w) tol.
+  const double w = 2 * kPi, t_end = 5;
+  const std::vector<double> tols = {1e-4, 1e-5, 1e-6, 1e-7, 1e-8};
+  std::vector<double> errors;
+  for (double tol : tols) {
+    const OscillatorRun run = run_oscillator(with_method("gen-alpha", tol), w, t_end, 100);
+    REQUIRE(run.result.status == IntegrationStatus::Completed);
+    const double bound = static_cast<double>(run.result.stats.steps) * 2 * tol * (1 + w);
+    CAPTURE(tol, run.result.stats.steps, run.result.stats.rejected, run.result.stats.rhs_evals, run.max_error, bound);
+    CHECK(run.max_error < bound);
+    errors.push_back(run.max_error);
+  }
+  const double slope = log_log_slope(tols, errors);
+  CAPTURE(errors[0], errors[1], errors[2], errors[3], errors[4], slope);
+  CHECK(slope > 0.5);
+  CHECK(slope < 0.85);
+
+  SECTION("on the stiff linear system it steps over the fast mode") {
+    long calls = 0;
+    const StiffRun run = run_stiff(with_method("gen-alpha", 1e-6), true, &calls, 1);
+    REQUIRE(run.result.status == IntegrationStatus::Completed);
+    CAPTURE(run.result.stats.steps, run.max_error);
+    CHECK(run.result.stats.steps < 5000);
+    CHECK(calls > 0);
+    CHECK(run.max_error < run.result.stats.steps * std::sqrt(2.0) * 2 * 1e-6);
   }
 }

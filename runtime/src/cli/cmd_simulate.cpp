@@ -18,6 +18,7 @@ struct SimulateArgs {
   bool no_stiffening = false, quiet = false;
   double rtol = 0, atol = 0, t_end = 0, output_dt = 0, max_step = 0, fixed_step = 0;
   double deflection_limit = 0.1;
+  double rho_inf = -1;  // < 0: the default of IntegratorOptions
   int max_order = 0;
 };
 
@@ -32,6 +33,7 @@ SimulationOptions run_options(const Model& m, const SimulateArgs& a) {
   if (a.max_step > 0) opt.integrator.max_step = a.max_step;
   if (a.fixed_step > 0) opt.integrator.fixed_step = a.fixed_step;
   if (a.max_order > 0) opt.integrator.max_order = a.max_order;
+  if (a.rho_inf >= 0) opt.integrator.rho_inf = a.rho_inf;
   if (a.no_stiffening) opt.eval.geometric_stiffening = false;
   if (!a.membrane.empty()) opt.eval.membrane = membrane_energy(a.membrane);
   opt.deflection_limit = a.deflection_limit;
@@ -89,7 +91,11 @@ void add_simulate(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--max-step", a->max_step, "Largest step, s")->check(CLI::PositiveNumber);
   cmd->add_option("--max-order", a->max_order, "Highest order of the CVODE methods (BDF: 1-5, Adams: 1-12)")
       ->check(CLI::Range(1, 12));
-  cmd->add_option("--fixed-step", a->fixed_step, "Step of the fixed-step method (rk4), s")->check(CLI::PositiveNumber);
+  cmd->add_option("--fixed-step", a->fixed_step, "Step of the fixed-step methods (rk4, gen-alpha-fixed), s")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--rho-inf", a->rho_inf,
+                  "gen-alpha: spectral radius at infinity, the damping of unresolved modes per step (default 0.8)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--deflection-limit", a->deflection_limit,
                   "Stop when a beam's tip deflection exceeds this fraction of its length (small-deformation limit)")
       ->check(CLI::PositiveNumber);

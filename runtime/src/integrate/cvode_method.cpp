@@ -1,7 +1,7 @@
 // The SUNDIALS CVODE back end (BDF or Adams, Newton iteration with the dense direct linear solver). CVODE runs in
 // CV_ONE_STEP mode with tstop = t_end, so every step is checked (finite state, step-size collapse) and output times
 // are interpolated with CVodeGetDky from CVODE's own Nordsieck history. The statistics are CVODE's counters.
-#include "integrator_detail.hpp"
+#include "sundials_common.hpp"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
@@ -9,77 +9,10 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <cstdlib>
-#include <exception>
 #include <string>
 
 namespace kanegen::integrate_detail {
 namespace {
-
-// CVODE's user data: the system, and what went wrong inside a callback (CVODE itself only sees -1).
-struct CallbackData {
-  const OdeSystem* sys = nullptr;
-  int n = 0;
-  std::string failure;                // our own diagnosis of a failed callback
-  std::string cvode_message;          // the last error message CVODE reported
-  std::exception_ptr user_exception;  // rethrown once CVODE has returned
-};
-
-int rhs_callback(realtype t, N_Vector y, N_Vector ydot, void* user_data) {
-  auto& data = *static_cast<CallbackData*>(user_data);
-  const double* x = N_VGetArrayPointer(y);
-  double* xdot = N_VGetArrayPointer(ydot);
-  try {
-    int bad = first_non_finite(x, data.n);
-    if (bad >= 0) {
-      data.failure = non_finite_text("state", "x", x, bad, t);
-      return -1;
-    }
-    const Eigen::Map<const Eigen::VectorXd> x_map(x, data.n);
-    Eigen::Map<Eigen::VectorXd> xdot_map(xdot, data.n);
-    if (!data.sys->rhs(t, x_map, xdot_map)) {
-      data.failure = rhs_failed_text(*data.sys, t);
-      return -1;
-    }
-    bad = first_non_finite(xdot, data.n);
-    if (bad >= 0) {
-      data.failure = non_finite_text("right-hand side", "xdot", xdot, bad, t);
-      return -1;
-    }
-    return 0;
-  } catch (...) {  // an exception must not unwind through CVODE's C frames
-    data.user_exception = std::current_exception();
-    return -1;
-  }
-}
-
-int jacobian_callback(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix jac, void* user_data, N_Vector /*tmp1*/,
-                      N_Vector /*tmp2*/, N_Vector /*tmp3*/) {
-  auto& data = *static_cast<CallbackData*>(user_data);
-  const Eigen::Map<const Eigen::VectorXd> x_map(N_VGetArrayPointer(y), data.n);
-  // SUNDIALS dense matrices are column-major and contiguous, like Eigen's default.
-  Eigen::Map<Eigen::MatrixXd> jac_map(SM_DATA_D(jac), data.n, data.n);
-  try {
-    if (!data.sys->jacobian(t, x_map, jac_map)) {
-      data.failure = rhs_failed_text(*data.sys, t, "Jacobian");
-      return -1;
-    }
-    const int bad = first_non_finite(jac_map.data(), data.n * data.n);
-    if (bad >= 0) {
-      data.failure = non_finite_text("Jacobian", "J", jac_map.data(), bad, t) + " (column-major index)";
-      return -1;
-    }
-    return 0;
-  } catch (...) {
-    data.user_exception = std::current_exception();
-    return -1;
-  }
-}
-
-void error_handler(int error_code, const char* /*module*/, const char* function, char* msg, void* user_data) {
-  if (error_code >= 0) return;  // warnings (e.g. "t + h = t") are not failures; our own step checks catch collapse
-  auto& data = *static_cast<CallbackData*>(user_data);
-  data.cvode_message = std::string(function) + ": " + msg;
-}
 
 // Owns the CVODE objects; destroys them in reverse order of creation whatever way the run ends.
 struct CvodeSession {
@@ -125,13 +58,13 @@ void collect_stats(void* mem, IntegrationStats& stats) {
 void integrate_cvode(Run& run, const Eigen::VectorXd& x, bool bdf) {
   const IntegratorOptions& opt = run.opt;
   const int n = run.sys.size;
-  CallbackData data;
+  SundialsCallbackData data;
   data.sys = &run.sys;
   data.n = n;
   CvodeSession s;
   const auto setup_failed = [&](const char* what) {
     run.fail(run.t0, std::string("CVODE set-up failed in ") + what +
-                         (data.cvode_message.empty() ? "" : ": " + data.cvode_message));
+                         (data.solver_message.empty() ? "" : ": " + data.solver_message));
   };
   if (SUNContext_Create(nullptr, &s.context) != 0) return setup_failed("SUNContext_Create");
   s.y = N_VNew_Serial(n, s.context);
@@ -142,12 +75,12 @@ void integrate_cvode(Run& run, const Eigen::VectorXd& x, bool bdf) {
   s.solver = SUNLinSol_Dense(s.y, s.matrix, s.context);
   s.mem = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, s.context);
   if (!s.solver || !s.mem) return setup_failed("CVodeCreate");
-  bool ok = CVodeSetErrHandlerFn(s.mem, error_handler, &data) == CV_SUCCESS;
-  ok = ok && CVodeInit(s.mem, rhs_callback, run.t0, s.y) == CV_SUCCESS;
+  bool ok = CVodeSetErrHandlerFn(s.mem, sundials_error_handler, &data) == CV_SUCCESS;
+  ok = ok && CVodeInit(s.mem, sundials_rhs, run.t0, s.y) == CV_SUCCESS;
   ok = ok && CVodeSetUserData(s.mem, &data) == CV_SUCCESS;
   ok = ok && CVodeSStolerances(s.mem, opt.rtol, opt.atol) == CV_SUCCESS;
   ok = ok && CVodeSetLinearSolver(s.mem, s.solver, s.matrix) == CV_SUCCESS;
-  if (run.sys.jacobian) ok = ok && CVodeSetJacFn(s.mem, jacobian_callback) == CV_SUCCESS;
+  if (run.sys.jacobian) ok = ok && CVodeSetJacFn(s.mem, sundials_jacobian) == CV_SUCCESS;
   ok = ok && CVodeSetStopTime(s.mem, run.t_end) == CV_SUCCESS;
   ok = ok && CVodeSetMaxNumSteps(s.mem, opt.max_steps) == CV_SUCCESS;
   if (opt.max_order > 0) ok = ok && CVodeSetMaxOrd(s.mem, opt.max_order) == CV_SUCCESS;
@@ -183,7 +116,7 @@ void integrate_cvode(Run& run, const Eigen::VectorXd& x, bool bdf) {
       } else {
         text = "CVODE error " + std::to_string(flag) + " (" + flag_name(flag) + ") at t = " + fmt(t_cur) +
                " s, step size " + fmt(h_cur) + " s, " + largest_component(y, n);
-        if (!data.cvode_message.empty()) text += ": " + data.cvode_message;
+        if (!data.solver_message.empty()) text += ": " + data.solver_message;
       }
       return run.fail(t, text);
     }

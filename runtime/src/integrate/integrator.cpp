@@ -56,7 +56,8 @@ std::string non_finite_text(const char* what, const char* name, const double* v,
 }  // namespace integrate_detail
 
 std::vector<std::string> integrator_names() {
-  return {"dopri5", "cash-karp54", "rkf78", "rk4", "cvode-bdf", "cvode-adams"};
+  return {"dopri5", "cash-karp54", "rkf78", "rk4", "cvode-bdf", "cvode-adams", "arkode-esdirk3", "arkode-esdirk4",
+          "arkode-esdirk5", "gen-alpha", "gen-alpha-fixed"};
 }
 
 std::string integrator_descriptions() {
@@ -65,7 +66,12 @@ std::string integrator_descriptions() {
          "rkf78: Runge-Kutta-Fehlberg 7(8), adaptive, steps land on output times (Boost.Odeint)\n"
          "rk4: classical Runge-Kutta 4, fixed step (fixed_step), steps split at output times (Boost.Odeint)\n"
          "cvode-bdf: SUNDIALS CVODE, BDF orders 1-5, Newton with dense direct solver, for stiff systems\n"
-         "cvode-adams: SUNDIALS CVODE, Adams-Moulton orders 1-12, Newton with dense direct solver\n";
+         "cvode-adams: SUNDIALS CVODE, Adams-Moulton orders 1-12, Newton with dense direct solver\n"
+         "arkode-esdirk3: SUNDIALS ARKODE, L-stable ESDIRK 3(2), 4 stages (ARK324L2SA), Newton, dense solver\n"
+         "arkode-esdirk4: SUNDIALS ARKODE, L-stable ESDIRK 4(3), 6 stages (ARK436L2SA), Newton, dense solver\n"
+         "arkode-esdirk5: SUNDIALS ARKODE, L-stable ESDIRK 5(4), 7 stages (ESDIRK547L2SA), Newton, dense solver\n"
+         "gen-alpha: generalized-alpha (first-order form), order 2, numerical damping rho_inf, adaptive step\n"
+         "gen-alpha-fixed: generalized-alpha with the fixed step fixed_step, no error control\n";
 }
 
 const char* to_string(IntegrationStatus status) {
@@ -98,9 +104,11 @@ IntegrationResult integrate(const OdeSystem& sys, Eigen::VectorXd x0, double t0,
                                   " is not finite, before t0 = " + fmt(t0) + " or before the previous one");
   }
   if (!(opt.rtol > 0) || !(opt.atol > 0) || opt.initial_step < 0 || opt.max_step < 0 || opt.min_step < 0 ||
-      opt.max_steps <= 0 || (opt.method == "rk4" && !(opt.fixed_step > 0)))
+      opt.max_steps <= 0 || !(opt.rho_inf >= 0 && opt.rho_inf <= 1) ||
+      ((opt.method == "rk4" || opt.method == "gen-alpha-fixed") && !(opt.fixed_step > 0)))
     throw std::invalid_argument(
-        "integrate: invalid options (need rtol > 0, atol > 0, step sizes >= 0, max_steps > 0, fixed_step > 0)");
+        "integrate: invalid options (need rtol > 0, atol > 0, step sizes >= 0, max_steps > 0, fixed_step > 0, "
+        "0 <= rho_inf <= 1)");
 
   const auto wall_start = std::chrono::steady_clock::now();
   IntegrationResult result;
@@ -130,6 +138,10 @@ IntegrationResult integrate(const OdeSystem& sys, Eigen::VectorXd x0, double t0,
   Run run{sys, opt, output_times, observe, t0, output_times.back(), first_output, result};
   if (opt.method == "cvode-bdf" || opt.method == "cvode-adams")
     integrate_cvode(run, x0, opt.method == "cvode-bdf");
+  else if (opt.method.rfind("arkode-esdirk", 0) == 0)
+    integrate_arkode(run, x0, opt.method.back() - '0');
+  else if (opt.method == "gen-alpha" || opt.method == "gen-alpha-fixed")
+    integrate_generalized_alpha(run, x0, opt.method == "gen-alpha");
   else
     integrate_odeint(run, x0);
   return finish();

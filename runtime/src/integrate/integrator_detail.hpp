@@ -38,6 +38,8 @@ struct Run {
 // (status, t_reached, diagnosis, stats except wall_seconds).
 void integrate_odeint(Run& run, const Eigen::VectorXd& x0);
 void integrate_cvode(Run& run, const Eigen::VectorXd& x0, bool bdf);
+void integrate_arkode(Run& run, const Eigen::VectorXd& x0, int order);  // ESDIRK of order 3, 4 or 5
+void integrate_generalized_alpha(Run& run, const Eigen::VectorXd& x0, bool adaptive);
 
 // "%.10g": enough digits to tell neighbouring times apart in a diagnosis.
 std::string fmt(double v);

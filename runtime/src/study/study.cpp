@@ -158,7 +158,9 @@ std::vector<RunSetup> default_plan(const MultibodyModel& model, const StudyOptio
   std::vector<RunSetup> plan;
   const std::vector<std::string> adaptive =
       quick ? std::vector<std::string>{"dopri5", "rkf78", "cvode-bdf"}
-            : std::vector<std::string>{"dopri5", "cash-karp54", "rkf78", "cvode-bdf", "cvode-adams"};
+            : std::vector<std::string>{"dopri5",         "cash-karp54",    "rkf78",          "cvode-bdf",
+                                       "cvode-adams",    "arkode-esdirk3", "arkode-esdirk4", "arkode-esdirk5",
+                                       "gen-alpha"};
   for (const std::string& m : adaptive)
     for (double tol : tolerances) plan.push_back({m, tol});
   // Classical RK4 on y' = lambda y is stable for |h lambda| <= 2.83 on the imaginary axis (undamped modes)

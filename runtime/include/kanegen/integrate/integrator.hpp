@@ -23,14 +23,20 @@ struct OdeSystem {
 };
 
 struct IntegratorOptions {
-  // One of integrator_names(): "dopri5", "cash-karp54", "rkf78", "rk4", "cvode-bdf", "cvode-adams".
+  // One of integrator_names(): "dopri5", "cash-karp54", "rkf78", "rk4", "cvode-bdf", "cvode-adams",
+  // "arkode-esdirk3", "arkode-esdirk4", "arkode-esdirk5", "gen-alpha", "gen-alpha-fixed".
   std::string method = "dopri5";
   double rtol = 1e-8, atol = 1e-10;  // both > 0; the error weight of x[i] is atol + rtol * |x[i]|
   double initial_step = 0;  // 0 = automatic (Hairer's starting-step heuristic for the explicit methods)
   double max_step = 0;      // 0 = unlimited
   // A step-size collapse below this is a failure; when 0, the limit is 1e-14 * max(|t|, |t_end - t0|).
   double min_step = 0;
-  double fixed_step = 1e-3;  // rk4 only
+  double fixed_step = 1e-3;  // rk4 and gen-alpha-fixed only
+  // gen-alpha only: the spectral radius of the step map for h omega -> infinity, in [0, 1]. 1 is the trapezoidal
+  // rule (no numerical damping); smaller values damp modes the step does not resolve by this factor per step,
+  // while modes with h omega << 1 lose amplitude only at O((h omega)^3) per step (the method is second order).
+  // The default 0.8 damps an unresolved mode by 20 % per step.
+  double rho_inf = 0.8;
   // CVODE only; 0 = the method's own (BDF 5, Adams 12). BDF of order 3 to 5 is unstable near the
   // imaginary axis, so stiff undamped oscillation (axial modes) forces tiny steps on it; BDF 1-2
   // are A-stable and damp it instead.
