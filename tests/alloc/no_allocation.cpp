@@ -9,6 +9,7 @@
 #include <string>
 
 #include "kanegen/engine/simulation.hpp"
+#include "kanegen/integrate/integrator.hpp"
 #include "kanegen/model/loader.hpp"
 
 extern "C" {
@@ -88,6 +89,36 @@ int main() {
     for (const Check& c : checks) {
       std::printf("%-18s %-26s %ld allocations in 10 calls\n", name, c.what, c.n);
       if (c.n != 0) ++failures;
+    }
+  }
+  // The step loops of the implicit one-step methods: a run of 1000 steps must allocate exactly as often as one of
+  // 100 (the set-up allocates its workspaces, ARKODE its memory; the steps do not). The oscillator, one output.
+  {
+    OdeSystem osc;
+    osc.size = 2;
+    osc.rhs = [](double, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xd) {
+      xd[0] = x[1];
+      xd[1] = -x[0];
+      return true;
+    };
+    Eigen::VectorXd x0(2);
+    x0 << 1, 0;
+    for (const char* method : {"gen-alpha-fixed", "gen-alpha", "arkode-esdirk5"}) {
+      IntegratorOptions io;
+      io.method = method;
+      io.fixed_step = 1e-2;
+      io.rtol = io.atol = 1e-6;
+      // Fixed step 1e-2: 1 and 10 s are 100 and 1000 steps; the adaptive methods take 4 to 10 times more steps over
+      // the longer span (printed).
+      long n_short = 0, n_long = 0, steps_short = 0, steps_long = 0;
+      for (int k = 0; k < 2; ++k) {  // the first round warms up
+        const std::vector<double> t_short = {1.0}, t_long = {10.0};
+        n_short = allocations_of([&] { steps_short = integrate(osc, x0, 0, t_short, io, nullptr).stats.steps; });
+        n_long = allocations_of([&] { steps_long = integrate(osc, x0, 0, t_long, io, nullptr).stats.steps; });
+      }
+      std::printf("%-18s %ld allocations for %ld steps, %ld for %ld steps\n", method, n_short, steps_short, n_long,
+                  steps_long);
+      if (n_long != n_short) ++failures;
     }
   }
   if (failures) std::printf("FAILED: %d hot paths allocate\n", failures);

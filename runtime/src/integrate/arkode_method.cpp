@@ -111,6 +111,10 @@ void integrate_arkode(Run& run, const Eigen::VectorXd& x, int order) {
   // was the uncontrolled error of the earlier ARKODE back end. The cost is one LU per change of h; ARKODE keeps h
   // unchanged while the suggested growth is within [1, 1.5], so changes are rare.
   ok = ok && ARKStepSetDeltaGammaMax(s.mem, 1e-12) == ARK_SUCCESS;
+  // 20 error-test failures in one step before giving up, not ARKODE's 7: on kane_beam_axial (spin_up_6, rtol 1e-5)
+  // esdirk5 stopped at t = 0.36 s with h = 1.6e-4 s after 7 failures in one step; with 20 it completes (539 steps,
+  // 1.1e-7 m).
+  ok = ok && ARKStepSetMaxErrTestFails(s.mem, 20) == ARK_SUCCESS;
   ok = ok && ARKStepSetStopTime(s.mem, run.t_end) == ARK_SUCCESS;
   ok = ok && ARKStepSetMaxNumSteps(s.mem, opt.max_steps) == ARK_SUCCESS;
   if (opt.max_step > 0) ok = ok && ARKStepSetMaxStep(s.mem, opt.max_step) == ARK_SUCCESS;
