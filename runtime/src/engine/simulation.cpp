@@ -140,6 +140,7 @@ SimulationOptions scenario_options(const Model& m, const std::string& scenario, 
   if (o.max_step) opt.integrator.max_step = *o.max_step;
   if (o.fixed_step) opt.integrator.fixed_step = *o.fixed_step;
   if (o.max_order > 0) opt.integrator.max_order = o.max_order;
+  if (o.rho_inf) opt.integrator.rho_inf = *o.rho_inf;
   if (o.geometric_stiffening) opt.eval.geometric_stiffening = *o.geometric_stiffening;
   if (o.membrane) opt.eval.membrane = *o.membrane;
   if (o.deflection_limit) opt.deflection_limit = *o.deflection_limit;

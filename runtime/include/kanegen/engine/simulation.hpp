@@ -94,7 +94,7 @@ SimulationOptions scenario_options(const Model& m, const std::string& scenario =
 // What a caller (the command line, the Python module) changes of a scenario's run options; unset
 // entries keep the scenario's.
 struct RunOverrides {
-  std::optional<double> t_end, output_dt, rtol, atol, max_step, fixed_step, deflection_limit;
+  std::optional<double> t_end, output_dt, rtol, atol, max_step, fixed_step, deflection_limit, rho_inf;
   std::string integrator;  // empty: the scenario's
   int max_order = 0;       // 0: the scenario's (the method's own)
   std::optional<bool> geometric_stiffening;
