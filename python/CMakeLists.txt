@@ -33,7 +33,7 @@ target_include_directories(kanegen_pyruntime PUBLIC ${PROJECT_SOURCE_DIR}/runtim
 target_include_directories(kanegen_pyruntime SYSTEM PUBLIC ${Boost_INCLUDE_DIRS})
 target_compile_definitions(kanegen_pyruntime PUBLIC KANEGEN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(kanegen_pyruntime
-  PUBLIC Eigen3::Eigen SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
+  PUBLIC Eigen3::Eigen SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
          SUNDIALS::sunlinsoldense_shared
   PRIVATE yaml-cpp kanegen_warnings)
 

@@ -3,6 +3,7 @@
 #include "kanegen/engine/simulation.hpp"
 
 #include "kanegen/engine/jacobian.hpp"
+#include "kanegen/engine/kane_solve.hpp"
 #include "kanegen/model/loader.hpp"
 
 #include <algorithm>
@@ -76,9 +77,7 @@ bool MultibodySystem::rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, 
     failure_ = "stop requested";
     return false;
   }
-  // One sum instead of a test per entry: it is not finite if an entry is not (or, harmlessly, if
-  // finite entries near 1e308 overflow it, which no physical state reaches).
-  if (!std::isfinite(x.sum())) {
+  if (!detail::all_finite(x.data(), x.size())) {
     failure_ = "non-finite state";
     return false;
   }
@@ -90,7 +89,7 @@ bool MultibodySystem::rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, 
   rates_of_coordinates(q, xdot.head(nq));
   xdot.segment(nq, ny) = ydot_;
   xdot[nq + ny] = power_prescribed_ + v.energies->power_loads + v.energies->power_damping;
-  if (!std::isfinite(xdot.sum())) {
+  if (!detail::all_finite(xdot.data(), xdot.size())) {
     failure_ = "non-finite derivative";
     return false;
   }

@@ -4,6 +4,8 @@
 // code SparseLdlt over b's emitted structural pattern, sparse_ldlt.hpp, or the dense SmallCholesky),
 // the checks are the same.
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <sstream>
 #include <string>
 
@@ -11,6 +13,20 @@
 #include <Eigen/Core>
 
 namespace kanegen::detail {
+
+// Whether n doubles are all finite, by their exponent bits (all ones: infinity or NaN). Integer
+// tests of every entry that the compiler vectorises, without a branch per entry: Eigen's
+// allFinite() branches per entry and its sum() has a set-up cost that dominates small vectors.
+inline bool all_finite(const double* p, Eigen::Index n) {
+  constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL;
+  std::uint64_t bad = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    std::uint64_t bits;
+    std::memcpy(&bits, p + i, sizeof bits);
+    bad |= static_cast<std::uint64_t>((bits & kExponent) == kExponent);
+  }
+  return bad == 0;
+}
 
 // Factorisation b = L D L^T (L unit lower triangular) of a fixed-size symmetric positive definite
 // matrix, with loops the compiler unrolls and vectorises: for the small systems of generated code,
@@ -133,8 +149,7 @@ bool cholesky_solve(Factor& fac, const BMatrix& b, const FVector& f, Eigen::Ref<
     return false;
   }
   factor_solve(fac, f, ydot);
-  // The sum is not finite if any entry is not (an infinity or NaN); it branches once, not per entry.
-  if (!std::isfinite(ydot.sum()) && out_of_range()) return false;
+  if (!all_finite(ydot.data(), ydot.size()) && out_of_range()) return false;
   return true;
 }
 
