@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 
 #include "cli_run.hpp"
@@ -18,6 +19,7 @@
 #include "kanegen/analysis/linearize.hpp"
 #include "kanegen/beam/modal_data.hpp"
 #include "kanegen/engine/evaluator.hpp"
+#include "kanegen/engine/simulation.hpp"
 #include "kanegen/model/loader.hpp"
 
 using namespace kanegen;
@@ -115,11 +117,11 @@ TEST_CASE("linearize: a pendulum's hanging and inverted equilibria, and none und
   CHECK_FALSE(ss.failure.empty());
 }
 
-TEST_CASE("linearize: the Kane beam at rest has the frequencies of kanegen modes", "[linearize]") {
-  const Model m = kane_beam();
-  const SpinResult r = spin(m, 0.0);
-  CHECK(r.steady.iterations <= 1);
-  const Linearization& lin = r.lin;
+namespace {
+
+// The largest relative difference between the linearisation's beam frequencies and the finite-element
+// frequencies of `kanegen modes` (family_matrices), over every kept mode of the Kane beam.
+double worst_rest_difference(const Model& m, const Linearization& lin) {
   std::printf("Kane beam at rest: Jacobian %s, %zu modes\n", to_string(lin.method), lin.modes.size());
   const Body& beam = m.bodies[1];
   double worst = 0;
@@ -140,14 +142,34 @@ TEST_CASE("linearize: the Kane beam at rest has the frequencies of kanegen modes
     }
   }
   std::printf("  largest relative difference %.2e\n", worst);
+  CHECK_FALSE(lin.unstable());
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("linearize: the Kane beam at rest has the frequencies of kanegen modes", "[linearize]") {
+  const Model m = kane_beam();
+  const SpinResult r = spin(m, 0.0);
+  CHECK(r.steady.iterations <= 1);
   // Central differences take h = eps^(1/3) ~ 6e-6, and the condensed membrane energy is quartic in the
   // bending coordinates with a large coefficient: the O(h^2) truncation error of the bending stiffness
   // is ~8e-8 of omega^2 = 14.4 (measured: -df/dq at h = 1e-3, 1e-4, 1e-5 is 14.43508, 14.43281,
-  // 14.4327855), ~3e-9 relative in omega. The axial frequencies (no quartic term) agree to 1e-15. The
-  // exact Jacobian has no truncation error: the issue's 1e-9 then.
-  const double tolerance = lin.method == JacobianMethod::Exact ? 1e-9 : 1e-8;
-  CHECK(worst < tolerance);
-  CHECK_FALSE(lin.unstable());
+  // 14.4327855), ~3e-9 relative in omega. The axial frequencies (no quartic term) agree to 1e-15.
+  REQUIRE(r.lin.method == JacobianMethod::CentralDifference);
+  CHECK(worst_rest_difference(m, r.lin) < 1e-8);
+}
+
+TEST_CASE("linearize: with the exact Jacobian of the generated engine, the Kane beam at rest has the frequencies of "
+          "kanegen modes to 1e-9", "[linearize][jacobian]") {
+  // The model file as it is (its generated code is found by the file's hash), at t = 0: at rest.
+  const Model m = kane_beam();
+  const MultibodyModel mb = build_multibody(m);
+  const std::unique_ptr<Evaluator> ev = make_evaluator(mb, Engine::Generated);
+  MultibodySystem sys(*ev, scenario_options(m).eval);
+  const Linearization lin = linearize(sys, 0.0, sys.initial_state());
+  REQUIRE(lin.method == JacobianMethod::Exact);  // no truncation error: the issue's 1e-9
+  CHECK(worst_rest_difference(m, lin) < 1e-9);
 }
 
 TEST_CASE("linearize: Southwell's coefficient of the spinning Kane beam, in and out of the plane", "[linearize]") {
