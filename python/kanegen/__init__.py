@@ -159,7 +159,8 @@ class Model:
         """Integrates from the initial state, as ``kanegen simulate`` (same options mapping), and returns a Run.
 
         scenario: a scenario of the file (default: the one given to load()); t_end, output_dt (s), integrator
-        ("dopri5", "cash-karp54", "rkf78", "rk4", "cvode-bdf", "cvode-adams"), rtol, atol override it.
+        (a name of ``kanegen simulate --help``: "dopri5", "rkf78", "rk4", "cvode-bdf", "arkode-esdirk5",
+        "gen-alpha", ...), rtol, atol override it.
         stiffening: None = the scenario's, True/False to force. progress: a progress line on stderr.
         stop: a kanegen.StopSource; its request_stop() (from another thread) ends the run early.
         The GIL is released while integrating. Ctrl-C stops the run and raises KeyboardInterrupt.
