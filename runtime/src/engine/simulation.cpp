@@ -171,6 +171,10 @@ namespace {
 std::vector<double> output_times(const SimulationOptions& opt) {
   std::vector<double> times;
   const long n_out = std::max<long>(1, std::lround(opt.t_end / opt.output_dt));
+  // One allocation of the final size: grown by doubling, a long run's list peaks at three times its
+  // size (old and new buffers, the new one past malloc's mmap threshold), which the long-run memory
+  // test sees as growth of the resident set (tests/test_extreme.cpp).
+  times.reserve(static_cast<std::size_t>(n_out) + 1);
   for (long i = 1; i <= n_out; ++i) times.push_back(std::min(opt.t_end, i * opt.output_dt));
   if (times.back() < opt.t_end) times.push_back(opt.t_end);
   return times;
