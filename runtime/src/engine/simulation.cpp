@@ -28,19 +28,25 @@ MultibodySystem::MultibodySystem(Evaluator& ev, EvalOptions opt, StopToken stop)
   }
 }
 
+namespace {
+
+// 1/2 (0, w) (x) q: the rate of Euler parameters q for the angular velocity w expressed in n^{k*} (the fixed side
+// of the relative rotation). Linear in each argument, so it also gives the tangent of the rate.
+Eigen::Vector4d euler_parameter_rate(const Eigen::Ref<const Eigen::VectorXd>& q, int c, const Vec3& w) {
+  const Eigen::Quaterniond r = Eigen::Quaterniond(0.0, w.x(), w.y(), w.z()) *
+                               Eigen::Quaterniond(q[c], q[c + 1], q[c + 2], q[c + 3]);
+  return 0.5 * Eigen::Vector4d(r.w(), r.x(), r.y(), r.z());
+}
+
+}  // namespace
+
 // The same as coordinate_rates(model, u, q, qdot), from the flattened map.
 void MultibodySystem::rates_of_coordinates(const Eigen::Ref<const Eigen::VectorXd>& q,
                                            Eigen::Ref<Eigen::VectorXd> qdot) const {
   const auto& u = ev_.view().u;
   for (const auto& [coord, speed] : rate_copies_) qdot[coord] = u[speed];
-  for (const BodyModel* bm : quaternion_bodies_) {
-    // q' = 1/2 (0, omega-hat) (x) q with omega-hat in n^{k*} (the fixed side of the relative rotation).
-    const int c = bm->quat_coord;
-    const Eigen::Quaterniond qq(q[c], q[c + 1], q[c + 2], q[c + 3]);
-    const Vec3 w = u.segment<3>(bm->quat_speed);
-    const Eigen::Quaterniond r = Eigen::Quaterniond(0.0, w.x(), w.y(), w.z()) * qq;
-    qdot.segment<4>(c) = 0.5 * Eigen::Vector4d(r.w(), r.x(), r.y(), r.z());
-  }
+  for (const BodyModel* bm : quaternion_bodies_)
+    qdot.segment<4>(bm->quat_coord) = euler_parameter_rate(q, bm->quat_coord, u.segment<3>(bm->quat_speed));
 }
 
 MultibodySystem::~MultibodySystem() = default;
@@ -52,16 +58,9 @@ void MultibodySystem::rates_of_coordinates_tangent(const Eigen::Ref<const Eigen:
   const auto& u = ev_.view().u;
   for (const auto& [coord, speed] : rate_copies_) dqdot[coord] = du[speed];
   for (const BodyModel* bm : quaternion_bodies_) {
-    // d[1/2 (0, w) (x) q] = 1/2 [(0, dw) (x) q + (0, w) (x) dq]
-    const int c = bm->quat_coord;
-    const Eigen::Quaterniond qq(q[c], q[c + 1], q[c + 2], q[c + 3]);
-    const Eigen::Quaterniond dqq(dq[c], dq[c + 1], dq[c + 2], dq[c + 3]);
-    const Vec3 w = u.segment<3>(bm->quat_speed);
-    const Vec3 dw = du.segment<3>(bm->quat_speed);
-    const Eigen::Quaterniond r1 = Eigen::Quaterniond(0.0, dw.x(), dw.y(), dw.z()) * qq;
-    const Eigen::Quaterniond r2 = Eigen::Quaterniond(0.0, w.x(), w.y(), w.z()) * dqq;
-    dqdot.segment<4>(c) = 0.5 * (Eigen::Vector4d(r1.w(), r1.x(), r1.y(), r1.z()) +
-                                 Eigen::Vector4d(r2.w(), r2.x(), r2.y(), r2.z()));
+    const int c = bm->quat_coord;  // d[1/2 (0, w) (x) q] = 1/2 [(0, dw) (x) q + (0, w) (x) dq]
+    dqdot.segment<4>(c) = euler_parameter_rate(q, c, du.segment<3>(bm->quat_speed)) +
+                          euler_parameter_rate(dq, c, u.segment<3>(bm->quat_speed));
   }
 }
 
