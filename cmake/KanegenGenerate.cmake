@@ -1,7 +1,7 @@
 # kanegen_generate_model(<target> NAME <name> MODEL <model.yaml> [OUTPUT_DIR <dir>])
 #
 # Runs the code generator (generator/, python3 -m kanegen_gen) on a model file at build time and
-# compiles the generated sources (kinematics.cpp, dynamics.cpp, registry.cpp) into <target>. The
+# compiles the generated sources (kinematics.cpp, dynamics.cpp, dynamics_dual.cpp, registry.cpp) into <target>. The
 # generated headers are found as "<name>/kinematics.hpp" (OUTPUT_DIR is on the include path).
 # The generation depends on the model file, the generator's sources, the templates and the export
 # tool, so any of them changing regenerates. The registry.cpp registers the model at static
@@ -10,7 +10,7 @@
 # Needs: KANEGEN_PYTHON (cmake/KanegenPython.cmake), KANEGEN_GENERATOR_DIR (the folder holding the
 # kanegen_gen package), KANEGEN_TEMPLATE_DIR, and KANEGEN_EXPORT_COMMAND (kanegen-export: a target
 # name or a path).
-set(KANEGEN_GENERATED_FILES kinematics.hpp kinematics.cpp dynamics.cpp registry.cpp)
+set(KANEGEN_GENERATED_FILES kinematics.hpp kinematics.cpp dynamics_impl.hpp dynamics.cpp dynamics_dual.cpp registry.cpp)
 
 function(kanegen_generate_model target)
   cmake_parse_arguments(G "" "NAME;MODEL;OUTPUT_DIR" "" ${ARGN})
@@ -42,14 +42,19 @@ function(kanegen_generate_model target)
     DEPENDS ${_export_dep} ${G_MODEL} ${_gen_sources}
     COMMENT "kanegen_gen: generating ${G_NAME}"
     VERBATIM)
-  set(_sources ${G_OUTPUT_DIR}/${G_NAME}/kinematics.cpp ${G_OUTPUT_DIR}/${G_NAME}/dynamics.cpp
-               ${G_OUTPUT_DIR}/${G_NAME}/registry.cpp)
+  set(_dir ${G_OUTPUT_DIR}/${G_NAME})
+  set(_sources ${_dir}/kinematics.cpp ${_dir}/dynamics.cpp ${_dir}/dynamics_dual.cpp ${_dir}/registry.cpp)
   target_sources(${target} PRIVATE ${_sources})
   if(KANEGEN_SANITIZE)
     # Straight-line functions of thousands of statements: optimising them with ASan's instrumentation
     # takes GCC minutes per file (attachment_tree's dynamics.cpp: 9.5 min at -O2, with or without
     # -g; 20 s at -O0). Unoptimised code is what a sanitizer checks best anyway.
     set_source_files_properties(${_sources} TARGET_DIRECTORY ${target} PROPERTIES COMPILE_OPTIONS "-O0;-g0")
+    # The dual-number instantiation has one stack object per temporary (thousands); ASan's stack
+    # instrumentation of them took GCC over 15 CPU minutes for attachment_tree (39 s without). Its
+    # heap, bounds-of-globals and UB checks stay; the double instantiation keeps the stack checks.
+    set_source_files_properties(${_dir}/dynamics_dual.cpp TARGET_DIRECTORY ${target}
+                                PROPERTIES COMPILE_OPTIONS "-O0;-g0;--param=asan-stack=0")
   endif()
   target_include_directories(${target} PRIVATE ${G_OUTPUT_DIR})
 endfunction()

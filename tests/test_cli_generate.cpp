@@ -47,7 +47,8 @@ TEST_CASE("kanegen generate writes the model's code with its banner and the repo
   // The banner names the model and the content hash the runtime's loader computes for the file.
   const std::string hash = kanegen::load_model(model).content_hash;
   REQUIRE(hash.size() == 64);
-  for (const char* file : {"kinematics.hpp", "kinematics.cpp", "dynamics.cpp", "registry.cpp"}) {
+  for (const char* file :
+       {"kinematics.hpp", "kinematics.cpp", "dynamics_impl.hpp", "dynamics.cpp", "dynamics_dual.cpp", "registry.cpp"}) {
     INFO(file);
     REQUIRE(fs::exists(out / file));
     const std::string text = read(out / file);

@@ -69,7 +69,7 @@ class GeneratedModel {
 
   // Kinematics, then B, F, the reduced b, f and the energies, as kanegen::evaluate (invariants
   // method) with the same options. Allocates nothing. With T = Dual, q and y carry a direction and
-  // every result its derivative along it. Instantiated for double and Dual (dynamics.cpp).
+  // every result its derivative along it. Instantiated for double (dynamics.cpp) and Dual (dynamics_dual.cpp).
   template <class T>
   void evaluate(double t, const T* q, const T* y, const EvalOptions& opt, DynamicsT<T>& out) const;
 

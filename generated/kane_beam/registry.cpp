@@ -15,7 +15,7 @@ namespace {
 
 const bool registered = [] {
   GeneratedRegistry::instance().add(
-      {kModelName, kContentHash, &make_generated_evaluator<GeneratedModel, Dynamics, kBodies>});
+      {kModelName, kContentHash, &make_generated_evaluator<GeneratedModel, Dynamics>});
   return true;
 }();
 

@@ -126,7 +126,8 @@ def generate(model, out_dir):
     ctx = kinematics_context(model)
     os.makedirs(out_dir, exist_ok=True)
     files = {"kinematics.hpp": "kinematics.hpp.j2", "kinematics.cpp": "kinematics.cpp.j2",
-             "dynamics.cpp": "dynamics.cpp.j2", "registry.cpp": "registry.cpp.j2"}
+             "dynamics_impl.hpp": "dynamics_impl.hpp.j2", "dynamics.cpp": "dynamics.cpp.j2",
+             "dynamics_dual.cpp": "dynamics_dual.cpp.j2", "registry.cpp": "registry.cpp.j2"}
     for fname, tpl in sorted(files.items()):
         text = emit.render(tpl, ctx=ctx, model=model, ident=identifier(model.name), n=len(model.bodies))
         with open(os.path.join(out_dir, fname), "w", newline="\n") as f:

@@ -92,7 +92,6 @@ class ExportedModel:
     gravity: Tuple[float, float, float]
     gravity_zero: bool
     geometric_stiffening: bool
-    membrane: str
     nq: int
     nu: int
     ny: int
@@ -139,7 +138,7 @@ def from_json(d):
     return ExportedModel(
         name=d["name"], content_hash=d["content_hash"], gravity=tuple(float(x) for x in d["gravity"]),
         gravity_zero=d["gravity_zero"], geometric_stiffening=d["options"]["geometric_stiffening"],
-        membrane=d["options"]["membrane"], nq=d["nq"], nu=d["nu"], ny=d["ny"], np=d["np"],
+        nq=d["nq"], nu=d["nu"], ny=d["ny"], np=d["np"],
         bodies=[_body(b) for b in d["bodies"]],
         speeds=[Speed(index=s["index"], name=s["name"], kind=s["kind"], body=s["body"],
                       prescribed=s["prescribed"], index_in_set=s["index_in_set"]) for s in d["speeds"]],

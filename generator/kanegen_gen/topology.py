@@ -6,9 +6,7 @@ class Topology:
         self.model = model
         self.n = len(model.bodies)
         self.parent = [0] + [b.parent for b in model.bodies]  # parent[k], index 0 unused
-        self.children = [[] for _ in range(self.n + 1)]
         for k in range(1, self.n + 1):
-            self.children[self.parent[k]].append(k)
             if not 0 <= self.parent[k] < k:
                 raise ValueError("bodies not in paper order: parent of %d is %d" % (k, self.parent[k]))
 

@@ -53,7 +53,7 @@ class EmittedPattern(unittest.TestCase):
             out = os.path.join(cls.tmp.name, name)
             subprocess.run([sys.executable, "-m", "kanegen_gen", "generate", path, "--out", out,
                             "--export-tool", export_tool()], check=True, env=env, stdout=subprocess.PIPE)
-            for f in ("kinematics.hpp", "dynamics.cpp"):
+            for f in ("kinematics.hpp", "dynamics_impl.hpp"):
                 with open(os.path.join(out, f)) as fh:
                     cls.files[(name, f)] = fh.read()
 
@@ -74,7 +74,7 @@ class EmittedPattern(unittest.TestCase):
             p = _header_pattern(self.files[(name, "kinematics.hpp")])
             pos = {u: i for i, u in enumerate(free)}
             expected = [[False] * len(free) for _ in free]
-            for r, c in _written(self.files[(name, "dynamics.cpp")]):
+            for r, c in _written(self.files[(name, "dynamics_impl.hpp")]):
                 if r in pos and c in pos:
                     expected[pos[r]][pos[c]] = expected[pos[c]][pos[r]] = True
             self.assertEqual(p, expected, name)

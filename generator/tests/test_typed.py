@@ -112,11 +112,11 @@ class GeneratedCode(unittest.TestCase):
         cls.tmp.cleanup()
 
     def test_reduced_system_is_block_copies(self):
-        beam = self.files[("kane_beam", "dynamics.cpp")]
+        beam = self.files[("kane_beam", "dynamics_impl.hpp")]
         self.assertIn("out.b = out.B.template bottomRightCorner<kNy, kNy>();", beam)
         self.assertIn("out.f = out.F.template tail<kNy>();", beam)
         self.assertIn("out.f.template segment<8>(0).noalias() -= out.B.template block<8, 1>(1, 0) * kin.ud_p.template segment<1>(0);", beam)
-        tree = self.files[("flexible_tree", "dynamics.cpp")]
+        tree = self.files[("flexible_tree", "dynamics_impl.hpp")]
         # Free speeds 0, 1 and 3..14 around the prescribed 2: four blocks of b, two segments of f.
         self.assertIn("out.b.template block<2, 12>(0, 2) = out.B.template block<2, 12>(0, 3);", tree)
         self.assertIn("out.f.template segment<12>(2) = out.F.template segment<12>(3);", tree)
@@ -140,7 +140,7 @@ class GeneratedCode(unittest.TestCase):
     def test_every_local_is_used(self):
         decl = re.compile(r"^( +)const [\w:<>, ]+?&? (\w+)(?: = |\()")
         for (name, f), text in self.files.items():
-            if not f.endswith(".cpp"):
+            if not f.endswith((".cpp", "_impl.hpp")):  # code, not declarations
                 continue
             # A body's or a load's locals live in its block `  {  // ...` to `  }`; the others in
             # the function.
@@ -155,9 +155,9 @@ class GeneratedCode(unittest.TestCase):
                     self.assertRegex(rest, r"\b%s\b" % re.escape(m.group(2)), (name, f, line.strip()[:80]))
 
     def test_structural_constant_is_folded(self):
-        beam = self.files[("kane_beam", "dynamics.cpp")]
+        beam = self.files[("kane_beam", "dynamics_impl.hpp")]
         self.assertNotIn("/ ka", beam)
-        self.assertEqual(beam.count("const double ka_inv = 1.0 / md.K("), 2)  # two kept axial modes
+        self.assertEqual(beam.count("const double ka_inv = md.axial_compliance["), 2)  # two kept axial modes
 
 
 if __name__ == "__main__":

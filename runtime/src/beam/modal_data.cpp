@@ -461,6 +461,8 @@ void build_geometric_stiffness(const std::vector<BeamElement>& elements, BeamMod
   const int na = d.family_count[static_cast<int>(ModeFamily::Axial)];
   const int a0 = d.family_offset[static_cast<int>(ModeFamily::Axial)];
   d.G_axial.assign(na, Eigen::MatrixXd::Zero(M, M));
+  d.axial_compliance.resize(na);
+  for (int j = 0; j < na; ++j) d.axial_compliance[j] = 1.0 / d.K(a0 + j, a0 + j);
   Eigen::MatrixXd XtG(M, 12);
   for (const BeamElement& e : elements) {
     const auto Xe = d.X.middleRows(6 * e.index, 12);

@@ -113,7 +113,7 @@ void add_generate(CLI::App& app, std::function<int()>& run) {
                                              "file with the code generator");
   auto a = std::make_shared<GenerateArgs>();
   cmd->add_option("model", a->model, "Model file (YAML)")->required();
-  cmd->add_option("--out", a->out, "Folder for kinematics.hpp, kinematics.cpp, dynamics.cpp, registry.cpp")->required();
+  cmd->add_option("--out", a->out, "Folder for the generated sources (kinematics, dynamics, registry)")->required();
   cmd->add_option("--scenario", a->scenario, "Scenario of the model file to generate for");
   cmd->add_flag("--report", a->report, "Print each output's operation count against an everything-present generation");
   cmd->callback([&run, a] { run = [a] { return run_generate(*a); }; });

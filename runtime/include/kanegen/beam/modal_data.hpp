@@ -69,6 +69,9 @@ struct BeamModalData {
   // over the axial modes r, G(eta) = sum_r eta_r G_r. G_axial[j] belongs to eta index
   // family_offset[Axial] + j. Each is symmetric M x M and non-zero only in the bending blocks.
   std::vector<Eigen::MatrixXd> G_axial;
+  // 1 / K(r, r) of the same axial modes: the condensed membrane energy divides by the axial stiffness
+  // on every evaluation (runtime/src/engine/membrane.cpp), the generated code multiplies by this.
+  std::vector<double> axial_compliance;
   // The same elements' membrane data, for the per-element membrane energies (`full`, `cubic`):
   // element e's elongation is d.eta + s/2 with s = eta^T Gbar eta (eqs. B4-B6). Kept here so that
   // the beam is discretised once (the engine and the export read it). Empty without geometry.

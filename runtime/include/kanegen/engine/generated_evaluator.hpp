@@ -94,9 +94,8 @@ class GeneratedEvaluator final : public Evaluator {
   detail::SparseLdlt<std::decay_t<decltype(Dynamics::b)>::RowsAtCompileTime, GeneratedModel::kMassPattern> llt_;
 };
 
-template <class GeneratedModel, class Dynamics, int kBodies>
+template <class GeneratedModel, class Dynamics>
 std::unique_ptr<Evaluator> make_generated_evaluator(const MultibodyModel& mb) {
-  static_assert(kBodies > 0, "a generated model has at least one body");
   return std::make_unique<GeneratedEvaluator<GeneratedModel, Dynamics>>(mb);
 }
 
