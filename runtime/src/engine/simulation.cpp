@@ -84,7 +84,7 @@ bool MultibodySystem::rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, 
   ev_.evaluate(t, q, x.segment(nq, ny), opt_);
   if (ny > 0 && !ev_.solve(ydot_, failure_)) return false;
   const EvaluationView& v = ev_.view();
-  power_prescribed_ = prescribed_forces(model_, v, ydot_, lambda_);
+  power_prescribed_ = model_.np > 0 ? prescribed_forces(model_, v, ydot_, lambda_) : 0.0;
   rates_of_coordinates(q, xdot.head(nq));
   xdot.segment(nq, ny) = ydot_;
   xdot[nq + ny] = power_prescribed_ + v.energies->power_loads + v.energies->power_damping;

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <sstream>
 #include <string>
 
 #include <Eigen/Cholesky>
@@ -59,9 +58,9 @@ class SmallCholesky {
   // The diagonal of the Cholesky factor L D^(1/2): sqrt of the pivots.
   Vector diagonal() const { return L_.diagonal().cwiseSqrt(); }
   Vector pivots() const { return L_.diagonal(); }
-  // x = b^-1 f: L z = f, D w = z, L^T x = w.
+  // x = b^-1 f: L z = f, D w = z, L^T x = w; false if x is not finite.
   template <class F>
-  void solve(const F& f, Eigen::Ref<Eigen::VectorXd> out) const {
+  bool solve(const F& f, Eigen::Ref<Eigen::VectorXd> out) const {
     Vector x = f;  // a local: stores into `out` could alias L_ for all the compiler knows
     for (int j = 0; j < N; ++j)
       for (int i = j + 1; i < N; ++i) x[i] -= L_(i, j) * x[j];
@@ -71,7 +70,9 @@ class SmallCholesky {
       for (int k = i + 1; k < N; ++k) s -= L_(k, i) * x[k];
       x[i] = s;
     }
+    const bool finite = all_finite(x.data(), N);
     out = x;
+    return finite;
   }
 
  private:
@@ -84,28 +85,34 @@ inline bool factor(Eigen::LLT<Eigen::MatrixXd>& llt, const Eigen::MatrixXd& b) {
   llt.compute(b);
   return llt.info() == Eigen::Success;
 }
-// (max / min of the Cholesky factor's diagonal)^2: a lower bound of cond_2(b).
-inline double factor_condition_bound(const Eigen::LLT<Eigen::MatrixXd>& llt) {
+// The smallest and largest square of the Cholesky factor's diagonal (the pivots of L D L^T): their
+// ratio is a lower bound of cond_2(b).
+struct PivotRange {
+  double lo, hi;
+};
+inline PivotRange factor_pivot_range(const Eigen::LLT<Eigen::MatrixXd>& llt) {
   const auto d = llt.matrixLLT().diagonal();
-  const double r = d.maxCoeff() / d.minCoeff();
-  return r * r;
+  const double lo = d.minCoeff(), hi = d.maxCoeff();
+  return {lo * lo, hi * hi};
 }
-inline void factor_solve(const Eigen::LLT<Eigen::MatrixXd>& llt, const Eigen::VectorXd& f, Eigen::Ref<Eigen::VectorXd> x) {
+// The solves return false if x is not finite.
+inline bool factor_solve(const Eigen::LLT<Eigen::MatrixXd>& llt, const Eigen::VectorXd& f, Eigen::Ref<Eigen::VectorXd> x) {
   x = f;
   llt.solveInPlace(x);
+  return all_finite(x.data(), x.size());
 }
 template <int N>
 bool factor(SmallCholesky<N>& c, const Eigen::Matrix<double, N, N>& b) {
   return c.compute(b);
 }
 template <int N>
-double factor_condition_bound(const SmallCholesky<N>& c) {
+PivotRange factor_pivot_range(const SmallCholesky<N>& c) {
   const Eigen::Matrix<double, N, 1> d = c.pivots();  // the squares of the Cholesky diagonal: no roots needed
-  return d.maxCoeff() / d.minCoeff();
+  return {d.minCoeff(), d.maxCoeff()};
 }
 template <int N, class F>
-void factor_solve(const SmallCholesky<N>& c, const F& f, Eigen::Ref<Eigen::VectorXd> x) {
-  c.solve(f, x);
+bool factor_solve(const SmallCholesky<N>& c, const F& f, Eigen::Ref<Eigen::VectorXd> x) {
+  return c.solve(f, x);
 }
 
 // Whether the entries of b that the factorisation reads are finite (all of them, unless the
@@ -113,6 +120,23 @@ void factor_solve(const SmallCholesky<N>& c, const F& f, Eigen::Ref<Eigen::Vecto
 template <class Factor, class BMatrix>
 bool factor_input_finite(const Factor&, const BMatrix& b) {
   return b.allFinite();
+}
+
+// The diagnoses of a failed solve (kane_solve.cpp): kept out of line so that the solve itself stays
+// small enough to inline into the evaluators.
+std::string out_of_range_text();
+std::string not_positive_definite_text();
+std::string singular_text(double condition_bound);
+
+// True, with `failure` set, if the entries of b the factorisation reads or f are not finite: a finite
+// state can still be out of range (an explicit step past its stability limit), and that is said
+// rather than reporting the NaNs it makes in b as a singular matrix. Cold: only failures get here.
+template <class Factor, class BMatrix, class FVector>
+[[gnu::cold, gnu::noinline]] bool out_of_range(const Factor& fac, const BMatrix& b, const FVector& f,
+                                               std::string& failure) {
+  if (factor_input_finite(fac, b) && f.allFinite()) return false;
+  failure = out_of_range_text();
+  return true;
 }
 
 // Factorises b and solves for ydot. False, with `failure` set (the only allocation), if b or f is
@@ -124,32 +148,19 @@ bool factor_input_finite(const Factor&, const BMatrix& b) {
 // apart from a genuinely singular b by testing the inputs.
 template <class Factor, class BMatrix, class FVector>
 bool cholesky_solve(Factor& fac, const BMatrix& b, const FVector& f, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) {
-  // A finite state can still be out of range (an explicit step past its stability limit): say so
-  // rather than report the NaNs it makes in b as a singular matrix.
-  const auto out_of_range = [&] {
-    if (factor_input_finite(fac, b) && f.allFinite()) return false;
-    failure = "non-finite generalized mass matrix b or forces f: the state has grown out of range "
-              "(an unstable step or a divergent motion)";
-    return true;
-  };
   if (!factor(fac, b)) {
-    if (!out_of_range())
-      failure = "generalized mass matrix b is not positive definite (singular configuration or non-physical inertia)";
+    if (!out_of_range(fac, b, f, failure)) failure = not_positive_definite_text();
     return false;
   }
-  // Eigen's rcond() estimate allocates, so the hot path uses the ratio of the Cholesky factor's
-  // diagonal: its square is a lower bound of cond_2(b) and exposes a b singular to working precision.
-  const double bound = factor_condition_bound(fac);
-  if (!(bound < 1e15)) {
-    if (!out_of_range()) {
-      std::ostringstream s;
-      s << "generalized mass matrix b is singular to working precision (condition number at least " << bound << ")";
-      failure = s.str();
-    }
+  // Eigen's rcond() estimate allocates, so the hot path uses the ratio of the pivots, a lower bound of
+  // cond_2(b) that exposes a b singular to working precision. Compared as hi < 1e15 lo: on a small
+  // model the division hi / lo, after the pivots' own, was a tenth of the solve.
+  const PivotRange pivots = factor_pivot_range(fac);
+  if (!(pivots.hi < 1e15 * pivots.lo)) {
+    if (!out_of_range(fac, b, f, failure)) failure = singular_text(pivots.hi / pivots.lo);
     return false;
   }
-  factor_solve(fac, f, ydot);
-  if (!all_finite(ydot.data(), ydot.size()) && out_of_range()) return false;
+  if (!factor_solve(fac, f, ydot) && out_of_range(fac, b, f, failure)) return false;
   return true;
 }
 

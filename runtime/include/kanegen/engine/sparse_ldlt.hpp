@@ -19,6 +19,8 @@
 
 #include <Eigen/Core>
 
+#include "kanegen/engine/kane_solve.hpp"
+
 namespace kanegen::detail {
 
 template <int N>
@@ -208,9 +210,10 @@ class SparseLdlt {
     for (int j = 0; j < N; ++j) d[j] = a_[j];
     return d.cwiseSqrt();
   }
-  // x = b^-1 f.
+  // x = b^-1 f; false if x is not finite (tested before the stores: testing `out` after them made the
+  // loads wait for the stores, a quarter of a 2x2 solve).
   template <class F>
-  void solve(const F& f, Eigen::Ref<Eigen::VectorXd> out) const {
+  bool solve(const F& f, Eigen::Ref<Eigen::VectorXd> out) const {
     std::array<double, N> x{};  // elimination order; a local for the same reason as in compute()
     for (int k = 0; k < N; ++k) x[k] = f[kPlan.order[k]];
     unroll(
@@ -225,7 +228,9 @@ class SparseLdlt {
           }
         },
         std::make_index_sequence<kSolve.size()>{});
+    const bool finite = all_finite(x.data(), N);
     for (int k = 0; k < N; ++k) out[kPlan.order[k]] = x[k];
+    return finite;
   }
 
   // The operation lists (public for the benchmark that runs them as loops instead).
@@ -247,19 +252,19 @@ template <int N, const SparsityPattern<N>& P>
 bool factor_input_finite(const SparseLdlt<N, P>& c, const Eigen::Matrix<double, N, N>& b) {
   return c.finite(b);
 }
-// The pivots are the squares of the Cholesky diagonal: their ratio is the bound, no roots needed.
+// The pivots are the squares of the Cholesky diagonal: no roots needed.
 template <int N, const SparsityPattern<N>& P>
-double factor_condition_bound(const SparseLdlt<N, P>& c) {
+PivotRange factor_pivot_range(const SparseLdlt<N, P>& c) {
   double lo = c.pivot(0), hi = lo;
   for (int j = 1; j < N; ++j) {
     lo = std::min(lo, c.pivot(j));
     hi = std::max(hi, c.pivot(j));
   }
-  return hi / lo;
+  return {lo, hi};
 }
 template <int N, const SparsityPattern<N>& P, class F>
-void factor_solve(const SparseLdlt<N, P>& c, const F& f, Eigen::Ref<Eigen::VectorXd> x) {
-  c.solve(f, x);
+bool factor_solve(const SparseLdlt<N, P>& c, const F& f, Eigen::Ref<Eigen::VectorXd> x) {
+  return c.solve(f, x);
 }
 
 }  // namespace kanegen::detail
