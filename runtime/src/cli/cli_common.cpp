@@ -56,6 +56,7 @@ int run_child(const std::vector<std::string>& argv, const std::vector<std::pair<
 
 Model load(const std::string& path, const std::string& scenario) {
   Model m = load_model(path);
+  for (const std::string& w : m.warnings) std::cerr << "warning: " << w << "\n";
   if (!scenario.empty()) m = with_scenario(m, scenario);
   return m;
 }
@@ -64,6 +65,11 @@ MembraneEnergy membrane_energy(const std::string& name) {
   if (name == "cubic") return MembraneEnergy::Cubic;
   if (name == "full") return MembraneEnergy::Full;
   return MembraneEnergy::Condensed;
+}
+
+std::optional<AxialDynamics> axial_dynamics(const std::string& name) {
+  if (name.empty()) return std::nullopt;
+  return name == "quasi-static" ? AxialDynamics::QuasiStatic : AxialDynamics::Dynamic;
 }
 
 }  // namespace kanegen::cli

@@ -1,6 +1,7 @@
 #pragma once
 // Shared pieces of the command line: error handling and exit codes, model loading with a scenario.
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -30,6 +31,8 @@ Model load(const std::string& path, const std::string& scenario);
 // The value of the --membrane option (checked by CLI11 against the same names); --engine's is
 // engine_from_string() (evaluator.hpp).
 MembraneEnergy membrane_energy(const std::string& name);
+// The value of --axial ("dynamic" or "quasi-static", checked by CLI11); empty: unset (the model file's).
+std::optional<AxialDynamics> axial_dynamics(const std::string& name);
 
 void add_check(CLI::App& app, std::function<int()>& run);
 void add_modes(CLI::App& app, std::function<int()>& run);

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "cli_common.hpp"
+#include "kanegen/engine/quasi_static_axial.hpp"
 #include "kanegen/engine/simulation.hpp"
 #include "kanegen/output/csv_observer.hpp"
 #include "progress_bar.hpp"
@@ -16,6 +17,7 @@ namespace {
 
 struct SimulateArgs {
   std::string model, scenario, out, integrator, membrane, engine = "generic";  // membrane empty: the model's
+  std::string axial;  // empty: each beam's axial_dynamics of the model file
   bool no_stiffening = false, quiet = false;
   double rtol = 0, atol = 0, t_end = 0, output_dt = 0, max_step = 0, fixed_step = 0;
   double deflection_limit = 0.1;
@@ -40,6 +42,7 @@ SimulationOptions run_options(const Model& m, const SimulateArgs& a) {
   if (a.no_stiffening) o.geometric_stiffening = false;
   if (!a.membrane.empty()) o.membrane = membrane_energy(a.membrane);
   o.deflection_limit = a.deflection_limit;
+  o.axial_dynamics = axial_dynamics(a.axial);
   return scenario_options(m, a.scenario, o);
 }
 
@@ -49,6 +52,9 @@ int run_simulate(const SimulateArgs& a) {
   const SimulationOptions opt = run_options(m, a);
   const Engine engine = engine_from_string(a.engine);
   const std::unique_ptr<Evaluator> ev = make_evaluator(mb, engine);
+  const size_t quasi_static_beams = quasi_static_axial_bodies(mb, opt.eval).size();
+  if (opt.eval.axial_dynamics == AxialDynamics::QuasiStatic && quasi_static_beams == 0)
+    throw std::invalid_argument("--axial quasi-static: no beam of '" + m.name + "' keeps axial modes");
   CsvObserver csv(a.out);
   ProgressBar bar(opt.t_end);
   std::vector<SimulationObserver*> observers{&csv};
@@ -65,6 +71,7 @@ int run_simulate(const SimulateArgs& a) {
               s.energy_error, s.relative_energy_error(), s.energy_scale,
               s.max_condition, s.max_relative_deflection);
   if (s.quaternion_drift > 0) std::printf("; quaternion norm drift %.2e", s.quaternion_drift);
+  if (quasi_static_beams > 0) std::printf("; axial coordinates quasi-static on %zu beam(s)", quasi_static_beams);
   std::printf("\n");
   if (!ok) std::printf("stopped: %s\n", s.diagnosis().c_str());
   std::printf("%s: %s (%ld rows)\n", ok ? "written" : "partial output kept", csv.written_path().c_str(), csv.rows());
@@ -86,6 +93,10 @@ void add_simulate(CLI::App& app, std::function<int()>& run) {
   cmd->add_flag("--no-stiffening", a->no_stiffening, "Leave out geometric stiffening");
   cmd->add_option("--membrane", a->membrane, "Membrane energy behind stiffening: condensed (default), full or cubic (the paper's U^G)")
       ->check(CLI::IsMember({"condensed", "full", "cubic"}));
+  cmd->add_option("--axial", a->axial,
+                  "Axial modal coordinates of every beam that keeps axial modes: dynamic (states) or quasi-static "
+                  "(following their equilibrium; no axial frequency in the ODE). Default: each beam's axial_dynamics")
+      ->check(CLI::IsMember({"dynamic", "quasi-static"}));
   cmd->add_option("--integrator", a->integrator, "Integrator")->check(CLI::IsMember(integrator_names()));
   cmd->add_option("--rtol", a->rtol, "Relative tolerance")->check(CLI::PositiveNumber);
   cmd->add_option("--atol", a->atol, "Absolute tolerance")->check(CLI::PositiveNumber);

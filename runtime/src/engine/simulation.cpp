@@ -4,6 +4,7 @@
 
 #include "kanegen/engine/jacobian.hpp"
 #include "kanegen/engine/kane_solve.hpp"
+#include "kanegen/engine/quasi_static_axial.hpp"
 #include "kanegen/model/loader.hpp"
 
 #include <algorithm>
@@ -66,12 +67,16 @@ void MultibodySystem::rates_of_coordinates_tangent(const Eigen::Ref<const Eigen:
 }
 
 Eigen::VectorXd MultibodySystem::initial_state() const {
-  Eigen::VectorXd x(state_size());
+  Eigen::VectorXd x(model_.nq + model_.ny + 1);
   x << model_.q0, model_.y0, 0.0;
-  return x;
+  if (!qs_) return x;
+  Eigen::VectorXd xr(reduced_size_);
+  qs_->reduce(x, xr);
+  return xr;
 }
 
 bool MultibodySystem::rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot) {
+  if (qs_) return rhs_reduced(t, x, xdot);
   const int nq = model_.nq, ny = model_.ny;
   if (stop_.stop_requested()) {
     failure_ = "stop requested";
@@ -103,7 +108,7 @@ OdeSystem MultibodySystem::ode() {
     return rhs(t, x, xd);
   };
   sys.last_failure = [this]() { return failure_; };
-  if (ev_.exact_derivative()) {
+  if (ev_.exact_derivative() && !qs_) {  // the exact Jacobian is of the full state
     if (!jacobian_) jacobian_ = std::make_unique<StateJacobian>(*this);
     sys.jacobian = [this](double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::MatrixXd> J) {
       if (jacobian_->compute(t, x, J, JacobianMethod::Exact)) return true;
@@ -143,6 +148,7 @@ SimulationOptions scenario_options(const Model& m, const std::string& scenario, 
   if (o.geometric_stiffening) opt.eval.geometric_stiffening = *o.geometric_stiffening;
   if (o.membrane) opt.eval.membrane = *o.membrane;
   if (o.deflection_limit) opt.deflection_limit = *o.deflection_limit;
+  if (o.axial_dynamics) opt.eval.axial_dynamics = *o.axial_dynamics;
   return opt;
 }
 
@@ -267,6 +273,7 @@ SimulationSummary simulate(Evaluator& ev, const SimulationOptions& opt, const st
   const MultibodyModel& model = ev.model();
   SimulationSummary sum;
   MultibodySystem sys(ev, opt.eval, stop);
+  sys.reduce_quasi_static_axial();
   RunMonitor monitor(model, opt, sum);
   Eigen::VectorXd xdot(sys.state_size());
   const std::vector<std::string> columns = output_columns(model);
@@ -278,8 +285,9 @@ SimulationSummary simulate(Evaluator& ev, const SimulationOptions& opt, const st
       if (!stop.stop_requested()) sum.stop_reason = at_time("evaluation failed", t) + ": " + sys.failure();
       return false;
     }
-    const bool go_on = monitor.observe(t, x, sys);
-    const OutputSample sample{t, x, sys.view(), sys.lambda(), monitor.energy_balance_error(), monitor.row()};
+    const Eigen::Ref<const Eigen::VectorXd> x_full = sys.full_state(x);  // outputs keep their columns
+    const bool go_on = monitor.observe(t, x_full, sys);
+    const OutputSample sample{t, x_full, sys.view(), sys.lambda(), monitor.energy_balance_error(), monitor.row()};
     for (SimulationObserver* o : observers)
       if (!o->observe(sample)) {
         if (sum.stop_reason.empty()) sum.stop_reason = at_time(o->stop_reason().c_str(), t);

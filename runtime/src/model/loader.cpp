@@ -35,8 +35,8 @@ constexpr long long kMaxElementsPerSegment = 100000;
 const std::vector<std::string> kTopKeys = {"name",     "gravity", "options", "bodies",   "joints",
                                            "profiles", "loads",   "sensors", "scenarios"};
 const std::vector<std::string> kRigidKeys = {"name", "type", "mass", "com", "inertia", "points"};
-const std::vector<std::string> kBeamKeys = {"name",     "type",  "mass_model", "modal_damping",
-                                            "segments", "modes", "points",     "attachment_modes"};
+const std::vector<std::string> kBeamKeys = {"name",   "type",   "mass_model",       "modal_damping", "segments",
+                                            "modes",  "points", "attachment_modes", "axial_dynamics"};
 const std::vector<std::string> kSegmentKeys = {"length", "E", "G", "rho", "A", "I2", "I3", "J", "k2", "k3", "elements"};
 const std::vector<std::string> kModeKeys = {"axial", "torsion", "bending_12", "bending_13"};
 const std::vector<std::string> kJointKeys = {"name", "parent", "child", "at", "orientation", "rotation_order",
@@ -104,6 +104,7 @@ class Loader {
     collect_attachment_points();
     if (YamlReader::has(root, "sensors")) read_sensors(root["sensors"]);
     if (YamlReader::has(root, "scenarios")) read_scenarios(root["scenarios"]);
+    warn_unstiffened_beams();
     return std::move(m_);
   }
 
@@ -113,6 +114,8 @@ class Loader {
   std::vector<Body> bodies_;  // file order
   std::map<std::string, int> body_index_;
   std::vector<JointRecord> joints_;  // file order
+  // Bending beams without axial modes, file order; collected by the (const) body reader.
+  mutable std::vector<SourceLocation> unstiffened_;
 
   [[noreturn]] void fail(const YAML::Node& n, const std::string& path, const std::string& problem,
                          const std::string& expected) const {
@@ -391,7 +394,8 @@ class Loader {
                      {"modes", "a beam body"},
                      {"mass_model", "a beam body"},
                      {"modal_damping", "a beam body"},
-                     {"attachment_modes", "a beam body"}});
+                     {"attachment_modes", "a beam body"},
+                     {"axial_dynamics", "a beam body"}});
       b.mass = r_.positive(r_.required(n, path, "mass", "the mass in kg (> 0)"), key_path(path, "mass"));
       if (YamlReader::has(n, "com")) b.com = r_.vec3(n["com"], key_path(path, "com"));
       b.inertia = read_inertia(r_.required(n, path, "inertia", "the inertia about the centre of mass in kg m^2"),
@@ -459,8 +463,40 @@ class Loader {
             fail(segs[i], index_path(sp, i) + ".G", "missing key 'G': the beam has torsion modes",
                  "G: the shear modulus in N/m^2 (> 0), or torsion: 0");
     }
+    read_axial_dynamics(b, n, path);
     if (YamlReader::has(n, "points")) read_points(b, n["points"], key_path(path, "points"));
     return b;
+  }
+
+  // After the mode counts: quasi-static axial coordinates need axial modes to follow. A beam that
+  // bends without axial modes is remembered for the stiffening warning (warn_unstiffened_beams()).
+  void read_axial_dynamics(Body& b, const YAML::Node& n, const std::string& path) const {
+    if (YamlReader::has(n, "axial_dynamics")) {
+      const std::string kp = key_path(path, "axial_dynamics");
+      const std::string v = choice(n["axial_dynamics"], kp, {"dynamic", "quasi_static"}, "axial dynamics");
+      b.axial_dynamics = v == "quasi_static" ? AxialDynamics::QuasiStatic : AxialDynamics::Dynamic;
+      if (b.axial_dynamics == AxialDynamics::QuasiStatic && b.modes.axial == 0)
+        fail(n["axial_dynamics"], kp, "quasi_static axial dynamics on a beam that keeps no axial modes",
+             "modes: {axial: 1 or more} with quasi_static, or axial_dynamics: dynamic");
+    }
+    if (b.modes.axial == 0 && b.modes.bending12 + b.modes.bending13 > 0) {
+      const bool has_modes = YamlReader::has(n, "modes");
+      const bool has_axial = has_modes && n["modes"].IsMap() && YamlReader::has(n["modes"], "axial");
+      unstiffened_.push_back(r_.where(has_axial ? n["modes"]["axial"] : has_modes ? n["modes"] : n,
+                                      key_path(path, has_axial ? "modes.axial" : "modes")));
+    }
+  }
+
+  // Geometric stiffening is carried by the kept axial modes (the membrane energy's axial force), so a
+  // bending beam with none is silently unstiffened wherever stiffening is on: say so.
+  void warn_unstiffened_beams() {
+    bool stiffening = m_.options.geometric_stiffening;
+    for (const Scenario& sc : m_.scenarios) stiffening = stiffening || sc.geometric_stiffening.value_or(false);
+    if (!stiffening) return;
+    for (const SourceLocation& w : unstiffened_)
+      m_.warnings.push_back(w.str() + ": the beam keeps bending modes but no axial mode, so it gets no geometric "
+                                      "stiffening (the axial force is carried by the kept axial modes); keep "
+                                      "modes: {axial: 1 or more}, or set geometric_stiffening: false to say so");
   }
 
   // --- joints --------------------------------------------------------------------------------

@@ -29,6 +29,7 @@
 // whose angular velocity E(theta*) psi* eta' reduces to the paper's psi* eta' to first order and
 // keeps every child velocity the exact derivative of its position (formulation note 3.1).
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -176,6 +177,10 @@ struct EvalOptions {
   bool geometric_stiffening = true;
   MembraneEnergy membrane = MembraneEnergy::Condensed;
   KaneMethod method = KaneMethod::Invariants;  // same numbers as ElementSums (tested), cheaper
+  // Set: every beam that keeps axial modes, as given; unset: each beam's `axial_dynamics` in the
+  // model file. The engines always evaluate the full model; only the simulation driver reads this
+  // (MultibodySystem::reduce_quasi_static_axial(), engine/quasi_static_axial.hpp).
+  std::optional<AxialDynamics> axial_dynamics;
 };
 
 // Sets speeds from y and the prescribed profiles at t, then forms kinematics, partial velocities,

@@ -22,6 +22,7 @@
 namespace kanegen {
 
 class StateJacobian;
+class QuasiStaticAxial;
 
 // Right-hand side of the equations of motion from an evaluator (either engine). rhs() allocates
 // nothing.
@@ -32,8 +33,18 @@ class MultibodySystem {
   ~MultibodySystem();
   MultibodySystem(const MultibodySystem&) = delete;
   MultibodySystem& operator=(const MultibodySystem&) = delete;
-  int state_size() const { return model_.nq + model_.ny + 1; }
+  int state_size() const { return qs_ ? reduced_size_ : model_.nq + model_.ny + 1; }
   Eigen::VectorXd initial_state() const;
+  // Drops the axial coordinates and speeds of the beams whose axial dynamics is quasi-static
+  // (EvalOptions::axial_dynamics or the model file) from the state: they follow their equilibrium
+  // (engine/quasi_static_axial.hpp). Returns whether any did. Only the simulation driver calls it;
+  // linearize and campbell keep the full state. Throws std::invalid_argument for a membrane energy
+  // other than the condensed one with stiffening on.
+  bool reduce_quasi_static_axial();
+  bool reduced() const { return qs_ != nullptr; }
+  // The full state [q; y; W] of the state x of the last rhs() call: x itself, or, reduced, x with the
+  // quasi-static axial coordinates and speeds filled in (what outputs and monitors read).
+  Eigen::Ref<const Eigen::VectorXd> full_state(const Eigen::Ref<const Eigen::VectorXd>& x) const;
   // x' = F(t, x); false (with failure()) if b is not positive definite or the state is not finite.
   bool rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot);
   const std::string& failure() const { return failure_; }
@@ -60,6 +71,8 @@ class MultibodySystem {
 
  private:
   void rates_of_coordinates(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> qdot) const;
+  // rhs() of the reduced state (defined in quasi_static_axial.cpp).
+  bool rhs_reduced(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot);
 
   const MultibodyModel& model_;
   Evaluator& ev_;
@@ -73,6 +86,9 @@ class MultibodySystem {
   double power_prescribed_ = 0;
   std::string failure_;
   std::unique_ptr<StateJacobian> jacobian_;  // made by ode() where the evaluator has an exact derivative
+  std::unique_ptr<QuasiStaticAxial> qs_;      // set by reduce_quasi_static_axial()
+  int reduced_size_ = 0;
+  Eigen::VectorXd x_full_, xdot_full_;        // reduced: the full state and its rate at the last rhs()
 };
 
 // What a run does, apart from which engine evaluates and who observes. The defaults here are the
@@ -99,6 +115,7 @@ struct RunOverrides {
   int max_order = 0;       // 0: the scenario's (the method's own)
   std::optional<bool> geometric_stiffening;
   std::optional<MembraneEnergy> membrane;
+  std::optional<AxialDynamics> axial_dynamics;  // every beam with axial modes (EvalOptions::axial_dynamics)
 };
 SimulationOptions scenario_options(const Model& m, const std::string& scenario, const RunOverrides& o);
 

@@ -110,6 +110,11 @@ struct BeamSegment {
   SourceLocation where;
 };
 
+// Whether a beam's kept axial modal coordinates are states (Dynamic) or follow their instantaneous
+// equilibrium under the membrane and inertia loads (QuasiStatic: no axial frequency in the ODE;
+// engine/quasi_static_axial.hpp, docs/numerics.md).
+enum class AxialDynamics { Dynamic, QuasiStatic };
+
 // Modes kept per family (formulation note 3.3).
 struct ModeCounts {
   int axial = 0;      // u1
@@ -139,6 +144,7 @@ struct Body {
   BeamMassModel mass_model = BeamMassModel::Lumped;
   double modal_damping = 0.0;  // damping ratio applied to every kept mode (0 = none)
   AttachmentModes attachment_modes = AttachmentModes::Children;
+  AxialDynamics axial_dynamics = AxialDynamics::Dynamic;
   // Arc lengths where the attachment modes apply their unit loads, filled by the loader from the
   // children's joints (and the loads); duplicates are harmless (the beam layer drops dependent
   // shapes).
@@ -242,6 +248,9 @@ struct Model {
   std::vector<Scenario> scenarios;
   TreeArray tree;
   bool renumbered = false;     // true when paper order differs from the file's order
+  // Input that is valid but probably not what was meant, as "file:line:column: key.path: what"; the
+  // loader never prints (the command line writes these to stderr).
+  std::vector<std::string> warnings;
 
   int body_number(const std::string& name) const;  // 1..N, 0 for "ground", -1 if unknown
   const Scenario* scenario(const std::string& name) const;

@@ -1,0 +1,210 @@
+// Quasi-static axial coordinates around either engine (quasi_static_axial.hpp), and the reduced
+// right-hand side of MultibodySystem.
+#include "kanegen/engine/quasi_static_axial.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "kanegen/engine/jacobian.hpp"
+#include "kanegen/engine/kane_solve.hpp"
+#include "kanegen/engine/simulation.hpp"
+
+namespace kanegen {
+
+namespace {
+
+int axial_modes_of(const BodyModel& bm) {
+  return bm.modal ? bm.modal->family_count[static_cast<int>(ModeFamily::Axial)] : 0;
+}
+
+}  // namespace
+
+std::vector<int> quasi_static_axial_bodies(const MultibodyModel& model, const EvalOptions& opt) {
+  std::vector<int> bodies;
+  for (size_t i = 0; i < model.bodies.size(); ++i) {
+    if (axial_modes_of(model.bodies[i]) == 0) continue;
+    const AxialDynamics d = opt.axial_dynamics ? *opt.axial_dynamics
+                            : model.source     ? model.source->bodies[i].axial_dynamics
+                                               : AxialDynamics::Dynamic;
+    if (d == AxialDynamics::QuasiStatic) bodies.push_back(static_cast<int>(i) + 1);
+  }
+  return bodies;
+}
+
+QuasiStaticAxial::QuasiStaticAxial(const MultibodyModel& model, const std::vector<int>& bodies, const EvalOptions& opt,
+                                   int corrections)
+    : model_(model), opt_(opt), corrections_(std::max(0, corrections)) {
+  if (bodies.empty()) throw std::invalid_argument("quasi-static axial coordinates: no beam with axial modes given");
+  const bool stiffening = opt.geometric_stiffening && model.geometric_stiffening;
+  if (stiffening && opt.membrane != MembraneEnergy::Condensed)
+    throw std::invalid_argument(
+        "quasi-static axial coordinates are built on the condensed membrane energy (whose axial force is the "
+        "stretch); use membrane: condensed, or axial dynamics 'dynamic'");
+  rates_from_membrane_ = stiffening;
+  std::vector<bool> drop_q(model.nq, false), drop_y(model.ny, false);
+  int max_modes = 0;
+  for (int k : bodies) {
+    const BodyModel& bm = model.bodies[k - 1];
+    const int a0 = bm.modal->family_offset[static_cast<int>(ModeFamily::Axial)];
+    for (int j = 0; j < axial_modes_of(bm); ++j) {
+      AxialMode a;
+      a.body = k;
+      a.eta = a0 + j;
+      a.coord = bm.modal_coord + a.eta;
+      a.speed = model.speeds[bm.modal_speed + a.eta].index_in_set;
+      a.k = bm.modal->K(a.eta, a.eta);
+      drop_q[a.coord] = drop_y[a.speed] = true;
+      axial_.push_back(a);
+    }
+    max_modes = std::max(max_modes, bm.n_modes);
+  }
+  for (int i = 0; i < model.nq; ++i)
+    if (!drop_q[i]) kept_q_.push_back(i);
+  for (int i = 0; i < model.ny; ++i)
+    if (!drop_y[i]) kept_y_.push_back(i);
+  const int na = axial_count();
+  unit_ = Eigen::VectorXd::Zero(model.ny);
+  col_ = Eigen::VectorXd::Zero(max_modes);
+  residual_ = Eigen::VectorXd::Zero(std::max(na, max_modes));
+  bE_ = Eigen::MatrixXd::Zero(model.ny, na);
+  S_ = Eigen::MatrixXd::Zero(na, na);
+  S_llt_ = Eigen::LLT<Eigen::MatrixXd>(na);
+  lambda_ = Eigen::VectorXd::Zero(na);
+}
+
+void QuasiStaticAxial::reduce(const Eigen::Ref<const Eigen::VectorXd>& x_full,
+                              Eigen::Ref<Eigen::VectorXd> x_reduced) const {
+  const int nq = model_.nq, nqr = static_cast<int>(kept_q_.size());
+  for (int i = 0; i < nqr; ++i) x_reduced[i] = x_full[kept_q_[i]];
+  for (size_t i = 0; i < kept_y_.size(); ++i) x_reduced[nqr + static_cast<int>(i)] = x_full[nq + kept_y_[i]];
+  x_reduced[x_reduced.size() - 1] = x_full[full_size() - 1];
+}
+
+void QuasiStaticAxial::expand(const Eigen::Ref<const Eigen::VectorXd>& x_reduced,
+                              Eigen::Ref<Eigen::VectorXd> x_full) const {
+  const int nq = model_.nq, nqr = static_cast<int>(kept_q_.size());
+  for (int i = 0; i < nqr; ++i) x_full[kept_q_[i]] = x_reduced[i];
+  for (size_t i = 0; i < kept_y_.size(); ++i) x_full[nq + kept_y_[i]] = x_reduced[nqr + static_cast<int>(i)];
+  for (const AxialMode& a : axial_) x_full[a.coord] = x_full[nq + a.speed] = 0.0;
+  x_full[full_size() - 1] = x_reduced[x_reduced.size() - 1];
+}
+
+// The membrane part of the equilibrium and its rate: eta_a = -eta^T G_a eta / (2 k_a) (the
+// foreshortening; what is left is the stretch, 1e-3 of it on the Kane beam) and
+// u_a = -eta^T G_a eta' / k_a. G_a is non-zero only in the bending blocks, so the axial entries of eta
+// (being solved for) do not enter. Without stiffening there is no foreshortening in the model: zero.
+void QuasiStaticAxial::set_membrane_guess(Eigen::Ref<Eigen::VectorXd> x_full) const {
+  const int nq = model_.nq;
+  for (const AxialMode& a : axial_) x_full[a.coord] = x_full[nq + a.speed] = 0.0;
+  if (!rates_from_membrane_) return;
+  for (const AxialMode& a : axial_) {
+    const BodyModel& bm = model_.bodies[a.body - 1];
+    const int j = a.eta - bm.modal->family_offset[static_cast<int>(ModeFamily::Axial)];
+    if (j >= static_cast<int>(bm.modal->G_axial.size())) continue;
+    const Eigen::MatrixXd& G = bm.modal->G_axial[j];
+    const auto eta = x_full.segment(bm.modal_coord, bm.n_modes);
+    double q = 0.0, qdot_half = 0.0;
+    for (int c = 0; c < bm.n_modes; ++c) {
+      const double Ge_c = G.col(c).dot(eta);
+      q += Ge_c * eta[c];
+      qdot_half += Ge_c * x_full[nq + model_.speeds[bm.modal_speed + c].index_in_set];
+    }
+    x_full[a.coord] = -0.5 * q / a.k;
+    x_full[nq + a.speed] = -qdot_half / a.k;
+  }
+}
+
+// y' of b y' = f + E lambda with the axial accelerations zero, on the factorisation of the last
+// ev.solve() (ydot holds b^-1 f on entry); lambda_ is left with the reaction (-lambda the net axial load).
+bool QuasiStaticAxial::constrained_solve(Evaluator& ev, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) {
+  const int na = axial_count();
+  for (int i = 0; i < na; ++i) {
+    unit_.setZero();
+    unit_[axial_[i].speed] = 1.0;
+    ev.solve_again(unit_, bE_.col(i));
+  }
+  for (int i = 0; i < na; ++i) {
+    for (int j = 0; j < na; ++j) S_(i, j) = bE_(axial_[i].speed, j);
+    residual_[i] = ydot[axial_[i].speed];
+  }
+  S_llt_.compute(S_);
+  if (S_llt_.info() != Eigen::Success) {
+    failure = "quasi-static axial coordinates: the axial block of b^-1 is not positive definite";
+    return false;
+  }
+  lambda_ = residual_.head(na);
+  S_llt_.solveInPlace(lambda_);
+  lambda_ = -lambda_;
+  ydot.noalias() += bE_ * lambda_;
+  for (const AxialMode& a : axial_) ydot[a.speed] = 0.0;  // zero to rounding already
+  return true;
+}
+
+bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd> x_full,
+                             Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) {
+  const int nq = model_.nq, ny = model_.ny;
+  set_membrane_guess(x_full);
+  for (int it = 0;; ++it) {
+    ev.evaluate(t, x_full.head(nq), x_full.segment(nq, ny), opt_);
+    if (!ev.solve(ydot, failure)) return false;
+    if (!constrained_solve(ev, ydot, failure)) return false;
+    if (it == corrections_) break;
+    // r = -lambda has slope -K_aa in eta_a up to the centrifugal softening (~Omega^2/omega_a^2): from
+    // the membrane guess, one correction leaves 1e-5 of the stretch it corrects (Kane beam, 6 rad/s).
+    for (size_t i = 0; i < axial_.size(); ++i) x_full[axial_[i].coord] += -lambda_[static_cast<int>(i)] / axial_[i].k;
+  }
+  double step = 0.0, size = 0.0;
+  for (size_t i = 0; i < axial_.size(); ++i) {
+    step = std::max(step, std::abs(lambda_[static_cast<int>(i)] / axial_[i].k));
+    size = std::max(size, std::abs(x_full[axial_[i].coord]));
+  }
+  last_relative_residual_ = step / std::max(size, 1e-300);
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// MultibodySystem's reduced state.
+
+bool MultibodySystem::reduce_quasi_static_axial() {
+  const std::vector<int> bodies = quasi_static_axial_bodies(model_, opt_);
+  if (bodies.empty()) return false;
+  qs_ = std::make_unique<QuasiStaticAxial>(model_, bodies, opt_);
+  reduced_size_ = qs_->reduced_size();
+  x_full_ = Eigen::VectorXd::Zero(qs_->full_size());
+  xdot_full_ = Eigen::VectorXd::Zero(qs_->full_size());
+  jacobian_.reset();
+  return true;
+}
+
+Eigen::Ref<const Eigen::VectorXd> MultibodySystem::full_state(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+  if (!qs_) return x;
+  return x_full_;
+}
+
+bool MultibodySystem::rhs_reduced(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot) {
+  const int nq = model_.nq, ny = model_.ny;
+  if (stop_.stop_requested()) {
+    failure_ = "stop requested";
+    return false;
+  }
+  if (!detail::all_finite(x.data(), x.size())) {
+    failure_ = "non-finite state";
+    return false;
+  }
+  qs_->expand(x, x_full_);
+  if (!qs_->solve(ev_, t, x_full_, ydot_, failure_)) return false;
+  const EvaluationView& v = ev_.view();
+  power_prescribed_ = prescribed_forces(model_, v, ydot_, lambda_);
+  rates_of_coordinates(x_full_.head(nq), xdot_full_.head(nq));
+  xdot_full_.segment(nq, ny) = ydot_;
+  xdot_full_[nq + ny] = power_prescribed_ + v.energies->power_loads + v.energies->power_damping;
+  qs_->reduce(xdot_full_, xdot);
+  if (!detail::all_finite(xdot.data(), xdot.size())) {
+    failure_ = "non-finite derivative";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace kanegen
