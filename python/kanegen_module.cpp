@@ -188,7 +188,7 @@ py::dict summary_dict(const SimulationSummary& s) {
 py::tuple run_simulation(PyModel& m, const std::string& scenario_arg, std::optional<double> t_end,
                    std::optional<double> output_dt, const std::string& integrator, std::optional<double> rtol,
                    std::optional<double> atol, const std::string& engine, std::optional<bool> stiffening, bool progress,
-                   PyStop* stop) {
+                   PyStop* stop, const std::string& axial) {
   // A scenario other than the one the model was loaded with: its profiles apply too (as --scenario).
   const std::string scenario = scenario_arg.empty() ? m.scenario : scenario_arg;
   std::shared_ptr<PyModel> other;
@@ -209,6 +209,11 @@ py::tuple run_simulation(PyModel& m, const std::string& scenario_arg, std::optio
   overrides.rtol = rtol;
   overrides.atol = atol;
   overrides.geometric_stiffening = stiffening;
+  if (!axial.empty()) {
+    if (axial != "dynamic" && axial != "quasi-static")
+      throw std::invalid_argument("axial must be None, 'dynamic' or 'quasi-static', not '" + axial + "'");
+    overrides.axial_dynamics = axial == "quasi-static" ? AxialDynamics::QuasiStatic : AxialDynamics::Dynamic;
+  }
   const SimulationOptions opt = scenario_options(run_model->model, scenario, overrides);
   const std::unique_ptr<Evaluator> ev = make_evaluator(*run_model->mb, engine_from_string(engine));
 
@@ -453,7 +458,7 @@ PYBIND11_MODULE(_kanegen, mod) {
       .def("_eval", &evaluate_at, py::arg("t"), py::arg("q"), py::arg("y"), py::arg("engine"), py::arg("stiffening"))
       .def("_simulate", &run_simulation, py::arg("scenario"), py::arg("t_end"), py::arg("output_dt"), py::arg("integrator"),
            py::arg("rtol"), py::arg("atol"), py::arg("engine"), py::arg("stiffening"), py::arg("progress"),
-           py::arg("stop"))
+           py::arg("stop"), py::arg("axial"))
       .def("_study", &run_study, py::arg("scenario"), py::arg("t_end"), py::arg("engine"), py::arg("tolerances"),
            py::arg("integrators"), py::arg("quick"), py::arg("repeats"));
 

@@ -155,20 +155,23 @@ class Model:
         return self._m._eval(t, q, y, name or _engine_name(self._m, engine), stiffening)
 
     def simulate(self, scenario=None, t_end=None, integrator=None, rtol=None, atol=None, engine="generic",
-                 stiffening=None, progress=False, output_dt=None, stop=None):
+                 stiffening=None, progress=False, output_dt=None, stop=None, axial=None):
         """Integrates from the initial state, as ``kanegen simulate`` (same options mapping), and returns a Run.
 
         scenario: a scenario of the file (default: the one given to load()); t_end, output_dt (s), integrator
         (a name of ``kanegen simulate --help``: "dopri5", "rkf78", "rk4", "cvode-bdf", "arkode-esdirk5",
         "gen-alpha", ...), rtol, atol override it.
         stiffening: None = the scenario's, True/False to force. progress: a progress line on stderr.
+        axial: None = each beam's axial_dynamics; "quasi-static" or "dynamic" for every beam with axial
+        modes (as ``--axial``). The output columns are the same either way.
         stop: a kanegen.StopSource; its request_stop() (from another thread) ends the run early.
         The GIL is released while integrating. Ctrl-C stops the run and raises KeyboardInterrupt.
         A run that stops early (integrator failure, deflection limit, stop request) is returned with
         summary["completed"] False and the cause in summary["stop_reason"]."""
         m = self._m
         columns, data, summary = m._simulate(scenario or "", t_end, output_dt, integrator or "", rtol, atol,
-                                             _engine_name(m, engine), stiffening, bool(progress), stop)
+                                             _engine_name(m, engine), stiffening, bool(progress), stop,
+                                             axial or "")
         return Run(columns, data, summary)
 
 

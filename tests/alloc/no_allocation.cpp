@@ -95,6 +95,24 @@ int main() {
       std::printf("%-18s %-26s %ld allocations in 10 calls\n", name, c.what, c.n);
       if (c.n != 0) ++failures;
     }
+    // The reduced state of quasi-static axial coordinates (two evaluations and the constrained solves).
+    EvalOptions qs = opt;
+    qs.axial_dynamics = AxialDynamics::QuasiStatic;
+    MultibodySystem generic_qs(*generic, qs), generated_qs(*generated, qs);
+    if (generic_qs.reduce_quasi_static_axial() && generated_qs.reduce_quasi_static_axial()) {
+      Eigen::VectorXd xr = generic_qs.initial_state(), xrd(generic_qs.state_size());
+      xr.setConstant(0.05);
+      for (const BodyModel& bm : mb.bodies)
+        if (bm.quaternion) xr.segment<4>(bm.quat_coord) = Eigen::Vector4d(1, 0, 0, 0);  // rigid joints come first in q
+      const Check reduced[] = {
+          {"rhs, quasi-static, generic", allocations_of([&] { generic_qs.rhs(0.7, xr, xrd); })},
+          {"rhs, quasi-static, generated", allocations_of([&] { generated_qs.rhs(0.7, xr, xrd); })},
+      };
+      for (const Check& c : reduced) {
+        std::printf("%-18s %-26s %ld allocations in 10 calls\n", name, c.what, c.n);
+        if (c.n != 0) ++failures;
+      }
+    }
   }
   // The step loops of the implicit one-step methods: a run of 1000 steps must allocate exactly as often as one of
   // 100 (the set-up allocates its workspaces, ARKODE its memory; the steps do not). The oscillator, one output.

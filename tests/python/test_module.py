@@ -101,6 +101,26 @@ def test_simulate_matches_cli(cli, source_dir, tmp_path, engine):
     assert s["stop_reason"] == "" and s["energy_error"] <= 1e-6 * s["energy_scale"]
 
 
+def test_simulate_quasi_static_axial_matches_cli(cli, source_dir, tmp_path):
+    # axial="quasi-static" is --axial quasi-static: same columns, same numbers.
+    path = model_path(source_dir, "kane_beam")
+    out = tmp_path / "qs.csv"
+    subprocess.run([cli, "simulate", path, "--scenario", "spin_up_6", "--t-end", "1.5", "--out", str(out),
+                    "--axial", "quasi-static", "--quiet"], check=True, capture_output=True, text=True)
+    ref = np.loadtxt(out, delimiter=",", skiprows=1, comments="#")
+    m = kanegen.load(path)
+    run = m.simulate(scenario="spin_up_6", t_end=1.5, axial="quasi-static")
+    full = m.simulate(scenario="spin_up_6", t_end=1.5)
+    assert run.completed, run.summary
+    assert run.columns == full.columns and run.data.shape == ref.shape
+    for j, c in enumerate(run.columns):
+        assert close(run.data[:, j], ref[:, j]), c
+    # The axial coordinates are filled in (the foreshortening of the bent beam), not left at zero.
+    assert np.max(np.abs(run["beam.axial_1"])) > 0
+    with pytest.raises(ValueError, match="axial must be"):
+        m.simulate(scenario="spin_up_6", t_end=0.1, axial="static")
+
+
 def test_run_column_errors(source_dir):
     run = kanegen.load(model_path(source_dir, "double_pendulum")).simulate(t_end=0.05)
     with pytest.raises(KeyError, match="no column"):

@@ -9,10 +9,12 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "cli_common.hpp"
+#include "kanegen/engine/quasi_static_axial.hpp"
 #include "kanegen/engine/simulation.hpp"
 #include "kanegen/study/study.hpp"
 
@@ -29,6 +31,7 @@ struct StudyArgs {
   int repeats = 3;
   bool quick = false, discretisation = false, no_plot = false;
   std::string disc_integrator = "dopri5";
+  std::string axial;  // empty: the model file's axial_dynamics
   double disc_rtol = 1e-9;
 };
 
@@ -43,8 +46,8 @@ int draw(const std::string& csv, const std::string& png, const std::string& titl
   return rc == 0 ? kExitOk : kExitRunStopped;
 }
 
-void print_frequencies(const MultibodyModel& mb) {
-  const study::FrequencyRange f = study::kept_frequencies(mb);
+void print_frequencies(const MultibodyModel& mb, const EvalOptions& eval) {
+  const study::FrequencyRange f = study::kept_frequencies(mb, eval);
   if (f.highest > 0)
     std::printf("kept natural frequencies %.4g .. %.4g rad/s: stiffness ratio %.4g\n", f.lowest, f.highest, f.ratio());
 }
@@ -61,6 +64,12 @@ int run_study(const StudyArgs& a) {
   opt.repeats = a.quick ? 1 : a.repeats;
   opt.atol_ratio = run.integrator.atol / run.integrator.rtol;
   opt.eval = run.eval;
+  if (!a.axial.empty()) opt.eval.axial_dynamics = axial_dynamics(a.axial);
+  const bool reduced = !quasi_static_axial_bodies(mb, opt.eval).empty();
+  if (a.axial == "quasi-static" && !reduced)
+    throw std::invalid_argument("--axial quasi-static: no beam of '" + m.name + "' keeps axial modes");
+  if (reduced && a.discretisation)
+    throw std::invalid_argument("--discretisation varies the full model; leave out quasi-static axial coordinates");
   opt.engine = engine_from_string(a.engine);
   make_evaluator(mb, opt.engine);  // throws (exit 2) if no generated code is linked for the model
   if (opt.output_dt > opt.t_end) throw std::invalid_argument("--output-dt must not exceed the end time");
@@ -74,7 +83,7 @@ int run_study(const StudyArgs& a) {
   std::printf("%s, scenario %s, t_end %g s, output every %g s, %s engine, stiffening %s\n", m.name.c_str(),
               a.scenario.c_str(), opt.t_end, opt.output_dt, to_string(opt.engine),
               opt.eval.geometric_stiffening ? "on" : "off");
-  print_frequencies(mb);
+  print_frequencies(mb, opt.eval);
 
   if (a.discretisation) {
     const std::vector<study::Discretisation> cases = study::default_discretisations(m, a.quick);
@@ -118,8 +127,18 @@ int run_study(const StudyArgs& a) {
                  r.completed() ? "" : " (stopped)");
   });
   std::printf("%s", study::format_table(runs).c_str());
+  std::optional<study::RunRecord> model_row;
+  if (reduced) {
+    // The option's modelling error: the reduced model's reference against the full model's.
+    study::StudyOptions full = opt;
+    full.eval.axial_dynamics = AxialDynamics::Dynamic;
+    model_row = study::modelling_error(ref, study::reference(mb, full));
+    std::printf("model: quasi-static axial coordinates against the full model (both %s rtol %g): %.3e m (max), "
+                "%.3e m (final)\n",
+                ref.a.setup.method.c_str(), ref.a.setup.tolerance, model_row->max_error, model_row->final_error);
+  }
   const std::string csv = a.out + "/study.csv";
-  study::write_study_csv(csv, runs, ref, opt);
+  study::write_study_csv(csv, runs, ref, opt, model_row ? &*model_row : nullptr);
   std::printf("written: %s\n", csv.c_str());
   if (!a.no_plot) {
     if (draw(csv, a.out + "/study.png", title) != kExitOk) return kExitRunStopped;
@@ -155,6 +174,11 @@ void add_study(CLI::App& app, std::function<int()>& run) {
       ->check(CLI::IsMember(integrator_names()));
   cmd->add_option("--disc-rtol", a->disc_rtol, "Its relative tolerance (default 1e-9)")->check(CLI::Range(1e-14, 1e-2));
   cmd->add_flag("--no-plot", a->no_plot, "CSV only");
+  cmd->add_option("--axial", a->axial,
+                  "Axial coordinates of every beam with axial modes: dynamic or quasi-static. Quasi-static: errors "
+                  "against the reduced model's own reference, and its modelling error against the full model's "
+                  "reference as the row 'model' of study.csv")
+      ->check(CLI::IsMember({"dynamic", "quasi-static"}));
   cmd->callback([&run, a] { run = [a] { return run_study(*a); }; });
 }
 

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "kanegen/beam/modal_data.hpp"
+#include "kanegen/engine/quasi_static_axial.hpp"
 #include "kanegen/model/errors.hpp"
 
 namespace kanegen::study {
@@ -137,11 +138,22 @@ Reference reference(const MultibodyModel& model, const StudyOptions& opt, const 
 }
 
 FrequencyRange kept_frequencies(const MultibodyModel& model) {
+  EvalOptions all_dynamic;
+  all_dynamic.axial_dynamics = AxialDynamics::Dynamic;
+  return kept_frequencies(model, all_dynamic);
+}
+
+FrequencyRange kept_frequencies(const MultibodyModel& model, const EvalOptions& eval) {
+  const std::vector<int> quasi_static = quasi_static_axial_bodies(model, eval);
   FrequencyRange f;
-  for (const BodyModel& b : model.bodies) {
+  for (size_t k = 0; k < model.bodies.size(); ++k) {
+    const BodyModel& b = model.bodies[k];
     if (!b.modal) continue;
+    const bool axial_out =
+        std::find(quasi_static.begin(), quasi_static.end(), static_cast<int>(k) + 1) != quasi_static.end();
     for (const ModeInfo& m : b.modal->modes) {
       if (!(m.omega > 0)) continue;
+      if (axial_out && m.family == ModeFamily::Axial) continue;  // not in the ODE
       f.lowest = f.lowest > 0 ? std::min(f.lowest, m.omega) : m.omega;
       f.highest = std::max(f.highest, m.omega);
     }
@@ -169,7 +181,7 @@ std::vector<RunSetup> default_plan(const MultibodyModel& model, const StudyOptio
   // Classical RK4 on y' = lambda y is stable for |h lambda| <= 2.83 on the imaginary axis (undamped modes)
   // and 2.785 on the negative real axis: the smaller over the highest kept frequency is the largest
   // usable step (a rigid model: the output interval).
-  const FrequencyRange f = kept_frequencies(model);
+  const FrequencyRange f = kept_frequencies(model, opt.eval);
   const double h_limit = f.highest > 0 ? 2.785 / f.highest : opt.output_dt;
   for (double factor : {1.2, 0.8, 0.4, 0.2, 0.1}) {
     const double h = factor * h_limit;
@@ -217,14 +229,24 @@ void check_written(std::ofstream& f, const std::string& path) {
 
 }  // namespace
 
+RunRecord modelling_error(const Reference& ref, const Reference& full_ref) {
+  RunRecord r = ref.a;
+  const TipError e = tip_error(ref.a.tips, full_ref.a.tips);
+  r.max_error = e.max;
+  r.final_error = e.final;
+  r.tips = TipSeries();
+  return r;
+}
+
 void write_study_csv(const std::string& path, const std::vector<RunRecord>& runs, const Reference& ref,
-                     const StudyOptions& opt) {
+                     const StudyOptions& opt, const RunRecord* model_row) {
   std::ofstream f(path);
   if (!f) throw std::runtime_error("cannot write " + path);
   f << "role,integrator,rtol,atol,step_s,wall_s,cpu_s,steps,rejected,rhs_evals,max_error_m,final_error_m,energy_error_J,"
        "energy_error_rel,status,jac_evals\n";
   write_run_row(f, "reference", ref.a, opt);
   write_run_row(f, "reference", ref.b, opt);
+  if (model_row) write_run_row(f, "model", *model_row, opt);
   for (const RunRecord& r : runs) write_run_row(f, "study", r, opt);
   check_written(f, path);
 }

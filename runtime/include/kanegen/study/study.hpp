@@ -93,6 +93,9 @@ struct FrequencyRange {
   double ratio() const { return lowest > 0 ? highest / lowest : 0.0; }
 };
 FrequencyRange kept_frequencies(const MultibodyModel& model);
+// The same over the modes that are states under `eval`: the axial modes of beams whose axial
+// coordinates are quasi-static (EvalOptions::axial_dynamics) are left out. default_plan() uses this.
+FrequencyRange kept_frequencies(const MultibodyModel& model, const EvalOptions& eval);
 
 // The runs of a study: every adaptive method of integrator_names() at `tolerances`, and rk4 at steps
 // around its stability limit 2.78 / omega_max (1.2, 0.8, 0.4, 0.2, 0.1 times it), skipping steps that
@@ -112,8 +115,12 @@ std::vector<RunRecord> work_precision(const MultibodyModel& model, const StudyOp
 // columns are the difference between them). Columns: role, integrator, rtol, atol, step_s, wall_s, cpu_s, steps,
 // rejected, rhs_evals, max_error_m, final_error_m, energy_error_J, energy_error_rel, status, jac_evals
 // (Jacobian evaluations, user or difference-quotient; 0 for the explicit methods).
+// The modelling error of a reduced model (quasi-static axial coordinates): its reference `ref.a`
+// against the full model's `full_ref.a`, as a record whose errors are that difference (role "model").
+RunRecord modelling_error(const Reference& ref, const Reference& full_ref);
+// model_row (optional): written with role "model" after the references.
 void write_study_csv(const std::string& path, const std::vector<RunRecord>& runs, const Reference& ref,
-                     const StudyOptions& opt);
+                     const StudyOptions& opt, const RunRecord* model_row = nullptr);
 std::string format_table(const std::vector<RunRecord>& runs);
 
 // Discretisation study: the model with each beam's element count scaled and its bending modes per

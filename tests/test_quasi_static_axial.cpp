@@ -1,0 +1,232 @@
+// Quasi-static axial coordinates (engine/quasi_static_axial.hpp, issue 16 item 2): the Kane beam's
+// geometric stiffening with the axial modes out of the ODE, its modelling error against the full
+// model, the engines' agreement under the option, the state at rest, and the model-file option.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "cli_run.hpp"
+#include "kanegen/engine/quasi_static_axial.hpp"
+#include "kanegen/engine/simulation.hpp"
+#include "kanegen/model/errors.hpp"
+#include "kanegen/model/loader.hpp"
+#include "run_helpers.hpp"
+
+using namespace kanegen;
+
+namespace {
+
+const std::string kKaneBeam = std::string(KANEGEN_SOURCE_DIR) + "/models/kane_beam.yaml";
+
+struct TipRun {
+  SimulationSummary summary;
+  std::vector<double> t, u1, u2, u3;
+  double peak_u2() const {
+    double p = 0;
+    for (double v : u2) p = std::max(p, std::abs(v));
+    return p;
+  }
+};
+
+TipRun run_kane(AxialDynamics axial, Engine engine, double t_end, double rtol) {
+  const Model m = with_scenario(load_model(kKaneBeam), "spin_up_6");
+  const MultibodyModel mb = build_multibody(m);
+  SimulationOptions opt = scenario_options(m, "spin_up_6");
+  opt.t_end = t_end;
+  opt.integrator.method = "dopri5";
+  opt.integrator.rtol = rtol;
+  opt.integrator.atol = rtol * 1e-2;
+  opt.eval.axial_dynamics = axial;
+  RunRecorder rec;
+  TipRun r;
+  r.summary = kanegen::test::run_simulation(mb, opt, {&rec}, engine);
+  r.t = rec.column("t");
+  r.u1 = rec.column("tip.u1");
+  r.u2 = rec.column("tip.u2");
+  r.u3 = rec.column("tip.u3");
+  return r;
+}
+
+// max over the output times up to t_max of |u_a - u_b| (the study's error measure).
+double max_tip_difference(const TipRun& a, const TipRun& b, double t_max) {
+  REQUIRE(a.t.size() == b.t.size());
+  double d = 0;
+  for (size_t i = 0; i < a.t.size() && a.t[i] <= t_max + 1e-9; ++i)
+    d = std::max(d, std::sqrt(std::pow(a.u1[i] - b.u1[i], 2) + std::pow(a.u2[i] - b.u2[i], 2) +
+                              std::pow(a.u3[i] - b.u3[i], 2)));
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("quasi-static axial: Kane beam spin-up peak and modelling error against the full model",
+          "[slow][quasi_static]") {
+  // rtol 1e-9: integration errors ~1e-11 m (docs/numerics.md), far below the differences measured here.
+  const TipRun full = run_kane(AxialDynamics::Dynamic, Engine::Generated, 30.0, 1e-9);
+  const TipRun qs = run_kane(AxialDynamics::QuasiStatic, Engine::Generated, 30.0, 1e-9);
+  REQUIRE(full.summary.completed());
+  REQUIRE(qs.summary.completed());
+  const double peak_rel = std::abs(qs.peak_u2() - full.peak_u2()) / full.peak_u2();
+  const double diff_10 = max_tip_difference(qs, full, 10.0), diff_30 = max_tip_difference(qs, full, 30.0);
+  std::printf("quasi-static axial, Kane beam spin_up_6: peak |u2| %.6f m (full model %.6f m, %.2e relative); max tip "
+              "difference %.3e m over 10 s, %.3e m over 30 s; energy balance %.3e J of %.3e J\n",
+              qs.peak_u2(), full.peak_u2(), peak_rel, diff_10, diff_30, qs.summary.energy_error, qs.summary.energy_scale);
+  // (a) Issue 16: geometric stiffening with the option reproduces the Kane beam's peak within 0.5%.
+  CHECK(peak_rel < 5e-3);
+  // (b) The option's modelling error must stay below what the model already gets wrong: the element
+  // discretisation error of the file's 10 elements, 2.1e-3 m, measured over the first 10 s of this
+  // scenario against 40 elements (docs/numerics.md, "Discretisation").
+  CHECK(diff_10 < 2.1e-3);
+  CHECK(diff_30 < 2.1e-3);
+  // Energy: the reduced model leaves the axial accelerations out of the hub torque, so the work of the
+  // prescribed spin-up (7.2e3 J) is off by a small fraction of itself; the balance must still be far
+  // below the stiffening's own energy scale. Measured 1.26e-4 of the scale: bound it at 1e-3.
+  CHECK(qs.summary.relative_energy_error() < 1e-3);
+}
+
+TEST_CASE("quasi-static axial: generic and generated engines agree under the option", "[quasi_static]") {
+  // Both engines evaluate the same equations to rounding (~1e-13 relative, tests/test_generated.cpp),
+  // so under the same adaptive controller their difference is rounding amplified by the step
+  // sequence: it must be far below the integration error of either run, which is measured here as the
+  // change from rtol 1e-8 to rtol 1e-10 (the latter ~100 times more accurate).
+  const double t_end = 8.0;  // through the peak deflection at 6.8 s
+  const TipRun generic = run_kane(AxialDynamics::QuasiStatic, Engine::Generic, t_end, 1e-8);
+  const TipRun generated = run_kane(AxialDynamics::QuasiStatic, Engine::Generated, t_end, 1e-8);
+  const TipRun fine = run_kane(AxialDynamics::QuasiStatic, Engine::Generated, t_end, 1e-10);
+  REQUIRE(generic.summary.completed());
+  REQUIRE(generated.summary.completed());
+  REQUIRE(fine.summary.completed());
+  const double engines = max_tip_difference(generic, generated, t_end);
+  const double integration = max_tip_difference(generated, fine, t_end);
+  std::printf("quasi-static axial: generic vs generated %.3e m, integration error at rtol 1e-8 %.3e m\n", engines,
+              integration);
+  CHECK(integration > 0);
+  CHECK(engines < 0.1 * integration);
+  CHECK(generic.summary.energy_error == Approx(generated.summary.energy_error).epsilon(1e-6));
+}
+
+TEST_CASE("quasi-static axial: at rest the axial coordinates are zero, and no axial frequency is left",
+          "[quasi_static]") {
+  // A cantilever clamped to the ground, no gravity, no load: nothing loads the axial modes, so their
+  // equilibrium is exactly zero (every term of the axial rows vanishes at the undeformed state).
+  const std::string text = R"(
+name: at_rest
+bodies:
+  - name: beam
+    type: beam
+    axial_dynamics: quasi_static
+    segments: [{length: 10, E: 6.9e10, G: 2.6e10, rho: 2767, A: 4.0e-4, I2: 2.0e-7, I3: 2.0e-7, elements: 8}]
+    modes: {axial: 2, bending_12: 2, bending_13: 2}
+joints:
+  - {name: root, parent: ground, child: beam}
+sensors:
+  - {name: tip, type: deflection, body: beam}
+)";
+  const Model m = load_model_from_string(text, "at_rest.yaml");
+  REQUIRE(m.bodies[0].axial_dynamics == AxialDynamics::QuasiStatic);
+  const MultibodyModel mb = build_multibody(m);
+  const std::unique_ptr<Evaluator> ev = make_evaluator(mb, Engine::Generic);
+  MultibodySystem sys(*ev, scenario_options(m).eval);
+  REQUIRE(sys.reduce_quasi_static_axial());
+  CHECK(sys.state_size() == mb.nq + mb.ny + 1 - 2 * 2);
+  Eigen::VectorXd xd(sys.state_size());
+  const Eigen::VectorXd x0 = sys.initial_state();
+  REQUIRE(sys.rhs(0.0, x0, xd));
+  const Eigen::VectorXd full = sys.full_state(x0);
+  CHECK(full.norm() == 0.0);
+  CHECK(xd.norm() == 0.0);
+  SimulationOptions opt = scenario_options(m);
+  opt.t_end = 1.0;
+  RunRecorder rec;
+  const SimulationSummary s = kanegen::test::run_simulation(mb, opt, {&rec});
+  REQUIRE(s.completed());
+  for (const char* c : {"beam.axial_1", "beam.axial_2", "tip.u1", "strain_energy"})
+    for (double v : rec.column(c)) CHECK(v == 0.0);
+  // The reduced ODE keeps only the bending modes: the highest kept frequency is a bending one.
+  SimulationOptions qs = scenario_options(m);
+  qs.eval.axial_dynamics = AxialDynamics::QuasiStatic;
+  CHECK(quasi_static_axial_bodies(mb, qs.eval) == std::vector<int>{1});
+  qs.eval.axial_dynamics = AxialDynamics::Dynamic;
+  CHECK(quasi_static_axial_bodies(mb, qs.eval).empty());
+}
+
+TEST_CASE("quasi-static axial: model-file option, errors and the axial: 0 warning", "[quasi_static][loader]") {
+  const auto beam = [](const std::string& extra, const std::string& modes, const std::string& options = "") {
+    return "name: b\n" + options +
+           "bodies:\n"
+           "  - name: beam\n"
+           "    type: beam\n" +
+           extra +
+           "    segments: [{length: 1, E: 7e10, G: 2.6e10, rho: 2700, A: 1e-4, I2: 1e-9, I3: 1e-9, elements: 4}]\n"
+           "    modes: " +
+           modes +
+           "\n"
+           "joints:\n"
+           "  - {name: root, parent: ground, child: beam}\n";
+  };
+  SECTION("quasi_static without axial modes is an error naming file, line and key") {
+    try {
+      load_model_from_string(beam("    axial_dynamics: quasi_static\n", "{axial: 0, bending_12: 2}"), "qs.yaml");
+      FAIL("no ModelError");
+    } catch (const ModelError& e) {
+      CHECK(e.where().file == "qs.yaml");
+      CHECK(e.where().line == 5);
+      CHECK(e.where().key_path == "bodies[0].axial_dynamics");
+      CHECK_THAT(e.what(), Catch::Contains("keeps no axial modes") && Catch::Contains("expected"));
+    }
+  }
+  SECTION("an unknown value is an error listing the choices") {
+    try {
+      load_model_from_string(beam("    axial_dynamics: static\n", "{axial: 2, bending_12: 2}"), "qs.yaml");
+      FAIL("no ModelError");
+    } catch (const ModelError& e) {
+      CHECK(e.where().key_path == "bodies[0].axial_dynamics");
+      CHECK_THAT(e.what(), Catch::Contains("'dynamic'") && Catch::Contains("'quasi_static'"));
+    }
+  }
+  SECTION("a bending beam without axial modes warns where stiffening is on, with its location") {
+    const Model m = load_model_from_string(beam("", "{axial: 0, bending_12: 2}"), "w.yaml");
+    REQUIRE(m.warnings.size() == 1);
+    CHECK_THAT(m.warnings[0], Catch::StartsWith("w.yaml:6:") && Catch::Contains("bodies[0].modes.axial") &&
+                                  Catch::Contains("no geometric stiffening"));
+    CHECK(load_model_from_string(beam("", "{axial: 0, bending_12: 2}", "options: {geometric_stiffening: false}\n"),
+                                 "w.yaml")
+              .warnings.empty());
+    CHECK(load_model_from_string(beam("", "{axial: 1, bending_12: 2}"), "w.yaml").warnings.empty());
+    CHECK(load_model_from_string(beam("", "{axial: 0, torsion: 0}"), "w.yaml").warnings.empty());
+  }
+}
+
+TEST_CASE("quasi-static axial: command line override, warning on stderr, bad combinations", "[quasi_static][cli]") {
+  using kanegen::test::run_cli;
+  const std::string out = std::string(KANEGEN_TEST_OUTPUT) + "/qs_cli.csv";
+  const kanegen::test::CliRun ok =
+      run_cli("simulate " + kKaneBeam + " --scenario spin_up_6 --t-end 0.5 --axial quasi-static --out " + out);
+  CHECK(ok.status == 0);
+  CHECK_THAT(ok.out, Catch::Contains("axial coordinates quasi-static on 1 beam(s)"));
+  const kanegen::test::CliRun full_membrane = run_cli("simulate " + kKaneBeam +
+                                                      " --scenario spin_up_6 --t-end 0.5 --axial quasi-static "
+                                                      "--membrane full --out " + out);
+  CHECK(full_membrane.status == 2);
+  CHECK_THAT(full_membrane.out, Catch::Contains("condensed membrane energy"));
+  // A bending beam without axial modes, stiffening on (no bundled model is one).
+  const std::string warn = std::string(KANEGEN_TEST_OUTPUT) + "/qs_unstiffened.yaml";
+  {
+    std::FILE* f = std::fopen(warn.c_str(), "w");
+    REQUIRE(f != nullptr);
+    std::fputs("bodies:\n  - name: beam\n    type: beam\n"
+               "    segments: [{length: 1, E: 7e10, G: 2.6e10, rho: 2700, A: 1e-4, I2: 1e-9, I3: 1e-9, elements: 4}]\n"
+               "    modes: {bending_12: 2}\n"
+               "joints:\n  - {name: root, parent: ground, child: beam}\n",
+               f);
+    std::fclose(f);
+  }
+  const kanegen::test::CliRun w = run_cli("check " + warn);
+  CHECK_THAT(w.out, Catch::Contains("warning: ") && Catch::Contains("no geometric stiffening"));
+  const kanegen::test::CliRun none = run_cli("simulate " + warn + " --t-end 0.1 --axial quasi-static --out " + out);
+  CHECK(none.status == 2);
+  CHECK_THAT(none.out, Catch::Contains("no beam of"));
+}
