@@ -81,21 +81,32 @@ bool MultibodySystem::rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, 
     failure_ = "stop requested";
     return false;
   }
-  if (!detail::all_finite(x.data(), x.size())) {
-    failure_ = "non-finite state";
+  // A non-finite q or y reaches b, f or u and so fails the solve or the test below, where it is then
+  // named as the cause (W enters no derivative; a coordinate that moves only massless bodies would not,
+  // and every integrator tests the state itself). Only without free speeds is there no solve to fail.
+  // Testing x up front on every call cost a fifth of rhs's own time on the double pendulum.
+  const auto state_failure = [&] {
+    if (!detail::all_finite(x.data(), x.size())) failure_ = "non-finite state";
     return false;
-  }
+  };
+  if (ny == 0 && !detail::all_finite(x.data(), x.size())) return state_failure();
   const auto q = x.head(nq);
   ev_.evaluate(t, q, x.segment(nq, ny), opt_);
-  if (ny > 0 && !ev_.solve(ydot_, failure_)) return false;
+  if (ny > 0 && !ev_.solve(ydot_, failure_)) return state_failure();
   const EvaluationView& v = ev_.view();
   power_prescribed_ = model_.np > 0 ? prescribed_forces(model_, v, ydot_, lambda_) : 0.0;
   rates_of_coordinates(q, xdot.head(nq));
   xdot.segment(nq, ny) = ydot_;
-  xdot[nq + ny] = power_prescribed_ + v.energies->power_loads + v.energies->power_damping;
-  if (!detail::all_finite(xdot.data(), xdot.size())) {
+  const double power = power_prescribed_ + v.energies->power_loads + v.energies->power_damping;
+  xdot[nq + ny] = power;
+  // x' is finite if y' is (the solve tested it), u is (q' copies it), the power is, and the Euler
+  // parameters' rates are. Testing x' itself after its stores waited on them: a quarter of rhs's own
+  // time on the double pendulum.
+  bool finite = detail::all_finite(v.u.data(), v.u.size()) && std::isfinite(power);
+  for (const BodyModel* bm : quaternion_bodies_) finite = finite && detail::all_finite(xdot.data() + bm->quat_coord, 4);
+  if (!finite) {
     failure_ = "non-finite derivative";
-    return false;
+    return state_failure();
   }
   return true;
 }

@@ -110,8 +110,8 @@ PivotRange factor_pivot_range(const SmallCholesky<N>& c) {
   const Eigen::Matrix<double, N, 1> d = c.pivots();  // the squares of the Cholesky diagonal: no roots needed
   return {d.minCoeff(), d.maxCoeff()};
 }
-template <int N, class F>
-bool factor_solve(const SmallCholesky<N>& c, const F& f, Eigen::Ref<Eigen::VectorXd> x) {
+template <int N, class F, class X>
+bool factor_solve(const SmallCholesky<N>& c, const F& f, X& x) {
   return c.solve(f, x);
 }
 
@@ -140,14 +140,18 @@ template <class Factor, class BMatrix, class FVector>
 }
 
 // Factorises b and solves for ydot. False, with `failure` set (the only allocation), if b or f is
-// not finite, b is not positive definite, or b is singular to working precision.
+// not finite, b is not positive definite, b is singular to working precision, or ydot is not finite.
 //
 // Finiteness is not tested up front (on a small model that costs as much as the factorisation): a
 // NaN or infinity among the entries the factorisation reads reaches a pivot (d_i = a_ii - sum_j
 // l_ij^2 d_j) or the pivots' ratio, and one in f reaches ydot, so each failure below is then told
 // apart from a genuinely singular b by testing the inputs.
-template <class Factor, class BMatrix, class FVector>
-bool cholesky_solve(Factor& fac, const BMatrix& b, const FVector& f, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) {
+//
+// ydot is taken by reference down to the final store: a by-value Eigen::Ref copied right after the
+// caller built it is a 16-byte load of two 8-byte stores, a store-forwarding stall measured at half
+// of the generated evaluator's solve() on the double pendulum.
+template <class Factor, class BMatrix, class FVector, class YVector>
+bool cholesky_solve(Factor& fac, const BMatrix& b, const FVector& f, YVector& ydot, std::string& failure) {
   if (!factor(fac, b)) {
     if (!out_of_range(fac, b, f, failure)) failure = not_positive_definite_text();
     return false;
@@ -160,8 +164,9 @@ bool cholesky_solve(Factor& fac, const BMatrix& b, const FVector& f, Eigen::Ref<
     if (!out_of_range(fac, b, f, failure)) failure = singular_text(pivots.hi / pivots.lo);
     return false;
   }
-  if (!factor_solve(fac, f, ydot) && out_of_range(fac, b, f, failure)) return false;
-  return true;
+  if (factor_solve(fac, f, ydot)) return true;
+  if (!out_of_range(fac, b, f, failure)) failure = "non-finite derivative: y' overflowed from finite b and f";
+  return false;
 }
 
 }  // namespace kanegen::detail

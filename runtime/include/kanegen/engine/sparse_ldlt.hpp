@@ -262,8 +262,8 @@ PivotRange factor_pivot_range(const SparseLdlt<N, P>& c) {
   }
   return {lo, hi};
 }
-template <int N, const SparsityPattern<N>& P, class F>
-bool factor_solve(const SparseLdlt<N, P>& c, const F& f, Eigen::Ref<Eigen::VectorXd> x) {
+template <int N, const SparsityPattern<N>& P, class F, class X>
+bool factor_solve(const SparseLdlt<N, P>& c, const F& f, X& x) {
   return c.solve(f, x);
 }
 
