@@ -183,6 +183,53 @@ TEST_CASE("harmonic oscillator: rk4 global error matches its leading term and ha
   CHECK(errors[0] / errors[1] == Approx(16).epsilon(0.01));  // halving h divides the error by 2^4
 }
 
+TEST_CASE("harmonic oscillator: rk4-dense takes no split steps and its interpolated outputs keep order 4",
+          "[integrate]") {
+  // Outputs every 0.05 s with steps that do not divide it: rk4 would split every step an output falls in.
+  // At a grid point the error is rk4's, e_grid(t) = t w^5 h^4 / 120 (test above). Between grid points the cubic
+  // Hermite interpolant adds (i) its error on the exact solution, s^2 (1 - s)^2 h^4 |x^(4)| / 24 <= h^4 w^4 / 384
+  // per component of (x, v/w), so sqrt(2) h^4 w^4 / 384 in the 2-norm, and (ii) the end points' errors carried
+  // through its weights: those of the states sum to 1 (both in [0, 1]), those of the derivatives are at most
+  // 4/27 h each and multiply errors of size w e_grid, so (ii) <= e_grid (1 + 8/27 w h).
+  const double w = 2 * kPi, t_end = 5;
+  std::vector<double> errors;
+  for (double h : {0.0137, 0.00685}) {
+    IntegratorOptions opt = with_method("rk4-dense");
+    opt.fixed_step = h;
+    const OscillatorRun run = run_oscillator(opt, w, t_end, 100);
+    REQUIRE(run.result.status == IntegrationStatus::Completed);
+    CHECK(run.observed == 101);
+    const long grid_steps = static_cast<long>(std::ceil(t_end / h));  // the last one shortened to end at t_end
+    CHECK(run.result.stats.steps == grid_steps);
+    CHECK(run.result.stats.rhs_evals == 4 * grid_steps + 1);  // the end's derivative is the next step's stage 1
+    const double e_grid = t_end * std::pow(w, 5) * std::pow(h, 4) / 120;
+    const double bound = e_grid * (1 + 8.0 / 27 * w * h) + std::sqrt(2.0) * std::pow(w * h, 4) / 384;
+    CAPTURE(h, run.max_error, e_grid, bound);
+    CHECK(run.max_error <= bound);
+    CHECK(run.max_error >= 0.9 * e_grid);  // the last output is a grid point carrying the full error
+    errors.push_back(run.max_error);
+  }
+  CHECK(errors[0] / errors[1] == Approx(16).epsilon(0.05));
+  SECTION("on the grid it is rk4, bit for bit") {
+    // Outputs at multiples of h split no rk4 step, so both take the same steps from the same stages.
+    std::vector<std::vector<double>> states[2];
+    for (int k = 0; k < 2; ++k) {
+      IntegratorOptions opt = with_method(k == 0 ? "rk4" : "rk4-dense");
+      opt.fixed_step = 1.0 / 64;
+      const auto observe = [&](double, const Eigen::Ref<const Eigen::VectorXd>& x) {
+        states[k].push_back({x[0], x[1]});
+        return true;
+      };
+      Eigen::VectorXd x0(2);
+      x0 << 1, 0;
+      const IntegrationResult r = kanegen::integrate(oscillator(w), x0, 0, uniform_times(1.0, 16), opt, observe);
+      REQUIRE(r.status == IntegrationStatus::Completed);
+    }
+    CHECK(states[0].size() == 17);
+    CHECK(states[0] == states[1]);
+  }
+}
+
 TEST_CASE("output times: the observer sees exactly the requested times, t0 first, once", "[integrate]") {
   // Irregular times, a duplicate, and times that are not multiples of the rk4 step or fall on it only up to
   // rounding (0.3 = 3 * 0.1 + 4e-17).

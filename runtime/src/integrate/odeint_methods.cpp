@@ -1,5 +1,5 @@
 // The Boost.Odeint back end: dopri5 (dense output), cash-karp54 and rkf78 (adaptive, landing on output times),
-// rk4 (fixed step). The step loops are ours, on top of Odeint's try_step/do_step, so that accepted and rejected
+// rk4 and rk4-dense (fixed step). The step loops are ours, on top of Odeint's try_step/do_step, so that accepted and rejected
 // steps are counted truthfully and a collapsing step size is caught with the time at which it happens.
 #include "integrator_detail.hpp"
 
@@ -203,6 +203,63 @@ void run_rk4(Run& run, const Eigen::VectorXd& x0) {
   }
 }
 
+// Cubic Hermite interpolation at t_out in [t0, t1] through both ends' states and derivatives. Its error,
+// at most h^4/384 max|x''''| (h = t1 - t0), is of the order of an RK4 step's, so outputs keep the fourth order.
+void hermite(double t_out, double t0, const State& x0, const State& f0, double t1, const State& x1, const State& f1,
+             State& out) {
+  const double h = t1 - t0;
+  const double s = (t_out - t0) / h;
+  const double s2 = s * s, s3 = s2 * s;
+  const double c_x0 = 2 * s3 - 3 * s2 + 1, c_f0 = h * (s3 - 2 * s2 + s), c_x1 = 3 * s2 - 2 * s3, c_f1 = h * (s3 - s2);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = c_x0 * x0[i] + c_f0 * f0[i] + c_x1 * x1[i] + c_f1 * f1[i];
+}
+
+// rk4-dense: RK4 on the grid t0 + m h with no split steps (only the last is shortened to end at t_end); outputs
+// inside a step are interpolated. The derivative at a step's end is the next step's first stage, so the
+// interpolation costs no evaluation: with outputs denser than the step, a third to a quarter of rk4's steps.
+void run_rk4_dense(Run& run, const Eigen::VectorXd& x0) {
+  const int n = run.sys.size;
+  IntegrationStats& stats = run.result.stats;
+  RhsEvaluator evaluator(run.sys, stats);
+  const SystemRef system{&evaluator};
+  odeint::runge_kutta4<State> stepper;
+  State x(x0.data(), x0.data() + n), dxdt(n), x_new(n), dxdt_new(n), x_out(n);
+  const std::vector<double>& outputs = run.output_times;
+  const double h = run.opt.fixed_step;
+  const double snap = 1e-9 * h;  // an output this close to a step's end is that end (as in rk4)
+  double t = run.t0;
+  long m = 0;
+  try {
+    system(x, dxdt, t);
+    std::size_t k = run.first_output;
+    while (k < outputs.size()) {
+      if (stats.steps >= run.opt.max_steps) return run.fail(t, max_steps_text(run.opt.max_steps, t));
+      double t_new = run.t0 + static_cast<double>(++m) * h;
+      if (t_new > run.t_end - snap) t_new = run.t_end;
+      stepper.do_step(system, x, dxdt, t, x_new, t_new - t);
+      ++stats.steps;
+      const int bad = first_non_finite(x_new.data(), n);
+      if (bad >= 0) return run.fail(t, non_finite_text("state", "x", x_new.data(), bad, t_new));
+      system(x_new, dxdt_new, t_new);
+      for (; k < outputs.size() && outputs[k] <= t_new + snap; ++k) {
+        const double* x_k = x_new.data();
+        if (outputs[k] < t_new - snap) {
+          hermite(outputs[k], t, x, dxdt, t_new, x_new, dxdt_new, x_out);
+          x_k = x_out.data();
+        }
+        if (!run.emit(outputs[k], x_k, n)) return;
+      }
+      x.swap(x_new);
+      dxdt.swap(dxdt_new);
+      t = t_new;
+    }
+    run.result.status = IntegrationStatus::Completed;
+    run.result.t_reached = t;
+  } catch (const StepFailure& failure) {
+    run.fail(t, failure.diagnosis);
+  }
+}
+
 template <class Stepper>
 odeint::controlled_runge_kutta<Stepper> make_controlled_stepper(const IntegratorOptions& opt) {
   using Checker =
@@ -226,6 +283,8 @@ void integrate_odeint(Run& run, const Eigen::VectorXd& x) {
     using Stepper = odeint::runge_kutta_fehlberg78<State>;
     auto stepper = make_controlled_stepper<Stepper>(run.opt);
     run_adaptive<false>(run, x, stepper, Stepper::stepper_order_value);
+  } else if (method == "rk4-dense") {
+    run_rk4_dense(run, x);
   } else {
     run_rk4(run, x);
   }

@@ -183,11 +183,12 @@ std::vector<RunSetup> default_plan(const MultibodyModel& model, const StudyOptio
   // usable step (a rigid model: the output interval).
   const FrequencyRange f = kept_frequencies(model, opt.eval);
   const double h_limit = f.highest > 0 ? 2.785 / f.highest : opt.output_dt;
-  for (double factor : {1.2, 0.8, 0.4, 0.2, 0.1}) {
-    const double h = factor * h_limit;
-    if (opt.t_end / h > static_cast<double>(opt.max_steps)) continue;
-    plan.push_back({"rk4", h});
-  }
+  for (const char* method : quick ? std::vector<const char*>{"rk4"} : std::vector<const char*>{"rk4", "rk4-dense"})
+    for (double factor : {1.2, 0.8, 0.4, 0.2, 0.1}) {
+      const double h = factor * h_limit;
+      if (opt.t_end / h > static_cast<double>(opt.max_steps)) continue;
+      plan.push_back({method, h});
+    }
   return plan;
 }
 
