@@ -51,17 +51,19 @@ add_subdirectory(runtime)
 # The Python module (python/): on when pybind11 is found; the sanitizer build's module could not be
 # loaded by an uninstrumented python, so it is off there.
 if(KANEGEN_SANITIZE)
-  set(_kanegen_python_default OFF)
+  set(_kanegen_unless_sanitized OFF)
 else()
-  set(_kanegen_python_default ON)
+  set(_kanegen_unless_sanitized ON)
 endif()
-option(KANEGEN_BUILD_PYTHON "Build the Python module (pybind11) when pybind11 is found" ${_kanegen_python_default})
+option(KANEGEN_BUILD_PYTHON "Build the Python module (pybind11) when pybind11 is found" ${_kanegen_unless_sanitized})
 set(KANEGEN_PYTHON_MODULE_BUILT OFF)
 if(KANEGEN_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
 
-option(KANEGEN_BUILD_BENCH "Build the benchmarks (Google Benchmark)" ON)
+# The benchmarks: off in the sanitizer build, where no test runs them (bench/CMakeLists.txt) and their
+# timings mean nothing; building them there (the stiff models' generated code included) only costs CI time.
+option(KANEGEN_BUILD_BENCH "Build the benchmarks (Google Benchmark)" ${_kanegen_unless_sanitized})
 if(KANEGEN_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
