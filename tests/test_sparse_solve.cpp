@@ -171,6 +171,50 @@ TEST_CASE("sparse LDL^T: random SPD matrices with a given pattern against Eigen'
   }
 }
 
+// cond_1(b) = |b|_1 |b^-1|_1 estimated on each factorisation (detail::ConditionEstimator) against the
+// explicit inverse: every candidate of Hager's method is |b^-1 v|_1 / |v|_1 for some v, so the estimate
+// is a lower bound up to the inverse's rounding (relative, about N eps cond_1; 10 times that allowed); it is exact
+// for a diagonal b (the column of the smallest pivot is found in one step); on random matrices it is
+// rarely off by more than 3 (Higham, ACM TOMS 14, 1988, table 6.1): 10 is allowed.
+template <int N, const SparsityPattern<N>& P>
+void check_condition_estimates(double decades, bool diagonal = false) {
+  std::mt19937 rng(5);
+  detail::SparseLdlt<N, P> ldlt;
+  detail::SmallCholesky<N> small;
+  Eigen::LLT<Eigen::MatrixXd> llt(N);
+  detail::ConditionEstimator estimator(N);
+  for (int trial = 0; trial < 25; ++trial) {
+    Eigen::Matrix<double, N, N> b = random_spd<N>(P, rng, decades);
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j)
+        if (std::isnan(b(i, j))) b(i, j) = 0.0;
+    const Eigen::MatrixXd dense = b;
+    const double exact =
+        dense.cwiseAbs().colwise().sum().maxCoeff() * dense.inverse().cwiseAbs().colwise().sum().maxCoeff();
+    REQUIRE(ldlt.compute(b));
+    REQUIRE(small.compute(b));
+    llt.compute(dense);
+    INFO("N " << N << " decades " << decades << " trial " << trial << " cond_1 " << exact);
+    for (const double e : {estimator.estimate(ldlt, b), estimator.estimate(small, b), estimator.estimate(llt, dense)}) {
+      CHECK(e <= exact * (1.0 + 10.0 * N * std::numeric_limits<double>::epsilon() * exact));
+      if (diagonal)
+        CHECK(e >= exact * (1.0 - 1e-12));
+      else
+        CHECK(e >= exact / 10.0);
+    }
+  }
+}
+
+TEST_CASE("condition estimate on the factorisation: a lower bound of cond_1(b), exact for a diagonal b", "[sparse]") {
+  for (double decades : {0.0, 1.0, 2.0}) {
+    check_condition_estimates<9, Patterns::kTree>(decades);
+    check_condition_estimates<7, Patterns::kArrow>(decades);
+    check_condition_estimates<6, Patterns::kCycle>(decades);
+    check_condition_estimates<5, Patterns::kDense>(decades);
+    check_condition_estimates<4, Patterns::kDiagonal>(decades, true);
+  }
+}
+
 TEST_CASE("sparse LDL^T: the diagnoses of the dense solve", "[sparse]") {
   using Dense = detail::SmallCholesky<7>;
   using Sparse = detail::SparseLdlt<7, Patterns::kArrow>;

@@ -25,7 +25,8 @@ EvaluationView::EvaluationView(const MultibodyModel& model, const double* u_, co
     : u(u_, model.nu), ud_p(ud_p_, model.np), B(B_, model.nu, model.nu), F(F_, model.nu), b(b_, model.ny, model.ny),
       f(f_, model.ny), R_WB(R_WB_), p_WBo(p_WBo_), energies(energies_) {}
 
-GenericEvaluator::GenericEvaluator(const MultibodyModel& model) : Evaluator(model), data_(model), llt_(model.ny) {
+GenericEvaluator::GenericEvaluator(const MultibodyModel& model)
+    : Evaluator(model), data_(model), llt_(model.ny), condition_(model.ny) {
   set_view(EvaluationView(model, data_.u.data(), data_.ud_p.data(), data_.B.data(), data_.F.data(), data_.b.data(),
                           data_.f.data(), data_.R_WB.data(), data_.p_WBo.data(), &data_.energies));
 }
@@ -59,7 +60,9 @@ void Evaluator::solve_again(const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref
   throw std::logic_error("solve_again: not implemented by this evaluator");
 }
 
-double GenericEvaluator::condition_estimate() const { return model().ny > 0 ? 1.0 / llt_.rcond() : 1.0; }
+double GenericEvaluator::condition_estimate() const {
+  return model().ny > 0 ? condition_.estimate(llt_, data_.b) : 1.0;
+}
 
 namespace {
 

@@ -43,7 +43,6 @@ QuasiStaticAxial::QuasiStaticAxial(const MultibodyModel& model, const std::vecto
         "stretch); use membrane: condensed, or axial dynamics 'dynamic'");
   rates_from_membrane_ = stiffening;
   std::vector<bool> drop_q(model.nq, false), drop_y(model.ny, false);
-  int max_modes = 0;
   for (int k : bodies) {
     const BodyModel& bm = model.bodies[k - 1];
     const int a0 = bm.modal->family_offset[static_cast<int>(ModeFamily::Axial)];
@@ -57,7 +56,6 @@ QuasiStaticAxial::QuasiStaticAxial(const MultibodyModel& model, const std::vecto
       drop_q[a.coord] = drop_y[a.speed] = true;
       axial_.push_back(a);
     }
-    max_modes = std::max(max_modes, bm.n_modes);
   }
   for (int i = 0; i < model.nq; ++i)
     if (!drop_q[i]) kept_q_.push_back(i);
@@ -65,11 +63,8 @@ QuasiStaticAxial::QuasiStaticAxial(const MultibodyModel& model, const std::vecto
     if (!drop_y[i]) kept_y_.push_back(i);
   const int na = axial_count();
   unit_ = Eigen::VectorXd::Zero(model.ny);
-  col_ = Eigen::VectorXd::Zero(max_modes);
-  residual_ = Eigen::VectorXd::Zero(std::max(na, max_modes));
   bE_ = Eigen::MatrixXd::Zero(model.ny, na);
   S_ = Eigen::MatrixXd::Zero(na, na);
-  S_llt_ = Eigen::LLT<Eigen::MatrixXd>(na);
   lambda_ = Eigen::VectorXd::Zero(na);
 }
 
@@ -117,26 +112,48 @@ void QuasiStaticAxial::set_membrane_guess(Eigen::Ref<Eigen::VectorXd> x_full) co
 
 // y' of b y' = f + E lambda with the axial accelerations zero, on the factorisation of the last
 // ev.solve() (ydot holds b^-1 f on entry); lambda_ is left with the reaction (-lambda the net axial load).
+// S = E^T b^-1 E is na x na with na 1 to a few: its Cholesky factor and the solves are plain loops,
+// where Eigen's dynamic-size LLT and products spent more on their set-up than on the arithmetic.
 bool QuasiStaticAxial::constrained_solve(Evaluator& ev, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) {
-  const int na = axial_count();
+  const int na = axial_count(), ny = model_.ny;
   for (int i = 0; i < na; ++i) {
     unit_.setZero();
     unit_[axial_[i].speed] = 1.0;
     ev.solve_again(unit_, bE_.col(i));
   }
+  // The lower triangle of S, overwritten by its Cholesky factor L (S = L L^T).
+  const auto L = [this](int i, int j) -> double& { return S_(i, j); };
+  for (int j = 0; j < na; ++j)
+    for (int i = j; i < na; ++i) L(i, j) = bE_(axial_[i].speed, j);
+  for (int j = 0; j < na; ++j) {
+    double d = L(j, j);
+    for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
+    if (!(d > 0.0)) {
+      failure = "quasi-static axial coordinates: the axial block of b^-1 is not positive definite";
+      return false;
+    }
+    L(j, j) = std::sqrt(d);
+    for (int i = j + 1; i < na; ++i) {
+      double s = L(i, j);
+      for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k);
+      L(i, j) = s / L(j, j);
+    }
+  }
+  // lambda = -S^-1 r, r the axial entries of b^-1 f: L z = -r, then L^T lambda = z.
   for (int i = 0; i < na; ++i) {
-    for (int j = 0; j < na; ++j) S_(i, j) = bE_(axial_[i].speed, j);
-    residual_[i] = ydot[axial_[i].speed];
+    double s = -ydot[axial_[i].speed];
+    for (int k = 0; k < i; ++k) s -= L(i, k) * lambda_[k];
+    lambda_[i] = s / L(i, i);
   }
-  S_llt_.compute(S_);
-  if (S_llt_.info() != Eigen::Success) {
-    failure = "quasi-static axial coordinates: the axial block of b^-1 is not positive definite";
-    return false;
+  for (int i = na - 1; i >= 0; --i) {
+    double s = lambda_[i];
+    for (int k = i + 1; k < na; ++k) s -= L(k, i) * lambda_[k];
+    lambda_[i] = s / L(i, i);
   }
-  lambda_ = residual_.head(na);
-  S_llt_.solveInPlace(lambda_);
-  lambda_ = -lambda_;
-  ydot.noalias() += bE_ * lambda_;
+  for (int j = 0; j < na; ++j) {
+    const double* col = bE_.col(j).data();
+    for (int i = 0; i < ny; ++i) ydot[i] += col[i] * lambda_[j];
+  }
   for (const AxialMode& a : axial_) ydot[a.speed] = 0.0;  // zero to rounding already
   return true;
 }

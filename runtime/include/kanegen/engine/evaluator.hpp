@@ -16,6 +16,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include "kanegen/engine/kane_solve.hpp"
 #include "kanegen/engine/multibody.hpp"
 
 namespace kanegen {
@@ -70,8 +71,8 @@ class Evaluator {
   // if b or f is not finite, b is not positive definite or b is singular to working precision.
   // Allocates nothing unless it fails.
   virtual bool solve(Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) = 0;
-  // Condition estimate (1-norm) of b at the last solve(): Eigen's LLT rcond(), which allocates, so for
-  // output times, not for the integration's own evaluations.
+  // Condition estimate (1-norm) of b at the last successful solve(), on its factorisation (a few more
+  // solves: detail::ConditionEstimator). Allocates nothing.
   virtual double condition_estimate() const = 0;
   virtual Engine engine() const = 0;
 
@@ -118,6 +119,7 @@ class GenericEvaluator final : public Evaluator {
  private:
   MultibodyData data_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
+  mutable detail::ConditionEstimator condition_;  // workspace of the const condition_estimate()
 };
 
 // The evaluator of `model` for `engine` (set-up: allocates). For Engine::Generated, throws

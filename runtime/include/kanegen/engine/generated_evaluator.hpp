@@ -46,10 +46,7 @@ class GeneratedEvaluator final : public Evaluator {
   bool solve(Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override {
     return detail::cholesky_solve(llt_, work_->b, work_->f, ydot, failure);
   }
-  // Eigen's fixed-size rcond() trips GCC's -Wmaybe-uninitialized; output times can afford a dynamic copy.
-  double condition_estimate() const override {
-    return model().ny > 0 ? 1.0 / Eigen::LLT<Eigen::MatrixXd>(work_->b).rcond() : 1.0;
-  }
+  double condition_estimate() const override { return kNy > 0 ? condition_.estimate(llt_, work_->b) : 1.0; }
   Engine engine() const override { return Engine::Generated; }
   bool exact_derivative() const override { return true; }
   void evaluate_tangent(double t, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& y,
@@ -92,6 +89,7 @@ class GeneratedEvaluator final : public Evaluator {
   Energies energies_;
   // Over b's structural pattern, which the generator emits with the assembly that writes b.
   detail::SparseLdlt<std::decay_t<decltype(Dynamics::b)>::RowsAtCompileTime, GeneratedModel::kMassPattern> llt_;
+  mutable detail::ConditionEstimator condition_{kNy};  // workspace of the const condition_estimate()
 };
 
 template <class GeneratedModel, class Dynamics>

@@ -3,6 +3,7 @@
 // factorisation is the engine's (Eigen's LLT for the generic engine's run-time sizes; for generated
 // code SparseLdlt over b's emitted structural pattern, sparse_ldlt.hpp, or the dense SmallCholesky),
 // the checks are the same.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -168,5 +169,50 @@ bool cholesky_solve(Factor& fac, const BMatrix& b, const FVector& f, YVector& yd
   if (!out_of_range(fac, b, f, failure)) failure = "non-finite derivative: y' overflowed from finite b and f";
   return false;
 }
+
+
+// Estimate of cond_1(b) = |b|_1 |b^-1|_1 on the factorisation of the last solve: |b^-1|_1 by Hager's
+// method with Higham's refinements (LAPACK's xLACON; what Eigen's rcond() computes), a handful of
+// solves and no factorisation. b is symmetric, so the transposed solves are solves. The workspaces
+// are sized once: run monitors call it at every output time, where a refactorised copy of b (the
+// former way) cost as much as an evaluation and allocated.
+class ConditionEstimator {
+ public:
+  explicit ConditionEstimator(Eigen::Index n = 0) : x_(Eigen::VectorXd::Zero(n)), y_(Eigen::VectorXd::Zero(n)) {}
+
+  template <class Factor, class BMatrix>
+  double estimate(const Factor& fac, const BMatrix& b) {
+    const Eigen::Index n = x_.size();
+    if (n == 0) return 1.0;
+    const double norm_b = b.cwiseAbs().colwise().sum().maxCoeff();
+    x_.setConstant(1.0 / static_cast<double>(n));
+    factor_solve(fac, x_, y_);
+    double inv_norm = y_.template lpNorm<1>();
+    Eigen::Index j_last = -1;
+    for (int it = 0; it < 5 && n > 1; ++it) {
+      for (Eigen::Index i = 0; i < n; ++i) x_[i] = y_[i] >= 0.0 ? 1.0 : -1.0;
+      factor_solve(fac, x_, y_);  // the gradient of |b^-1 x|_1 at the sign vector
+      Eigen::Index j = 0;
+      y_.cwiseAbs().maxCoeff(&j);
+      if (j == j_last) break;  // the same vertex again: a local maximum
+      x_.setZero();
+      x_[j] = 1.0;
+      factor_solve(fac, x_, y_);  // column j of b^-1
+      const double norm_j = y_.template lpNorm<1>();
+      if (norm_j <= inv_norm) break;
+      inv_norm = norm_j;
+      j_last = j;
+    }
+    // Higham's alternating vector catches the matrices on which the iteration stalls.
+    for (Eigen::Index i = 0; i < n; ++i)
+      x_[i] = (i % 2 == 0 ? 1.0 : -1.0) * (1.0 + static_cast<double>(i) / static_cast<double>(std::max<Eigen::Index>(1, n - 1)));
+    factor_solve(fac, x_, y_);
+    inv_norm = std::max(inv_norm, 2.0 * y_.template lpNorm<1>() / (3.0 * static_cast<double>(n)));
+    return norm_b * inv_norm;
+  }
+
+ private:
+  Eigen::VectorXd x_, y_;
+};
 
 }  // namespace kanegen::detail

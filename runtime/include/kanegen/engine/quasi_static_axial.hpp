@@ -27,7 +27,6 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "kanegen/engine/evaluator.hpp"
@@ -86,10 +85,9 @@ class QuasiStaticAxial {
   std::vector<int> kept_q_, kept_y_;  // full indices of the reduced state's q and y entries
   bool rates_from_membrane_ = false;  // stiffening on: the foreshortening rate
   // Workspace.
-  Eigen::VectorXd unit_, col_, residual_;
-  Eigen::MatrixXd bE_;                 // ny x na: b^-1 E
-  Eigen::MatrixXd S_;                  // na x na: E^T b^-1 E
-  Eigen::LLT<Eigen::MatrixXd> S_llt_;
+  Eigen::VectorXd unit_;
+  Eigen::MatrixXd bE_;  // ny x na: b^-1 E
+  Eigen::MatrixXd S_;   // na x na: E^T b^-1 E, then its Cholesky factor
   Eigen::VectorXd lambda_;
   double last_relative_residual_ = 0;
 };

@@ -54,7 +54,7 @@ class MultibodySystem {
   // Generalized forces at the prescribed DOFs and their power, at the last rhs() call.
   const Eigen::VectorXd& lambda() const { return lambda_; }
   double power_prescribed() const { return power_prescribed_; }
-  // Condition estimate (1-norm) of b at the last rhs() call (allocates: for output times).
+  // Condition estimate (1-norm) of b at the last rhs() call (a few solves: for output times).
   double condition_estimate() const { return ev_.condition_estimate(); }
   // The ODE: rhs, and the exact Jacobian (StateJacobian, JacobianMethod::Exact) where the evaluator
   // has an exact derivative (the generated engine); CVODE uses it unless IntegratorOptions::jacobian
