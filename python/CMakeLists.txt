@@ -11,7 +11,9 @@
 # GeneratedRegistry, so it must use the very runtime the module uses (one registry, one set of
 # vtables). Both the module and the model libraries link libkanegen_pyruntime.so (SONAME
 # libkanegen_pyruntime.so): the dynamic loader finds it already loaded by its SONAME, so there is
-# exactly one copy in the process. The static kanegen_runtime (CLI, tests) is not PIC and stays as it is.
+# exactly one copy in the process. It is the static kanegen_runtime (CLI, tests; position-independent
+# for this) linked whole, and the module holds the very objects of the bundled models the CLI links:
+# nothing is compiled twice.
 # The module is for the interpreter the project uses everywhere (cmake/KanegenPython.cmake: Debian's).
 set(Python3_EXECUTABLE ${KANEGEN_PYTHON})
 find_package(Python3 COMPONENTS Interpreter Development.Module)
@@ -24,31 +26,30 @@ if(NOT pybind11_FOUND OR NOT Python3_FOUND)
 endif()
 message(STATUS "kanegen: Python module for ${Python3_EXECUTABLE} (pybind11 ${pybind11_VERSION})")
 
-# The runtime's sources, compiled once more as position-independent code.
-get_target_property(_runtime_sources kanegen_runtime SOURCES)
-add_library(kanegen_pyruntime SHARED ${_runtime_sources})
+# Whole archive: every object, referenced by the module or not, since build()'s model libraries may
+# call any of them. The archive's usage requirements are repeated PUBLIC here instead of linking it
+# PUBLIC, which would link the archive into the module as well: a second registry.
+add_library(kanegen_pyruntime SHARED shared_runtime.cpp)
 set_target_properties(kanegen_pyruntime PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/kanegen)
+target_link_libraries(kanegen_pyruntime PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,kanegen_runtime>")
 target_include_directories(kanegen_pyruntime PUBLIC ${PROJECT_SOURCE_DIR}/runtime/include)
 target_include_directories(kanegen_pyruntime SYSTEM PUBLIC ${Boost_INCLUDE_DIRS})
 target_compile_definitions(kanegen_pyruntime PUBLIC KANEGEN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(kanegen_pyruntime
   PUBLIC Eigen3::Eigen SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
          SUNDIALS::sunlinsoldense_shared
-  PRIVATE yaml-cpp kanegen_warnings)
+  PRIVATE kanegen_warnings)
 
-# The bundled models' generated code (generated once, by runtime/CMakeLists.txt's kanegen_models),
-# compiled into the module so that engine="generated" finds them as the CLI does.
-# Their registry.cpp registers them in the one GeneratedRegistry, which lives in
-# libkanegen_pyruntime.so (GeneratedRegistry::instance() is defined out of line there).
-get_target_property(_model_sources kanegen_models SOURCES)
-add_library(kanegen_pymodels OBJECT ${_model_sources})
-add_dependencies(kanegen_pymodels kanegen_models)
-set_target_properties(kanegen_pymodels PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(kanegen_pymodels PRIVATE ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(kanegen_pymodels PUBLIC kanegen_pyruntime PRIVATE kanegen_warnings)
-pybind11_add_module(_kanegen MODULE kanegen_module.cpp)
-target_link_libraries(_kanegen PRIVATE kanegen_pymodels kanegen_pyruntime kanegen_warnings)
+# The bundled models' generated code (runtime/CMakeLists.txt's kanegen_models, the CLI's objects), in
+# the module so that engine="generated" finds them as the CLI does. Their registry.cpp registers them
+# in the one GeneratedRegistry, which lives in libkanegen_pyruntime.so (GeneratedRegistry::instance()
+# is defined out of line there). The objects, not the target: its link to the static runtime would
+# come with it.
+pybind11_add_module(_kanegen MODULE kanegen_module.cpp $<TARGET_OBJECTS:kanegen_models>)
+add_dependencies(_kanegen kanegen_models)
+target_include_directories(_kanegen PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(_kanegen PRIVATE kanegen_pyruntime kanegen_warnings)
 set_target_properties(_kanegen PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/kanegen
   BUILD_RPATH "$ORIGIN" INSTALL_RPATH "$ORIGIN")

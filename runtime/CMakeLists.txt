@@ -6,6 +6,11 @@ list(FILTER KANEGEN_RUNTIME_SOURCES EXCLUDE REGEX ".*/src/cli/.*")
 
 add_library(kanegen_runtime STATIC ${KANEGEN_RUNTIME_SOURCES})
 add_library(kanegen::runtime ALIAS kanegen_runtime)
+# Position-independent, so that the Python module's shared runtime is this very archive linked whole
+# (python/CMakeLists.txt) instead of a second compilation of its sources. No semantic interposition:
+# nothing replaces the runtime's functions at load time, so calls inside it stay direct and inlinable.
+set_target_properties(kanegen_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(kanegen_runtime PRIVATE -fno-semantic-interposition)
 target_include_directories(kanegen_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
@@ -27,6 +32,8 @@ target_link_libraries(kanegen-export PRIVATE kanegen_runtime kanegen_warnings)
 file(GLOB KANEGEN_BUNDLED_MODELS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/*.yaml)
 set(KANEGEN_BUNDLED_MODEL_NAMES)
 add_library(kanegen_models OBJECT)
+# Position-independent: the Python module links these very objects (python/CMakeLists.txt).
+set_target_properties(kanegen_models PROPERTIES POSITION_INDEPENDENT_CODE ON)
 foreach(_model ${KANEGEN_BUNDLED_MODELS})
   get_filename_component(_name ${_model} NAME_WE)
   kanegen_generate_model(kanegen_models NAME ${_name} MODEL ${_model} OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated)

@@ -172,10 +172,11 @@ TEST_CASE("sparse LDL^T: random SPD matrices with a given pattern against Eigen'
 }
 
 // cond_1(b) = |b|_1 |b^-1|_1 estimated on each factorisation (detail::ConditionEstimator) against the
-// explicit inverse: every candidate of Hager's method is |b^-1 v|_1 / |v|_1 for some v, so the estimate
-// is a lower bound up to the inverse's rounding (relative, about N eps cond_1; 10 times that allowed); it is exact
-// for a diagonal b (the column of the smallest pivot is found in one step); on random matrices it is
-// rarely off by more than 3 (Higham, ACM TOMS 14, 1988, table 6.1): 10 is allowed.
+// explicit inverse: every candidate of Hager's method is |b^-1 v|_1 / |v|_1 for some v, so the
+// estimate is a lower bound up to the inverse's rounding (relative, about N eps cond_1; 10 times
+// that allowed); it is exact for a diagonal b (the column of the smallest pivot is found in one
+// step); on random matrices it is rarely off by more than 3 (Higham, ACM TOMS 14, 1988, table 6.1):
+// 10 is allowed.
 template <int N, const SparsityPattern<N>& P>
 void check_condition_estimates(double decades, bool diagonal = false) {
   std::mt19937 rng(5);

@@ -61,7 +61,7 @@ void Evaluator::solve_again(const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref
 }
 
 double GenericEvaluator::condition_estimate() const {
-  return model().ny > 0 ? condition_.estimate(llt_, data_.b) : 1.0;
+  return condition_.estimate(llt_, data_.b);
 }
 
 namespace {

@@ -46,7 +46,7 @@ class GeneratedEvaluator final : public Evaluator {
   bool solve(Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override {
     return detail::cholesky_solve(llt_, work_->b, work_->f, ydot, failure);
   }
-  double condition_estimate() const override { return kNy > 0 ? condition_.estimate(llt_, work_->b) : 1.0; }
+  double condition_estimate() const override { return condition_.estimate(llt_, work_->b); }
   Engine engine() const override { return Engine::Generated; }
   bool exact_derivative() const override { return true; }
   void evaluate_tangent(double t, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& y,

@@ -170,7 +170,6 @@ bool cholesky_solve(Factor& fac, const BMatrix& b, const FVector& f, YVector& yd
   return false;
 }
 
-
 // Estimate of cond_1(b) = |b|_1 |b^-1|_1 on the factorisation of the last solve: |b^-1|_1 by Hager's
 // method with Higham's refinements (LAPACK's xLACON; what Eigen's rcond() computes), a handful of
 // solves and no factorisation. b is symmetric, so the transposed solves are solves. The workspaces
@@ -204,8 +203,8 @@ class ConditionEstimator {
       j_last = j;
     }
     // Higham's alternating vector catches the matrices on which the iteration stalls.
-    for (Eigen::Index i = 0; i < n; ++i)
-      x_[i] = (i % 2 == 0 ? 1.0 : -1.0) * (1.0 + static_cast<double>(i) / static_cast<double>(std::max<Eigen::Index>(1, n - 1)));
+    const double last = static_cast<double>(std::max<Eigen::Index>(1, n - 1));
+    for (Eigen::Index i = 0; i < n; ++i) x_[i] = (i % 2 == 0 ? 1.0 : -1.0) * (1.0 + static_cast<double>(i) / last);
     factor_solve(fac, x_, y_);
     inv_norm = std::max(inv_norm, 2.0 * y_.template lpNorm<1>() / (3.0 * static_cast<double>(n)));
     return norm_b * inv_norm;
