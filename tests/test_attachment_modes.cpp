@@ -112,14 +112,15 @@ Body find_body(const Model& m, const std::string& name) { return m.bodies[m.body
 // (the link's root frame: the tip at (s + u1, u2, u3), so that u2, u3 are the deflection
 // whichever body the tip belongs to), and the peak of |(u2, u3)|.
 std::vector<Vec3> simulate_positions(const Model& m, double t_end, double output_dt, const std::string& sensor,
-                                     double* peak_deflection = nullptr, const std::string& frame_body = "flex") {
+                                     double* peak_deflection = nullptr, const std::string& frame_body = "flex",
+                                     const char* method = "cvode-bdf", double rtol = 1e-8) {
   const MultibodyModel mb = build_multibody(m);
   SimulationOptions opt = scenario_options(m);
   opt.t_end = t_end;
   opt.output_dt = output_dt;
-  opt.integrator.method = "cvode-bdf";
-  opt.integrator.rtol = 1e-8;
-  opt.integrator.atol = 1e-10;
+  opt.integrator.method = method;
+  opt.integrator.rtol = rtol;
+  opt.integrator.atol = 1e-2 * rtol;
   int index = -1;
   for (int i = 0; i < static_cast<int>(mb.sensors.size()); ++i)
     if (mb.sensors[i].name == sensor) index = i;
@@ -345,15 +346,21 @@ Model manipulator(bool two_bodies, const std::string& attachment, const std::str
 
 TEST_CASE("manipulator link as two welded bodies follows the one-body tip motion", "[attachment][slow]") {
   // 15 s covers the manoeuvres and their peaks (deployment u2 at 10.7 s, u3 at 9.0 s; spin-up at
-  // 5.9 s). CVODE BDF at rtol 1e-8 (the scenes' setting): its global error, ~1e-7 m, is far
-  // below the 0.5% of the peak (6e-4 m and 2e-3 m) that the issue asks for. Tip motion here is
-  // the tip's deflection (u2, u3) in the link's root frame; the axial u1 (the foreshortening,
-  // which the one-body model carries by its 2 axial modes only) is printed, not checked.
+  // 5.9 s). Tip motion here is the tip's deflection (u2, u3) in the link's root frame; the axial u1
+  // (the foreshortening, which the one-body model carries by its 2 axial modes only) is printed, not
+  // checked. The undamped axial modes (4 in the spin-up) are stiff and excited: arkode-esdirk5
+  // (L-stable) at rtol 1e-6 gives the four distances of CVODE BDF at rtol 1e-8 (the scenes' setting)
+  // to 3 digits, far below the 0.5% of the peak (6e-4 m and 2e-3 m) that the issue asks for, in 20 s
+  // instead of 385 s (BDF above order 2 is unstable near the imaginary axis, docs/numerics.md).
+  const char* method = "arkode-esdirk5";
+  const double rtol = 1e-6;
   for (const char* scenario : {"deployment", "spin_up"}) {
     double peak = 0.0;
-    const std::vector<Vec3> one = simulate_positions(manipulator(false, "none", scenario, 3, axial_modes(scenario)), 15.0, 0.05, "tip_pos", &peak);
+    const Model one_body = manipulator(false, "none", scenario, 3, axial_modes(scenario));
+    const std::vector<Vec3> one = simulate_positions(one_body, 15.0, 0.05, "tip_pos", &peak, "flex", method, rtol);
     for (const char* att : {"none", "children"}) {
-      const TipDistance d = tip_distance(simulate_positions(manipulator(true, att, scenario, 3, axial_modes(scenario)), 15.0, 0.05, "tip_pos"), one);
+      const Model two_bodies = manipulator(true, att, scenario, 3, axial_modes(scenario));
+      const TipDistance d = tip_distance(simulate_positions(two_bodies, 15.0, 0.05, "tip_pos", nullptr, "flex", method, rtol), one);
       std::printf("manipulator %s, two bodies, attachment %s: max |tip deflection difference| %.3e m = %.3f%% of the "
                   "peak %.4f m (axial %.3e m)\n",
                   scenario, att, d.transverse, 100.0 * d.transverse / peak, peak, d.axial);
