@@ -11,13 +11,7 @@ add_executable(kanegen_bench bench_eval.cpp)
 target_link_libraries(kanegen_bench PRIVATE kanegen_runtime kanegen_models benchmark::benchmark kanegen_warnings)
 target_include_directories(kanegen_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(kanegen_bench PRIVATE KANEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# The stiff variants (models/stiff/) are not bundled: generated here for the CVODE exact-Jacobian
-# benchmark only (not golden).
-file(GLOB _stiff_models CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/stiff/*.yaml)
-foreach(_model ${_stiff_models})
-  get_filename_component(_name ${_model} NAME_WE)
-  kanegen_generate_model(kanegen_bench NAME ${_name} MODEL ${_model} OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated)
-endforeach()
+# The stiff variants' generated code (models/stiff/) comes with kanegen_models (runtime/CMakeLists.txt).
 
 # Rigid chains against MuJoCo, DART and Simbody (each optional); ctest bench:peers-check. Not in a
 # sanitizer build: the peers' headers do not compile warning-free under it (Simbody: -Warray-bounds)

@@ -40,6 +40,16 @@ foreach(_model ${KANEGEN_BUNDLED_MODELS})
   list(APPEND KANEGEN_BUNDLED_MODEL_NAMES ${_name})
 endforeach()
 set(KANEGEN_BUNDLED_MODEL_NAMES ${KANEGEN_BUNDLED_MODEL_NAMES} PARENT_SCOPE)
+# The stiff variants (models/stiff/: no scenes of their own, no golden files) as well, so that
+# `kanegen study --engine generated` compares them with the bundled models (docs/numerics.md) and the
+# benchmarks time them. Not in the sanitizer build, where nothing runs them.
+if(NOT KANEGEN_SANITIZE)
+  file(GLOB _stiff_models CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/stiff/*.yaml)
+  foreach(_model ${_stiff_models})
+    get_filename_component(_name ${_model} NAME_WE)
+    kanegen_generate_model(kanegen_models NAME ${_name} MODEL ${_model} OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated)
+  endforeach()
+endif()
 target_link_libraries(kanegen_models PUBLIC kanegen_runtime PRIVATE kanegen_warnings)
 target_include_directories(kanegen_models PUBLIC ${CMAKE_BINARY_DIR}/generated)
 

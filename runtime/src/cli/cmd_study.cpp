@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,27 @@ void print_frequencies(const MultibodyModel& mb, const EvalOptions& eval) {
   const study::FrequencyRange f = study::kept_frequencies(mb, eval);
   if (f.highest > 0)
     std::printf("kept natural frequencies %.4g .. %.4g rad/s: stiffness ratio %.4g\n", f.lowest, f.highest, f.ratio());
+}
+
+// The quasi-static option's modelling error: the reduced model's reference against the full model's.
+// The full model can be too stiff for the reference methods (all axial modes kept: cvode-bdf at rtol
+// 1e-11 runs out of steps); then the row is left out and said so, and the runs measured so far are
+// still written (exit status 1).
+std::optional<study::RunRecord> modelling_error_row(const MultibodyModel& mb, const study::StudyOptions& opt,
+                                                    const study::Reference& ref, bool& failed) {
+  study::StudyOptions full = opt;
+  full.eval.axial_dynamics = AxialDynamics::Dynamic;
+  try {
+    const study::RunRecord row = study::modelling_error(ref, study::reference(mb, full));
+    std::printf("model: quasi-static axial coordinates against the full model (both %s rtol %g): %.3e m (max), "
+                "%.3e m (final)\n",
+                ref.a.setup.method.c_str(), ref.a.setup.tolerance, row.max_error, row.final_error);
+    return row;
+  } catch (const std::runtime_error& e) {
+    failed = true;
+    std::printf("model: not measured: the full model's %s\n", e.what());
+    return std::nullopt;
+  }
 }
 
 int run_study(const StudyArgs& a) {
@@ -127,16 +149,9 @@ int run_study(const StudyArgs& a) {
                  r.completed() ? "" : " (stopped)");
   });
   std::printf("%s", study::format_table(runs).c_str());
-  std::optional<study::RunRecord> model_row;
-  if (reduced) {
-    // The option's modelling error: the reduced model's reference against the full model's.
-    study::StudyOptions full = opt;
-    full.eval.axial_dynamics = AxialDynamics::Dynamic;
-    model_row = study::modelling_error(ref, study::reference(mb, full));
-    std::printf("model: quasi-static axial coordinates against the full model (both %s rtol %g): %.3e m (max), "
-                "%.3e m (final)\n",
-                ref.a.setup.method.c_str(), ref.a.setup.tolerance, model_row->max_error, model_row->final_error);
-  }
+  bool model_row_failed = false;
+  const std::optional<study::RunRecord> model_row =
+      reduced ? modelling_error_row(mb, opt, ref, model_row_failed) : std::nullopt;
   const std::string csv = a.out + "/study.csv";
   study::write_study_csv(csv, runs, ref, opt, model_row ? &*model_row : nullptr);
   std::printf("written: %s\n", csv.c_str());
@@ -144,7 +159,7 @@ int run_study(const StudyArgs& a) {
     if (draw(csv, a.out + "/study.png", title) != kExitOk) return kExitRunStopped;
     std::printf("written: %s/study.png\n", a.out.c_str());
   }
-  return kExitOk;
+  return model_row_failed ? kExitRunStopped : kExitOk;
 }
 
 }  // namespace
