@@ -53,16 +53,15 @@ void print_frequencies(const MultibodyModel& mb, const EvalOptions& eval) {
     std::printf("kept natural frequencies %.4g .. %.4g rad/s: stiffness ratio %.4g\n", f.lowest, f.highest, f.ratio());
 }
 
-// The quasi-static option's modelling error: the reduced model's reference against the full model's.
-// The full model can be too stiff for the reference methods (all axial modes kept: cvode-bdf at rtol
-// 1e-11 runs out of steps); then the row is left out and said so, and the runs measured so far are
-// still written (exit status 1).
+// The quasi-static option's modelling error: the reduced model's reference against the full model
+// by the same method. The full model can be too stiff for that method; then the row is left out and
+// said so, and the runs measured so far are still written (exit status 1).
 std::optional<study::RunRecord> modelling_error_row(const MultibodyModel& mb, const study::StudyOptions& opt,
                                                     const study::Reference& ref, bool& failed) {
   study::StudyOptions full = opt;
   full.eval.axial_dynamics = AxialDynamics::Dynamic;
   try {
-    const study::RunRecord row = study::modelling_error(ref, study::reference(mb, full));
+    const study::RunRecord row = study::modelling_error(mb, full, ref);
     std::printf("model: quasi-static axial coordinates against the full model (both %s rtol %g): %.3e m (max), "
                 "%.3e m (final)\n",
                 ref.a.setup.method.c_str(), ref.a.setup.tolerance, row.max_error, row.final_error);

@@ -119,18 +119,25 @@ TipError tip_error(const TipSeries& run, const TipSeries& ref) {
   return e;
 }
 
-Reference reference(const MultibodyModel& model, const StudyOptions& opt, const RunSetup& a, const RunSetup& b) {
+namespace {
+
+// One untimed run (repeats 1) that must complete; `what` names it in the error.
+RunRecord completed_run(const MultibodyModel& model, const StudyOptions& opt, const RunSetup& s, const char* what) {
   StudyOptions once = opt;
   once.repeats = 1;
+  RunRecord r = run(model, once, s);
+  if (!r.completed())
+    throw std::runtime_error(std::string(what) + " (" + s.method + ", rtol " + format_g(s.tolerance) +
+                             ") did not complete: " + r.diagnosis);
+  return r;
+}
+
+}  // namespace
+
+Reference reference(const MultibodyModel& model, const StudyOptions& opt, const RunSetup& a, const RunSetup& b) {
   Reference r;
-  r.a = run(model, once, a);
-  if (!r.a.completed())
-    throw std::runtime_error("reference run (" + a.method + ", rtol " + format_g(a.tolerance) +
-                             ") did not complete: " + r.a.diagnosis);
-  r.b = run(model, once, b);
-  if (!r.b.completed())
-    throw std::runtime_error("second reference run (" + b.method + ", rtol " + format_g(b.tolerance) +
-                             ") did not complete: " + r.b.diagnosis);
+  r.a = completed_run(model, opt, a, "reference run");
+  r.b = completed_run(model, opt, b, "second reference run");
   r.difference = tip_error(r.b.tips, r.a.tips);
   r.a.max_error = r.b.max_error = r.difference.max;
   r.a.final_error = r.b.final_error = r.difference.final;
@@ -230,9 +237,10 @@ void check_written(std::ofstream& f, const std::string& path) {
 
 }  // namespace
 
-RunRecord modelling_error(const Reference& ref, const Reference& full_ref) {
+RunRecord modelling_error(const MultibodyModel& model, const StudyOptions& full, const Reference& ref) {
+  const RunRecord full_run = completed_run(model, full, ref.a.setup, "reference run");
   RunRecord r = ref.a;
-  const TipError e = tip_error(ref.a.tips, full_ref.a.tips);
+  const TipError e = tip_error(ref.a.tips, full_run.tips);
   r.max_error = e.max;
   r.final_error = e.final;
   r.tips = TipSeries();

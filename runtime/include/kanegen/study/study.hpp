@@ -116,8 +116,10 @@ std::vector<RunRecord> work_precision(const MultibodyModel& model, const StudyOp
 // rejected, rhs_evals, max_error_m, final_error_m, energy_error_J, energy_error_rel, status, jac_evals
 // (Jacobian evaluations, user or difference-quotient; 0 for the explicit methods).
 // The modelling error of a reduced model (quasi-static axial coordinates): its reference `ref.a`
-// against the full model's `full_ref.a`, as a record whose errors are that difference (role "model").
-RunRecord modelling_error(const Reference& ref, const Reference& full_ref);
+// against the full model (`full`: the same options with the axial coordinates dynamic) integrated
+// once with the same method and tolerance, as a record whose errors are that difference (role
+// "model"). std::runtime_error if that run does not complete (a full model too stiff for the method).
+RunRecord modelling_error(const MultibodyModel& model, const StudyOptions& full, const Reference& ref);
 // model_row (optional): written with role "model" after the references.
 void write_study_csv(const std::string& path, const std::vector<RunRecord>& runs, const Reference& ref,
                      const StudyOptions& opt, const RunRecord* model_row = nullptr);
