@@ -30,26 +30,25 @@ target_link_libraries(kanegen-export PRIVATE kanegen_runtime kanegen_warnings)
 # (as objects, so that each registers itself) into the CLI, the tests and the benchmarks:
 # `--engine generated` finds a model's code by the file's content hash.
 file(GLOB KANEGEN_BUNDLED_MODELS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/*.yaml)
+# The stiff variants (models/stiff/: no scenes of their own, no golden files) as well, so that
+# `kanegen study --engine generated` compares them with the bundled models (docs/numerics.md) and the
+# benchmarks time them. Not in the sanitizer build, where nothing runs them.
+set(_stiff_models)
+if(NOT KANEGEN_SANITIZE)
+  file(GLOB _stiff_models CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/stiff/*.yaml)
+endif()
 set(KANEGEN_BUNDLED_MODEL_NAMES)
 add_library(kanegen_models OBJECT)
 # Position-independent: the Python module links these very objects (python/CMakeLists.txt).
 set_target_properties(kanegen_models PROPERTIES POSITION_INDEPENDENT_CODE ON)
-foreach(_model ${KANEGEN_BUNDLED_MODELS})
+foreach(_model ${KANEGEN_BUNDLED_MODELS} ${_stiff_models})
   get_filename_component(_name ${_model} NAME_WE)
   kanegen_generate_model(kanegen_models NAME ${_name} MODEL ${_model} OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated)
-  list(APPEND KANEGEN_BUNDLED_MODEL_NAMES ${_name})
+  if(_model IN_LIST KANEGEN_BUNDLED_MODELS)
+    list(APPEND KANEGEN_BUNDLED_MODEL_NAMES ${_name})  # the golden tests' list
+  endif()
 endforeach()
 set(KANEGEN_BUNDLED_MODEL_NAMES ${KANEGEN_BUNDLED_MODEL_NAMES} PARENT_SCOPE)
-# The stiff variants (models/stiff/: no scenes of their own, no golden files) as well, so that
-# `kanegen study --engine generated` compares them with the bundled models (docs/numerics.md) and the
-# benchmarks time them. Not in the sanitizer build, where nothing runs them.
-if(NOT KANEGEN_SANITIZE)
-  file(GLOB _stiff_models CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/stiff/*.yaml)
-  foreach(_model ${_stiff_models})
-    get_filename_component(_name ${_model} NAME_WE)
-    kanegen_generate_model(kanegen_models NAME ${_name} MODEL ${_model} OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated)
-  endforeach()
-endif()
 target_link_libraries(kanegen_models PUBLIC kanegen_runtime PRIVATE kanegen_warnings)
 target_include_directories(kanegen_models PUBLIC ${CMAKE_BINARY_DIR}/generated)
 

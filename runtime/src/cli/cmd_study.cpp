@@ -55,9 +55,9 @@ void print_frequencies(const MultibodyModel& mb, const EvalOptions& eval) {
 
 // The quasi-static option's modelling error: the reduced model's reference against the full model
 // by the same method. The full model can be too stiff for that method; then the row is left out and
-// said so, and the runs measured so far are still written (exit status 1).
+// said so (nullopt), and the runs measured so far are still written (exit status 1).
 std::optional<study::RunRecord> modelling_error_row(const MultibodyModel& mb, const study::StudyOptions& opt,
-                                                    const study::Reference& ref, bool& failed) {
+                                                    const study::Reference& ref) {
   study::StudyOptions full = opt;
   full.eval.axial_dynamics = AxialDynamics::Dynamic;
   try {
@@ -67,7 +67,6 @@ std::optional<study::RunRecord> modelling_error_row(const MultibodyModel& mb, co
                 ref.a.setup.method.c_str(), ref.a.setup.tolerance, row.max_error, row.final_error);
     return row;
   } catch (const std::runtime_error& e) {
-    failed = true;
     std::printf("model: not measured: the full model's %s\n", e.what());
     return std::nullopt;
   }
@@ -148,9 +147,7 @@ int run_study(const StudyArgs& a) {
                  r.completed() ? "" : " (stopped)");
   });
   std::printf("%s", study::format_table(runs).c_str());
-  bool model_row_failed = false;
-  const std::optional<study::RunRecord> model_row =
-      reduced ? modelling_error_row(mb, opt, ref, model_row_failed) : std::nullopt;
+  const std::optional<study::RunRecord> model_row = reduced ? modelling_error_row(mb, opt, ref) : std::nullopt;
   const std::string csv = a.out + "/study.csv";
   study::write_study_csv(csv, runs, ref, opt, model_row ? &*model_row : nullptr);
   std::printf("written: %s\n", csv.c_str());
@@ -158,7 +155,7 @@ int run_study(const StudyArgs& a) {
     if (draw(csv, a.out + "/study.png", title) != kExitOk) return kExitRunStopped;
     std::printf("written: %s/study.png\n", a.out.c_str());
   }
-  return model_row_failed ? kExitRunStopped : kExitOk;
+  return reduced && !model_row ? kExitRunStopped : kExitOk;
 }
 
 }  // namespace
