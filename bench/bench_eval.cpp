@@ -234,6 +234,7 @@ int main(int argc, char** argv) {
   for (const char* m : kModels) {
     benchmark::RegisterBenchmark((std::string("evaluate/element_sums/") + m).c_str(), BM_Evaluate, m, KaneMethod::ElementSums);
     benchmark::RegisterBenchmark((std::string("evaluate/invariants/") + m).c_str(), BM_Evaluate, m, KaneMethod::Invariants);
+    benchmark::RegisterBenchmark((std::string("evaluate/composite/") + m).c_str(), BM_Evaluate, m, KaneMethod::Composite);
     benchmark::RegisterBenchmark((std::string("rhs/generic/") + m).c_str(), BM_RightHandSide, m, Engine::Generic);
     benchmark::RegisterBenchmark((std::string("rhs/generated/") + m).c_str(), BM_RightHandSide, m, Engine::Generated);
     benchmark::RegisterBenchmark((std::string("jacobian/exact/") + m).c_str(), BM_Jacobian, m, JacobianBench::Exact);

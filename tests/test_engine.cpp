@@ -97,13 +97,15 @@ TEST_CASE("b is symmetric positive definite and 1/2 u.B.u is the kinetic energy"
   }
 }
 
-TEST_CASE("the paper's element sums and the per-body inertia invariants give the same b and f", "[engine]") {
+TEST_CASE("the paper's element sums, the per-body invariants and the composite recursion give the same b and f",
+          "[engine]") {
   for (const Model& model : {free_floating_tree(), flexible_tree(BeamMassModel::Lumped), flexible_tree(BeamMassModel::Consistent)}) {
     const MultibodyModel mb = build_multibody(model);
-    MultibodyData sums(mb), invariants(mb);
-    EvalOptions by_sums, by_invariants;
+    MultibodyData sums(mb), invariants(mb), composite(mb);
+    EvalOptions by_sums, by_invariants, by_composite;
     by_sums.method = KaneMethod::ElementSums;
     by_invariants.method = KaneMethod::Invariants;
+    by_composite.method = KaneMethod::Composite;
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> U(-1, 1);
     for (int trial = 0; trial < 30; ++trial) {
@@ -113,13 +115,19 @@ TEST_CASE("the paper's element sums and the per-body inertia invariants give the
       const double t = 0.21 * trial;
       evaluate(mb, sums, t, q, y, by_sums);
       evaluate(mb, invariants, t, q, y, by_invariants);
-      // Both are the same finite sums regrouped; the difference is rounding, a small multiple of eps
-      // times the norm (the number of terms per entry is a few hundred: allow 1e4 eps).
+      evaluate(mb, composite, t, q, y, by_composite);
+      // All three are the same finite sums regrouped; the difference is rounding, a small multiple
+      // of eps times the norm (the number of terms per entry is a few hundred: allow 1e4 eps).
       INFO(model.name << " trial " << trial);
-      CHECK((sums.B - invariants.B).norm() <= 1e4 * kEps * sums.B.norm());
-      CHECK((sums.F - invariants.F).norm() <= 1e4 * kEps * std::max(sums.F.norm(), 1.0));
-      CHECK(std::abs(sums.energies.kinetic - invariants.energies.kinetic) <= 1e4 * kEps * std::max(sums.energies.kinetic, 1e-300));
-      CHECK(std::abs(sums.energies.potential - invariants.energies.potential) <= 1e4 * kEps * std::max(std::abs(sums.energies.potential), 1.0));
+      for (const MultibodyData* other : {&invariants, &composite}) {
+        CHECK((sums.B - other->B).norm() <= 1e4 * kEps * sums.B.norm());
+        CHECK((sums.F - other->F).norm() <= 1e4 * kEps * std::max(sums.F.norm(), 1.0));
+        CHECK((sums.b - other->b).norm() <= 1e4 * kEps * sums.B.norm());
+        CHECK((sums.f - other->f).norm() <= 1e4 * kEps * std::max(sums.F.norm() + sums.B.norm() * sums.ud_p.norm(), 1.0));
+        CHECK(std::abs(sums.energies.kinetic - other->energies.kinetic) <= 1e4 * kEps * std::max(sums.energies.kinetic, 1e-300));
+        CHECK(std::abs(sums.energies.potential - other->energies.potential) <= 1e4 * kEps * std::max(std::abs(sums.energies.potential), 1.0));
+        CHECK(std::abs(sums.energies.power_loads - other->energies.power_loads) <= 1e4 * kEps * std::max(std::abs(sums.energies.power_loads), 1.0));
+      }
     }
   }
 }

@@ -61,7 +61,9 @@ void compare_with_engine(const std::string& path, Stage stage, double t_max) {
     Eigen::VectorXd y(mb.ny);
     for (int i = 0; i < mb.ny; ++i) y[i] = 2.0 * U(rng);
     const double t = T(rng);
-    evaluate(mb, d, t, q, y, EvalOptions{});
+    EvalOptions per_body;  // the method that forms W, V
+    per_body.method = KaneMethod::Invariants;
+    evaluate(mb, d, t, q, y, per_body);
     gen.kinematics(t, q.data(), y.data(), k);
     INFO("model " << m.name << ", trial " << trial << ", t = " << t);
     for (int b = 0; b < static_cast<int>(mb.bodies.size()); ++b) {
@@ -310,7 +312,9 @@ TEST_CASE("generated code through the registry: an evaluator whose view is the g
     Eigen::VectorXd y(mb.ny);
     for (int i = 0; i < mb.ny; ++i) y[i] = 2.0 * U(rng);
     const double t = 5.0 * (1.0 + U(rng));
-    evaluate(mb, ref, t, q, y, EvalOptions{});
+    EvalOptions per_body;  // the method that forms V
+    per_body.method = KaneMethod::Invariants;
+    evaluate(mb, ref, t, q, y, per_body);
     eval->evaluate(t, q, y, EvalOptions{});
     const EvaluationView& gen = eval->view();
     // Same tolerances and scales as compare_dynamics above.

@@ -79,7 +79,12 @@ int main() {
       long n;
     };
     const Check checks[] = {
-        {"evaluate (invariants)", allocations_of([&] { evaluate(mb, d, 0.7, q, y, opt); })},
+        {"evaluate (composite)", allocations_of([&] { evaluate(mb, d, 0.7, q, y, opt); })},
+        {"evaluate (invariants)", allocations_of([&] {
+           EvalOptions per_body = opt;
+           per_body.method = KaneMethod::Invariants;
+           evaluate(mb, d, 0.7, q, y, per_body);
+         })},
         {"evaluate (element sums)", allocations_of([&] {
            EvalOptions es = opt;
            es.method = KaneMethod::ElementSums;

@@ -163,6 +163,19 @@ ShapeAt shape_on(const BodyModel& bm, double arc_length) {
   return none;
 }
 
+// The order of MultibodyData::joint_S's columns: translations, then rotations (kinematics order).
+void collect_joint_speeds(BodyModel& bm) {
+  bm.joint_speeds.clear();
+  for (const JointTranslation& tr : bm.translations)
+    if (tr.speed >= 0) bm.joint_speeds.push_back(tr.speed);
+  if (bm.quaternion) {
+    for (int a = 0; a < 3; ++a) bm.joint_speeds.push_back(bm.quat_speed + a);
+  } else {
+    for (const JointAngle& ang : bm.angles)
+      if (ang.speed >= 0) bm.joint_speeds.push_back(ang.speed);
+  }
+}
+
 void resolve_loads(const Model& m, MultibodyModel& mb) {
   for (const Load& l : m.loads) {
     MultibodyModel::ResolvedLoad rl;
@@ -214,6 +227,7 @@ MultibodyModel build_multibody(const Model& m) {
   for (int k = 1; k <= N; ++k) add_translations(m, m.joints[k - 1], k, mb.bodies[k - 1], dofs);
   for (int k = 1; k <= N; ++k) add_modes(k, mb.bodies[k - 1], dofs);
   split_speeds(mb, dofs);
+  for (BodyModel& bm : mb.bodies) collect_joint_speeds(bm);
   resolve_loads(m, mb);
   resolve_sensors(m, mb);
   return mb;
@@ -243,6 +257,12 @@ MultibodyData::MultibodyData(const MultibodyModel& model) {
   for (const BodyModel& bm : model.bodies) {
     max_modes = std::max(max_modes, bm.n_modes);
     const int nb = 6 + bm.n_modes;
+    ParentMap pm;
+    pm.Tm.setZero(6, bm.parent > 0 ? model.bodies[bm.parent - 1].n_modes : 0);
+    parent_map.push_back(pm);
+    joint_S.push_back(Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, static_cast<int>(bm.joint_speeds.size())));
+    composite_M.push_back(Eigen::MatrixXd::Zero(nb, nb));
+    composite_F.push_back(Eigen::VectorXd::Zero(nb));
     body_terms.emplace_back(bm.n_modes);
     body_P.push_back(Eigen::MatrixXd::Zero(nb, nu));
     body_PtM.push_back(Eigen::MatrixXd::Zero(nu, nb));
@@ -250,6 +270,8 @@ MultibodyData::MultibodyData(const MultibodyModel& model) {
     body_force.push_back(Eigen::VectorXd::Zero(nb));
     body_nu.push_back(Eigen::VectorXd::Zero(nb));
   }
+  column.setZero(6 + max_modes);
+  coupling.setZero(6, max_modes);
   eta_scratch.setZero(max_modes);
   gbar_eta.setZero(max_modes);
 }

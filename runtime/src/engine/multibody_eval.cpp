@@ -5,6 +5,7 @@
 #include "kanegen/engine/body_inertia.hpp"
 #include "kanegen/engine/membrane.hpp"
 #include "kanegen/engine/multibody.hpp"
+#include "composite_assembly.hpp"
 #include "rotations.hpp"
 
 namespace kanegen {
@@ -53,17 +54,21 @@ struct JointFrame {
 };
 
 // Connection point O_k* and frame n^{k*}: the parent's motion carried through the rigid offset and,
-// on a beam parent, the deformation at the point (paper eqs. 14, 28, 29). Starts W, V of body k as
-// the partial velocities of O_k*.
-JointFrame connection_frame(const MultibodyModel& model, MultibodyData& d, const BodyModel& bm, int ki, const VecRef& q) {
+// on a beam parent, the deformation at the point (paper eqs. 14, 28, 29). With `partials`, starts
+// W, V of body k as the partial velocities of O_k*; else leaves the parent's modal columns of O_k*
+// (phi* on top, E psi* below, parent components) in the parent map for parent_map_of().
+JointFrame connection_frame(const MultibodyModel& model, MultibodyData& d, const BodyModel& bm, int ki, const VecRef& q,
+                            bool partials) {
   JointFrame j;
   Mat3X& W = d.W[ki];
   Mat3X& V = d.V[ki];
   if (bm.parent == 0) {
     j.R_WJ = bm.R_PJ;
     j.p_WJ = bm.joint_position;
-    W.setZero();
-    V.setZero();
+    if (partials) {
+      W.setZero();
+      V.setZero();
+    }
     return j;
   }
   const int pi = bm.parent - 1;
@@ -93,6 +98,14 @@ JointFrame connection_frame(const MultibodyModel& model, MultibodyData& d, const
   j.v_WJ = d.v_WBo[pi] + w_P.cross(r_W) + rd_W;
   j.alpha_WJ = d.alpha_bias[pi] + w_P.cross(wrel_W) + R_WP * Ed_thd;
   j.a_WJ = d.a_bias[pi] + d.alpha_bias[pi].cross(r_W) + w_P.cross(w_P.cross(r_W)) + 2.0 * w_P.cross(rd_W);
+  if (!partials) {
+    if (bm.joint_on_beam) {
+      Eigen::Matrix<double, 6, Eigen::Dynamic>& Tm = d.parent_map[ki].Tm;
+      Tm.topRows<3>() = bm.joint_shape.phi;
+      Tm.bottomRows<3>().noalias() = E * bm.joint_shape.psi;
+    }
+    return j;
+  }
   W = d.W[pi];
   V = d.V[pi];
   V.noalias() -= skew(r_W) * d.W[pi];
@@ -111,8 +124,9 @@ void set_prescribed(const MultibodyModel& model, MultibodyData& d, DofMode mode,
 }
 
 // Translation zeta^k along n^{k*} (paper eqs. 4, 5): origin O_k, its velocity and bias acceleration.
+// With `partials`, V, W of body k; else the joint's own columns in joint_S (world components).
 void translate(const MultibodyModel& model, MultibodyData& d, const BodyModel& bm, int ki, const JointFrame& j, double t,
-               const VecRef& q) {
+               const VecRef& q, bool partials) {
   Vec3 zeta = Vec3::Zero(), zetad = Vec3::Zero();
   for (const JointTranslation& tr : bm.translations) {
     if (tr.mode == DofMode::Free) {
@@ -130,6 +144,12 @@ void translate(const MultibodyModel& model, MultibodyData& d, const BodyModel& b
   d.p_WBo[ki] = j.p_WJ + rho_W;
   d.v_WBo[ki] = j.v_WJ + j.w_WJ.cross(rho_W) + zetad_W;
   d.a_bias[ki] = j.a_WJ + j.alpha_WJ.cross(rho_W) + j.w_WJ.cross(j.w_WJ.cross(rho_W)) + 2.0 * j.w_WJ.cross(zetad_W);
+  if (!partials) {
+    int slot = 0;
+    for (const JointTranslation& tr : bm.translations)
+      if (tr.speed >= 0) d.joint_S[ki].col(slot++) << j.R_WJ.col(tr.axis), Vec3::Zero();
+    return;
+  }
   d.V[ki].noalias() -= skew(rho_W) * d.W[ki];
   for (const JointTranslation& tr : bm.translations)
     if (tr.speed >= 0) d.V[ki].col(tr.speed) += j.R_WJ.col(tr.axis);
@@ -138,15 +158,24 @@ void translate(const MultibodyModel& model, MultibodyData& d, const BodyModel& b
 // Rotation of n^k relative to n^{k*} (paper eq. 3): Euler parameters, or a sequence of angles
 // with omega_rel = sum_j u_j theta_j', u_j the j-th axis after the earlier rotations, u_j' = omega_<j x u_j.
 void rotate(const MultibodyModel& model, MultibodyData& d, const BodyModel& bm, int ki, const JointFrame& j, double t,
-            const VecRef& q) {
+            const VecRef& q, bool partials) {
   Mat3X& W = d.W[ki];
+  Eigen::Matrix<double, 6, Eigen::Dynamic>& S = d.joint_S[ki];
+  int slot = static_cast<int>(bm.joint_speeds.size()) - (bm.quaternion ? 3 : 0);
+  if (!bm.quaternion)
+    for (const JointAngle& ang : bm.angles) slot -= ang.speed >= 0 ? 1 : 0;
   Mat3 R_JB = Mat3::Identity();
   Vec3 wrel_J = Vec3::Zero(), wreld_bias_J = Vec3::Zero();
   if (bm.quaternion) {
     const int c = bm.quat_coord;
     R_JB = detail::quaternion_rotation(q[c], q[c + 1], q[c + 2], q[c + 3]);
     wrel_J = d.u.segment<3>(bm.quat_speed);
-    for (int a = 0; a < 3; ++a) W.col(bm.quat_speed + a) += j.R_WJ.col(a);
+    for (int a = 0; a < 3; ++a) {
+      if (partials)
+        W.col(bm.quat_speed + a) += j.R_WJ.col(a);
+      else
+        S.col(slot++) << Vec3::Zero(), j.R_WJ.col(a);
+    }
   } else {
     for (const JointAngle& ang : bm.angles) {
       double th, thd;
@@ -162,7 +191,12 @@ void rotate(const MultibodyModel& model, MultibodyData& d, const BodyModel& bm, 
       const Vec3 axis_J = R_JB.col(ang.axis);
       wreld_bias_J += wrel_J.cross(axis_J) * thd;
       wrel_J += axis_J * thd;
-      if (ang.speed >= 0) W.col(ang.speed) += j.R_WJ * axis_J;
+      if (ang.speed >= 0) {
+        if (partials)
+          W.col(ang.speed) += j.R_WJ * axis_J;
+        else
+          S.col(slot++) << Vec3::Zero(), j.R_WJ * axis_J;
+      }
       R_JB = R_JB * axis_rotation(ang.axis, th);
     }
   }
@@ -216,20 +250,15 @@ void kane_sums_by_element(const MultibodyModel& model, MultibodyData& d, const B
   }
 }
 
-// The same sums through the body's inertia invariants (body_inertia.hpp): P maps u to
-// (v, omega, eta') in body components, B += P^T M_k P, F += P^T (gravity - h_k - M_k acc).
-void kane_sums_by_invariants(const MultibodyModel& model, MultibodyData& d, const BodyModel& bm, int ki,
-                             const VecRef& q) {
+// M_k, h_k through the body's inertia invariants (body_inertia.hpp) and the body's generalized
+// forces gen = gravity - h_k - M_k acc, in body components (v, omega, eta'); the potential energy.
+void body_inertia_forces(const MultibodyModel& model, MultibodyData& d, const BodyModel& bm, int ki, const VecRef& q) {
   const Mat3& R = d.R_WB[ki];
   const int M = bm.n_modes;
   const bool flex = M > 0;
   const auto eta = q.segment(flex ? bm.modal_coord : 0, M);
   const auto etad = d.u.segment(flex ? bm.modal_speed : 0, M);
   const Mat3 Rt = R.transpose();
-  Eigen::MatrixXd& P = d.body_P[ki];
-  P.topRows<3>().noalias() = Rt * d.V[ki];
-  P.middleRows<3>(3).noalias() = Rt * d.W[ki];
-  if (flex) P.bottomRows(M).middleCols(bm.modal_speed, M).setIdentity();
   BodyInertiaTerms& bt = d.body_terms[ki];
   const Vec3 w_B = Rt * d.w_WB[ki];
   body_inertia(*bm.invariants, eta, etad, w_B, bt);
@@ -244,13 +273,64 @@ void kane_sums_by_invariants(const MultibodyModel& model, MultibodyData& d, cons
   if (flex) gen.tail(M).noalias() = bm.invariants->C1.transpose() * g_B;
   gen -= bt.h;
   gen.noalias() -= bt.M * acc;
+  d.energies.potential -= model.gravity.dot(bm.invariants->mass * d.p_WBo[ki] + R * bt.c);
+}
+
+// Kane's sums per body through the invariants: P maps u to (v, omega, eta') in body components,
+// B += P^T M_k P, F += P^T gen.
+void kane_sums_by_invariants(const MultibodyModel& model, MultibodyData& d, const BodyModel& bm, int ki,
+                             const VecRef& q) {
+  const int M = bm.n_modes;
+  const Mat3 Rt = d.R_WB[ki].transpose();
+  Eigen::MatrixXd& P = d.body_P[ki];
+  P.topRows<3>().noalias() = Rt * d.V[ki];
+  P.middleRows<3>(3).noalias() = Rt * d.W[ki];
+  if (M > 0) P.bottomRows(M).middleCols(bm.modal_speed, M).setIdentity();
+  body_inertia_forces(model, d, bm, ki, q);
+  const BodyInertiaTerms& bt = d.body_terms[ki];
+  const Eigen::VectorXd& gen = d.body_force[ki];
   d.body_PtM[ki].noalias() = P.transpose() * bt.M;
   d.B.noalias() += d.body_PtM[ki] * P;
   d.F.noalias() += P.transpose() * gen;
   d.body_nu[ki].noalias() = P * d.u;
   d.body_acc[ki].noalias() = bt.M * d.body_nu[ki];  // reused as scratch: M nu
   d.energies.kinetic += 0.5 * d.body_nu[ki].dot(d.body_acc[ki]);
-  d.energies.potential -= model.gravity.dot(bm.invariants->mass * d.p_WBo[ki] + R * bt.c);
+}
+
+// The composite method's part per body, on the way out: the joint's columns and the parent map in
+// body components (their layout: MultibodyData::ParentMap), M_k and gen as the start of the
+// body's composite, the kinetic energy from the body's velocities.
+void composite_body_terms(const MultibodyModel& model, MultibodyData& d, const BodyModel& bm, int ki,
+                          const JointFrame& j, const VecRef& q) {
+  const Mat3 Rt = d.R_WB[ki].transpose();
+  Eigen::Matrix<double, 6, Eigen::Dynamic>& S = d.joint_S[ki];
+  for (int c = 0; c < S.cols(); ++c) {
+    S.col(c).head<3>() = Rt * Vec3(S.col(c).head<3>());
+    S.col(c).tail<3>() = Rt * Vec3(S.col(c).tail<3>());
+  }
+  if (bm.parent > 0) {
+    const int pi = bm.parent - 1;
+    MultibodyData::ParentMap& pm = d.parent_map[ki];
+    const Mat3 Rpt = d.R_WB[pi].transpose();
+    pm.Q = Rt * d.R_WB[pi];
+    pm.r_P = Rpt * (d.p_WBo[ki] - d.p_WBo[pi]);
+    const Vec3 rho_P = Rpt * (d.p_WBo[ki] - j.p_WJ);  // the joint's translation
+    for (int r = 0; r < pm.Tm.cols(); ++r) {
+      const Vec3 phi = pm.Tm.col(r).head<3>();
+      const Vec3 Epsi = pm.Tm.col(r).tail<3>();
+      pm.Tm.col(r).head<3>() = pm.Q * (phi - rho_P.cross(Epsi));
+      pm.Tm.col(r).tail<3>() = pm.Q * Epsi;
+    }
+  }
+  body_inertia_forces(model, d, bm, ki, q);
+  d.composite_M[ki] = d.body_terms[ki].M;
+  d.composite_F[ki] = d.body_force[ki];
+  Eigen::VectorXd& nu = d.body_nu[ki];
+  nu.head<3>() = Rt * d.v_WBo[ki];
+  nu.segment<3>(3) = Rt * d.w_WB[ki];
+  if (bm.n_modes > 0) nu.tail(bm.n_modes) = d.u.segment(bm.modal_speed, bm.n_modes);
+  d.body_acc[ki].noalias() = d.body_terms[ki].M * nu;  // scratch: M nu
+  d.energies.kinetic += 0.5 * nu.dot(d.body_acc[ki]);
 }
 
 // Stiffness, geometric stiffening (gradient of the strain energy, formulation note 3.2), damping.
@@ -276,8 +356,9 @@ void structural_forces(const MultibodyModel& model, MultibodyData& d, const Body
   }
 }
 
-// Generalized forces and power of the applied loads (forces at a point, torques).
-void applied_loads(const MultibodyModel& model, MultibodyData& d, double t, const VecRef& q) {
+// Generalized forces and power of the applied loads (forces at a point, torques). With
+// `composite`, they join the body's generalized forces (body components) instead of F.
+void applied_loads(const MultibodyModel& model, MultibodyData& d, double t, const VecRef& q, bool composite) {
   for (const MultibodyModel::ResolvedLoad& l : model.loads) {
     const int ki = l.body - 1;
     const BodyModel& bm = model.bodies[ki];
@@ -293,20 +374,33 @@ void applied_loads(const MultibodyModel& model, MultibodyData& d, double t, cons
         xd_B.noalias() = l.shape.phi * d.u.segment(bm.modal_speed, M);
       }
       const Vec3 x_W = R * x_B;
+      d.energies.power_loads += value_W.dot(d.v_WBo[ki] + d.w_WB[ki].cross(x_W) + R * xd_B);
+      if (composite) {
+        const Vec3 f_B = R.transpose() * value_W;
+        Eigen::VectorXd& gen = d.composite_F[ki];
+        gen.head<3>() += f_B;
+        gen.segment<3>(3) += x_B.cross(f_B);
+        if (M > 0) gen.tail(M).noalias() += l.shape.phi.transpose() * f_B;
+        continue;
+      }
       d.Vp = d.V[ki];
       d.Vp.noalias() -= skew(x_W) * d.W[ki];
       if (M > 0) d.Vp.middleCols(bm.modal_speed, M).noalias() += R * l.shape.phi;
       d.F.noalias() += d.Vp.transpose() * value_W;
-      d.energies.power_loads += value_W.dot(d.v_WBo[ki] + d.w_WB[ki].cross(x_W) + R * xd_B);
     } else {
-      d.Wp = d.W[ki];
       Vec3 w = d.w_WB[ki];
-      if (M > 0) {
-        d.Wp.middleCols(bm.modal_speed, M).noalias() += R * l.shape.psi;
-        w += R * (l.shape.psi * d.u.segment(bm.modal_speed, M));
-      }
-      d.F.noalias() += d.Wp.transpose() * value_W;
+      if (M > 0) w += R * (l.shape.psi * d.u.segment(bm.modal_speed, M));
       d.energies.power_loads += value_W.dot(w);
+      if (composite) {
+        const Vec3 t_B = R.transpose() * value_W;
+        Eigen::VectorXd& gen = d.composite_F[ki];
+        gen.segment<3>(3) += t_B;
+        if (M > 0) gen.tail(M).noalias() += l.shape.psi.transpose() * t_B;
+        continue;
+      }
+      d.Wp = d.W[ki];
+      if (M > 0) d.Wp.middleCols(bm.modal_speed, M).noalias() += R * l.shape.psi;
+      d.F.noalias() += d.Wp.transpose() * value_W;
     }
   }
 }
@@ -331,18 +425,22 @@ void evaluate(const MultibodyModel& model, MultibodyData& d, double t, const Eig
   d.B.setZero();
   d.F.setZero();
   d.energies = Energies{};
+  const bool composite = opt.method == KaneMethod::Composite;
   for (int ki = 0; ki < static_cast<int>(model.bodies.size()); ++ki) {
     const BodyModel& bm = model.bodies[ki];
-    const JointFrame j = connection_frame(model, d, bm, ki, q);
-    translate(model, d, bm, ki, j, t, q);
-    rotate(model, d, bm, ki, j, t, q);
+    const JointFrame j = connection_frame(model, d, bm, ki, q, !composite);
+    translate(model, d, bm, ki, j, t, q, !composite);
+    rotate(model, d, bm, ki, j, t, q, !composite);
     if (opt.method == KaneMethod::ElementSums)
       kane_sums_by_element(model, d, bm, ki, q);
-    else
+    else if (opt.method == KaneMethod::Invariants)
       kane_sums_by_invariants(model, d, bm, ki, q);
+    else
+      composite_body_terms(model, d, bm, ki, j, q);
     if (bm.n_modes > 0) structural_forces(model, d, bm, q, opt);
   }
-  applied_loads(model, d, t, q);
+  applied_loads(model, d, t, q, composite);
+  if (composite) detail::composite_assembly(model, d);
   reduce(model, d);
 }
 

@@ -87,6 +87,9 @@ struct BodyModel {
   bool joint_on_beam = false;
   ShapeAt joint_shape;                 // phi*, psi* of the parent at O_k* (paper A9, A10)
   Mat3 R_PJ = Mat3::Identity();
+  // The joint's extended speeds (free or prescribed): translations, then rotations, each in its
+  // order; the columns of MultibodyData::joint_S.
+  std::vector<int> joint_speeds;
   // Mass.
   std::vector<MassPoint> points;  // beam: modal data points; rigid: one point at the com
   std::vector<Mat3> point_Q;      // Q = tr(J)/2 1 - J of each point (slab second moments)
@@ -154,7 +157,8 @@ struct MultibodyData {
   std::vector<Vec3> p_WBo;       // origin O_k
   std::vector<Vec3> w_WB, v_WBo; // angular velocity, origin velocity
   std::vector<Vec3> a_bias, alpha_bias;  // accelerations with u' = 0
-  std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> W, V;  // partial (angular) velocities, 3 x nu
+  std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> W, V;  // partial (angular) velocities, 3 x nu:
+                                                               // formed by the per-body methods only
   // Results over extended speeds.
   Eigen::MatrixXd B;      // nu x nu generalized mass
   Eigen::VectorXd F;      // nu: active - stiffness - velocity-dependent inertia forces
@@ -166,17 +170,35 @@ struct MultibodyData {
   std::vector<BodyInertiaTerms> body_terms;
   std::vector<Eigen::MatrixXd> body_P, body_PtM;
   std::vector<Eigen::VectorXd> body_acc, body_force, body_nu;
+  // Per body, for the composite method (composite_assembly.cpp), body components. The body's
+  // (v, omega) is T (v, omega, eta')_parent + joint_S u_joint, with T = [Q, -Q [r_P x], Tm_v;
+  // 0, Q, Tm_w]: Q turns parent into body components, r_P is O_parent -> O_k in the parent's.
+  struct ParentMap {
+    Mat3 Q = Mat3::Identity();
+    Vec3 r_P = Vec3::Zero();
+    Eigen::Matrix<double, 6, Eigen::Dynamic> Tm;  // 6 x (parent's modes)
+  };
+  std::vector<ParentMap> parent_map;
+  std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>> joint_S;  // 6 x joint_speeds
+  std::vector<Eigen::MatrixXd> composite_M;  // M_k plus the children's composites, (6+M) square
+  std::vector<Eigen::VectorXd> composite_F;  // the body's generalized inertia and applied forces, likewise
+  Eigen::VectorXd column;                    // scratch: one column of composite_M times a partial
+  Eigen::Matrix<double, 6, Eigen::Dynamic> coupling;  // scratch: 6 x (largest modes)
   // Scratch.
   Eigen::Matrix<double, 3, Eigen::Dynamic> Vp, Wp, JWp;
   Eigen::VectorXd eta_scratch, gbar_eta;
 };
 
-enum class KaneMethod { ElementSums, Invariants };
+// How B and F are formed. ElementSums: the paper's sums over every mass point (eqs. 46-48).
+// Invariants: per body B += P^T M_k P through the inertia invariants, O(N^3) over a chain.
+// Composite: the same M_k assembled by a composite-body recursion (Featherstone's CRBA generalized
+// to flexible bodies), O(N * depth). All three give the same numbers to rounding (tested).
+enum class KaneMethod { ElementSums, Invariants, Composite };
 
 struct EvalOptions {
   bool geometric_stiffening = true;
   MembraneEnergy membrane = MembraneEnergy::Condensed;
-  KaneMethod method = KaneMethod::Invariants;  // same numbers as ElementSums (tested), cheaper
+  KaneMethod method = KaneMethod::Composite;
   // Set: every beam that keeps axial modes, as given; unset: each beam's `axial_dynamics` in the
   // model file. The engines always evaluate the full model; only the simulation driver reads this
   // (MultibodySystem::reduce_quasi_static_axial(), engine/quasi_static_axial.hpp).
