@@ -312,15 +312,12 @@ TEST_CASE("generated code through the registry: an evaluator whose view is the g
     Eigen::VectorXd y(mb.ny);
     for (int i = 0; i < mb.ny; ++i) y[i] = 2.0 * U(rng);
     const double t = 5.0 * (1.0 + U(rng));
-    EvalOptions per_body;  // the method that forms V
-    per_body.method = KaneMethod::Invariants;
-    evaluate(mb, ref, t, q, y, per_body);
+    evaluate(mb, ref, t, q, y, EvalOptions{});
     eval->evaluate(t, q, y, EvalOptions{});
     const EvaluationView& gen = eval->view();
     // Same tolerances and scales as compare_dynamics above.
     CHECK((gen.b - ref.b).norm() <= kTol * ref.B.norm());
     CHECK((gen.f - ref.f).norm() <= kTol * (ref.F.norm() + ref.B.norm() * (1.0 + ref.u.squaredNorm() + ref.ud_p.norm())));
-    check_close(typed->dynamics().kin.V[3], ref.V[3], "V of the tip");
     for (int k = 0; k < static_cast<int>(mb.bodies.size()); ++k) {
       check_close(gen.R_WB[k], ref.R_WB[k], "R_WB");
       check_close(gen.p_WBo[k], ref.p_WBo[k], "p_WBo");

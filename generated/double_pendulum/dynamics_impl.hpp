@@ -2,12 +2,14 @@
 // Model: double_pendulum
 // Model content hash (SHA-256): 939673d6fce1e2d09117d64f92e59cddd914e2ab4e516b67e42ec8a723055430
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 27 (before CSE 36), dynamics 128
+// Operations (sympy.count_ops after CSE): kinematics 28 (before CSE 41), dynamics 125
 //
-// Kane's equations by body (invariants method of runtime/src/engine/multibody_eval.cpp): P_k (body
-// frame partials on the columns that can be non-zero), acc_k, w_B, g_B unrolled; M_k(eta), h_k
-// unrolled over the inertia invariants' possibly non-zero entries (read from the model at run time,
-// as body_inertia() computes them); stiffness, membrane and damping from the model's numeric data.
+// Kane's equations by the composite-body recursion (runtime/src/engine/composite_assembly.cpp).
+// On the way out, per body: acc_k, v_B, w_B, g_B unrolled; M_k(eta), h_k over the inertia
+// invariants' possibly non-zero entries (read from the model at run time, as body_inertia()
+// computes them) and the body's generalized forces gen_k; stiffness, membrane and damping from the
+// model's numeric data. Then the loads join gen_k, and from the last body to the first the
+// composites, B's entries (a column walk up the ancestors per own speed) and F.
 //
 // The definition of GeneratedModel::evaluate<T>, included by dynamics.cpp (T = double) and dynamics_dual.cpp
 // (T = Dual, the exact Jacobian): two translation units, compiled in parallel, and the sanitizer build instruments
@@ -22,7 +24,7 @@ template <class T>
 void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOptions&, DynamicsT<T>& out) const {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
-  kinematics(t, q, y, out.kin);
+  kinematics<T, false>(t, q, y, out.kin);
   const KinematicsT<T>& kin = out.kin;
   out.B.setZero();
   out.F.setZero();
@@ -34,14 +36,22 @@ void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOption
   const auto R1_02 = kin.R_WB[1](0, 2);
   const auto R1_20 = kin.R_WB[1](2, 0);
   const auto R1_22 = kin.R_WB[1](2, 2);
-  const auto V1_0_0 = kin.V[1](0, 0);
-  const auto V1_0_2 = kin.V[1](2, 0);
+  const auto RBP1_0_2 = kin.R_BP[1](0, 2);
+  const auto RBP1_2_2 = kin.R_BP[1](2, 2);
   const auto a1_0 = kin.a_bias[1][0];
   const auto a1_2 = kin.a_bias[1][2];
+  const auto v1_0 = kin.v_WBo[1][0];
+  const auto v1_2 = kin.v_WBo[1][2];
   const auto w0_1 = kin.w_WB[0][1];
   const auto w1_1 = kin.w_WB[1][1];
+  // Per body: M_k's non-zero upper triangle and the generalized forces gen_k (v, omega, eta'), body
+  // components: the start of its composite.
+  Eigen::Matrix<T, 6, 6> Mk0;
+  Eigen::Matrix<T, 6, 1> gen0;
+  Eigen::Matrix<T, 6, 6> Mk1;
+  Eigen::Matrix<T, 6, 1> gen1;
 
-  {  // Body 1 (link1): 4 operations for P, acc, w_B, g_B.
+  {  // Body 1 (link1): 4 operations for acc, v_B, w_B, g_B.
     const BodyModel& bm = mb_.bodies[0];
     const BodyInvariants& inv = *bm.invariants;
     const T wB0_1_0 = w0_1;
@@ -58,45 +68,50 @@ void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOption
     const auto i0_X0_0_0 = inv.X0(0, 0);
     const auto i0_c0_0_0 = inv.c0[0];
     const T tm0_0 = i0_Js_1_1 + i0_X0_0_0;
-    const T tm0_1 = i0_c0_0_0*wB_0;
-    const T tm0_2 = i0_Js_2_2 + i0_X0_0_0;
+    const T tm0_1 = i0_Js_2_2 + i0_X0_0_0;
+    const T tm0_2 = i0_c0_0_0*wB_0;
     const T tm0_3 = wB_0*wB_2;
     const T c_0 = i0_c0_0_0;
+    const T J_00 = i0_Js_0_0;
     const T J_11 = tm0_0;
+    const T J_22 = tm0_1;
     const T h_0 = -i0_c0_0_0*(wB_1)*(wB_1) - i0_c0_0_0*(wB_2)*(wB_2);
-    const T h_1 = tm0_1*wB_1;
-    const T h_2 = tm0_1*wB_2;
-    const T h_3 = -tm0_0*wB_1*wB_2 + tm0_2*wB_1*wB_2;
-    const T h_4 = i0_Js_0_0*tm0_3 - tm0_2*tm0_3;
+    const T h_1 = tm0_2*wB_1;
+    const T h_2 = tm0_2*wB_2;
+    const T h_3 = -tm0_0*wB_1*wB_2 + tm0_1*wB_1*wB_2;
+    const T h_4 = i0_Js_0_0*tm0_3 - tm0_1*tm0_3;
     const T h_5 = -i0_Js_0_0*wB_0*wB_1 + tm0_0*wB_0*wB_1;
     const Vec3T c_B(c_0, 0, 0);
-    // Kane's sums over the non-zero entries of P (the body's path speeds to (v, omega, eta') in body
-    // components), M_k and acc only; B gets its upper triangle here.
-    Eigen::Matrix<T, 6, 1> gen;
-    gen[0] = -h_0;
-    gen[1] = -h_1;
-    gen[2] = -h_2;
-    gen[3] = -h_3;
-    gen[4] = -h_4;
-    gen[5] = -h_5;
-    const T ptm0_4 = J_11;
-    out.B(0, 0) += ptm0_4;
+    // gen_k = -h_k - M_k acc over the non-zero entries of M_k and acc (+ gravity).
+    gen0[0] = -h_0;
+    gen0[1] = -h_1;
+    gen0[2] = -h_2;
+    gen0[3] = -h_3;
+    gen0[4] = -h_4;
+    gen0[5] = -h_5;
+    Mk0(0, 0) = inv.mass;
+    Mk0(1, 1) = inv.mass;
+    Mk0(1, 5) = c_0;
+    Mk0(2, 2) = inv.mass;
+    Mk0(2, 4) = -c_0;
+    Mk0(3, 3) = J_00;
+    Mk0(4, 4) = J_11;
+    Mk0(5, 5) = J_22;
     const Vec3T g_B(gB0_0_0, 0, gB0_2_0);
-    gen.template head<3>() += inv.mass * g_B;
-    gen.template segment<3>(3) += c_B.cross(g_B);
-    out.F[0] += gen[4];
-    const T nu4 = kin.u[0];
+    gen0.template head<3>() += inv.mass * g_B;
+    gen0.template segment<3>(3) += c_B.cross(g_B);
+    const T nu4 = wB0_1_0;
     out.kinetic += 0.5 * (J_11*(nu4)*(nu4));
     out.potential -= gravity.dot(inv.mass * kin.p_WBo[0] + kin.R_WB[0] * c_B);
   }
 
-  {  // Body 2 (link2): 16 operations for P, acc, w_B, g_B.
+  {  // Body 2 (link2): 16 operations for acc, v_B, w_B, g_B.
     const BodyModel& bm = mb_.bodies[1];
     const BodyInvariants& inv = *bm.invariants;
-    const T P1_0_0 = R1_00*V1_0_0 + R1_20*V1_0_2;
-    const T P1_2_0 = R1_02*V1_0_0 + R1_22*V1_0_2;
     const T acc1_0_0 = R1_00*a1_0 + R1_20*a1_2;
     const T acc1_2_0 = R1_02*a1_0 + R1_22*a1_2;
+    const T vB1_0_0 = R1_00*v1_0 + R1_20*v1_2;
+    const T vB1_2_0 = R1_02*v1_0 + R1_22*v1_2;
     const T wB1_1_0 = w1_1;
     const T gB1_0_0 = -9.81*R1_20;
     const T gB1_2_0 = -9.81*R1_22;
@@ -111,49 +126,64 @@ void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOption
     const auto i1_X0_0_0 = inv.X0(0, 0);
     const auto i1_c0_0_0 = inv.c0[0];
     const T tm1_0 = i1_Js_1_1 + i1_X0_0_0;
-    const T tm1_1 = i1_c0_0_0*wB_0;
-    const T tm1_2 = i1_Js_2_2 + i1_X0_0_0;
+    const T tm1_1 = i1_Js_2_2 + i1_X0_0_0;
+    const T tm1_2 = i1_c0_0_0*wB_0;
     const T tm1_3 = wB_0*wB_2;
     const T c_0 = i1_c0_0_0;
+    const T J_00 = i1_Js_0_0;
     const T J_11 = tm1_0;
+    const T J_22 = tm1_1;
     const T h_0 = -i1_c0_0_0*(wB_1)*(wB_1) - i1_c0_0_0*(wB_2)*(wB_2);
-    const T h_1 = tm1_1*wB_1;
-    const T h_2 = tm1_1*wB_2;
-    const T h_3 = -tm1_0*wB_1*wB_2 + tm1_2*wB_1*wB_2;
-    const T h_4 = i1_Js_0_0*tm1_3 - tm1_2*tm1_3;
+    const T h_1 = tm1_2*wB_1;
+    const T h_2 = tm1_2*wB_2;
+    const T h_3 = -tm1_0*wB_1*wB_2 + tm1_1*wB_1*wB_2;
+    const T h_4 = i1_Js_0_0*tm1_3 - tm1_1*tm1_3;
     const T h_5 = -i1_Js_0_0*wB_0*wB_1 + tm1_0*wB_0*wB_1;
     const Vec3T c_B(c_0, 0, 0);
-    // Kane's sums over the non-zero entries of P (the body's path speeds to (v, omega, eta') in body
-    // components), M_k and acc only; B gets its upper triangle here.
-    const T p0_0 = P1_0_0;
-    const T p2_0 = P1_2_0;
+    // gen_k = -h_k - M_k acc over the non-zero entries of M_k and acc (+ gravity).
     const T a0 = acc1_0_0;
     const T a2 = acc1_2_0;
-    Eigen::Matrix<T, 6, 1> gen;
-    gen[0] = -a0*inv.mass - h_0;
-    gen[1] = -h_1;
-    gen[2] = -a2*inv.mass - h_2;
-    gen[3] = -h_3;
-    gen[4] = a2*c_0 - h_4;
-    gen[5] = -h_5;
-    const T ptm0_0 = inv.mass*p0_0;
-    const T ptm0_2 = -c_0 + inv.mass*p2_0;
-    const T ptm0_4 = J_11 - c_0*p2_0;
-    const T ptm1_4 = J_11;
-    out.B(0, 0) += p0_0*ptm0_0 + p2_0*ptm0_2 + ptm0_4;
-    out.B(0, 1) += ptm0_4;
-    out.B(1, 1) += ptm1_4;
+    gen1[0] = -a0*inv.mass - h_0;
+    gen1[1] = -h_1;
+    gen1[2] = -a2*inv.mass - h_2;
+    gen1[3] = -h_3;
+    gen1[4] = a2*c_0 - h_4;
+    gen1[5] = -h_5;
+    Mk1(0, 0) = inv.mass;
+    Mk1(1, 1) = inv.mass;
+    Mk1(1, 5) = c_0;
+    Mk1(2, 2) = inv.mass;
+    Mk1(2, 4) = -c_0;
+    Mk1(3, 3) = J_00;
+    Mk1(4, 4) = J_11;
+    Mk1(5, 5) = J_22;
     const Vec3T g_B(gB1_0_0, 0, gB1_2_0);
-    gen.template head<3>() += inv.mass * g_B;
-    gen.template segment<3>(3) += c_B.cross(g_B);
-    out.F[0] += gen[0]*p0_0 + gen[2]*p2_0 + gen[4];
-    out.F[1] += gen[4];
-    const T nu0 = kin.u[0]*p0_0;
-    const T nu2 = kin.u[0]*p2_0;
-    const T nu4 = kin.u[0] + kin.u[1];
+    gen1.template head<3>() += inv.mass * g_B;
+    gen1.template segment<3>(3) += c_B.cross(g_B);
+    const T nu0 = vB1_0_0;
+    const T nu2 = vB1_2_0;
+    const T nu4 = wB1_1_0;
     out.kinetic += 0.5 * (J_11*(nu4)*(nu4) - 2.0*c_0*nu2*nu4 + inv.mass*(nu0)*(nu0) + inv.mass*(nu2)*(nu2));
     out.potential -= gravity.dot(inv.mass * kin.p_WBo[1] + kin.R_WB[1] * c_B);
   }
+
+  // Body 2 (link2), composite recursion: 13 operations.
+  out.B(1, 1) = Mk1(4, 4);
+  const T cw1_0_0v2 = Mk1(2, 4)*RBP1_2_2;
+  const T cw1_0_0w1 = Mk1(4, 4) - cw1_0_0v2;
+  out.B(0, 1) = cw1_0_0w1;
+  out.F[1] += gen1[4];
+  const T x1_0_4 = -Mk1(0, 0)*RBP1_0_2;
+  const T x1_2_4 = -Mk1(2, 2)*RBP1_2_2 + Mk1(2, 4);
+  const T x1_4_4 = -Mk1(2, 4)*RBP1_2_2 + Mk1(4, 4);
+  const T ft1_v2 = RBP1_0_2*gen1[0] + RBP1_2_2*gen1[2];
+  const T ft1_w1 = -ft1_v2 + gen1[4];
+
+  // Body 1 (link1), composite recursion: 7 operations.
+  const T mc0_4_4 = Mk0(4, 4) - RBP1_0_2*x1_0_4 - RBP1_2_2*x1_2_4 + x1_4_4;
+  const T fc0_4 = ft1_w1 + gen0[4];
+  out.B(0, 0) = mc0_4_4;
+  out.F[0] += fc0_4;
 
   out.B.template triangularView<Eigen::StrictlyLower>() = out.B.transpose();
 

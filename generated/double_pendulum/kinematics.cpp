@@ -2,7 +2,7 @@
 // Model: double_pendulum
 // Model content hash (SHA-256): 939673d6fce1e2d09117d64f92e59cddd914e2ab4e516b67e42ec8a723055430
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 27 (before CSE 36), dynamics 128
+// Operations (sympy.count_ops after CSE): kinematics 28 (before CSE 41), dynamics 125
 #include "double_pendulum/kinematics.hpp"
 
 #include <cmath>
@@ -36,7 +36,7 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[1].angles[0].axis == 1 && mb.bodies[1].angles[0].mode == DofMode::Free && mb.bodies[1].angles[0].coord == 1 && mb.bodies[1].angles[0].speed == 1, "body 2 (link2): elbow.r2");
 }
 
-template <class T>
+template <class T, bool Partials>
 void GeneratedModel::kinematics(double, const T* q, const T* y, KinematicsT<T>& out) const {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   out.u[0] = y[0];
@@ -78,11 +78,19 @@ void GeneratedModel::kinematics(double, const T* q, const T* y, KinematicsT<T>& 
   out.alpha_bias[0][0] = 0;
   out.alpha_bias[0][1] = 0;
   out.alpha_bias[0][2] = 0;
-  out.W[0].setZero();
-  out.V[0].setZero();
-  out.W[0](1, 0) = 1.0;
+  out.S[0](0, 0) = 0;
+  out.S[0](1, 0) = 0;
+  out.S[0](2, 0) = 0;
+  out.S[0](3, 0) = 0;
+  out.S[0](4, 0) = 1.0;
+  out.S[0](5, 0) = 0;
+  if constexpr (Partials) {
+    out.W[0].setZero();
+    out.V[0].setZero();
+    out.W[0](1, 0) = 1.0;
+  }
 
-  // Body 2 (link2): 24 operations.
+  // Body 2 (link2): 25 operations.
   const T tb1_0 = cos(q_1);
   const T tb1_1 = sin(q_1);
   const T tb1_2 = (w0_1)*(w0_1);
@@ -99,6 +107,10 @@ void GeneratedModel::kinematics(double, const T* q, const T* y, KinematicsT<T>& 
   const T a1_2 = -R0_20*tb1_2;
   const T V1_0_0 = R0_20;
   const T V1_0_2 = -R0_00;
+  const T RBP1_0_0 = tb1_0;
+  const T RBP1_0_2 = -tb1_1;
+  const T RBP1_2_0 = tb1_1;
+  const T RBP1_2_2 = tb1_0;
   out.R_WB[1](0, 0) = R1_00;
   out.R_WB[1](0, 1) = 0;
   out.R_WB[1](0, 2) = R1_02;
@@ -123,15 +135,37 @@ void GeneratedModel::kinematics(double, const T* q, const T* y, KinematicsT<T>& 
   out.alpha_bias[1][0] = 0;
   out.alpha_bias[1][1] = 0;
   out.alpha_bias[1][2] = 0;
-  out.W[1].setZero();
-  out.V[1].setZero();
-  out.W[1](1, 0) = 1.0;
-  out.W[1](1, 1) = 1.0;
-  out.V[1](0, 0) = V1_0_0;
-  out.V[1](2, 0) = V1_0_2;
+  out.S[1](0, 0) = 0;
+  out.S[1](1, 0) = 0;
+  out.S[1](2, 0) = 0;
+  out.S[1](3, 0) = 0;
+  out.S[1](4, 0) = 1.0;
+  out.S[1](5, 0) = 0;
+  out.R_BP[1](0, 0) = RBP1_0_0;
+  out.R_BP[1](0, 1) = 0;
+  out.R_BP[1](0, 2) = RBP1_0_2;
+  out.R_BP[1](1, 0) = 0;
+  out.R_BP[1](1, 1) = 1.0;
+  out.R_BP[1](1, 2) = 0;
+  out.R_BP[1](2, 0) = RBP1_2_0;
+  out.R_BP[1](2, 1) = 0;
+  out.R_BP[1](2, 2) = RBP1_2_2;
+  out.p_PoBo_P[1][0] = 1.0;
+  out.p_PoBo_P[1][1] = 0;
+  out.p_PoBo_P[1][2] = 0;
+  if constexpr (Partials) {
+    out.W[1].setZero();
+    out.V[1].setZero();
+    out.W[1](1, 0) = 1.0;
+    out.W[1](1, 1) = 1.0;
+    out.V[1](0, 0) = V1_0_0;
+    out.V[1](2, 0) = V1_0_2;
+  }
 }
 
-template void GeneratedModel::kinematics<double>(double, const double*, const double*, KinematicsT<double>&) const;
-template void GeneratedModel::kinematics<Dual>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
+template void GeneratedModel::kinematics<double, true>(double, const double*, const double*, KinematicsT<double>&) const;
+template void GeneratedModel::kinematics<double, false>(double, const double*, const double*, KinematicsT<double>&) const;
+template void GeneratedModel::kinematics<Dual, true>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
+template void GeneratedModel::kinematics<Dual, false>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
 
 }  // namespace kanegen::generated::double_pendulum

@@ -2,7 +2,7 @@
 // Model: kane_beam
 // Model content hash (SHA-256): ca83ad7f541b13a7e43b2843afda21dcdf9ce3f6f08f50e2d122fbb507168c7b
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 3 (before CSE 5), dynamics 1132
+// Operations (sympy.count_ops after CSE): kinematics 3 (before CSE 5), dynamics 1166
 #include "kane_beam/kinematics.hpp"
 
 #include <cmath>
@@ -64,7 +64,7 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[1].modal->membrane.size() == 10 && (mb.bodies[1].modal->damping.size() == 8) == true, "body 2 (beam): membrane elements, damping");
 }
 
-template <class T>
+template <class T, bool Partials>
 void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& out) const {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   const ProfileSample ps_ang1_0 = kanegen::evaluate(*mb_.bodies[0].angles[0].profile, t);
@@ -113,9 +113,17 @@ void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& 
   out.alpha_bias[0][0] = 0;
   out.alpha_bias[0][1] = 0;
   out.alpha_bias[0][2] = 0;
-  out.W[0].setZero();
-  out.V[0].setZero();
-  out.W[0](2, 0) = 1.0;
+  out.S[0](0, 0) = 0;
+  out.S[0](1, 0) = 0;
+  out.S[0](2, 0) = 0;
+  out.S[0](3, 0) = 0;
+  out.S[0](4, 0) = 0;
+  out.S[0](5, 0) = 1.0;
+  if constexpr (Partials) {
+    out.W[0].setZero();
+    out.V[0].setZero();
+    out.W[0](2, 0) = 1.0;
+  }
 
   // Body 2 (beam): 0 operations.
   const T R1_00 = R0_00;
@@ -147,12 +155,28 @@ void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& 
   out.alpha_bias[1][0] = 0;
   out.alpha_bias[1][1] = 0;
   out.alpha_bias[1][2] = 0;
-  out.W[1].setZero();
-  out.V[1].setZero();
-  out.W[1](2, 0) = 1.0;
+  out.R_BP[1](0, 0) = 1.0;
+  out.R_BP[1](0, 1) = 0;
+  out.R_BP[1](0, 2) = 0;
+  out.R_BP[1](1, 0) = 0;
+  out.R_BP[1](1, 1) = 1.0;
+  out.R_BP[1](1, 2) = 0;
+  out.R_BP[1](2, 0) = 0;
+  out.R_BP[1](2, 1) = 0;
+  out.R_BP[1](2, 2) = 1.0;
+  out.p_PoBo_P[1][0] = 0;
+  out.p_PoBo_P[1][1] = 0;
+  out.p_PoBo_P[1][2] = 0;
+  if constexpr (Partials) {
+    out.W[1].setZero();
+    out.V[1].setZero();
+    out.W[1](2, 0) = 1.0;
+  }
 }
 
-template void GeneratedModel::kinematics<double>(double, const double*, const double*, KinematicsT<double>&) const;
-template void GeneratedModel::kinematics<Dual>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
+template void GeneratedModel::kinematics<double, true>(double, const double*, const double*, KinematicsT<double>&) const;
+template void GeneratedModel::kinematics<double, false>(double, const double*, const double*, KinematicsT<double>&) const;
+template void GeneratedModel::kinematics<Dual, true>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
+template void GeneratedModel::kinematics<Dual, false>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
 
 }  // namespace kanegen::generated::kane_beam

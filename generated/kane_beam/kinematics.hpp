@@ -2,7 +2,7 @@
 // Model: kane_beam
 // Model content hash (SHA-256): ca83ad7f541b13a7e43b2843afda21dcdf9ce3f6f08f50e2d122fbb507168c7b
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 3 (before CSE 5), dynamics 1132
+// Operations (sympy.count_ops after CSE): kinematics 3 (before CSE 5), dynamics 1166
 //
 // Kinematics and partial velocities of every body, specialised for this model: the recursion of
 // runtime/src/engine/multibody_eval.cpp unrolled at generation time (same conventions, world
@@ -24,6 +24,8 @@ constexpr int kNq = 8;
 constexpr int kNu = 9;
 constexpr int kNy = 8;
 constexpr int kNp = 1;
+constexpr int kMaxJointSpeeds = 1;  // at least 1
+constexpr int kMaxParentModes = 1;  // at least 1
 constexpr const char* kModelName = "kane_beam";
 constexpr const char* kContentHash = "ca83ad7f541b13a7e43b2843afda21dcdf9ce3f6f08f50e2d122fbb507168c7b";
 
@@ -35,7 +37,13 @@ struct KinematicsT {
   Eigen::Matrix<T, kNp, 1> ud_p;  // prescribed accelerations
   std::array<Eigen::Matrix<T, 3, 3>, kBodies> R_WB;
   std::array<Eigen::Matrix<T, 3, 1>, kBodies> p_WBo, w_WB, v_WBo, a_bias, alpha_bias;
-  std::array<Eigen::Matrix<T, 3, kNu>, kBodies> W, V;
+  std::array<Eigen::Matrix<T, 3, kNu>, kBodies> W, V;  // kinematics<T, true> only
+  // The composite recursion's inputs (MultibodyData::ParentMap, body components): S, the joint's
+  // own columns (translations, then rotations); R_BP, p_PoBo_P and Tm for bodies with a parent.
+  std::array<Eigen::Matrix<T, 6, kMaxJointSpeeds>, kBodies> S;
+  std::array<Eigen::Matrix<T, 3, 3>, kBodies> R_BP;
+  std::array<Eigen::Matrix<T, 3, 1>, kBodies> p_PoBo_P;
+  std::array<Eigen::Matrix<T, 6, kMaxParentModes>, kBodies> Tm;
 };
 using Kinematics = KinematicsT<double>;
 
@@ -62,12 +70,13 @@ class GeneratedModel {
   // `mb` must outlive this object.
   explicit GeneratedModel(const MultibodyModel& mb);
 
-  // R_WB, p_WBo, w_WB, v_WBo, bias accelerations, W, V of every body at (t, q, y). Allocates nothing.
-  // Instantiated for T = double and T = Dual (kinematics.cpp).
-  template <class T>
+  // R_WB, p_WBo, w_WB, v_WBo, bias accelerations, the composite inputs and, with Partials, W, V of
+  // every body at (t, q, y). Allocates nothing. Instantiated for T = double and T = Dual
+  // (kinematics.cpp); evaluate() uses Partials = false.
+  template <class T, bool Partials = true>
   void kinematics(double t, const T* q, const T* y, KinematicsT<T>& out) const;
 
-  // Kinematics, then B, F, the reduced b, f and the energies, as kanegen::evaluate (invariants
+  // Kinematics, then B, F, the reduced b, f and the energies, as kanegen::evaluate (composite
   // method) with the same options. Allocates nothing. With T = Dual, q and y carry a direction and
   // every result its derivative along it. Instantiated for double (dynamics.cpp) and Dual (dynamics_dual.cpp).
   template <class T>
@@ -88,6 +97,17 @@ class GeneratedModel {
       {{0, 0, 0, 0, 0, 1, 1, 1}},
       {{0, 0, 0, 0, 0, 1, 1, 1}},
   }};
+
+  // The LDL^T of b over kMassPattern as straight-line code (kanegen/engine/emitted_ldlt.hpp, which
+  // runs it; planned by generator/kanegen_gen/ldlt.py): minimum-degree order, 7 entries of L
+  // (0 of them fill), 69 operations to factorise and solve. Defined in dynamics.cpp.
+  struct MassLdltKernel {
+    static constexpr int kN = kNy, kStored = 15;
+    static constexpr std::array<int, kNy> kOrder{1, 0, 7, 6, 5, 4, 3, 2};
+    static void factor(const double* b, double* out, double* inv_d);
+    static double finite_probe(const double* b);
+    static void solve(const double* a, const double* inv_d, double* x);
+  };
 
  private:
   const MultibodyModel& mb_;

@@ -2,7 +2,7 @@
 // Model: space_manipulator
 // Model content hash (SHA-256): 2b1b0102d19b054fe57209066b386e14f2c62da25f58afd9661d88124fd39995
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 107 (before CSE 176), dynamics 2041
+// Operations (sympy.count_ops after CSE): kinematics 109 (before CSE 186), dynamics 1829
 #include "space_manipulator/kinematics.hpp"
 
 #include <cmath>
@@ -74,7 +74,7 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[2].angles[0].axis == 2 && mb.bodies[2].angles[0].mode == DofMode::Prescribed && mb.bodies[2].angles[0].coord == -1 && mb.bodies[2].angles[0].speed == 2, "body 3 (flex): joint3.r3");
 }
 
-template <class T>
+template <class T, bool Partials>
 void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& out) const {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   const ProfileSample ps_ang1_0 = kanegen::evaluate(*mb_.bodies[0].angles[0].profile, t);
@@ -134,11 +134,19 @@ void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& 
   out.alpha_bias[0][0] = 0;
   out.alpha_bias[0][1] = 0;
   out.alpha_bias[0][2] = 0;
-  out.W[0].setZero();
-  out.V[0].setZero();
-  out.W[0](1, 0) = 1.0;
+  out.S[0](0, 0) = 0;
+  out.S[0](1, 0) = 0;
+  out.S[0](2, 0) = 0;
+  out.S[0](3, 0) = 0;
+  out.S[0](4, 0) = 1.0;
+  out.S[0](5, 0) = 0;
+  if constexpr (Partials) {
+    out.W[0].setZero();
+    out.V[0].setZero();
+    out.W[0](1, 0) = 1.0;
+  }
 
-  // Body 2 (link2): 24 operations.
+  // Body 2 (link2): 25 operations.
   const T tb1_0 = cos(pq_ang2_0);
   const T tb1_1 = sin(pq_ang2_0);
   const T tb1_2 = 8.0*R0_00;
@@ -169,6 +177,10 @@ void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& 
   const T W1_1_2 = R0_22;
   const T V1_0_0 = tb1_3;
   const T V1_0_2 = -tb1_2;
+  const T RBP1_0_0 = tb1_0;
+  const T RBP1_0_1 = tb1_1;
+  const T RBP1_1_0 = -tb1_1;
+  const T RBP1_1_1 = tb1_0;
   out.R_WB[1](0, 0) = R1_00;
   out.R_WB[1](0, 1) = R1_01;
   out.R_WB[1](0, 2) = R1_02;
@@ -193,15 +205,35 @@ void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& 
   out.alpha_bias[1][0] = al1_0;
   out.alpha_bias[1][1] = 0;
   out.alpha_bias[1][2] = al1_2;
-  out.W[1].setZero();
-  out.V[1].setZero();
-  out.W[1](1, 0) = 1.0;
-  out.W[1](0, 1) = W1_1_0;
-  out.W[1](2, 1) = W1_1_2;
-  out.V[1](0, 0) = V1_0_0;
-  out.V[1](2, 0) = V1_0_2;
+  out.S[1](0, 0) = 0;
+  out.S[1](1, 0) = 0;
+  out.S[1](2, 0) = 0;
+  out.S[1](3, 0) = 0;
+  out.S[1](4, 0) = 0;
+  out.S[1](5, 0) = 1.0;
+  out.R_BP[1](0, 0) = RBP1_0_0;
+  out.R_BP[1](0, 1) = RBP1_0_1;
+  out.R_BP[1](0, 2) = 0;
+  out.R_BP[1](1, 0) = RBP1_1_0;
+  out.R_BP[1](1, 1) = RBP1_1_1;
+  out.R_BP[1](1, 2) = 0;
+  out.R_BP[1](2, 0) = 0;
+  out.R_BP[1](2, 1) = 0;
+  out.R_BP[1](2, 2) = 1.0;
+  out.p_PoBo_P[1][0] = 8.0;
+  out.p_PoBo_P[1][1] = 0;
+  out.p_PoBo_P[1][2] = 0;
+  if constexpr (Partials) {
+    out.W[1].setZero();
+    out.V[1].setZero();
+    out.W[1](1, 0) = 1.0;
+    out.W[1](0, 1) = W1_1_0;
+    out.W[1](2, 1) = W1_1_2;
+    out.V[1](0, 0) = V1_0_0;
+    out.V[1](2, 0) = V1_0_2;
+  }
 
-  // Body 3 (flex): 80 operations.
+  // Body 3 (flex): 81 operations.
   const T tb2_0 = cos(pq_ang3_0);
   const T tb2_1 = sin(pq_ang3_0);
   const T tb2_2 = 8.0*R1_00;
@@ -246,6 +278,10 @@ void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& 
   const T V2_1_0 = -W1_1_2*tb2_3;
   const T V2_1_1 = -W1_1_0*tb2_4 + W1_1_2*tb2_2;
   const T V2_1_2 = W1_1_0*tb2_3;
+  const T RBP2_0_0 = tb2_0;
+  const T RBP2_0_1 = tb2_1;
+  const T RBP2_1_0 = -tb2_1;
+  const T RBP2_1_1 = tb2_0;
   out.R_WB[2](0, 0) = R2_00;
   out.R_WB[2](0, 1) = R2_01;
   out.R_WB[2](0, 2) = R2_02;
@@ -270,21 +306,43 @@ void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& 
   out.alpha_bias[2][0] = al2_0;
   out.alpha_bias[2][1] = al2_1;
   out.alpha_bias[2][2] = al2_2;
-  out.W[2].setZero();
-  out.V[2].setZero();
-  out.W[2](1, 0) = 1.0;
-  out.W[2](0, 1) = W2_1_0;
-  out.W[2](2, 1) = W2_1_2;
-  out.W[2](0, 2) = W2_2_0;
-  out.W[2](2, 2) = W2_2_2;
-  out.V[2](0, 0) = V2_0_0;
-  out.V[2](2, 0) = V2_0_2;
-  out.V[2](0, 1) = V2_1_0;
-  out.V[2](1, 1) = V2_1_1;
-  out.V[2](2, 1) = V2_1_2;
+  out.S[2](0, 0) = 0;
+  out.S[2](1, 0) = 0;
+  out.S[2](2, 0) = 0;
+  out.S[2](3, 0) = 0;
+  out.S[2](4, 0) = 0;
+  out.S[2](5, 0) = 1.0;
+  out.R_BP[2](0, 0) = RBP2_0_0;
+  out.R_BP[2](0, 1) = RBP2_0_1;
+  out.R_BP[2](0, 2) = 0;
+  out.R_BP[2](1, 0) = RBP2_1_0;
+  out.R_BP[2](1, 1) = RBP2_1_1;
+  out.R_BP[2](1, 2) = 0;
+  out.R_BP[2](2, 0) = 0;
+  out.R_BP[2](2, 1) = 0;
+  out.R_BP[2](2, 2) = 1.0;
+  out.p_PoBo_P[2][0] = 8.0;
+  out.p_PoBo_P[2][1] = 0;
+  out.p_PoBo_P[2][2] = 0;
+  if constexpr (Partials) {
+    out.W[2].setZero();
+    out.V[2].setZero();
+    out.W[2](1, 0) = 1.0;
+    out.W[2](0, 1) = W2_1_0;
+    out.W[2](2, 1) = W2_1_2;
+    out.W[2](0, 2) = W2_2_0;
+    out.W[2](2, 2) = W2_2_2;
+    out.V[2](0, 0) = V2_0_0;
+    out.V[2](2, 0) = V2_0_2;
+    out.V[2](0, 1) = V2_1_0;
+    out.V[2](1, 1) = V2_1_1;
+    out.V[2](2, 1) = V2_1_2;
+  }
 }
 
-template void GeneratedModel::kinematics<double>(double, const double*, const double*, KinematicsT<double>&) const;
-template void GeneratedModel::kinematics<Dual>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
+template void GeneratedModel::kinematics<double, true>(double, const double*, const double*, KinematicsT<double>&) const;
+template void GeneratedModel::kinematics<double, false>(double, const double*, const double*, KinematicsT<double>&) const;
+template void GeneratedModel::kinematics<Dual, true>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
+template void GeneratedModel::kinematics<Dual, false>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
 
 }  // namespace kanegen::generated::space_manipulator

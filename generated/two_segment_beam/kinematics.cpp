@@ -2,7 +2,7 @@
 // Model: two_segment_beam
 // Model content hash (SHA-256): 0e51961569186d3cbc34ce84d67cff7f4865f0d08ed14765f8bc5fd90b126eef
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 0 (before CSE 0), dynamics 1652
+// Operations (sympy.count_ops after CSE): kinematics 0 (before CSE 0), dynamics 1750
 #include "two_segment_beam/kinematics.hpp"
 
 #include <stdexcept>
@@ -78,7 +78,7 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[0].modal->membrane.size() == 16 && (mb.bodies[0].modal->damping.size() == 12) == true, "body 1 (beam): membrane elements, damping");
 }
 
-template <class T>
+template <class T, bool Partials>
 void GeneratedModel::kinematics(double, const T*, const T* y, KinematicsT<T>& out) const {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   out.u[0] = y[0];
@@ -119,11 +119,15 @@ void GeneratedModel::kinematics(double, const T*, const T* y, KinematicsT<T>& ou
   out.alpha_bias[0][0] = 0;
   out.alpha_bias[0][1] = 0;
   out.alpha_bias[0][2] = 0;
-  out.W[0].setZero();
-  out.V[0].setZero();
+  if constexpr (Partials) {
+    out.W[0].setZero();
+    out.V[0].setZero();
+  }
 }
 
-template void GeneratedModel::kinematics<double>(double, const double*, const double*, KinematicsT<double>&) const;
-template void GeneratedModel::kinematics<Dual>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
+template void GeneratedModel::kinematics<double, true>(double, const double*, const double*, KinematicsT<double>&) const;
+template void GeneratedModel::kinematics<double, false>(double, const double*, const double*, KinematicsT<double>&) const;
+template void GeneratedModel::kinematics<Dual, true>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
+template void GeneratedModel::kinematics<Dual, false>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
 
 }  // namespace kanegen::generated::two_segment_beam

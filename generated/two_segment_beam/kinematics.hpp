@@ -2,7 +2,7 @@
 // Model: two_segment_beam
 // Model content hash (SHA-256): 0e51961569186d3cbc34ce84d67cff7f4865f0d08ed14765f8bc5fd90b126eef
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 0 (before CSE 0), dynamics 1652
+// Operations (sympy.count_ops after CSE): kinematics 0 (before CSE 0), dynamics 1750
 //
 // Kinematics and partial velocities of every body, specialised for this model: the recursion of
 // runtime/src/engine/multibody_eval.cpp unrolled at generation time (same conventions, world
@@ -24,6 +24,8 @@ constexpr int kNq = 12;
 constexpr int kNu = 12;
 constexpr int kNy = 12;
 constexpr int kNp = 0;
+constexpr int kMaxJointSpeeds = 1;  // at least 1
+constexpr int kMaxParentModes = 1;  // at least 1
 constexpr const char* kModelName = "two_segment_beam";
 constexpr const char* kContentHash = "0e51961569186d3cbc34ce84d67cff7f4865f0d08ed14765f8bc5fd90b126eef";
 
@@ -35,7 +37,13 @@ struct KinematicsT {
   Eigen::Matrix<T, kNp, 1> ud_p;  // prescribed accelerations
   std::array<Eigen::Matrix<T, 3, 3>, kBodies> R_WB;
   std::array<Eigen::Matrix<T, 3, 1>, kBodies> p_WBo, w_WB, v_WBo, a_bias, alpha_bias;
-  std::array<Eigen::Matrix<T, 3, kNu>, kBodies> W, V;
+  std::array<Eigen::Matrix<T, 3, kNu>, kBodies> W, V;  // kinematics<T, true> only
+  // The composite recursion's inputs (MultibodyData::ParentMap, body components): S, the joint's
+  // own columns (translations, then rotations); R_BP, p_PoBo_P and Tm for bodies with a parent.
+  std::array<Eigen::Matrix<T, 6, kMaxJointSpeeds>, kBodies> S;
+  std::array<Eigen::Matrix<T, 3, 3>, kBodies> R_BP;
+  std::array<Eigen::Matrix<T, 3, 1>, kBodies> p_PoBo_P;
+  std::array<Eigen::Matrix<T, 6, kMaxParentModes>, kBodies> Tm;
 };
 using Kinematics = KinematicsT<double>;
 
@@ -62,12 +70,13 @@ class GeneratedModel {
   // `mb` must outlive this object.
   explicit GeneratedModel(const MultibodyModel& mb);
 
-  // R_WB, p_WBo, w_WB, v_WBo, bias accelerations, W, V of every body at (t, q, y). Allocates nothing.
-  // Instantiated for T = double and T = Dual (kinematics.cpp).
-  template <class T>
+  // R_WB, p_WBo, w_WB, v_WBo, bias accelerations, the composite inputs and, with Partials, W, V of
+  // every body at (t, q, y). Allocates nothing. Instantiated for T = double and T = Dual
+  // (kinematics.cpp); evaluate() uses Partials = false.
+  template <class T, bool Partials = true>
   void kinematics(double t, const T* q, const T* y, KinematicsT<T>& out) const;
 
-  // Kinematics, then B, F, the reduced b, f and the energies, as kanegen::evaluate (invariants
+  // Kinematics, then B, F, the reduced b, f and the energies, as kanegen::evaluate (composite
   // method) with the same options. Allocates nothing. With T = Dual, q and y carry a direction and
   // every result its derivative along it. Instantiated for double (dynamics.cpp) and Dual (dynamics_dual.cpp).
   template <class T>
@@ -92,6 +101,17 @@ class GeneratedModel {
       {{0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1}},
       {{0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1}},
   }};
+
+  // The LDL^T of b over kMassPattern as straight-line code (kanegen/engine/emitted_ldlt.hpp, which
+  // runs it; planned by generator/kanegen_gen/ldlt.py): minimum-degree order, 14 entries of L
+  // (0 of them fill), 138 operations to factorise and solve. Defined in dynamics.cpp.
+  struct MassLdltKernel {
+    static constexpr int kN = kNy, kStored = 26;
+    static constexpr std::array<int, kNy> kOrder{3, 2, 1, 0, 11, 10, 9, 8, 7, 6, 5, 4};
+    static void factor(const double* b, double* out, double* inv_d);
+    static double finite_probe(const double* b);
+    static void solve(const double* a, const double* inv_d, double* x);
+  };
 
  private:
   const MultibodyModel& mb_;

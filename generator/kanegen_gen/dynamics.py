@@ -1,7 +1,8 @@
-"""Kane's assembly per body as structured data for templates/dynamics.cpp.j2: P, acc, w_B, g_B
-symbolic; M_k, h_k unrolled over the inertia invariants' non-zero pattern; the products over the
-non-zero entries only; stiffness and the condensed membrane forces over the non-zero entries of
-K and G_axial. Every statement is (target, sympy expression); the template writes the C++."""
+"""Kane's equations as structured data for templates/dynamics_impl.hpp.j2. Per body, on the way out:
+acc, v_B, w_B, g_B symbolic; M_k, h_k unrolled over the inertia invariants' non-zero pattern; the
+body's generalized forces gen = -h - M acc; stiffness and the condensed membrane forces over the
+non-zero entries of K and G_axial. Then B and F by the composite recursion (composite.py). Every
+statement is (target, sympy expression); the template writes the C++."""
 
 import re
 from dataclasses import dataclass, field
@@ -9,7 +10,7 @@ from typing import Dict, List, Optional, Tuple
 
 import sympy as sp
 
-from . import emit, inertia
+from . import composite, emit, inertia, ldlt
 from .kinematics import body_frame_terms
 
 Expr = sp.Expr
@@ -52,18 +53,15 @@ class BodyDynamics:
     M: int
     modal_coord: int
     modal_speed: int
-    temps: Defs  # CSE of P, acc, w_B, g_B
+    temps: Defs  # CSE of acc, v_B, w_B, g_B
     assigned: Defs
     w_B: List[Expr]
     g_B: Optional[List[Expr]]
     inertia: InertiaTerms
-    P: Defs  # locals for P's entries that are neither 0 nor 1
     acc: Defs
     gen: List[Tuple[int, Expr]]  # gen = -h - M acc, every entry
-    ptm: Defs  # (P^T M) entries that the upper triangle needs
-    B: List[Tuple[int, int, Expr]]  # out.B(r, c) += expr, r <= c
-    F: List[Tuple[int, Expr]]  # out.F[i] += expr
-    nu: Defs  # nu = P u
+    mk: List[Tuple[int, int, Expr]]  # Mk(i, j) = expr, the non-zero entries with i <= j
+    nu: Defs  # nu = (v_B, w_B, eta')
     kinetic: Expr  # nu^T M nu
     stiffness: List[Tuple[int, Expr]]  # g[r] = (K eta)_r
     membrane: List[AxialMembrane]
@@ -139,62 +137,30 @@ def inertia_cse(it, consumed):
     it.c = [c if str(c) in defined else sp.Integer(0) for c in it.c]
 
 
-def _p_entries(P, NB, NC):
-    """The non-zero entries of P: 1 for a structural one, else the symbol of a local variable."""
-    pn = {}
-    for a in range(NC):
-        for i in range(NB):
-            if P[i, a] == 1:
-                pn[(i, a)] = sp.Integer(1)
-            elif P[i, a] != 0:
-                pn[(i, a)] = sp.Symbol("p%d_%d" % (i, a), real=True)
-    return pn
-
-
 @dataclass
 class Sums:
-    """Kane's sums of one body over the non-zero entries only (see assembly())."""
-    P: Defs
+    """The body's own sums: acc's locals, gen = -h - M acc, M_k's entries to keep, the kinetic energy."""
     acc: Defs
     gen: List[Tuple[int, Expr]]
-    ptm: Defs
-    B: List[Tuple[int, int, Expr]]
-    F: List[Tuple[int, Expr]]
+    mk: List[Tuple[int, int, Expr]]
     nu: Defs
     kinetic: Expr
 
 
-def assembly(P, acc, it, cols, NB):
-    """gen = -h - M acc, P^T M P into B (upper triangle, mirrored once after all bodies), P^T gen
-    into F (after gravity is in gen) and the kinetic energy nu^T M nu with nu = P u."""
-    mk, NC = it.mk, len(cols)
-    pn = _p_entries(P, NB, NC)
+def body_sums(terms, it, NB):
+    """gen = -h - M acc over the non-zero entries of M and acc; M_k's non-zero upper triangle (the
+    start of the body's composite); the kinetic energy nu^T M nu with nu = (v_B, w_B, eta')."""
+    mk = it.mk
     S = lambda name: sp.Symbol(name, real=True)
-    p_defs = [(str(pn[(i, a)]), P[i, a]) for a in range(NC) for i in range(NB) if pn.get((i, a), 1) != 1]
+    acc = terms.acc
     an = {i: S("a%d" % i) for i in range(NB) if acc[i] != 0}
     gen = [(i, -it.h.get(i, 0) - _sum([mk[(i, j)] * an[j] for j in sorted(an) if (i, j) in mk])) for i in range(NB)]
-    ptm = {}
-    for a in range(NC):
-        for j in range(NB):
-            if not any((j, c) in pn for c in range(a, NC)):
-                continue  # consumed by no entry of the upper triangle
-            terms = [pn[(i, a)] * mk[(i, j)] for i in range(NB) if (i, a) in pn and (i, j) in mk]
-            if terms:
-                ptm[(a, j)] = (S("ptm%d_%d" % (a, j)), _sum(terms))
-    B = []
-    for a in range(NC):
-        for c in range(a, NC):
-            terms = [ptm[(a, j)][0] * pn[(j, c)] for j in range(NB) if (a, j) in ptm and (j, c) in pn]
-            if terms:
-                B.append((min(cols[a], cols[c]), max(cols[a], cols[c]), _sum(terms)))
-    F = [(cols[a], _sum([pn[(i, a)] * emit.ref_symbol("gen", [i]) for i in range(NB) if (i, a) in pn]))
-         for a in range(NC) if any((i, a) in pn for i in range(NB))]
-    nu = {i: (S("nu%d" % i), _sum([pn[(i, a)] * emit.ref_symbol("kin.u", [cols[a]]) for a in range(NC) if (i, a) in pn]))
-          for i in range(NB) if any((i, a) in pn for a in range(NC))}
+    nu_src = list(terms.v_B) + list(terms.w_B) + [emit.ref_symbol("etad", [r]) for r in range(NB - 6)]
+    nu = {i: (S("nu%d" % i), e) for i, e in enumerate(nu_src) if e != 0}
     kinetic = _sum([(1 if i == j else 2) * nu[i][0] * v * nu[j][0]
                     for (i, j), v in sorted(mk.items()) if i <= j and i in nu and j in nu])
-    return Sums(P=p_defs, acc=[(str(an[i]), acc[i]) for i in sorted(an)], gen=gen,
-                ptm=[(str(s), e) for _, (s, e) in sorted(ptm.items())], B=B, F=F,
+    return Sums(acc=[(str(an[i]), acc[i]) for i in sorted(an)], gen=gen,
+                mk=[(i, j, v) for (i, j), v in sorted(mk.items()) if i <= j],
                 nu=[(str(s), e) for _, (s, e) in sorted(nu.items())], kinetic=kinetic)
 
 
@@ -238,8 +204,7 @@ def _names(exprs):
 
 def _statement_ops(sums, stiff, membrane):
     """Multiplies and adds of the statements (an accumulation `+=` counts one add)."""
-    n = sum(emit.ops(e) for _, e in sums.gen) + sum(emit.ops(e) for _, e in sums.ptm)
-    n += sum(emit.ops(e) + 1 for _, _, e in sums.B) + sum(emit.ops(e) + 1 for _, e in sums.F)
+    n = sum(emit.ops(e) for _, e in sums.gen)
     n += sum(emit.ops(e) for _, e in sums.nu) + emit.ops(sums.kinetic) + 2
     n += sum(emit.ops(e) for _, e in stiff)
     for m in membrane:
@@ -255,26 +220,28 @@ def body_dynamics(model, topo, o):
     terms, defs = body_frame_terms(topo, o, model.gravity)
     temps, assigned, _, after, _ = emit.cse_block(defs, "d%d" % b.index)
     it = inertia_terms(b)
-    sums = assembly(terms.P, terms.acc, it, terms.cols, 6 + M)
+    sums = body_sums(terms, it, 6 + M)
     g_B = terms.g_B
-    consumed = _names([e for _, e in sums.gen] + [e for _, e in sums.ptm] + [sums.kinetic])
+    consumed = _names([e for _, e in sums.gen] + [e for _, _, e in sums.mk] + [sums.kinetic])
     if g_B is not None:
         consumed |= {"c_0", "c_1", "c_2"}
     inertia_cse(it, consumed)
     stiff = stiffness(b) if M else []
     has_membrane = M > 0 and b.n_membrane_elements > 0 and model.geometric_stiffening
     membrane = condensed_membrane(b) if M else []
-    statements = ([e for _, e in sums.gen] + [e for _, e in sums.ptm] + [sums.kinetic]
+    statements = ([e for _, e in sums.gen] + [e for _, _, e in sums.mk] + [sums.kinetic]
                   + [e for _, e in it.temps] + [e for _, e in it.assigned])
     uses_inv = bool(it.reads) or g_B is not None or any(n.startswith("inv.") for n in _names(statements))
     ops = after + it.ops + _statement_ops(sums, stiff, membrane if has_membrane else [])
     return BodyDynamics(
         k=o.k, name=b.name, M=M, modal_coord=b.modal_coord, modal_speed=b.modal_speed, temps=temps,
         assigned=assigned, w_B=[terms.w_B[i] for i in range(3)],
-        g_B=None if g_B is None else [g_B[i] for i in range(3)], inertia=it, P=sums.P, acc=sums.acc,
-        gen=sums.gen, ptm=sums.ptm, B=sums.B, F=sums.F, nu=sums.nu, kinetic=sums.kinetic, stiffness=stiff,
+        g_B=None if g_B is None else [g_B[i] for i in range(3)], inertia=it, acc=sums.acc,
+        gen=sums.gen, mk=sums.mk, nu=sums.nu, kinetic=sums.kinetic, stiffness=stiff,
         membrane=membrane, has_membrane=has_membrane, damping=b.has_damping, uses_inv=uses_inv,
-        uses_etad=b.has_damping or any(n.startswith("ed_") for n, _ in it.locals), frame_ops=after, ops=ops)
+        uses_etad=(b.has_damping or any(n.startswith("ed_") for n, _ in it.locals)
+                   or any(n.startswith("etad[") for n in _names([e for _, e in sums.nu]))),
+        frame_ops=after, ops=ops)
 
 
 @dataclass
@@ -329,27 +296,29 @@ def reduction(model):
     return Reduction(free=free, prescribed=runs(model.prescribed_speeds(), pos), tail=tail)
 
 
-def mass_pattern(model, bodies):
-    """b's structural pattern (ny x ny, symmetric, row-major): the entries of B that some body's
-    assembly writes, at the free speeds' positions in y. Everything else in b stays the zero of
+def mass_pattern(model, inward):
+    """b's structural pattern (ny x ny, symmetric, row-major): the entries of B that the composite
+    recursion writes, at the free speeds' positions in y. Everything else in b stays the zero of
     out.B.setZero(), so a factorisation may eliminate over this pattern alone."""
     pos = {s.index: s.index_in_set for s in model.speeds if not s.prescribed}
     pattern = [[False] * model.ny for _ in range(model.ny)]
-    for bd in bodies:
-        for r, c, _ in bd.B:
-            if r in pos and c in pos:
-                pattern[pos[r]][pos[c]] = pattern[pos[c]][pos[r]] = True
+    for ib in inward:
+        for st in ib.statements:
+            if st[0] == "B" and st[1] in pos and st[2] in pos:
+                pattern[pos[st[1]]][pos[st[2]]] = pattern[pos[st[2]]][pos[st[1]]] = True
     return pattern
 
 
 @dataclass
 class DynamicsContext:
     bodies: List[BodyDynamics]
+    inward: List[composite.InwardBody]  # from the last body to the first
     reads: List[Tuple[str, emit.Ref]]  # kinematics results the bodies read
     gravity: Optional[List[float]]  # None when gravity is zero
     loads: List[LoadTerms]
     reduction: Reduction
     mass_pattern: List[List[bool]]  # b's structural non-zeros, row-major
+    ldlt: ldlt.Kernel  # b's LDL^T over that pattern
     uses_opt: bool
     uses_cmath: bool
     ops: int
@@ -362,18 +331,23 @@ def _natural(name):
 def dynamics_context(model, topo, outs, syms):
     """Per body the Kane assembly, the applied loads, the reduction to b y' = f."""
     bodies = [body_dynamics(model, topo, o) for o in outs]
+    inward = composite.inward_pass(topo, outs, bodies)
     used = set()
     for bd in bodies:
         used |= _names([e for _, e in bd.temps] + [e for _, e in bd.assigned] + bd.w_B + (bd.g_B or []))
+    for ib in inward:
+        used |= _names([st[-1] for st in ib.statements])
     reads = sorted(((n, syms.accessors[n]) for n in used if n in syms.accessors), key=lambda x: _natural(x[0]))
     loads = []
     for i, l in enumerate(model.loads):
         b = topo.body(l.body)
         loads.append(LoadTerms(index=i, k=l.body, body=b.name, force=l.kind == "force", world=l.frame == "world",
                                profile=l.has_profile, M=b.n_modes, modal_coord=b.modal_coord, modal_speed=b.modal_speed))
-    return DynamicsContext(bodies=bodies, reads=reads, gravity=None if model.gravity_zero else list(model.gravity),
+    pattern = mass_pattern(model, inward)
+    return DynamicsContext(bodies=bodies, inward=inward, reads=reads, ldlt=ldlt.kernel(pattern), gravity=None if model.gravity_zero else list(model.gravity),
                            loads=loads, reduction=reduction(model),
-                           mass_pattern=mass_pattern(model, bodies), uses_opt=any(bd.has_membrane for bd in bodies),
+                           mass_pattern=pattern, uses_opt=any(bd.has_membrane for bd in bodies),
                            uses_cmath=emit.needs_cmath([e for bd in bodies for _, e in bd.temps + bd.assigned
-                                                        + bd.inertia.temps + bd.inertia.assigned]),
-                           ops=sum(bd.ops for bd in bodies))
+                                                        + bd.inertia.temps + bd.inertia.assigned]
+                                                       + [st[-1] for ib in inward for st in ib.statements]),
+                           ops=sum(bd.ops for bd in bodies) + sum(ib.ops for ib in inward))

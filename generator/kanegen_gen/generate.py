@@ -60,6 +60,8 @@ class KinematicsContext:
     uses_q: bool
     uses_y: bool
     uses_cmath: bool
+    max_joint_speeds: int  # over the bodies, at least 1 (kinematics.hpp's array sizes)
+    max_parent_modes: int
     ops: int
     ops_before: int
     dyn: DynamicsContext
@@ -73,6 +75,13 @@ def _writes(o):
         writes += [(emit.ref("out." + fld, [ki, i]), M[i]) for i in range(3)]
     cols = [(emit.ref("out." + fld, [ki], (i, j)), D[j][i])
             for fld, D in (("W", o.W), ("V", o.V)) for j in sorted(D) for i in range(3) if D[j][i] != 0]
+    pm = o.map
+    for c, j in enumerate(sorted(pm.S)):
+        writes += [(emit.ref("out.S", [ki], (i, c)), pm.S[j][i]) for i in range(6)]
+    if pm.R_BP is not None:
+        writes += [(emit.ref("out.R_BP", [ki], (i, j)), pm.R_BP[i, j]) for i in range(3) for j in range(3)]
+        writes += [(emit.ref("out.p_PoBo_P", [ki, i]), pm.r_P[i]) for i in range(3)]
+        writes += [(emit.ref("out.Tm", [ki], (i, r)), pm.Tm[i, r]) for r in range(pm.Tm.cols) for i in range(6)]
     return writes, cols
 
 
@@ -104,6 +113,8 @@ def kinematics_context(model):
         used_u=sorted(int(n[2:]) for n in used if n.startswith("u_")), inputs=inputs,
         uses_q=any(n.startswith("q_") for n, _ in inputs), uses_y=any(not s.prescribed for s in model.speeds),
         uses_cmath=emit.needs_cmath([e for b in bodies for _, e in b.temps + b.assigned + b.writes + b.cols]),
+        max_joint_speeds=max([1] + [len(o.map.S) for o in outs]),
+        max_parent_modes=max([1] + [o.map.Tm.cols for o in outs if o.map.Tm is not None]),
         ops=total_after, ops_before=total_before, dyn=dynamics_context(model, topo, outs, syms))
 
 

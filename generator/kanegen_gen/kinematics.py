@@ -92,6 +92,18 @@ class BodyKinematics:
     alpha_bias: sp.Matrix
     W: Dict[int, sp.Matrix] = field(default_factory=dict)  # speed -> column (world components)
     V: Dict[int, sp.Matrix] = field(default_factory=dict)
+    map: Optional["ParentMap"] = None  # None for a body on ground
+
+
+@dataclass
+class ParentMap:
+    """The composite recursion's inputs of one body (runtime MultibodyData::ParentMap), body
+    components: (v, omega) = T (v, omega, eta')_parent + S u_joint with T = [R_BP, -R_BP [r_P x],
+    Tm_v; 0, R_BP, Tm_w]. S: the joint's own speeds (translations, then rotations) -> 6 x 1."""
+    R_BP: Optional[sp.Matrix]  # None (and r_P, Tm) on ground
+    r_P: Optional[sp.Matrix]  # O_parent -> O_k, parent components
+    Tm: Optional[sp.Matrix]  # 6 x (parent's modes)
+    S: Dict[int, sp.Matrix]
 
 
 @dataclass
@@ -175,11 +187,12 @@ def _connection_point(b, k, pb, syms):
 
 def _joint_frame(topo, b, k, parents, syms):
     """Stage 1: the joint frame n^{k*}, from ground or from the parent's results through the
-    connection point (paper eqs. 14, 28, 29 for a point on a flexible parent)."""
+    connection point (paper eqs. 14, 28, 29 for a point on a flexible parent). Returns it and the
+    ConnectionPoint (None on ground)."""
     R_PJ = sp.Matrix([[num(x) for x in row] for row in b.R_PJ])
     if b.parent == 0:
         return JointFrame(R_WJ=R_PJ, p_WJ=sp.Matrix([num(x) for x in b.joint_position]), w_WJ=zero3(),
-                          v_WJ=zero3(), alpha_WJ=zero3(), a_WJ=zero3(), W={}, V={})
+                          v_WJ=zero3(), alpha_WJ=zero3(), a_WJ=zero3(), W={}, V={}), None
     pk, pb = parents[b.parent], topo.body(b.parent)
     R_WP, w_P = pk.R_WB, pk.w_WB
     cp = _connection_point(b, k, pb, syms)
@@ -199,12 +212,12 @@ def _joint_frame(topo, b, k, parents, syms):
         v_WJ=pk.v_WBo + cross(w_P, r_W) + rd_W,
         alpha_WJ=pk.alpha_bias + cross(w_P, wrel_W) + R_WP * cp.Ed_thd,
         a_WJ=pk.a_bias + cross(pk.alpha_bias, r_W) + cross(w_P, cross(w_P, r_W)) + 2 * cross(w_P, rd_W),
-        W=W, V=V)
+        W=W, V=V), cp
 
 
 def _translate(b, k, jf, syms):
     """Stage 2: the joint's translation zeta along n^{k*}. Returns the origin's p, v, a_bias and
-    updates the partial velocities of jf in place."""
+    zeta (joint components), and updates the partial velocities of jf in place."""
     zeta, zetad = zero3(), zero3()
     for t in b.translations:
         if t.free:
@@ -222,13 +235,15 @@ def _translate(b, k, jf, syms):
     for t in b.translations:
         if t.speed >= 0:
             jf.V[t.speed] = jf.V.get(t.speed, zero3()) + jf.R_WJ[:, t.axis]
-    return p_WBo, v_WBo, a_bias
+    return p_WBo, v_WBo, a_bias, zeta
 
 
 def _rotate(b, k, jf, syms):
     """Stage 3: the rotation of n^k relative to n^{k*} (Euler parameters or an angle sequence).
-    Returns R_WB, w_WB, alpha_bias and adds the rotation columns of jf.W."""
+    Returns R_WB, w_WB, alpha_bias, R_JB and the rotation speeds' axes (joint components), and adds
+    the rotation columns of jf.W."""
     R_JB = sp.eye(3)
+    axes = {}
     wrel_J, wreld_bias_J = zero3(), zero3()
     if b.quaternion:
         c = b.quat_coord
@@ -237,6 +252,7 @@ def _rotate(b, k, jf, syms):
         for a in range(3):
             j = b.quat_speed + a
             jf.W[j] = jf.W.get(j, zero3()) + jf.R_WJ[:, a]
+            axes[j] = sp.eye(3)[:, a]
     for ang in ([] if b.quaternion else b.angles):
         if ang.free:
             th, thd = syms.q(ang.coord), syms.u(ang.speed)
@@ -247,16 +263,44 @@ def _rotate(b, k, jf, syms):
         wrel_J = wrel_J + axis_J * thd
         if ang.speed >= 0:
             jf.W[ang.speed] = jf.W.get(ang.speed, zero3()) + jf.R_WJ * axis_J
+            axes[ang.speed] = axis_J
         if ang.mode == "locked":
             cs, sn = num(math.cos(ang.locked_value)), num(math.sin(ang.locked_value))
         else:
             cs, sn = sp.cos(th), sp.sin(th)
         R_JB = R_JB * axis_rotation(ang.axis, cs, sn)
     wrel_W = jf.R_WJ * wrel_J
-    return jf.R_WJ * R_JB, jf.w_WJ + wrel_W, jf.alpha_WJ + cross(jf.w_WJ, wrel_W) + jf.R_WJ * wreld_bias_J
+    return (jf.R_WJ * R_JB, jf.w_WJ + wrel_W, jf.alpha_WJ + cross(jf.w_WJ, wrel_W) + jf.R_WJ * wreld_bias_J,
+            R_JB, axes)
 
 
-def _as_locals(k, R_WB, p_WBo, w_WB, v_WBo, a_bias, alpha_bias, W, V, syms):
+def _parent_map(b, pb, cp, zeta, R_JB, axes):
+    """Stage 3b: the composite recursion's inputs (ParentMap) from the joint's own rotations and
+    offsets, so that a revolute joint's map is its elementary rotation, not a product of world
+    rotations. S holds every own joint speed; T is None on ground."""
+    R_JB_T = R_JB.T
+    S = {}
+    for t in b.translations:
+        if t.speed >= 0:
+            S[t.speed] = sp.Matrix.vstack(R_JB_T * sp.eye(3)[:, t.axis], zero3())
+    for j in sorted(axes):
+        S[j] = sp.Matrix.vstack(zero3(), R_JB_T * axes[j])
+    if cp is None:
+        return ParentMap(R_BP=None, r_P=None, Tm=None, S=S)
+    R_PJ = cp.C * sp.Matrix([[num(x) for x in row] for row in b.R_PJ])
+    R_BP = (R_PJ * R_JB).T
+    rho_P = R_PJ * zeta
+    M = pb.n_modes
+    Tm = sp.zeros(6, M)
+    if b.joint_on_beam:
+        Epsi = cp.E * cp.psi
+        for r in range(M):
+            Tm[0:3, r] = R_BP * (cp.phi[:, r] - cross(rho_P, Epsi[:, r]))
+            Tm[3:6, r] = R_BP * Epsi[:, r]
+    return ParentMap(R_BP=R_BP, r_P=cp.d_P + rho_P, Tm=Tm, S=S)
+
+
+def _as_locals(k, R_WB, p_WBo, w_WB, v_WBo, a_bias, alpha_bias, W, V, pmap, syms):
     """Stage 4: every result that is not a number becomes a local of the generated code (children
     see the local's symbol). Returns the BodyKinematics and the (local, expression) list."""
     ki, defs, acc = k - 1, [], syms.accessors
@@ -281,6 +325,18 @@ def _as_locals(k, R_WB, p_WBo, w_WB, v_WBo, a_bias, alpha_bias, W, V, syms):
                          alpha_bias=mat("al", "alpha_bias", alpha_bias), a_bias=mat("a", "a_bias", a_bias))
     out.W = cols("W", W)
     out.V = cols("V", V)
+    sc = {j: c for c, j in enumerate(sorted(pmap.S))}  # the speed's column of kin.S
+
+    def entries(name, fld, M, col=lambda j: j):
+        return sp.Matrix(M.rows, M.cols, lambda i, j: _symbolise(
+            M[i, j], "%s%d_%d_%d" % (name, ki, i, col(j)), defs, emit.ref("kin." + fld, [ki], (i, col(j))), acc))
+
+    S = {j: entries("S", "S", pmap.S[j], lambda _, j=j: sc[j]) for j in sorted(pmap.S)}
+    if pmap.R_BP is None:
+        out.map = ParentMap(R_BP=None, r_P=None, Tm=None, S=S)
+    else:
+        out.map = ParentMap(R_BP=entries("RBP", "R_BP", pmap.R_BP), r_P=entries("rP", "p_PoBo_P", pmap.r_P),
+                            Tm=entries("Tm", "Tm", pmap.Tm), S=S)
     return out, defs
 
 
@@ -288,10 +344,11 @@ def body_kinematics(topo, k, parents, syms):
     """Returns (outputs, defs): outputs a BodyKinematics whose entries are symbols or numbers,
     defs the (local name, expression) list that computes them, in order."""
     b = topo.body(k)
-    jf = _joint_frame(topo, b, k, parents, syms)
-    p_WBo, v_WBo, a_bias = _translate(b, k, jf, syms)
-    R_WB, w_WB, alpha_bias = _rotate(b, k, jf, syms)
-    return _as_locals(k, R_WB, p_WBo, w_WB, v_WBo, a_bias, alpha_bias, jf.W, jf.V, syms)
+    jf, cp = _joint_frame(topo, b, k, parents, syms)
+    p_WBo, v_WBo, a_bias, zeta = _translate(b, k, jf, syms)
+    R_WB, w_WB, alpha_bias, R_JB, axes = _rotate(b, k, jf, syms)
+    pmap = _parent_map(b, topo.body(b.parent) if b.parent else None, cp, zeta, R_JB, axes)
+    return _as_locals(k, R_WB, p_WBo, w_WB, v_WBo, a_bias, alpha_bias, jf.W, jf.V, pmap, syms)
 
 
 def tree_kinematics(topo):
@@ -308,41 +365,26 @@ def tree_kinematics(topo):
 
 @dataclass
 class FrameTerms:
-    """Kane assembly inputs of one body in body components, entries symbols of locals or numbers."""
-    cols: List[int]  # the extended speeds whose columns of P can be non-zero
-    P: sp.Matrix  # (6 + M) x len(cols): rows v, omega, modal rates
-    acc: sp.Matrix  # (a, alpha, 0)
-    w_B: sp.Matrix
+    """The body's own terms in body components, entries symbols of locals or numbers."""
+    acc: sp.Matrix  # (a, alpha, 0): bias accelerations
+    v_B: sp.Matrix  # origin velocity
+    w_B: sp.Matrix  # angular velocity
     g_B: Optional[sp.Matrix]  # None when gravity is zero
 
 
 def body_frame_terms(topo, o, gravity):
-    """Kane assembly inputs of body o.k in body components (invariants method of multibody_eval.cpp):
-    the columns that can be non-zero, P (rows v, omega, modal) on them, acc = (a, alpha, 0), the
-    angular velocity w_B and gravity g_B (None when gravity is zero). Returns (FrameTerms, defs) with
-    defs the (name, expression) list of the non-constant entries."""
+    """The terms of body o.k in body components (multibody_eval.cpp's body_inertia_forces): acc =
+    (a, alpha, 0), the velocities v_B, w_B and gravity g_B (None when gravity is zero). Returns
+    (FrameTerms, defs) with defs the (name, expression) list of the non-constant entries."""
     b = topo.body(o.k)
-    M = b.n_modes
-    own = list(range(b.modal_speed, b.modal_speed + M)) if M else []
-    cols = sorted(set(topo.path_speeds(o.k)) | set(own))
+    NB = 6 + b.n_modes
     Rt = o.R_WB.T
-    NB = 6 + M
-    P = sp.zeros(NB, len(cols))
-    for c, j in enumerate(cols):
-        if j in o.V:
-            P[0:3, c] = Rt * o.V[j]
-        if j in o.W:
-            P[3:6, c] = Rt * o.W[j]
-        if j in own:
-            P[6 + own.index(j), c] = 1
     acc = sp.zeros(NB, 1)
     acc[0:3, 0] = Rt * o.a_bias
     acc[3:6, 0] = Rt * o.alpha_bias
-    w_B = Rt * o.w_WB
     g_B = None if all(float(x) == 0.0 for x in gravity) else Rt * sp.Matrix([num(x) for x in gravity])
     ki = o.k - 1
     defs = []
-    names = {}
 
     def sym(M, tag):
         S = sp.zeros(M.rows, M.cols)
@@ -351,6 +393,6 @@ def body_frame_terms(topo, o, gravity):
                 S[i, j] = _symbolise(M[i, j], "%s%d_%d_%d" % (tag, ki, i, j), defs)
         return S
 
-    terms = FrameTerms(cols=cols, P=sym(P, "P"), acc=sym(acc, "acc"), w_B=sym(w_B, "wB"),
+    terms = FrameTerms(acc=sym(acc, "acc"), v_B=sym(Rt * o.v_WBo, "vB"), w_B=sym(Rt * o.w_WB, "wB"),
                        g_B=None if g_B is None else sym(g_B, "gB"))
     return terms, defs

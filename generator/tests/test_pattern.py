@@ -1,5 +1,6 @@
 """The structural pattern of b emitted in kinematics.hpp (GeneratedModel::kMassPattern): the
-entries of B that the assembly writes, at the free speeds' positions in y."""
+entries of B that the composite recursion writes, at the free speeds' positions in y; and the
+LDL^T planned over it (ldlt.py)."""
 
 import os
 import re
@@ -9,7 +10,7 @@ import tempfile
 import unittest
 from types import SimpleNamespace
 
-from kanegen_gen import dynamics
+from kanegen_gen import dynamics, ldlt
 
 from .helpers import FLEXIBLE_TREE, KANE_BEAM, ROOT, export_tool, have_tool
 
@@ -23,9 +24,11 @@ class MassPattern(unittest.TestCase):
         # Extended speeds 0..3, speed 1 prescribed: y = (u0, u2, u3).
         model = SimpleNamespace(ny=3, speeds=[_speed(0, False, 0), _speed(1, True, 0), _speed(2, False, 1),
                                               _speed(3, False, 2)])
-        bodies = [SimpleNamespace(B=[(0, 0, None), (0, 1, None), (1, 1, None)]),
-                  SimpleNamespace(B=[(0, 3, None), (2, 2, None), (3, 3, None)])]
-        self.assertEqual(dynamics.mass_pattern(model, bodies),
+        inward = [SimpleNamespace(statements=[("B", 0, 0, None), ("local", "x", None), ("B", 0, 1, None),
+                                              ("B", 1, 1, None)]),
+                  SimpleNamespace(statements=[("B", 0, 3, None), ("F", 2, None), ("B", 2, 2, None),
+                                              ("B", 3, 3, None)])]
+        self.assertEqual(dynamics.mass_pattern(model, inward),
                          [[True, False, True], [False, True, False], [True, False, True]])
 
     def test_nothing_written_nothing_in_the_pattern(self):
@@ -39,7 +42,48 @@ def _header_pattern(text):
 
 
 def _written(dynamics_cpp):
-    return {(int(r), int(c)) for r, c in re.findall(r"out\.B\((\d+), (\d+)\) \+=", dynamics_cpp)}
+    return {(int(r), int(c)) for r, c in re.findall(r"out\.B\((\d+), (\d+)\) =", dynamics_cpp)}
+
+
+class Elimination(unittest.TestCase):
+    def test_a_tree_eliminates_leaves_first_without_fill(self):
+        # Speeds of a tree: 0 the root, 1 and 3 its children, 2 a child of 1 (b couples ancestors).
+        anc = {0: [], 1: [0], 2: [1, 0], 3: [0]}
+        p = [[i == j or j in anc[i] or i in anc[j] for j in range(4)] for i in range(4)]
+        plan = ldlt.plan_elimination(p)
+        self.assertEqual(plan.fill, 0)
+        self.assertEqual(plan.nnz, 4)  # the ancestor pairs
+        self.assertEqual(plan.order[-1], 0)  # the root last
+
+    def test_a_cycle_makes_fill(self):
+        # A 4-cycle (not a tree's pattern): eliminating any vertex joins its two neighbours.
+        p = [[i == j or abs(i - j) in (1, 3) for j in range(4)] for i in range(4)]
+        self.assertEqual(ldlt.plan_elimination(p).fill, 1)
+
+    def test_the_emitted_factorisation_solves(self):
+        # Run the emitted statements (they are C; the subset used is Python too once the
+        # declarations and semicolons are dropped) on a random positive definite b over the pattern.
+        import random
+        rng = random.Random(3)
+        anc = {0: [], 1: [0], 2: [1, 0], 3: [0], 4: [3, 0]}
+        n = 5
+        p = [[i == j or j in anc[i] or i in anc[j] for j in range(n)] for i in range(n)]
+        A = [[rng.uniform(-1, 1) if p[i][j] else 0.0 for j in range(n)] for i in range(n)]
+        b = [[(A[i][j] + A[j][i]) / 2 + (n if i == j else 0.0) for j in range(n)] for i in range(n)]
+        k = ldlt.kernel(p)
+        env = {"b": [b[r][c] for c in range(n) for r in range(n)], "out": [0.0] * k.stored, "inv_d": [0.0] * n}
+        strip = lambda line: re.sub(r"^(const )?double ", "", line.split("//")[0].strip().rstrip(";"))
+        for line in k.factor:
+            exec(strip(line), {}, env)
+        f = [rng.uniform(-1, 1) for _ in range(n)]
+        x = {"a": env["out"], "inv_d": env["inv_d"], "x": [f[k.order[i]] for i in range(n)]}
+        for line in k.solve:
+            exec(strip(line), {}, x)
+        y = [0.0] * n
+        for i in range(n):
+            y[k.order[i]] = x["x"][i]
+        residual = max(abs(sum(b[i][j] * y[j] for j in range(n)) - f[i]) for i in range(n))
+        self.assertLess(residual, 1e-13)
 
 
 @unittest.skipUnless(have_tool(), "kanegen-export not built (ctest sets KANEGEN_EXPORT)")

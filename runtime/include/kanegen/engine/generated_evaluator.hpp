@@ -12,7 +12,7 @@
 #include "kanegen/engine/evaluator.hpp"
 #include "kanegen/engine/generated_registry.hpp"
 #include "kanegen/engine/kane_solve.hpp"
-#include "kanegen/engine/sparse_ldlt.hpp"
+#include "kanegen/engine/emitted_ldlt.hpp"
 
 namespace kanegen {
 
@@ -88,7 +88,7 @@ class GeneratedEvaluator final : public Evaluator {
   std::unique_ptr<DualWork> dual_;  // the same for the dual numbers of evaluate_tangent()
   Energies energies_;
   // Over b's structural pattern, which the generator emits with the assembly that writes b.
-  detail::SparseLdlt<std::decay_t<decltype(Dynamics::b)>::RowsAtCompileTime, GeneratedModel::kMassPattern> llt_;
+  detail::EmittedLdlt<typename GeneratedModel::MassLdltKernel> llt_;
   mutable detail::ConditionEstimator condition_{kNy};  // workspace of the const condition_estimate()
 };
 

@@ -1,7 +1,8 @@
 #pragma once
 // Solving the reduced system b y' = f by Cholesky, with the diagnoses both engines give: the
 // factorisation is the engine's (Eigen's LLT for the generic engine's run-time sizes; for generated
-// code SparseLdlt over b's emitted structural pattern, sparse_ldlt.hpp, or the dense SmallCholesky),
+// code the generator's straight-line LDL^T over b's structural pattern, emitted_ldlt.hpp; SparseLdlt,
+// sparse_ldlt.hpp, the same plan worked out by the C++ compiler; or the dense SmallCholesky),
 // the checks are the same.
 #include <algorithm>
 #include <cmath>

@@ -166,7 +166,8 @@ struct MultibodyData {
   Eigen::MatrixXd b;      // ny x ny
   Eigen::VectorXd f;      // ny
   Energies energies;      // at the evaluated state
-  // Per body, for the invariants method: P maps u to (v, omega, eta') in body components.
+  // Per body: the inertia terms, acc, gen and nu of both invariant-based methods; P (which maps u
+  // to (v, omega, eta') in body components) and P^T M for the per-body one.
   std::vector<BodyInertiaTerms> body_terms;
   std::vector<Eigen::MatrixXd> body_P, body_PtM;
   std::vector<Eigen::VectorXd> body_acc, body_force, body_nu;

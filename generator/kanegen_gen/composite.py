@@ -1,0 +1,185 @@
+"""B and F by the composite-body recursion, unrolled per body (the generic engine's
+runtime/src/engine/composite_assembly.cpp, resolved at generation time).
+
+From the leaves to the root, body k's composite Mc_k = M_k + sum_children T_c^T Mc_c T_c and its
+forces Fc_k = gen_k + sum_children T_c^T Fc_c (only the (v, omega) block of a child's composite
+travels up: a child's eta' are its own speeds). B's entries between body k's own speeds and those of
+k and its ancestors come from one column walk per own speed: Mc_k s, then T^T up the ancestors.
+Every intermediate is a local (a number or a symbol when it folds), so each expression is one step
+of the recursion and zeros and ones of the scene propagate (a revolute joint's S is a unit vector,
+a rigid link's offset is constant). Returns statements for the template, in order:
+("local", name, expr), ("B", r, c, expr) for out.B(r, c) = expr with r <= c, ("F", i, expr) for
+out.F[i] += expr.
+"""
+
+from dataclasses import dataclass, field
+from typing import Dict, List, Tuple
+
+import sympy as sp
+
+from . import emit
+
+
+def _sum(terms):
+    return sp.Add(*terms) if terms else sp.Integer(0)
+
+
+@dataclass
+class InwardBody:
+    k: int
+    name: str
+    statements: List[Tuple] = field(default_factory=list)
+    ops: int = 0  # after pruning
+
+
+class _Emitter:
+    def __init__(self, body):
+        self.body = body
+
+    def local(self, name, expr):
+        """A local for `expr`, or the expression itself when it is a number or a symbol."""
+        if expr.is_Number or expr.is_Symbol:
+            return expr
+        self.body.statements.append(("local", name, expr))
+        return sp.Symbol(name, real=True)
+
+    def entry(self, r, c, expr):
+        if expr != 0:
+            self.body.statements.append(("B", min(r, c), max(r, c), expr))
+
+    def force(self, i, expr):
+        if expr != 0:
+            self.body.statements.append(("F", i, expr))
+
+
+def _rigid_part(pm):
+    """T's columns for the parent's (v, omega): [R_BP, -R_BP [r_P x]; 0, R_BP]."""
+    Q, r = pm.R_BP, pm.r_P
+    skew = sp.Matrix([[0, -r[2], r[1]], [r[2], 0, -r[0]], [-r[1], r[0], 0]])
+    T = sp.zeros(6, 6)
+    T[0:3, 0:3] = Q
+    T[0:3, 3:6] = -Q * skew
+    T[3:6, 3:6] = Q
+    return T
+
+
+def _to_parent(em, pm, f, tag):
+    """T^T f on the (v, omega) rows: a force and moment carried to the parent's origin and components."""
+    Qt = pm.R_BP.T
+    fv = Qt * sp.Matrix(f[0:3])
+    fv = [em.local("%sv%d" % (tag, i), fv[i]) for i in range(3)]
+    fw = Qt * sp.Matrix(f[3:6])
+    r = pm.r_P
+    m = [r[1] * fv[2] - r[2] * fv[1], r[2] * fv[0] - r[0] * fv[2], r[0] * fv[1] - r[1] * fv[0]]
+    return fv + [em.local("%sw%d" % (tag, i), fw[i] + m[i]) for i in range(3)]
+
+
+def own_columns(topo, o):
+    """Body o.k's own speeds in column order and their (6 + M)-vectors: S for the joint's speeds
+    (kin.S's order), a unit vector for each modal speed."""
+    b = topo.body(o.k)
+    NB = 6 + b.n_modes
+    cols = []
+    for j in sorted(o.map.S):
+        s = [o.map.S[j][i] for i in range(6)] + [sp.Integer(0)] * b.n_modes
+        cols.append((j, s))
+    for r in range(b.n_modes):
+        s = [sp.Integer(0)] * NB
+        s[6 + r] = sp.Integer(1)
+        cols.append((b.modal_speed + r, s))
+    return cols
+
+
+def inward_pass(topo, outs, bodies):
+    """The composite recursion over every body, from the last to the first (children have larger
+    numbers than their parents). `bodies`: the BodyDynamics (their mk pattern); returns InwardBody
+    per body, in the order emitted."""
+    n = topo.n
+    S = lambda name: sp.Symbol(name, real=True)
+    acc_M: Dict[int, Dict[Tuple[int, int], List]] = {}
+    acc_F: Dict[int, Dict[int, List]] = {}
+    for bd in bodies:
+        ki = bd.k - 1
+        acc_M[bd.k] = {(i, j): [emit.ref_symbol("Mk%d" % ki, (i, j))] for i, j, _ in bd.mk}
+        acc_F[bd.k] = {i: [emit.ref_symbol("gen%d" % ki, [i])] for i in range(6 + bd.M)}
+    cols = {o.k: own_columns(topo, o) for o in outs}
+    out = []
+    for k in range(n, 0, -1):
+        o, b, ki = outs[k - 1], topo.body(k), k - 1
+        NB = 6 + b.n_modes
+        ib = InwardBody(k=k, name=b.name)
+        em = _Emitter(ib)
+        mc = {}
+        for (i, j), terms in sorted(acc_M[k].items()):
+            mc[(i, j)] = mc[(j, i)] = em.local("mc%d_%d_%d" % (ki, i, j), _sum(terms))
+        Mc = sp.Matrix(NB, NB, lambda i, j: mc.get((i, j), 0))
+        fc = [em.local("fc%d_%d" % (ki, i), _sum(acc_F[k].get(i, []))) for i in range(NB)]
+        own = cols[k]
+        for c, (sc, s) in enumerate(own):
+            col = Mc * sp.Matrix(s)
+            col = [em.local("cm%d_%d_%d" % (ki, c, i), col[i]) for i in range(NB)]
+            for r in range(c + 1):
+                em.entry(own[r][0], sc, _sum([own[r][1][i] * col[i] for i in range(NB)]))
+            f, child = col[0:6], k
+            while topo.parent[child]:
+                pm, p = outs[child - 1].map, topo.parent[child]
+                pb = topo.body(p)
+                for r in range(pb.n_modes):
+                    em.entry(pb.modal_speed + r, sc, _sum([pm.Tm[i, r] * f[i] for i in range(6)]))
+                f = _to_parent(em, pm, f, "cw%d_%d_%d" % (ki, c, p - 1))
+                for sp_, s_p in cols[p][:len(outs[p - 1].map.S)]:
+                    em.entry(sp_, sc, _sum([s_p[i] * f[i] for i in range(6)]))
+                child = p
+        for sc, s in own:
+            em.force(sc, _sum([s[i] * fc[i] for i in range(NB)]))
+        p = topo.parent[k]
+        if p:
+            pm, Mp = o.map, topo.body(p).n_modes
+            T = _rigid_part(pm)
+            I6 = Mc[0:6, 0:6]
+            X = I6 * T
+            X = sp.Matrix(6, 6, lambda i, j: em.local("x%d_%d_%d" % (ki, i, j), X[i, j]))
+            add = T.T * X
+            for i in range(6):
+                for j in range(i, 6):
+                    if add[i, j] != 0:
+                        acc_M[p].setdefault((i, j), []).append(add[i, j])
+            if Mp:
+                Y = I6 * pm.Tm
+                Y = sp.Matrix(6, Mp, lambda i, r: em.local("y%d_%d_%d" % (ki, i, r), Y[i, r]))
+                top, low = T.T * Y, pm.Tm.T * Y
+                for i in range(6):
+                    for r in range(Mp):
+                        if top[i, r] != 0:
+                            acc_M[p].setdefault((i, 6 + r), []).append(top[i, r])
+                for r in range(Mp):
+                    for s_ in range(r, Mp):
+                        if low[r, s_] != 0:
+                            acc_M[p].setdefault((6 + r, 6 + s_), []).append(low[r, s_])
+            ft = _to_parent(em, pm, fc[0:6], "ft%d_" % ki)
+            for i in range(6):
+                acc_F[p].setdefault(i, []).append(ft[i])
+            for r in range(Mp):
+                acc_F[p].setdefault(6 + r, []).append(_sum([pm.Tm[i, r] * fc[i] for i in range(6)]))
+        out.append(ib)
+    _prune(out)
+    return out
+
+
+def _statement_ops(st):
+    return emit.ops(st[-1]) + (1 if st[0] == "F" else 0)
+
+
+def _prune(inward):
+    """Drops the locals no B or F entry needs (a root's composite beyond its own columns, the
+    entries of a composite its parent map does not reach), backwards over the emission order."""
+    live = set()
+    for ib in reversed(inward):
+        kept = []
+        for st in reversed(ib.statements):
+            if st[0] == "local" and st[1] not in live:
+                continue
+            kept.append(st)
+            live |= {str(x) for x in st[-1].free_symbols}
+        ib.statements = kept[::-1]
+        ib.ops = sum(_statement_ops(st) for st in ib.statements)

@@ -1,0 +1,74 @@
+#pragma once
+// LDL^T of generated code's b over its structural pattern, with the factorisation and the solve
+// emitted by the generator as straight-line code (generator/kanegen_gen/ldlt.py; the plan is
+// sparse_ldlt.hpp's, worked out at generation time instead of by the C++ compiler). Kernel is the
+// generated model's MassLdltKernel:
+//   kN, kStored, kOrder      size, stored entries (pivots, then L), elimination order
+//   factor(b, a, inv_d)      b column-major kN x kN (its lower triangle is read)
+//   finite_probe(b)          0 if every entry factor() reads is finite (0 * x is NaN otherwise)
+//   solve(a, inv_d, x)       x := b^-1 x, x in elimination order
+#include <algorithm>
+#include <array>
+
+#include <Eigen/Core>
+
+#include "kanegen/engine/kane_solve.hpp"
+
+namespace kanegen::detail {
+
+template <class Kernel>
+class EmittedLdlt {
+ public:
+  static constexpr int N = Kernel::kN;
+  using Matrix = Eigen::Matrix<double, N, N>;
+
+  // False if b is not positive definite (a pivot is not positive, or not a number).
+  bool compute(const Matrix& b) {
+    Kernel::factor(b.data(), a_.data(), inv_d_.data());
+    bool positive = true;
+    for (int j = 0; j < N; ++j) positive = positive && a_[j] > 0.0;
+    return positive;
+  }
+  bool finite(const Matrix& b) const { return Kernel::finite_probe(b.data()) == 0.0; }
+  double pivot(int j) const { return a_[j]; }
+  // x = b^-1 f; false if x is not finite (tested before the stores, as in SparseLdlt).
+  template <class F, class X>
+  bool solve(const F& f, X& out) const {
+    std::array<double, N> x{};
+    for (int k = 0; k < N; ++k) x[k] = f[Kernel::kOrder[k]];
+    Kernel::solve(a_.data(), inv_d_.data(), x.data());
+    const bool finite = all_finite(x.data(), N);
+    for (int k = 0; k < N; ++k) out[Kernel::kOrder[k]] = x[k];
+    return finite;
+  }
+
+ private:
+  std::array<double, Kernel::kStored> a_{};
+  std::array<double, N> inv_d_{};
+};
+
+template <class K>
+bool factor(EmittedLdlt<K>& c, const typename EmittedLdlt<K>::Matrix& b) {
+  return c.compute(b);
+}
+template <class K>
+bool factor_input_finite(const EmittedLdlt<K>& c, const typename EmittedLdlt<K>::Matrix& b) {
+  return c.finite(b);
+}
+// The pivots are the squares of the Cholesky diagonal: no roots needed.
+template <class K>
+PivotRange factor_pivot_range(const EmittedLdlt<K>& c) {
+  if (EmittedLdlt<K>::N == 0) return {1.0, 1.0};
+  double lo = c.pivot(0), hi = lo;
+  for (int j = 1; j < EmittedLdlt<K>::N; ++j) {
+    lo = std::min(lo, c.pivot(j));
+    hi = std::max(hi, c.pivot(j));
+  }
+  return {lo, hi};
+}
+template <class K, class F, class X>
+bool factor_solve(const EmittedLdlt<K>& c, const F& f, X& x) {
+  return c.solve(f, x);
+}
+
+}  // namespace kanegen::detail
