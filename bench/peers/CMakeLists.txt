@@ -1,26 +1,45 @@
-# Rigid serial chains of 3, 7 and 15 revolute links: our generated code and the generic engine
-# against the peers Debian packages (MuJoCo, DART, Simbody). Each peer is optional: when its
+# Rigid serial chains of 3, 7 and 15 revolute links (30 and 60 on request) and a binary tree of 31:
+# our generated code and the generic engine against the peers Debian packages (MuJoCo, DART, Simbody). Each peer is optional: when its
 # package is absent it is skipped with a message and the rest still builds.
 #
 # kanegen_bench_peers   the benchmarks (checks every peer against ours before timing anything)
 # kanegen_peers_check   the same check alone (ctest bench:peers-check)
 
+# 30 and 60 links only on request (bench/report asks): their generated code is minutes of compile
+# that CI's build does not need.
+option(KANEGEN_BENCH_LARGE_CHAINS "bench/peers: also the chains of 30 and 60 links" OFF)
 set(KANEGEN_PEER_CHAINS 3 7 15)
+if(KANEGEN_BENCH_LARGE_CHAINS)
+  list(APPEND KANEGEN_PEER_CHAINS 30 60)
+endif()
 
 # The chain model files, made at configure time by the chain tool (tools/chain/make_chain.py);
 # re-run when the tool changes.
 set(_make_chain ${PROJECT_SOURCE_DIR}/tools/chain/make_chain.py)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_make_chain})
 add_library(kanegen_chain_models OBJECT)
+set(_trees)
 foreach(_n ${KANEGEN_PEER_CHAINS})
-  set(_yaml ${CMAKE_CURRENT_BINARY_DIR}/models/chain${_n}.yaml)
-  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/models)
-  execute_process(COMMAND ${KANEGEN_PYTHON} ${_make_chain} --links ${_n} --out ${_yaml}
+  list(APPEND _trees "chain${_n}:${_n}:")
+endforeach()
+list(APPEND _trees "tree31:31:--tree")  # a binary tree of 31 links
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/models)
+foreach(_tree ${_trees})
+  string(REPLACE ":" ";" _fields "${_tree}")
+  list(GET _fields 0 _name)
+  list(GET _fields 1 _n)
+  list(LENGTH _fields _nf)
+  set(_flag)
+  if(_nf GREATER 2)
+    list(GET _fields 2 _flag)
+  endif()
+  set(_yaml ${CMAKE_CURRENT_BINARY_DIR}/models/${_name}.yaml)
+  execute_process(COMMAND ${KANEGEN_PYTHON} ${_make_chain} --links ${_n} ${_flag} --out ${_yaml}
                   RESULT_VARIABLE _rc)
   if(NOT _rc EQUAL 0)
-    message(FATAL_ERROR "bench/peers: ${_make_chain} --links ${_n} failed (status ${_rc})")
+    message(FATAL_ERROR "bench/peers: ${_make_chain} --links ${_n} ${_flag} failed (status ${_rc})")
   endif()
-  kanegen_generate_model(kanegen_chain_models NAME chain${_n} MODEL ${_yaml}
+  kanegen_generate_model(kanegen_chain_models NAME ${_name} MODEL ${_yaml}
                          OUTPUT_DIR ${CMAKE_BINARY_DIR}/generated)
 endforeach()
 target_link_libraries(kanegen_chain_models PUBLIC kanegen_runtime PRIVATE kanegen_warnings)
@@ -73,6 +92,9 @@ endif()
 add_library(kanegen_peers OBJECT ours_chain.cpp peer_check.cpp ${_peer_sources})
 target_include_directories(kanegen_peers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kanegen_peers PUBLIC kanegen_runtime ${_peer_libs} PRIVATE kanegen_warnings)
+if(KANEGEN_BENCH_LARGE_CHAINS)
+  list(APPEND _peer_defs KANEGEN_PEER_LARGE_CHAINS)
+endif()
 target_compile_definitions(kanegen_peers PUBLIC ${_peer_defs}
   KANEGEN_CHAIN_MODEL_DIR="${CMAKE_CURRENT_BINARY_DIR}/models")
 if(Simbody_FOUND)

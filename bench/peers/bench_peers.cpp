@@ -1,8 +1,9 @@
-// Rigid serial chains of 3, 7 and 15 revolute links: our generated code and generic engine against
-// MuJoCo, DART and Simbody, at the test state of chain_spec.hpp. Nothing is timed until every
+// Rigid trees of revolute links (chains of 3, 7, 15, with KANEGEN_BENCH_LARGE_CHAINS 30 and 60; a
+// binary tree of 31): our generated code and generic engine against MuJoCo, DART and Simbody, at
+// the test state of chain_spec.hpp. Nothing is timed until every
 // peer has been checked to compute the same mass matrix and accelerations (peer_check.hpp).
 //
-// Names: peers/chain<N>/<who>/<what>, <who> = generated | generic | mujoco | dart | simbody,
+// Names: peers/<tree>/<who>/<what>, <tree> = chain<N> | tree<N>, <who> = generated | generic | mujoco | dart | simbody,
 // <what> = forward (full forward dynamics: ours b, f and the Cholesky solve; mj_forward; DART's
 // computeForwardDynamics; Simbody's realize to Acceleration) | bf (ours: b and f only) |
 // mass_matrix (peers: the joint-space mass matrix from q). Every case alternates between the two
@@ -12,6 +13,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "chain_spec.hpp"
 #include "ours_chain.hpp"
@@ -21,6 +23,12 @@
 using namespace kanegen::bench;
 
 namespace {
+
+// A generated tree's type, passed as a value.
+template <class G>
+struct Tag {
+  using type = G;
+};
 
 // The two states, alternated by iteration.
 struct Alternating {
@@ -34,8 +42,8 @@ struct Alternating {
 };
 
 template <class Gen>
-void BM_GeneratedForward(benchmark::State& state) {
-  const ChainModel chain(Gen::kLinks);
+void BM_GeneratedForward(benchmark::State& state, TreeShape shape) {
+  const ChainModel chain(shape);
   Alternating states(Gen::kLinks);
   Gen gen(chain);
   for (auto _ : state) {
@@ -47,8 +55,21 @@ void BM_GeneratedForward(benchmark::State& state) {
 }
 
 template <class Gen>
-void BM_GeneratedBf(benchmark::State& state) {
-  const ChainModel chain(Gen::kLinks);
+void BM_GeneratedForwardLlt(benchmark::State& state, TreeShape shape) {
+  const ChainModel chain(shape);
+  Alternating states(Gen::kLinks);
+  Gen gen(chain);
+  for (auto _ : state) {
+    const ChainState& s = states.next();
+    gen.forward_llt(s.q.data(), s.qd.data());
+    benchmark::DoNotOptimize(gen.qdd().data());
+    benchmark::ClobberMemory();
+  }
+}
+
+template <class Gen>
+void BM_GeneratedBf(benchmark::State& state, TreeShape shape) {
+  const ChainModel chain(shape);
   Alternating states(Gen::kLinks);
   Gen gen(chain);
   for (auto _ : state) {
@@ -60,8 +81,9 @@ void BM_GeneratedBf(benchmark::State& state) {
   }
 }
 
-void BM_GenericForward(benchmark::State& state, int links) {
-  const ChainModel chain(links);
+void BM_GenericForward(benchmark::State& state, TreeShape shape) {
+  const int links = shape.links;
+  const ChainModel chain(shape);
   Alternating states(links);
   GenericChain generic(chain);
   for (auto _ : state) {
@@ -72,8 +94,9 @@ void BM_GenericForward(benchmark::State& state, int links) {
   }
 }
 
-void BM_GenericBf(benchmark::State& state, int links) {
-  const ChainModel chain(links);
+void BM_GenericBf(benchmark::State& state, TreeShape shape) {
+  const int links = shape.links;
+  const ChainModel chain(shape);
   Alternating states(links);
   GenericChain generic(chain);
   for (auto _ : state) {
@@ -84,23 +107,23 @@ void BM_GenericBf(benchmark::State& state, int links) {
   }
 }
 
-void BM_PeerForward(benchmark::State& state, int links, int peer_index) {
-  Alternating states(links);
-  auto peers = make_peers(links);
+void BM_PeerForward(benchmark::State& state, TreeShape shape, int peer_index) {
+  Alternating states(shape.links);
+  auto peers = make_peers(shape);
   ChainPeer& peer = *peers[static_cast<size_t>(peer_index)];
-  double qdd[32];
+  std::vector<double> qdd(static_cast<size_t>(shape.links));
   for (auto _ : state) {
     const ChainState& s = states.next();
     peer.forward(s.q.data(), s.qd.data());
     benchmark::ClobberMemory();
   }
-  peer.accelerations(qdd);
+  peer.accelerations(qdd.data());
   benchmark::DoNotOptimize(qdd[0]);
 }
 
-void BM_PeerMassMatrix(benchmark::State& state, int links, int peer_index) {
-  Alternating states(links);
-  auto peers = make_peers(links);
+void BM_PeerMassMatrix(benchmark::State& state, TreeShape shape, int peer_index) {
+  Alternating states(shape.links);
+  auto peers = make_peers(shape);
   ChainPeer& peer = *peers[static_cast<size_t>(peer_index)];
   for (auto _ : state) {
     const ChainState& s = states.next();
@@ -121,23 +144,31 @@ int main(int argc, char** argv) {
     std::cerr << "bench_peers: " << e.what() << "\n";
     return 1;
   }
-  const auto name = [](int links, const std::string& who, const char* what) {
-    return "peers/chain" + std::to_string(links) + "/" + who + "/" + what;
+  const auto name = [](const TreeShape& shape, const std::string& who, const char* what) {
+    return "peers/" + shape.name() + "/" + who + "/" + what;
   };
-  benchmark::RegisterBenchmark(name(3, "generated", "forward").c_str(), BM_GeneratedForward<GeneratedChain3>);
-  benchmark::RegisterBenchmark(name(7, "generated", "forward").c_str(), BM_GeneratedForward<GeneratedChain7>);
-  benchmark::RegisterBenchmark(name(15, "generated", "forward").c_str(), BM_GeneratedForward<GeneratedChain15>);
-  benchmark::RegisterBenchmark(name(3, "generated", "bf").c_str(), BM_GeneratedBf<GeneratedChain3>);
-  benchmark::RegisterBenchmark(name(7, "generated", "bf").c_str(), BM_GeneratedBf<GeneratedChain7>);
-  benchmark::RegisterBenchmark(name(15, "generated", "bf").c_str(), BM_GeneratedBf<GeneratedChain15>);
-  for (int links : {3, 7, 15}) {
-    benchmark::RegisterBenchmark(name(links, "generic", "forward").c_str(), BM_GenericForward, links);
-    benchmark::RegisterBenchmark(name(links, "generic", "bf").c_str(), BM_GenericBf, links);
-    const auto peers = make_peers(links);
+  const auto generated = [&](auto gen, TreeShape shape) {
+    using Gen = typename decltype(gen)::type;
+    benchmark::RegisterBenchmark(name(shape, "generated", "forward").c_str(), BM_GeneratedForward<Gen>, shape);
+    benchmark::RegisterBenchmark(name(shape, "generated", "forward_llt").c_str(), BM_GeneratedForwardLlt<Gen>, shape);
+    benchmark::RegisterBenchmark(name(shape, "generated", "bf").c_str(), BM_GeneratedBf<Gen>, shape);
+  };
+  generated(Tag<GeneratedChain3>{}, {3, false});
+  generated(Tag<GeneratedChain7>{}, {7, false});
+  generated(Tag<GeneratedChain15>{}, {15, false});
+#ifdef KANEGEN_PEER_LARGE_CHAINS
+  generated(Tag<GeneratedChain30>{}, {30, false});
+  generated(Tag<GeneratedChain60>{}, {60, false});
+#endif
+  generated(Tag<GeneratedTree31>{}, {31, true});
+  for (const TreeShape& shape : tree_shapes()) {
+    benchmark::RegisterBenchmark(name(shape, "generic", "forward").c_str(), BM_GenericForward, shape);
+    benchmark::RegisterBenchmark(name(shape, "generic", "bf").c_str(), BM_GenericBf, shape);
+    const auto peers = make_peers(shape);
     for (int i = 0; i < static_cast<int>(peers.size()); ++i) {
       const std::string who = peers[static_cast<size_t>(i)]->name();
-      benchmark::RegisterBenchmark(name(links, who, "forward").c_str(), BM_PeerForward, links, i);
-      benchmark::RegisterBenchmark(name(links, who, "mass_matrix").c_str(), BM_PeerMassMatrix, links, i);
+      benchmark::RegisterBenchmark(name(shape, who, "forward").c_str(), BM_PeerForward, shape, i);
+      benchmark::RegisterBenchmark(name(shape, who, "mass_matrix").c_str(), BM_PeerMassMatrix, shape, i);
     }
   }
   benchmark::Initialize(&argc, argv);

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "chain_spec.hpp"
 #include "peer.hpp"
@@ -16,22 +17,26 @@ namespace {
 
 class DartChain final : public ChainPeer {
  public:
-  explicit DartChain(int links) : links_(links), q_(links), qd_(links) {
+  explicit DartChain(const TreeShape& shape) : links_(shape.links), q_(shape.links), qd_(shape.links) {
     using namespace dart::dynamics;
-    skeleton_ = Skeleton::create("chain" + std::to_string(links));
-    BodyNode* parent = nullptr;
-    for (int k = 1; k <= links; ++k) {
+    skeleton_ = Skeleton::create(shape.name());
+    const std::vector<int> parent = shape.parents();
+    const std::vector<double> offset = shape.offsets();
+    std::vector<BodyNode*> node(parent.size(), nullptr);  // node[0]: the world
+    for (int k = 1; k <= links_; ++k) {
       RevoluteJoint::Properties joint;
       joint.mName = "joint" + std::to_string(k);
       joint.mAxis = Eigen::Vector3d::UnitY();
       joint.mT_ParentBodyToJoint = Eigen::Isometry3d::Identity();
-      if (k > 1) joint.mT_ParentBodyToJoint.translation() = Eigen::Vector3d(ChainSpec::kLength, 0, 0);
+      joint.mT_ParentBodyToJoint.translation() = Eigen::Vector3d(offset[static_cast<size_t>(k)], 0, 0);
       BodyNode::Properties body;
       body.mName = "link" + std::to_string(k);
       // Moments about the mass centre in body axes (DART's Inertia convention).
       body.mInertia = Inertia(ChainSpec::kMass, Eigen::Vector3d(ChainSpec::kCom, 0, 0),
                               Eigen::Vector3d(ChainSpec::kIxx, ChainSpec::kIyy, ChainSpec::kIzz).asDiagonal());
-      parent = skeleton_->createJointAndBodyNodePair<RevoluteJoint>(parent, joint, body).second;
+      node[static_cast<size_t>(k)] =
+          skeleton_->createJointAndBodyNodePair<RevoluteJoint>(node[static_cast<size_t>(parent[static_cast<size_t>(k)])],
+                                                               joint, body).second;
     }
     skeleton_->setGravity(Eigen::Vector3d(0, 0, ChainSpec::kGravityZ));
   }
@@ -71,6 +76,6 @@ class DartChain final : public ChainPeer {
 
 }  // namespace
 
-std::unique_ptr<ChainPeer> make_dart_chain(int links) { return std::make_unique<DartChain>(links); }
+std::unique_ptr<ChainPeer> make_dart_chain(const TreeShape& shape) { return std::make_unique<DartChain>(shape); }
 
 }  // namespace kanegen::bench

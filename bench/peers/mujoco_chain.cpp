@@ -18,28 +18,34 @@ namespace {
 // Nested bodies, each with a hinge about its (= the parent's, at zero angle) y axis at its origin
 // and an explicit inertial element; no geoms, so no collision or contact work in mj_forward.
 // Armature, damping and friction stay at MuJoCo's defaults of zero.
-std::string chain_mjcf(int links) {
+// Body k and, nested in it, its children (the depth-first numbering is MuJoCo's body order).
+void body_mjcf(std::ostringstream& x, const std::vector<int>& parent, const std::vector<double>& offset, int k) {
+  x << "<body name=\"link" << k << "\" pos=\"" << offset[static_cast<size_t>(k)] << " 0 0\">\n"
+    << "  <joint name=\"joint" << k << "\" type=\"hinge\" axis=\"0 1 0\" pos=\"0 0 0\"/>\n"
+    << "  <inertial pos=\"" << ChainSpec::kCom << " 0 0\" mass=\"" << ChainSpec::kMass << "\" diaginertia=\""
+    << ChainSpec::kIxx << " " << ChainSpec::kIyy << " " << ChainSpec::kIzz << "\"/>\n";
+  for (size_t c = 1; c < parent.size(); ++c)
+    if (parent[c] == k) body_mjcf(x, parent, offset, static_cast<int>(c));
+  x << "</body>\n";
+}
+
+std::string chain_mjcf(const TreeShape& shape) {
   std::ostringstream x;
   x.precision(17);
-  x << "<mujoco model=\"chain" << links << "\">\n"
+  x << "<mujoco model=\"" << shape.name() << "\">\n"
     << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
     << "  <option gravity=\"0 0 " << ChainSpec::kGravityZ << "\"/>\n"
     << "  <worldbody>\n";
-  for (int k = 1; k <= links; ++k) {
-    x << "<body name=\"link" << k << "\" pos=\"" << (k == 1 ? 0.0 : ChainSpec::kLength) << " 0 0\">\n"
-      << "  <joint name=\"joint" << k << "\" type=\"hinge\" axis=\"0 1 0\" pos=\"0 0 0\"/>\n"
-      << "  <inertial pos=\"" << ChainSpec::kCom << " 0 0\" mass=\"" << ChainSpec::kMass << "\" diaginertia=\""
-      << ChainSpec::kIxx << " " << ChainSpec::kIyy << " " << ChainSpec::kIzz << "\"/>\n";
-  }
-  for (int k = 1; k <= links; ++k) x << "</body>\n";
+  body_mjcf(x, shape.parents(), shape.offsets(), 1);
   x << "  </worldbody>\n</mujoco>\n";
   return x.str();
 }
 
 class MujocoChain final : public ChainPeer {
  public:
-  explicit MujocoChain(int links) : links_(links), M_(static_cast<size_t>(links * links)) {
-    const std::string xml = chain_mjcf(links);
+  explicit MujocoChain(const TreeShape& shape)
+      : links_(shape.links), M_(static_cast<size_t>(shape.links * shape.links)) {
+    const std::string xml = chain_mjcf(shape);
     auto vfs = std::make_unique<mjVFS>();  // about 2 MB: not on the stack
     mj_defaultVFS(vfs.get());
     const char* file = "chain.xml";
@@ -50,7 +56,7 @@ class MujocoChain final : public ChainPeer {
     model_ = mj_loadXML(file, vfs.get(), error, sizeof error);
     mj_deleteVFS(vfs.get());
     if (!model_) throw std::runtime_error(std::string("MuJoCo: the chain's MJCF does not load: ") + error);
-    if (model_->nv != links) throw std::runtime_error("MuJoCo: the chain has the wrong number of DOFs");
+    if (model_->nv != links_) throw std::runtime_error("MuJoCo: the chain has the wrong number of DOFs");
     data_ = mj_makeData(model_);
   }
   ~MujocoChain() override {
@@ -96,6 +102,6 @@ class MujocoChain final : public ChainPeer {
 
 }  // namespace
 
-std::unique_ptr<ChainPeer> make_mujoco_chain(int links) { return std::make_unique<MujocoChain>(links); }
+std::unique_ptr<ChainPeer> make_mujoco_chain(const TreeShape& shape) { return std::make_unique<MujocoChain>(shape); }
 
 }  // namespace kanegen::bench

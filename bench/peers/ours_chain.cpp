@@ -6,8 +6,8 @@
 
 namespace kanegen::bench {
 
-ChainModel::ChainModel(int links_)
-    : links(links_), path(std::string(KANEGEN_CHAIN_MODEL_DIR) + "/chain" + std::to_string(links_) + ".yaml") {
+ChainModel::ChainModel(const TreeShape& shape)
+    : links(shape.links), path(std::string(KANEGEN_CHAIN_MODEL_DIR) + "/" + shape.name() + ".yaml") {
   model = std::make_unique<Model>(load_model(path));
   mb = std::make_unique<MultibodyModel>(build_multibody(*model));
   if (mb->ny != links || mb->nq != links)
@@ -44,12 +44,16 @@ void fill(const ChainModel& chain, const double* q, const double* qd, OursResult
 
 OursResult ours_at(const ChainModel& chain, const double* q, const double* qd) {
   OursResult r;
-  switch (chain.links) {
-    case 3: fill<GeneratedChain3>(chain, q, qd, r); break;
-    case 7: fill<GeneratedChain7>(chain, q, qd, r); break;
-    case 15: fill<GeneratedChain15>(chain, q, qd, r); break;
-    default: throw std::invalid_argument("ours_at: no generated code for a chain of " + std::to_string(chain.links) + " links");
-  }
+  const std::string name = chain.model->name;
+  if (name == "chain3") fill<GeneratedChain3>(chain, q, qd, r);
+  else if (name == "chain7") fill<GeneratedChain7>(chain, q, qd, r);
+  else if (name == "chain15") fill<GeneratedChain15>(chain, q, qd, r);
+  else if (name == "tree31") fill<GeneratedTree31>(chain, q, qd, r);
+#ifdef KANEGEN_PEER_LARGE_CHAINS
+  else if (name == "chain30") fill<GeneratedChain30>(chain, q, qd, r);
+  else if (name == "chain60") fill<GeneratedChain60>(chain, q, qd, r);
+#endif
+  else throw std::invalid_argument("ours_at: no generated code for " + name);
   GenericChain generic(chain);
   generic.forward(q, qd);
   r.M_generic = generic.b();

@@ -1,12 +1,14 @@
 #pragma once
-// Our side of the chain comparison: the chain model file (made by tools/chain/make_chain.py at
-// configure time), its generated code (kanegen_generate_model) and the generic engine.
+// Our side of the comparison: the tree's model file (made by tools/chain/make_chain.py at configure
+// time), its generated code (kanegen_generate_model) and the generic engine.
 //
-// Full forward dynamics, ours: b and f of Kane's equations, then y' from b y' = f by a Cholesky
-// factorisation (b is symmetric positive definite) -- the same output as mj_forward's qacc.
+// Full forward dynamics, ours: b and f of Kane's equations, then y' from b y' = f by the generated
+// LDL^T over b's pattern (what the generated evaluator runs; forward_llt: Eigen's fixed-size LLT
+// instead, to compare) -- the same output as mj_forward's qacc.
 // Speeds y are the joint angle rates, so b is the joint-space mass matrix the peers compute.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -14,6 +16,13 @@
 #include "chain15/kinematics.hpp"
 #include "chain3/kinematics.hpp"
 #include "chain7/kinematics.hpp"
+#include "chain_spec.hpp"
+#include "tree31/kinematics.hpp"
+#ifdef KANEGEN_PEER_LARGE_CHAINS
+#include "chain30/kinematics.hpp"
+#include "chain60/kinematics.hpp"
+#endif
+#include "kanegen/engine/emitted_ldlt.hpp"
 #include "kanegen/engine/multibody.hpp"
 #include "kanegen/model/model.hpp"
 
@@ -21,7 +30,7 @@ namespace kanegen::bench {
 
 // The chain's model file, loaded once; the engine model refers to it, so it is held in place.
 struct ChainModel {
-  explicit ChainModel(int links);
+  explicit ChainModel(const TreeShape& shape);
   ChainModel(const ChainModel&) = delete;
   ChainModel& operator=(const ChainModel&) = delete;
   int links;
@@ -39,6 +48,11 @@ class GeneratedChain {
   void bf(const double* q, const double* qd) { model_.evaluate(0.0, q, qd, opt_, dyn_); }
   void forward(const double* q, const double* qd) {
     bf(q, qd);
+    ldlt_.compute(dyn_.b);
+    ldlt_.solve(dyn_.f, qdd_);
+  }
+  void forward_llt(const double* q, const double* qd) {
+    bf(q, qd);
     llt_.compute(dyn_.b);
     qdd_ = llt_.solve(dyn_.f);
   }
@@ -50,6 +64,7 @@ class GeneratedChain {
   Model_ model_;
   Dynamics_ dyn_;
   EvalOptions opt_;
+  detail::EmittedLdlt<typename Model_::MassLdltKernel> ldlt_;
   Eigen::LLT<Eigen::Matrix<double, N, N>> llt_;
   Eigen::Matrix<double, N, 1> qdd_ = Eigen::Matrix<double, N, 1>::Zero();
 };
@@ -57,6 +72,21 @@ class GeneratedChain {
 using GeneratedChain3 = GeneratedChain<generated::chain3::GeneratedModel, generated::chain3::Dynamics, 3>;
 using GeneratedChain7 = GeneratedChain<generated::chain7::GeneratedModel, generated::chain7::Dynamics, 7>;
 using GeneratedChain15 = GeneratedChain<generated::chain15::GeneratedModel, generated::chain15::Dynamics, 15>;
+using GeneratedTree31 = GeneratedChain<generated::tree31::GeneratedModel, generated::tree31::Dynamics, 31>;
+#ifdef KANEGEN_PEER_LARGE_CHAINS
+using GeneratedChain30 = GeneratedChain<generated::chain30::GeneratedModel, generated::chain30::Dynamics, 30>;
+using GeneratedChain60 = GeneratedChain<generated::chain60::GeneratedModel, generated::chain60::Dynamics, 60>;
+#endif
+
+// The trees of this build: chains of 3, 7, 15 links (and 30, 60 with KANEGEN_BENCH_LARGE_CHAINS),
+// the binary tree of 31.
+inline std::vector<TreeShape> tree_shapes() {
+#ifdef KANEGEN_PEER_LARGE_CHAINS
+  return {{3, false}, {7, false}, {15, false}, {30, false}, {60, false}, {31, true}};
+#else
+  return {{3, false}, {7, false}, {15, false}, {31, true}};
+#endif
+}
 
 // The generic engine on the same model; workspaces sized once (the factorisation in place).
 class GenericChain {
@@ -75,8 +105,8 @@ class GenericChain {
   Eigen::VectorXd qdd_;
 };
 
-// Ours at (q, qd) for any of the three chains: the generated mass matrix (row-major) and
-// accelerations, and the same from the generic engine. Throws std::invalid_argument for another N.
+// Ours at (q, qd) for any of tree_shapes(): the generated mass matrix (row-major) and
+// accelerations, and the same from the generic engine. Throws std::invalid_argument for another.
 struct OursResult {
   Eigen::MatrixXd M_generated, M_generic;
   Eigen::VectorXd qdd_generated, qdd_generic;

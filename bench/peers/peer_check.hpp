@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "chain_spec.hpp"
+
 namespace kanegen::bench {
 
 // The bound on the relative difference. Every side computes in double from the same
@@ -16,16 +18,16 @@ constexpr double kAgreement = 1e-10;
 
 struct PeerAgreement {
   std::string peer;     // "generic" (our generic engine) or a peer's name
-  int links = 0;
+  std::string tree;     // TreeShape::name()
   double mass_error = 0;   // |M_peer - M_ours|_F / |M_ours|_F
   double accel_error = 0;  // |qdd_peer - qdd_ours|_2 / |qdd_ours|_2
   bool ok() const { return mass_error <= kAgreement && accel_error <= kAgreement; }
 };
 
-// All peers this build has, and the generic engine, against the generated code of the chain.
-std::vector<PeerAgreement> check_chain(int links);
+// All peers this build has, and the generic engine, against the generated code of the tree.
+std::vector<PeerAgreement> check_chain(const TreeShape& shape);
 
-// Checks chains of 3, 7 and 15 links, prints one line per comparison; true when all agree.
+// Checks every tree of tree_shapes(), prints one line per comparison; true when all agree.
 bool check_all_chains(std::ostream& out);
 
 }  // namespace kanegen::bench

@@ -2,6 +2,7 @@
 #include <Simbody.h>
 
 #include <memory>
+#include <vector>
 
 #include "chain_spec.hpp"
 #include "peer.hpp"
@@ -12,9 +13,9 @@ namespace {
 
 class SimbodyChain final : public ChainPeer {
  public:
-  explicit SimbodyChain(int links)
-      : links_(links), matter_(system_), forces_(system_),
-        gravity_(forces_, matter_, SimTK::Vec3(0, 0, ChainSpec::kGravityZ)), M_(links, links) {
+  explicit SimbodyChain(const TreeShape& shape)
+      : links_(shape.links), matter_(system_), forces_(system_),
+        gravity_(forces_, matter_, SimTK::Vec3(0, 0, ChainSpec::kGravityZ)), M_(shape.links, shape.links) {
     using namespace SimTK;
     // MassProperties take the inertia about the body origin: shift the central moments there.
     const Vec3 com(ChainSpec::kCom, 0, 0);
@@ -24,10 +25,14 @@ class SimbodyChain final : public ChainPeer {
     // Rx(-pi/2) carries z onto y, so the pin turns about the parent's y axis, and M = F at zero
     // angle keeps the child aligned with the parent.
     const Rotation z_onto_y(-Pi / 2, XAxis);
-    MobilizedBody parent = matter_.Ground();
-    for (int k = 1; k <= links; ++k) {
-      const Vec3 at(k == 1 ? 0.0 : ChainSpec::kLength, 0, 0);
-      parent = MobilizedBody::Pin(parent, Transform(z_onto_y, at), body, Transform(z_onto_y, Vec3(0)));
+    const std::vector<int> parent = shape.parents();
+    const std::vector<double> offset = shape.offsets();
+    std::vector<MobilizedBody> mobod(parent.size());
+    mobod[0] = matter_.Ground();
+    for (int k = 1; k <= links_; ++k) {
+      const Vec3 at(offset[static_cast<size_t>(k)], 0, 0);
+      mobod[static_cast<size_t>(k)] = MobilizedBody::Pin(mobod[static_cast<size_t>(parent[static_cast<size_t>(k)])],
+                                                         Transform(z_onto_y, at), body, Transform(z_onto_y, Vec3(0)));
     }
     system_.realizeTopology();
     state_ = system_.getDefaultState();
@@ -69,6 +74,6 @@ class SimbodyChain final : public ChainPeer {
 
 }  // namespace
 
-std::unique_ptr<ChainPeer> make_simbody_chain(int links) { return std::make_unique<SimbodyChain>(links); }
+std::unique_ptr<ChainPeer> make_simbody_chain(const TreeShape& shape) { return std::make_unique<SimbodyChain>(shape); }
 
 }  // namespace kanegen::bench
