@@ -16,6 +16,7 @@
 #include "flexible_tree/kinematics.hpp"
 #include "free_floating_tree/kinematics.hpp"
 #include "kane_beam/kinematics.hpp"
+#include "kanegen/engine/emitted_ldlt.hpp"
 #include "kanegen/engine/evaluator.hpp"
 #include "kanegen/engine/kane_solve.hpp"
 #include "kanegen/engine/sparse_ldlt.hpp"
@@ -171,6 +172,42 @@ TEST_CASE("sparse LDL^T: random SPD matrices with a given pattern against Eigen'
   }
 }
 
+// The generated code's kernel above the straight-line limit (emitted_ldlt.hpp): loops over the dense
+// lower triangle in a given elimination order, against Eigen's LLT; the same tolerance.
+template <int N>
+void check_dense_kernel(double decades) {
+  std::mt19937 rng(11);
+  std::array<int, N> order{};
+  for (int i = 0; i < N; ++i) order[i] = i;
+  std::shuffle(order.begin(), order.end(), rng);
+  std::array<double, N + N * N> a{};
+  std::array<double, N> inv_d{}, x{};
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::Matrix<double, N, N> b = random_spd<N>(block_pattern<N>(std::array<int, N>{}), rng, decades);
+    const Eigen::Matrix<double, N, 1> f = Eigen::Matrix<double, N, 1>::Random();
+    detail::dense_ldlt_factor<N>(b.data(), order.data(), a.data(), inv_d.data());
+    CHECK(detail::dense_finite_probe<N>(b.data()) == 0.0);
+    for (int k = 0; k < N; ++k) x[k] = f[order[k]];
+    detail::dense_ldlt_solve<N>(a.data(), inv_d.data(), x.data());
+    Eigen::Matrix<double, N, 1> y;
+    for (int k = 0; k < N; ++k) y[order[k]] = x[k];
+    const Eigen::MatrixXd dense = b;
+    const Eigen::VectorXd ref = Eigen::LLT<Eigen::MatrixXd>(dense).solve(Eigen::VectorXd(f));
+    INFO("N " << N << " decades " << decades << " trial " << trial);
+    CHECK((Eigen::VectorXd(y) - ref).norm() <= solve_tolerance(dense) * ref.norm());
+  }
+  Eigen::Matrix<double, N, N> b = random_spd<N>(block_pattern<N>(std::array<int, N>{}), rng, 0.0);
+  b(N - 1, 0) = std::numeric_limits<double>::quiet_NaN();
+  CHECK(std::isnan(detail::dense_finite_probe<N>(b.data())));
+}
+
+TEST_CASE("dense LDL^T kernel of large generated patterns: random SPD matrices against Eigen's LLT", "[sparse]") {
+  for (double decades : {0.0, 2.0, 4.0}) {
+    check_dense_kernel<5>(decades);
+    check_dense_kernel<33>(decades);
+  }
+}
+
 // cond_1(b) = |b|_1 |b^-1|_1 estimated on each factorisation (detail::ConditionEstimator) against the
 // explicit inverse: every candidate of Hager's method is |b^-1 v|_1 / |v|_1 for some v, so the
 // estimate is a lower bound up to the inverse's rounding (relative, about N eps cond_1; 10 times
@@ -261,8 +298,10 @@ void check_model(const std::string& path) {
   constexpr auto& pattern = GeneratedModel::kMassPattern;
   constexpr int ny = static_cast<int>(pattern.size());
   REQUIRE(mb.ny == ny);
-  // Trees and mode families: the order found has no fill.
+  // Trees and mode families: the order found has no fill; the generator's plan (ldlt.py, what the
+  // generated evaluator runs) is this one.
   CHECK(detail::plan_elimination<ny>(pattern).fill == 0);
+  CHECK(GeneratedModel::MassLdltKernel::kOrder == detail::plan_elimination<ny>(pattern).order);
   const std::unique_ptr<Evaluator> ev = make_evaluator(mb, Engine::Generated);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> U(-1, 1);

@@ -121,11 +121,11 @@ class GeneratedModel {
       {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
   }};
 
-  // The LDL^T of b over kMassPattern as straight-line code (kanegen/engine/emitted_ldlt.hpp, which
-  // runs it; planned by generator/kanegen_gen/ldlt.py): minimum-degree order, 465 entries of L
-  // (0 of them fill), 12307 operations to factorise and solve. Defined in dynamics.cpp.
+  // The LDL^T of b over kMassPattern (kanegen/engine/emitted_ldlt.hpp runs it; planned by
+  // generator/kanegen_gen/ldlt.py): minimum-degree order, 465 entries of L (0 of them fill),
+  // 12307 operations to factorise and solve, as loops over the dense lower triangle. Defined in dynamics.cpp.
   struct MassLdltKernel {
-    static constexpr int kN = kNy, kStored = 496;
+    static constexpr int kN = kNy, kStored = 992;
     static constexpr std::array<int, kNy> kOrder{30, 29, 28, 27, 26, 25, 24, 23, 22, 21, 20, 19, 18, 17, 16, 15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0};
     static void factor(const double* b, double* out, double* inv_d);
     static double finite_probe(const double* b);

@@ -11,6 +11,8 @@ namespace kanegen::generated::double_pendulum {
 
 template void GeneratedModel::evaluate<double>(double, const double*, const double*, const EvalOptions&, DynamicsT<double>&) const;
 
+// b's LDL^T as straight-line code over its pattern (generator/kanegen_gen/ldlt.py): every stored
+// entry a local, the results stored once at the end.
 void GeneratedModel::MassLdltKernel::factor(const double* b, double* out, double* inv_d) {
   double a0 = b[3];
   double a2 = b[1];

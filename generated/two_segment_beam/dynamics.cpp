@@ -11,6 +11,8 @@ namespace kanegen::generated::two_segment_beam {
 
 template void GeneratedModel::evaluate<double>(double, const double*, const double*, const EvalOptions&, DynamicsT<double>&) const;
 
+// b's LDL^T as straight-line code over its pattern (generator/kanegen_gen/ldlt.py): every stored
+// entry a local, the results stored once at the end.
 void GeneratedModel::MassLdltKernel::factor(const double* b, double* out, double* inv_d) {
   double a0 = b[39];
   double a12 = b[27];

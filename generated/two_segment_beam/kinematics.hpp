@@ -102,9 +102,9 @@ class GeneratedModel {
       {{0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1}},
   }};
 
-  // The LDL^T of b over kMassPattern as straight-line code (kanegen/engine/emitted_ldlt.hpp, which
-  // runs it; planned by generator/kanegen_gen/ldlt.py): minimum-degree order, 14 entries of L
-  // (0 of them fill), 138 operations to factorise and solve. Defined in dynamics.cpp.
+  // The LDL^T of b over kMassPattern (kanegen/engine/emitted_ldlt.hpp runs it; planned by
+  // generator/kanegen_gen/ldlt.py): minimum-degree order, 14 entries of L (0 of them fill),
+  // 138 operations to factorise and solve, straight-line. Defined in dynamics.cpp.
   struct MassLdltKernel {
     static constexpr int kN = kNy, kStored = 26;
     static constexpr std::array<int, kNy> kOrder{3, 2, 1, 0, 11, 10, 9, 8, 7, 6, 5, 4};

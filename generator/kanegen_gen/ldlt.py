@@ -62,21 +62,34 @@ def plan_elimination(pattern):
     return Plan(n=n, order=order, L=L, nnz=nnz, fill=fill)
 
 
+# Above this many operations the factorisation is written as loops over a dense lower triangle
+# instead: GCC's time on one straight-line function grows faster than its length (the dense
+# LDL^T of a 60-link chain, 81,000 operations, took more than 10 CPU minutes), while the loops
+# over a compile-time size compile at once and vectorise. Below it (every bundled model, a chain of
+# up to 20 links, a binary tree of 31) straight-line code over the pattern is the faster solve.
+STRAIGHT_LINE_LIMIT = 4000
+
+
 @dataclass
 class Kernel:
-    """The emitted factorisation: C++ statements of factor() and solve(), and the plan's figures."""
+    """The emitted factorisation as records for templates/dynamics.cpp.j2: straight-line over the
+    pattern, or (dense) loops over the whole lower triangle in elimination order.
+    factor: ("load", slot, b index) | ("zero", slot) | ("pivot", j) | ("scale", slot, j) |
+            ("update", slot, slot_ij, slot_kj): a[slot] -= a[slot_ij] * w[slot_kj]
+    solve:  ("forward", i, slot, j): x[i] -= a[slot] x[j] | ("divide", j) | ("backward", j, slot, i)"""
     n: int
     stored: int
     nnz: int
     fill: int
     order: List[int]
-    loads: List[Tuple[int, int, int]]  # (slot, row, column of b) the factorisation reads
-    factor: List[str]
-    solve: List[str]
+    dense: bool
+    loads: List[Tuple[int, int]]  # (slot, b index) the factorisation reads (straight-line)
+    factor: List[Tuple]
+    solve: List[Tuple]
     ops: int
 
 
-def kernel(pattern):
+def kernel(pattern, limit=STRAIGHT_LINE_LIMIT):
     plan = plan_elimination(pattern)
     n, L = plan.n, plan.L
     index = {}
@@ -87,48 +100,45 @@ def kernel(pattern):
             if L[i][j]:
                 index[(i, j)] = e
                 e += 1
-    a = lambda s: "a%d" % s
     factor, loads, ops = [], [], 0
     for j in range(n):
         for i in range(j, n):
             if i != j and not L[i][j]:
                 continue
             r, c = plan.order[i], plan.order[j]
-            s = index[(i, j)]
             if i == j or pattern[r][c] or pattern[c][r]:
-                factor.append("double %s = b[%d];" % (a(s), max(r, c) + n * min(r, c)))
-                loads.append((s, max(r, c), min(r, c)))
+                factor.append(("load", index[(i, j)], max(r, c) + n * min(r, c)))
+                loads.append((index[(i, j)], max(r, c) + n * min(r, c)))
             else:
-                factor.append("double %s = 0.0;  // fill" % a(s))
+                factor.append(("zero", index[(i, j)]))
     for j in range(n):
-        factor.append("const double inv_d%d = 1.0 / %s;" % (j, a(j)))
+        factor.append(("pivot", j))
         ops += 1
         rows = [k for k in range(j + 1, n) if L[k][j]]
         for k in rows:
-            s = index[(k, j)]
-            factor.append("const double w%d = %s;" % (s, a(s)))
-            factor.append("%s *= inv_d%d;" % (a(s), j))
+            factor.append(("scale", index[(k, j)], j))
             ops += 1
         for k in rows:
             for i in rows:
                 if i >= k:
-                    factor.append("%s -= %s * w%d;" % (a(index[(i, k)]), a(index[(i, j)]), index[(k, j)]))
+                    factor.append(("update", index[(i, k)], index[(i, j)], index[(k, j)]))
                     ops += 2
-    factor += ["out[%d] = %s;" % (s, a(s)) for s in range(e)]
-    factor += ["inv_d[%d] = inv_d%d;" % (j, j) for j in range(n)]
     solve = []
     for j in range(n):
         for i in range(j + 1, n):
             if L[i][j]:
-                solve.append("x[%d] -= a[%d] * x[%d];" % (i, index[(i, j)], j))
+                solve.append(("forward", i, index[(i, j)], j))
                 ops += 2
     for j in range(n):
-        solve.append("x[%d] *= inv_d[%d];" % (j, j))
+        solve.append(("divide", j))
         ops += 1
     for j in range(n - 1, -1, -1):
         for i in range(n - 1, j, -1):
             if L[i][j]:
-                solve.append("x[%d] -= a[%d] * x[%d];" % (j, index[(i, j)], i))
+                solve.append(("backward", j, index[(i, j)], i))
                 ops += 2
-    return Kernel(n=n, stored=e, nnz=plan.nnz, fill=plan.fill, order=plan.order, loads=loads,
+    dense = ops > limit
+    if dense:  # the loops of the template; storage: pivots, then L column-major, N x N
+        factor, solve, e = [], [], n + n * n
+    return Kernel(n=n, stored=e, nnz=plan.nnz, fill=plan.fill, order=plan.order, dense=dense, loads=loads,
                   factor=factor, solve=solve, ops=ops)

@@ -61,8 +61,8 @@ class Elimination(unittest.TestCase):
         self.assertEqual(ldlt.plan_elimination(p).fill, 1)
 
     def test_the_emitted_factorisation_solves(self):
-        # Run the emitted statements (they are C; the subset used is Python too once the
-        # declarations and semicolons are dropped) on a random positive definite b over the pattern.
+        # Run the emitted records (the template's statements) on a random positive definite b over
+        # the pattern of a tree of 5 speeds.
         import random
         rng = random.Random(3)
         anc = {0: [], 1: [0], 2: [1, 0], 3: [0], 4: [3, 0]}
@@ -70,20 +70,39 @@ class Elimination(unittest.TestCase):
         p = [[i == j or j in anc[i] or i in anc[j] for j in range(n)] for i in range(n)]
         A = [[rng.uniform(-1, 1) if p[i][j] else 0.0 for j in range(n)] for i in range(n)]
         b = [[(A[i][j] + A[j][i]) / 2 + (n if i == j else 0.0) for j in range(n)] for i in range(n)]
+        flat = [b[r][c] for c in range(n) for r in range(n)]
         k = ldlt.kernel(p)
-        env = {"b": [b[r][c] for c in range(n) for r in range(n)], "out": [0.0] * k.stored, "inv_d": [0.0] * n}
-        strip = lambda line: re.sub(r"^(const )?double ", "", line.split("//")[0].strip().rstrip(";"))
-        for line in k.factor:
-            exec(strip(line), {}, env)
+        self.assertFalse(k.dense)
+        a, w, inv_d = [0.0] * k.stored, {}, [0.0] * n
+        for op in k.factor:
+            if op[0] == "load":
+                a[op[1]] = flat[op[2]]
+            elif op[0] == "zero":
+                a[op[1]] = 0.0
+            elif op[0] == "pivot":
+                inv_d[op[1]] = 1.0 / a[op[1]]
+            elif op[0] == "scale":
+                w[op[1]] = a[op[1]]
+                a[op[1]] *= inv_d[op[2]]
+            else:
+                a[op[1]] -= a[op[2]] * w[op[3]]
         f = [rng.uniform(-1, 1) for _ in range(n)]
-        x = {"a": env["out"], "inv_d": env["inv_d"], "x": [f[k.order[i]] for i in range(n)]}
-        for line in k.solve:
-            exec(strip(line), {}, x)
+        x = [f[k.order[i]] for i in range(n)]
+        for op in k.solve:
+            if op[0] == "divide":
+                x[op[1]] *= inv_d[op[1]]
+            else:
+                x[op[1]] -= a[op[2]] * x[op[3]]
         y = [0.0] * n
         for i in range(n):
-            y[k.order[i]] = x["x"][i]
+            y[k.order[i]] = x[i]
         residual = max(abs(sum(b[i][j] * y[j] for j in range(n)) - f[i]) for i in range(n))
         self.assertLess(residual, 1e-13)
+
+    def test_large_dense_patterns_are_loops(self):
+        # A chain's b is dense: at 30 speeds the straight-line code would be 11,225 operations.
+        self.assertTrue(ldlt.kernel([[True] * 30] * 30).dense)
+        self.assertFalse(ldlt.kernel([[True] * 15] * 15).dense)
 
 
 @unittest.skipUnless(have_tool(), "kanegen-export not built (ctest sets KANEGEN_EXPORT)")

@@ -16,6 +16,48 @@
 
 namespace kanegen::detail {
 
+// The kernel of a pattern too large for straight-line code (generator/kanegen_gen/ldlt.py's limit):
+// loops over the dense lower triangle in elimination order `order`. Storage: the pivots d_j, then L
+// column-major N x N (its strictly lower part).
+template <int N>
+void dense_ldlt_factor(const double* b, const int* order, double* out, double* inv_d) {
+  double* L = out + N;
+  for (int j = 0; j < N; ++j)
+    for (int i = j; i < N; ++i) {
+      const int r = std::max(order[i], order[j]), c = std::min(order[i], order[j]);
+      L[i + N * j] = b[r + N * c];
+    }
+  std::array<double, N> w{};
+  for (int j = 0; j < N; ++j) {
+    out[j] = L[j + N * j];
+    inv_d[j] = 1.0 / out[j];
+    for (int i = j + 1; i < N; ++i) {
+      w[i] = L[i + N * j];
+      L[i + N * j] *= inv_d[j];
+    }
+    for (int c = j + 1; c < N; ++c) {
+      const double wc = w[c];
+      for (int i = c; i < N; ++i) L[i + N * c] -= L[i + N * j] * wc;
+    }
+  }
+}
+template <int N>
+double dense_finite_probe(const double* b) {
+  double zero = 0.0;
+  for (int c = 0; c < N; ++c)
+    for (int r = c; r < N; ++r) zero += 0.0 * b[r + N * c];
+  return zero;
+}
+template <int N>
+void dense_ldlt_solve(const double* a, const double* inv_d, double* x) {
+  const double* L = a + N;
+  for (int j = 0; j < N; ++j)
+    for (int i = j + 1; i < N; ++i) x[i] -= L[i + N * j] * x[j];
+  for (int j = 0; j < N; ++j) x[j] *= inv_d[j];
+  for (int j = N - 1; j >= 0; --j)
+    for (int i = j + 1; i < N; ++i) x[j] -= L[i + N * j] * x[i];
+}
+
 template <class Kernel>
 class EmittedLdlt {
  public:
