@@ -41,27 +41,15 @@ struct Alternating {
   }
 };
 
-template <class Gen>
+// forward: the generated LDL^T; forward_llt: Eigen's LLT of the same b.
+template <class Gen, void (Gen::*Forward)(const double*, const double*)>
 void BM_GeneratedForward(benchmark::State& state, TreeShape shape) {
   const ChainModel chain(shape);
   Alternating states(Gen::kLinks);
   Gen gen(chain);
   for (auto _ : state) {
     const ChainState& s = states.next();
-    gen.forward(s.q.data(), s.qd.data());
-    benchmark::DoNotOptimize(gen.qdd().data());
-    benchmark::ClobberMemory();
-  }
-}
-
-template <class Gen>
-void BM_GeneratedForwardLlt(benchmark::State& state, TreeShape shape) {
-  const ChainModel chain(shape);
-  Alternating states(Gen::kLinks);
-  Gen gen(chain);
-  for (auto _ : state) {
-    const ChainState& s = states.next();
-    gen.forward_llt(s.q.data(), s.qd.data());
+    (gen.*Forward)(s.q.data(), s.qd.data());
     benchmark::DoNotOptimize(gen.qdd().data());
     benchmark::ClobberMemory();
   }
@@ -149,8 +137,10 @@ int main(int argc, char** argv) {
   };
   const auto generated = [&](auto gen, TreeShape shape) {
     using Gen = typename decltype(gen)::type;
-    benchmark::RegisterBenchmark(name(shape, "generated", "forward").c_str(), BM_GeneratedForward<Gen>, shape);
-    benchmark::RegisterBenchmark(name(shape, "generated", "forward_llt").c_str(), BM_GeneratedForwardLlt<Gen>, shape);
+    benchmark::RegisterBenchmark(name(shape, "generated", "forward").c_str(), BM_GeneratedForward<Gen, &Gen::forward>,
+                                 shape);
+    benchmark::RegisterBenchmark(name(shape, "generated", "forward_llt").c_str(),
+                                 BM_GeneratedForward<Gen, &Gen::forward_llt>, shape);
     benchmark::RegisterBenchmark(name(shape, "generated", "bf").c_str(), BM_GeneratedBf<Gen>, shape);
   };
   generated(Tag<GeneratedChain3>{}, {3, false});

@@ -19,13 +19,16 @@ import argparse
 import sys
 
 
+def rigid_rod(k, points):
+    return ["  - name: link%d" % k, "    type: rigid", "    mass: 1.0", "    com: [0.5, 0, 0]",
+            "    inertia: [1.0e-4, 0.0833333333333333, 0.0833333333333333]", "    points: {%s}" % points]
+
+
 def rigid_chain(n):
     lines = ["# Serial chain of %d rigid rods on revolute joints about y (tools/chain/make_chain.py)." % n,
              "name: chain%d" % n, "gravity: [0, 0, -9.81]", "", "bodies:"]
     for k in range(1, n + 1):
-        lines += ["  - name: link%d" % k, "    type: rigid", "    mass: 1.0", "    com: [0.5, 0, 0]",
-                  "    inertia: [1.0e-4, 0.0833333333333333, 0.0833333333333333]",
-                  "    points: {tip: [1, 0, 0]}"]
+        lines += rigid_rod(k, "tip: [1, 0, 0]")
     lines += ["", "joints:"]
     for k in range(1, n + 1):
         parent = "ground" if k == 1 else "link%d" % (k - 1)
@@ -63,9 +66,7 @@ def rigid_tree(n):
     lines = ["# Binary tree of %d rigid rods on revolute joints about y (tools/chain/make_chain.py --tree)." % n,
              "name: tree%d" % n, "gravity: [0, 0, -9.81]", "", "bodies:"]
     for k in range(1, n + 1):
-        lines += ["  - name: link%d" % k, "    type: rigid", "    mass: 1.0", "    com: [0.5, 0, 0]",
-                  "    inertia: [1.0e-4, 0.0833333333333333, 0.0833333333333333]",
-                  "    points: {tip: [1, 0, 0], mid: [0.5, 0, 0]}"]
+        lines += rigid_rod(k, "tip: [1, 0, 0], mid: [0.5, 0, 0]")
     lines += ["", "joints:"]
     for k in range(1, n + 1):
         lines += ["  - name: joint%d" % k, "    parent: %s" % ("ground" if parent[k] == 0 else "link%d" % parent[k]),
