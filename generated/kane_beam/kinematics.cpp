@@ -176,7 +176,6 @@ void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& 
 
 template void GeneratedModel::kinematics<double, true>(double, const double*, const double*, KinematicsT<double>&) const;
 template void GeneratedModel::kinematics<double, false>(double, const double*, const double*, KinematicsT<double>&) const;
-template void GeneratedModel::kinematics<Dual, true>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
 template void GeneratedModel::kinematics<Dual, false>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
 
 }  // namespace kanegen::generated::kane_beam

@@ -39,7 +39,7 @@ struct KinematicsT {
   std::array<Eigen::Matrix<T, 3, 1>, kBodies> p_WBo, w_WB, v_WBo, a_bias, alpha_bias;
   std::array<Eigen::Matrix<T, 3, kNu>, kBodies> W, V;  // kinematics<T, true> only
   // The composite recursion's inputs (MultibodyData::ParentMap, body components): S, the joint's
-  // own columns (translations, then rotations); R_BP, p_PoBo_P and Tm for bodies with a parent.
+  // own columns in extended-speed order; R_BP, p_PoBo_P and Tm for bodies with a parent.
   std::array<Eigen::Matrix<T, 6, kMaxJointSpeeds>, kBodies> S;
   std::array<Eigen::Matrix<T, 3, 3>, kBodies> R_BP;
   std::array<Eigen::Matrix<T, 3, 1>, kBodies> p_PoBo_P;
@@ -71,8 +71,8 @@ class GeneratedModel {
   explicit GeneratedModel(const MultibodyModel& mb);
 
   // R_WB, p_WBo, w_WB, v_WBo, bias accelerations, the composite inputs and, with Partials, W, V of
-  // every body at (t, q, y). Allocates nothing. Instantiated for T = double and T = Dual
-  // (kinematics.cpp); evaluate() uses Partials = false.
+  // every body at (t, q, y). Allocates nothing. Instantiated (kinematics.cpp) without Partials for
+  // T = double and T = Dual (what evaluate() runs), with them for double only.
   template <class T, bool Partials = true>
   void kinematics(double t, const T* q, const T* y, KinematicsT<T>& out) const;
 

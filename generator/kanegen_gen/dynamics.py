@@ -329,7 +329,8 @@ def _natural(name):
 
 
 def dynamics_context(model, topo, outs, syms):
-    """Per body the Kane assembly, the applied loads, the reduction to b y' = f."""
+    """Per body its own terms, the composite recursion, the applied loads, the reduction to
+    b y' = f and b's LDL^T."""
     bodies = [body_dynamics(model, topo, o) for o in outs]
     inward = composite.inward_pass(topo, outs, bodies)
     used = set()

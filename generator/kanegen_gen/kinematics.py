@@ -99,7 +99,7 @@ class BodyKinematics:
 class ParentMap:
     """The composite recursion's inputs of one body (runtime MultibodyData::ParentMap), body
     components: (v, omega) = T (v, omega, eta')_parent + S u_joint with T = [R_BP, -R_BP [r_P x],
-    Tm_v; 0, R_BP, Tm_w]. S: the joint's own speeds (translations, then rotations) -> 6 x 1."""
+    Tm_v; 0, R_BP, Tm_w]. S: each of the joint's own speeds -> its 6 x 1 column."""
     R_BP: Optional[sp.Matrix]  # None (and r_P, Tm) on ground
     r_P: Optional[sp.Matrix]  # O_parent -> O_k, parent components
     Tm: Optional[sp.Matrix]  # 6 x (parent's modes)
