@@ -123,16 +123,9 @@ template <class K>
 bool factor_input_finite(const EmittedLdlt<K>& c, const typename EmittedLdlt<K>::Matrix& b) {
   return c.finite(b);
 }
-// The pivots are the squares of the Cholesky diagonal: no roots needed.
 template <class K>
 PivotRange factor_pivot_range(const EmittedLdlt<K>& c) {
-  if (EmittedLdlt<K>::N == 0) return {1.0, 1.0};
-  double lo = c.pivot(0), hi = lo;
-  for (int j = 1; j < EmittedLdlt<K>::N; ++j) {
-    lo = std::min(lo, c.pivot(j));
-    hi = std::max(hi, c.pivot(j));
-  }
-  return {lo, hi};
+  return ldlt_pivot_range(c, EmittedLdlt<K>::N);
 }
 template <class K, class F, class X>
 bool factor_solve(const EmittedLdlt<K>& c, const F& f, X& x) {

@@ -92,6 +92,18 @@ inline bool factor(Eigen::LLT<Eigen::MatrixXd>& llt, const Eigen::MatrixXd& b) {
 struct PivotRange {
   double lo, hi;
 };
+// The range of the n pivots of an LDL^T (c.pivot(j): the squares of the Cholesky diagonal, so no
+// roots are needed); {1, 1} for n = 0.
+template <class Factor>
+PivotRange ldlt_pivot_range(const Factor& c, int n) {
+  if (n == 0) return {1.0, 1.0};
+  double lo = c.pivot(0), hi = lo;
+  for (int j = 1; j < n; ++j) {
+    lo = std::min(lo, c.pivot(j));
+    hi = std::max(hi, c.pivot(j));
+  }
+  return {lo, hi};
+}
 inline PivotRange factor_pivot_range(const Eigen::LLT<Eigen::MatrixXd>& llt) {
   const auto d = llt.matrixLLT().diagonal();
   const double lo = d.minCoeff(), hi = d.maxCoeff();

@@ -252,15 +252,9 @@ template <int N, const SparsityPattern<N>& P>
 bool factor_input_finite(const SparseLdlt<N, P>& c, const Eigen::Matrix<double, N, N>& b) {
   return c.finite(b);
 }
-// The pivots are the squares of the Cholesky diagonal: no roots needed.
 template <int N, const SparsityPattern<N>& P>
 PivotRange factor_pivot_range(const SparseLdlt<N, P>& c) {
-  double lo = c.pivot(0), hi = lo;
-  for (int j = 1; j < N; ++j) {
-    lo = std::min(lo, c.pivot(j));
-    hi = std::max(hi, c.pivot(j));
-  }
-  return {lo, hi};
+  return ldlt_pivot_range(c, N);
 }
 template <int N, const SparsityPattern<N>& P, class F, class X>
 bool factor_solve(const SparseLdlt<N, P>& c, const F& f, X& x) {
