@@ -11,6 +11,11 @@
 // model's numeric data. Then the loads join gen_k, and from the last body to the first the
 // composites, B's entries (a column walk up the ancestors per own speed) and F.
 //
+// Each body's part on the way out and on the way in is a function of its own, which only the
+// workspace DynamicsT::composite connects: GCC's register allocation grows faster than linearly
+// with the size of a function, and the whole recursion as one function took minutes to compile at
+// 12 flexible bodies.
+//
 // The definition of GeneratedModel::evaluate<T>, included by dynamics.cpp (T = double) and dynamics_dual.cpp
 // (T = Dual, the exact Jacobian): two translation units, compiled in parallel, and the sanitizer build instruments
 // each as it needs.
@@ -20,170 +25,209 @@
 
 namespace kanegen::generated::double_pendulum {
 
+namespace evaluate_steps {
+
+// Body 1 (link1) on the way out: M_k and gen_k into the workspace, its energies, stiffness,
+// membrane and damping forces into out. 4 operations for acc, v_B, w_B, g_B.
 template <class T>
-void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOptions&, DynamicsT<T>& out) const {
+void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
+              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
-  kinematics<T, false>(t, q, y, out.kin);
-  const KinematicsT<T>& kin = out.kin;
-  out.B.setZero();
-  out.F.setZero();
-  out.kinetic = out.strain = out.potential = out.power_damping = out.power_loads = 0.0;
+  [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
+  CompositeT<T>& ws = out.composite;
   const Vec3T gravity(0.0, 0.0, -9.81);
   const auto R0_20 = kin.R_WB[0](2, 0);
   const auto R0_22 = kin.R_WB[0](2, 2);
+  const auto w0_1 = kin.w_WB[0][1];
+  const BodyModel& bm = mb_.bodies[0];
+  const BodyInvariants& inv = *bm.invariants;
+  const T wB0_1_0 = w0_1;
+  const T gB0_0_0 = -9.81*R0_20;
+  const T gB0_2_0 = -9.81*R0_22;
+  const Vec3T w_B(0, wB0_1_0, 0);
+  // M_k(eta) and h_k over the invariants' possibly non-zero entries: 25 operations.
+  const T wB_0 = w_B[0];
+  const T wB_1 = w_B[1];
+  const T wB_2 = w_B[2];
+  const auto i0_Js_0_0 = inv.J_slab(0, 0);
+  const auto i0_Js_1_1 = inv.J_slab(1, 1);
+  const auto i0_Js_2_2 = inv.J_slab(2, 2);
+  const auto i0_X0_0_0 = inv.X0(0, 0);
+  const auto i0_c0_0_0 = inv.c0[0];
+  const T tm0_0 = i0_Js_1_1 + i0_X0_0_0;
+  const T tm0_1 = i0_Js_2_2 + i0_X0_0_0;
+  const T tm0_2 = i0_c0_0_0*wB_0;
+  const T tm0_3 = wB_0*wB_2;
+  const T c_0 = i0_c0_0_0;
+  const T J_00 = i0_Js_0_0;
+  const T J_11 = tm0_0;
+  const T J_22 = tm0_1;
+  const T h_0 = -i0_c0_0_0*(wB_1)*(wB_1) - i0_c0_0_0*(wB_2)*(wB_2);
+  const T h_1 = tm0_2*wB_1;
+  const T h_2 = tm0_2*wB_2;
+  const T h_3 = -tm0_0*wB_1*wB_2 + tm0_1*wB_1*wB_2;
+  const T h_4 = i0_Js_0_0*tm0_3 - tm0_1*tm0_3;
+  const T h_5 = -i0_Js_0_0*wB_0*wB_1 + tm0_0*wB_0*wB_1;
+  const Vec3T c_B(c_0, 0, 0);
+  // gen_k = -h_k - M_k acc over the non-zero entries of M_k and acc (+ gravity).
+  ws.gen0[0] = -h_0;
+  ws.gen0[1] = -h_1;
+  ws.gen0[2] = -h_2;
+  ws.gen0[3] = -h_3;
+  ws.gen0[4] = -h_4;
+  ws.gen0[5] = -h_5;
+  ws.Mk0(0, 0) = inv.mass;
+  ws.Mk0(1, 1) = inv.mass;
+  ws.Mk0(1, 5) = c_0;
+  ws.Mk0(2, 2) = inv.mass;
+  ws.Mk0(2, 4) = -c_0;
+  ws.Mk0(3, 3) = J_00;
+  ws.Mk0(4, 4) = J_11;
+  ws.Mk0(5, 5) = J_22;
+  const Vec3T g_B(gB0_0_0, 0, gB0_2_0);
+  ws.gen0.template head<3>() += inv.mass * g_B;
+  ws.gen0.template segment<3>(3) += c_B.cross(g_B);
+  const T nu4 = wB0_1_0;
+  out.kinetic += 0.5 * (J_11*(nu4)*(nu4));
+  out.potential -= gravity.dot(inv.mass * kin.p_WBo[0] + kin.R_WB[0] * c_B);
+}
+
+// Body 2 (link2) on the way out: M_k and gen_k into the workspace, its energies, stiffness,
+// membrane and damping forces into out. 16 operations for acc, v_B, w_B, g_B.
+template <class T>
+void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
+              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out) {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
+  using Vec3T = Eigen::Matrix<T, 3, 1>;
+  [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
+  CompositeT<T>& ws = out.composite;
+  const Vec3T gravity(0.0, 0.0, -9.81);
   const auto R1_00 = kin.R_WB[1](0, 0);
   const auto R1_02 = kin.R_WB[1](0, 2);
   const auto R1_20 = kin.R_WB[1](2, 0);
   const auto R1_22 = kin.R_WB[1](2, 2);
-  const auto RBP1_0_2 = kin.R_BP[1](0, 2);
-  const auto RBP1_2_2 = kin.R_BP[1](2, 2);
   const auto a1_0 = kin.a_bias[1][0];
   const auto a1_2 = kin.a_bias[1][2];
   const auto v1_0 = kin.v_WBo[1][0];
   const auto v1_2 = kin.v_WBo[1][2];
-  const auto w0_1 = kin.w_WB[0][1];
   const auto w1_1 = kin.w_WB[1][1];
-  // Per body: M_k's non-zero upper triangle and the generalized forces gen_k (v, omega, eta'), body
-  // components: the start of its composite.
-  Eigen::Matrix<T, 6, 6> Mk0;
-  Eigen::Matrix<T, 6, 1> gen0;
-  Eigen::Matrix<T, 6, 6> Mk1;
-  Eigen::Matrix<T, 6, 1> gen1;
+  const BodyModel& bm = mb_.bodies[1];
+  const BodyInvariants& inv = *bm.invariants;
+  const T acc1_0_0 = R1_00*a1_0 + R1_20*a1_2;
+  const T acc1_2_0 = R1_02*a1_0 + R1_22*a1_2;
+  const T vB1_0_0 = R1_00*v1_0 + R1_20*v1_2;
+  const T vB1_2_0 = R1_02*v1_0 + R1_22*v1_2;
+  const T wB1_1_0 = w1_1;
+  const T gB1_0_0 = -9.81*R1_20;
+  const T gB1_2_0 = -9.81*R1_22;
+  const Vec3T w_B(0, wB1_1_0, 0);
+  // M_k(eta) and h_k over the invariants' possibly non-zero entries: 25 operations.
+  const T wB_0 = w_B[0];
+  const T wB_1 = w_B[1];
+  const T wB_2 = w_B[2];
+  const auto i1_Js_0_0 = inv.J_slab(0, 0);
+  const auto i1_Js_1_1 = inv.J_slab(1, 1);
+  const auto i1_Js_2_2 = inv.J_slab(2, 2);
+  const auto i1_X0_0_0 = inv.X0(0, 0);
+  const auto i1_c0_0_0 = inv.c0[0];
+  const T tm1_0 = i1_Js_1_1 + i1_X0_0_0;
+  const T tm1_1 = i1_Js_2_2 + i1_X0_0_0;
+  const T tm1_2 = i1_c0_0_0*wB_0;
+  const T tm1_3 = wB_0*wB_2;
+  const T c_0 = i1_c0_0_0;
+  const T J_00 = i1_Js_0_0;
+  const T J_11 = tm1_0;
+  const T J_22 = tm1_1;
+  const T h_0 = -i1_c0_0_0*(wB_1)*(wB_1) - i1_c0_0_0*(wB_2)*(wB_2);
+  const T h_1 = tm1_2*wB_1;
+  const T h_2 = tm1_2*wB_2;
+  const T h_3 = -tm1_0*wB_1*wB_2 + tm1_1*wB_1*wB_2;
+  const T h_4 = i1_Js_0_0*tm1_3 - tm1_1*tm1_3;
+  const T h_5 = -i1_Js_0_0*wB_0*wB_1 + tm1_0*wB_0*wB_1;
+  const Vec3T c_B(c_0, 0, 0);
+  // gen_k = -h_k - M_k acc over the non-zero entries of M_k and acc (+ gravity).
+  const T a0 = acc1_0_0;
+  const T a2 = acc1_2_0;
+  ws.gen1[0] = -a0*inv.mass - h_0;
+  ws.gen1[1] = -h_1;
+  ws.gen1[2] = -a2*inv.mass - h_2;
+  ws.gen1[3] = -h_3;
+  ws.gen1[4] = a2*c_0 - h_4;
+  ws.gen1[5] = -h_5;
+  ws.Mk1(0, 0) = inv.mass;
+  ws.Mk1(1, 1) = inv.mass;
+  ws.Mk1(1, 5) = c_0;
+  ws.Mk1(2, 2) = inv.mass;
+  ws.Mk1(2, 4) = -c_0;
+  ws.Mk1(3, 3) = J_00;
+  ws.Mk1(4, 4) = J_11;
+  ws.Mk1(5, 5) = J_22;
+  const Vec3T g_B(gB1_0_0, 0, gB1_2_0);
+  ws.gen1.template head<3>() += inv.mass * g_B;
+  ws.gen1.template segment<3>(3) += c_B.cross(g_B);
+  const T nu0 = vB1_0_0;
+  const T nu2 = vB1_2_0;
+  const T nu4 = wB1_1_0;
+  out.kinetic += 0.5 * (J_11*(nu4)*(nu4) - 2.0*c_0*nu2*nu4 + inv.mass*(nu0)*(nu0) + inv.mass*(nu2)*(nu2));
+  out.potential -= gravity.dot(inv.mass * kin.p_WBo[1] + kin.R_WB[1] * c_B);
+}
 
-  {  // Body 1 (link1): 4 operations for acc, v_B, w_B, g_B.
-    const BodyModel& bm = mb_.bodies[0];
-    const BodyInvariants& inv = *bm.invariants;
-    const T wB0_1_0 = w0_1;
-    const T gB0_0_0 = -9.81*R0_20;
-    const T gB0_2_0 = -9.81*R0_22;
-    const Vec3T w_B(0, wB0_1_0, 0);
-    // M_k(eta) and h_k over the invariants' possibly non-zero entries: 25 operations.
-    const T wB_0 = w_B[0];
-    const T wB_1 = w_B[1];
-    const T wB_2 = w_B[2];
-    const auto i0_Js_0_0 = inv.J_slab(0, 0);
-    const auto i0_Js_1_1 = inv.J_slab(1, 1);
-    const auto i0_Js_2_2 = inv.J_slab(2, 2);
-    const auto i0_X0_0_0 = inv.X0(0, 0);
-    const auto i0_c0_0_0 = inv.c0[0];
-    const T tm0_0 = i0_Js_1_1 + i0_X0_0_0;
-    const T tm0_1 = i0_Js_2_2 + i0_X0_0_0;
-    const T tm0_2 = i0_c0_0_0*wB_0;
-    const T tm0_3 = wB_0*wB_2;
-    const T c_0 = i0_c0_0_0;
-    const T J_00 = i0_Js_0_0;
-    const T J_11 = tm0_0;
-    const T J_22 = tm0_1;
-    const T h_0 = -i0_c0_0_0*(wB_1)*(wB_1) - i0_c0_0_0*(wB_2)*(wB_2);
-    const T h_1 = tm0_2*wB_1;
-    const T h_2 = tm0_2*wB_2;
-    const T h_3 = -tm0_0*wB_1*wB_2 + tm0_1*wB_1*wB_2;
-    const T h_4 = i0_Js_0_0*tm0_3 - tm0_1*tm0_3;
-    const T h_5 = -i0_Js_0_0*wB_0*wB_1 + tm0_0*wB_0*wB_1;
-    const Vec3T c_B(c_0, 0, 0);
-    // gen_k = -h_k - M_k acc over the non-zero entries of M_k and acc (+ gravity).
-    gen0[0] = -h_0;
-    gen0[1] = -h_1;
-    gen0[2] = -h_2;
-    gen0[3] = -h_3;
-    gen0[4] = -h_4;
-    gen0[5] = -h_5;
-    Mk0(0, 0) = inv.mass;
-    Mk0(1, 1) = inv.mass;
-    Mk0(1, 5) = c_0;
-    Mk0(2, 2) = inv.mass;
-    Mk0(2, 4) = -c_0;
-    Mk0(3, 3) = J_00;
-    Mk0(4, 4) = J_11;
-    Mk0(5, 5) = J_22;
-    const Vec3T g_B(gB0_0_0, 0, gB0_2_0);
-    gen0.template head<3>() += inv.mass * g_B;
-    gen0.template segment<3>(3) += c_B.cross(g_B);
-    const T nu4 = wB0_1_0;
-    out.kinetic += 0.5 * (J_11*(nu4)*(nu4));
-    out.potential -= gravity.dot(inv.mass * kin.p_WBo[0] + kin.R_WB[0] * c_B);
-  }
-
-  {  // Body 2 (link2): 16 operations for acc, v_B, w_B, g_B.
-    const BodyModel& bm = mb_.bodies[1];
-    const BodyInvariants& inv = *bm.invariants;
-    const T acc1_0_0 = R1_00*a1_0 + R1_20*a1_2;
-    const T acc1_2_0 = R1_02*a1_0 + R1_22*a1_2;
-    const T vB1_0_0 = R1_00*v1_0 + R1_20*v1_2;
-    const T vB1_2_0 = R1_02*v1_0 + R1_22*v1_2;
-    const T wB1_1_0 = w1_1;
-    const T gB1_0_0 = -9.81*R1_20;
-    const T gB1_2_0 = -9.81*R1_22;
-    const Vec3T w_B(0, wB1_1_0, 0);
-    // M_k(eta) and h_k over the invariants' possibly non-zero entries: 25 operations.
-    const T wB_0 = w_B[0];
-    const T wB_1 = w_B[1];
-    const T wB_2 = w_B[2];
-    const auto i1_Js_0_0 = inv.J_slab(0, 0);
-    const auto i1_Js_1_1 = inv.J_slab(1, 1);
-    const auto i1_Js_2_2 = inv.J_slab(2, 2);
-    const auto i1_X0_0_0 = inv.X0(0, 0);
-    const auto i1_c0_0_0 = inv.c0[0];
-    const T tm1_0 = i1_Js_1_1 + i1_X0_0_0;
-    const T tm1_1 = i1_Js_2_2 + i1_X0_0_0;
-    const T tm1_2 = i1_c0_0_0*wB_0;
-    const T tm1_3 = wB_0*wB_2;
-    const T c_0 = i1_c0_0_0;
-    const T J_00 = i1_Js_0_0;
-    const T J_11 = tm1_0;
-    const T J_22 = tm1_1;
-    const T h_0 = -i1_c0_0_0*(wB_1)*(wB_1) - i1_c0_0_0*(wB_2)*(wB_2);
-    const T h_1 = tm1_2*wB_1;
-    const T h_2 = tm1_2*wB_2;
-    const T h_3 = -tm1_0*wB_1*wB_2 + tm1_1*wB_1*wB_2;
-    const T h_4 = i1_Js_0_0*tm1_3 - tm1_1*tm1_3;
-    const T h_5 = -i1_Js_0_0*wB_0*wB_1 + tm1_0*wB_0*wB_1;
-    const Vec3T c_B(c_0, 0, 0);
-    // gen_k = -h_k - M_k acc over the non-zero entries of M_k and acc (+ gravity).
-    const T a0 = acc1_0_0;
-    const T a2 = acc1_2_0;
-    gen1[0] = -a0*inv.mass - h_0;
-    gen1[1] = -h_1;
-    gen1[2] = -a2*inv.mass - h_2;
-    gen1[3] = -h_3;
-    gen1[4] = a2*c_0 - h_4;
-    gen1[5] = -h_5;
-    Mk1(0, 0) = inv.mass;
-    Mk1(1, 1) = inv.mass;
-    Mk1(1, 5) = c_0;
-    Mk1(2, 2) = inv.mass;
-    Mk1(2, 4) = -c_0;
-    Mk1(3, 3) = J_00;
-    Mk1(4, 4) = J_11;
-    Mk1(5, 5) = J_22;
-    const Vec3T g_B(gB1_0_0, 0, gB1_2_0);
-    gen1.template head<3>() += inv.mass * g_B;
-    gen1.template segment<3>(3) += c_B.cross(g_B);
-    const T nu0 = vB1_0_0;
-    const T nu2 = vB1_2_0;
-    const T nu4 = wB1_1_0;
-    out.kinetic += 0.5 * (J_11*(nu4)*(nu4) - 2.0*c_0*nu2*nu4 + inv.mass*(nu0)*(nu0) + inv.mass*(nu2)*(nu2));
-    out.potential -= gravity.dot(inv.mass * kin.p_WBo[1] + kin.R_WB[1] * c_B);
-  }
-
-  // Body 2 (link2), composite recursion: 13 operations.
-  out.B(1, 1) = Mk1(4, 4);
-  const T cw1_0_0v2 = Mk1(2, 4)*RBP1_2_2;
-  const T cw1_0_0w1 = Mk1(4, 4) - cw1_0_0v2;
+// Body 2 (link2), composite recursion: 19 operations.
+template <class T>
+void inward1(DynamicsT<T>& out) {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
+  [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
+  [[maybe_unused]] CompositeT<T>& ws = out.composite;
+  const auto RBP1_0_2 = kin.R_BP[1](0, 2);
+  const auto RBP1_2_2 = kin.R_BP[1](2, 2);
+  const T mc1_0_0 = ws.Mk1(0, 0);
+  const T mc1_2_2 = ws.Mk1(2, 2);
+  const T mc1_2_4 = ws.Mk1(2, 4);
+  const T mc1_4_4 = ws.Mk1(4, 4);
+  const T fc1_0 = ws.gen1[0];
+  const T fc1_2 = ws.gen1[2];
+  const T fc1_4 = ws.gen1[4];
+  out.B(1, 1) = mc1_4_4;
+  const T cw1_0_0v2 = RBP1_2_2*mc1_2_4;
+  const T cw1_0_0w1 = -cw1_0_0v2 + mc1_4_4;
   out.B(0, 1) = cw1_0_0w1;
-  out.F[1] += gen1[4];
-  const T x1_0_4 = -Mk1(0, 0)*RBP1_0_2;
-  const T x1_2_4 = -Mk1(2, 2)*RBP1_2_2 + Mk1(2, 4);
-  const T x1_4_4 = -Mk1(2, 4)*RBP1_2_2 + Mk1(4, 4);
-  const T ft1_v2 = RBP1_0_2*gen1[0] + RBP1_2_2*gen1[2];
-  const T ft1_w1 = -ft1_v2 + gen1[4];
+  out.F[1] += fc1_4;
+  const T x1_0_4 = -RBP1_0_2*mc1_0_0;
+  const T x1_2_4 = -RBP1_2_2*mc1_2_2 + mc1_2_4;
+  const T x1_4_4 = -RBP1_2_2*mc1_2_4 + mc1_4_4;
+  ws.Mk0(4, 4) += -RBP1_0_2*x1_0_4 - RBP1_2_2*x1_2_4 + x1_4_4;
+  const T ft1_v2 = RBP1_0_2*fc1_0 + RBP1_2_2*fc1_2;
+  const T ft1_w1 = fc1_4 - ft1_v2;
+  ws.gen0[4] += ft1_w1;
+}
 
-  // Body 1 (link1), composite recursion: 7 operations.
-  const T mc0_4_4 = Mk0(4, 4) - RBP1_0_2*x1_0_4 - RBP1_2_2*x1_2_4 + x1_4_4;
-  const T fc0_4 = ft1_w1 + gen0[4];
+// Body 1 (link1), composite recursion: 1 operations.
+template <class T>
+void inward0(DynamicsT<T>& out) {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
+  [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
+  [[maybe_unused]] CompositeT<T>& ws = out.composite;
+  const T mc0_4_4 = ws.Mk0(4, 4);
+  const T fc0_4 = ws.gen0[4];
   out.B(0, 0) = mc0_4_4;
   out.F[0] += fc0_4;
+}
+
+}  // namespace evaluate_steps
+
+template <class T>
+void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOptions& opt, DynamicsT<T>& out) const {
+  kinematics<T, false>(t, q, y, out.kin);
+  [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
+  [[maybe_unused]] CompositeT<T>& ws = out.composite;
+  out.B.setZero();
+  out.F.setZero();
+  out.kinetic = out.strain = out.potential = out.power_damping = out.power_loads = 0.0;
+  evaluate_steps::outward0(mb_, q, opt, out);
+  evaluate_steps::outward1(mb_, q, opt, out);
+  evaluate_steps::inward1(out);
+  evaluate_steps::inward0(out);
 
   out.B.template triangularView<Eigen::StrictlyLower>() = out.B.transpose();
 

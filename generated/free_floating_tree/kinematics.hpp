@@ -49,11 +49,27 @@ using Kinematics = KinematicsT<double>;
 
 class GeneratedModel;
 
+// evaluate()'s workspace for the composite recursion: per body (index k-1) M_k's upper triangle and
+// its generalized forces gen_k, to which each child adds its composite. Each body's part of
+// evaluate() is a function of its own (dynamics_impl.hpp); these are what passes between them.
+template <class T>
+struct CompositeT {
+  Eigen::Matrix<T, 6, 6> Mk0;
+  Eigen::Matrix<T, 6, 1> gen0;
+  Eigen::Matrix<T, 6, 6> Mk1;
+  Eigen::Matrix<T, 6, 1> gen1;
+  Eigen::Matrix<T, 6, 6> Mk2;
+  Eigen::Matrix<T, 6, 1> gen2;
+  Eigen::Matrix<T, 6, 6> Mk3;
+  Eigen::Matrix<T, 6, 1> gen3;
+};
+
 // Kane's equations over the extended speeds and the reduced system, as in MultibodyData.
 template <class T>
 struct DynamicsT {
   explicit DynamicsT(const GeneratedModel&) {}  // fixed-size: nothing to size
   KinematicsT<T> kin;
+  CompositeT<T> composite;
   Eigen::Matrix<T, kNu, kNu> B;
   Eigen::Matrix<T, kNu, 1> F;
   Eigen::Matrix<T, kNy, kNy> b;

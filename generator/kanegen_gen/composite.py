@@ -30,6 +30,7 @@ class InwardBody:
     name: str
     statements: List[Tuple] = field(default_factory=list)
     ops: int = 0  # after pruning
+    reads: List[Tuple] = field(default_factory=list)  # kinematics results the statements read
 
 
 class _Emitter:
@@ -50,6 +51,28 @@ class _Emitter:
     def force(self, i, expr):
         if expr != 0:
             self.body.statements.append(("F", i, expr))
+
+    def copy(self, name, ref):
+        """A local copy of a workspace entry: read once, so that the stores into out.B, which
+        may alias it for the compiler, do not force it to be read again."""
+        self.body.statements.append(("local", name, ref))
+        return sp.Symbol(name, real=True)
+
+    def accumulate(self, target, written, expr):
+        """target += expr into a parent's workspace entry; the first write of an entry nothing
+        else wrote (`written`) assigns it."""
+        if expr != 0:
+            assign = target not in written
+            written.add(target)
+            self.body.statements.append(("acc", target, assign, expr))
+
+
+def _mk(ki, i, j):
+    return str(emit.ref("ws.Mk%d" % ki, (i, j)))
+
+
+def _gen(ki, i):
+    return str(emit.ref("ws.gen%d" % ki, [i]))
 
 
 def _rigid_part(pm):
@@ -95,13 +118,10 @@ def inward_pass(topo, outs, bodies):
     numbers than their parents). `bodies`: the BodyDynamics (their mk pattern); returns InwardBody
     per body, in the order emitted."""
     n = topo.n
-    S = lambda name: sp.Symbol(name, real=True)
-    acc_M: Dict[int, Dict[Tuple[int, int], List]] = {}
-    acc_F: Dict[int, Dict[int, List]] = {}
-    for bd in bodies:
-        ki = bd.k - 1
-        acc_M[bd.k] = {(i, j): [emit.ref_symbol("Mk%d" % ki, (i, j))] for i, j, _ in bd.mk}
-        acc_F[bd.k] = {i: [emit.ref_symbol("gen%d" % ki, [i])] for i in range(6 + bd.M)}
+    # Per body, the workspace entries written so far: M_k's pattern and all of gen_k (the body's own
+    # terms, on the way out), then what its children add.
+    written = {bd.k: {_mk(bd.k - 1, i, j) for i, j, _ in bd.mk} | {_gen(bd.k - 1, i) for i in range(6 + bd.M)}
+               for bd in bodies}
     cols = {o.k: own_columns(topo, o) for o in outs}
     out = []
     for k in range(n, 0, -1):
@@ -110,10 +130,12 @@ def inward_pass(topo, outs, bodies):
         ib = InwardBody(k=k, name=b.name)
         em = _Emitter(ib)
         mc = {}
-        for (i, j), terms in sorted(acc_M[k].items()):
-            mc[(i, j)] = mc[(j, i)] = em.local("mc%d_%d_%d" % (ki, i, j), _sum(terms))
+        for i in range(NB):
+            for j in range(i, NB):
+                if _mk(ki, i, j) in written[k]:
+                    mc[(i, j)] = mc[(j, i)] = em.copy("mc%d_%d_%d" % (ki, i, j), sp.Symbol(_mk(ki, i, j), real=True))
         Mc = sp.Matrix(NB, NB, lambda i, j: mc.get((i, j), 0))
-        fc = [em.local("fc%d_%d" % (ki, i), _sum(acc_F[k].get(i, []))) for i in range(NB)]
+        fc = [em.copy("fc%d_%d" % (ki, i), sp.Symbol(_gen(ki, i), real=True)) for i in range(NB)]
         own = cols[k]
         for c, (sc, s) in enumerate(own):
             col = Mc * sp.Matrix(s)
@@ -134,7 +156,7 @@ def inward_pass(topo, outs, bodies):
             em.force(sc, _sum([s[i] * fc[i] for i in range(NB)]))
         p = topo.parent[k]
         if p:
-            pm, Mp = o.map, topo.body(p).n_modes
+            pm, Mp, pi = o.map, topo.body(p).n_modes, p - 1
             T = _rigid_part(pm)
             I6 = Mc[0:6, 0:6]
             X = I6 * T
@@ -142,42 +164,40 @@ def inward_pass(topo, outs, bodies):
             add = T.T * X
             for i in range(6):
                 for j in range(i, 6):
-                    if add[i, j] != 0:
-                        acc_M[p].setdefault((i, j), []).append(add[i, j])
+                    em.accumulate(_mk(pi, i, j), written[p], add[i, j])
             if Mp:
                 Y = I6 * pm.Tm
                 Y = sp.Matrix(6, Mp, lambda i, r: em.local("y%d_%d_%d" % (ki, i, r), Y[i, r]))
                 top, low = T.T * Y, pm.Tm.T * Y
                 for i in range(6):
                     for r in range(Mp):
-                        if top[i, r] != 0:
-                            acc_M[p].setdefault((i, 6 + r), []).append(top[i, r])
+                        em.accumulate(_mk(pi, i, 6 + r), written[p], top[i, r])
                 for r in range(Mp):
                     for s_ in range(r, Mp):
-                        if low[r, s_] != 0:
-                            acc_M[p].setdefault((6 + r, 6 + s_), []).append(low[r, s_])
+                        em.accumulate(_mk(pi, 6 + r, 6 + s_), written[p], low[r, s_])
             ft = _to_parent(em, pm, fc[0:6], "ft%d_" % ki)
             for i in range(6):
-                acc_F[p].setdefault(i, []).append(ft[i])
+                em.accumulate(_gen(pi, i), written[p], ft[i])
             for r in range(Mp):
-                acc_F[p].setdefault(6 + r, []).append(_sum([pm.Tm[i, r] * fc[i] for i in range(6)]))
+                em.accumulate(_gen(pi, 6 + r), written[p], _sum([pm.Tm[i, r] * fc[i] for i in range(6)]))
         out.append(ib)
     _prune(out)
     return out
 
 
 def _statement_ops(st):
-    return emit.ops(st[-1]) + (1 if st[0] == "F" else 0)
+    return emit.ops(st[-1]) + (1 if st[0] == "F" or (st[0] == "acc" and not st[2]) else 0)
 
 
 def _prune(inward):
-    """Drops the locals no B or F entry needs (a root's composite beyond its own columns, the
-    entries of a composite its parent map does not reach), backwards over the emission order."""
+    """Drops the locals and workspace writes no B or F entry needs (a root's composite beyond its
+    own columns, the entries of a composite its parent map does not reach), backwards over the
+    emission order: a parent's statements come before its children's."""
     live = set()
     for ib in reversed(inward):
         kept = []
         for st in reversed(ib.statements):
-            if st[0] == "local" and st[1] not in live:
+            if st[0] in ("local", "acc") and st[1] not in live:
                 continue
             kept.append(st)
             live |= {str(x) for x in st[-1].free_symbols}

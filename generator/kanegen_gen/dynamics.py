@@ -71,6 +71,7 @@ class BodyDynamics:
     uses_etad: bool
     frame_ops: int  # P, acc, w_B, g_B after CSE
     ops: int  # everything of the body
+    reads: List[Tuple[str, emit.Ref]] = field(default_factory=list)  # kinematics results it reads
 
     @property
     def ki(self):
@@ -313,7 +314,6 @@ def mass_pattern(model, inward):
 class DynamicsContext:
     bodies: List[BodyDynamics]
     inward: List[composite.InwardBody]  # from the last body to the first
-    reads: List[Tuple[str, emit.Ref]]  # kinematics results the bodies read
     gravity: Optional[List[float]]  # None when gravity is zero
     loads: List[LoadTerms]
     reduction: Reduction
@@ -333,19 +333,21 @@ def dynamics_context(model, topo, outs, syms):
     b y' = f and b's LDL^T."""
     bodies = [body_dynamics(model, topo, o) for o in outs]
     inward = composite.inward_pass(topo, outs, bodies)
-    used = set()
+    def reads_of(exprs):
+        return sorted(((n, syms.accessors[n]) for n in _names(exprs) if n in syms.accessors), key=lambda x: _natural(x[0]))
+
     for bd in bodies:
-        used |= _names([e for _, e in bd.temps] + [e for _, e in bd.assigned] + bd.w_B + (bd.g_B or []))
+        bd.reads = reads_of([e for _, e in bd.temps + bd.assigned + bd.acc + bd.gen + bd.nu + bd.stiffness]
+                            + [e for _, _, e in bd.mk] + bd.w_B + (bd.g_B or []) + [bd.kinetic])
     for ib in inward:
-        used |= _names([st[-1] for st in ib.statements])
-    reads = sorted(((n, syms.accessors[n]) for n in used if n in syms.accessors), key=lambda x: _natural(x[0]))
+        ib.reads = reads_of([st[-1] for st in ib.statements])
     loads = []
     for i, l in enumerate(model.loads):
         b = topo.body(l.body)
         loads.append(LoadTerms(index=i, k=l.body, body=b.name, force=l.kind == "force", world=l.frame == "world",
                                profile=l.has_profile, M=b.n_modes, modal_coord=b.modal_coord, modal_speed=b.modal_speed))
     pattern = mass_pattern(model, inward)
-    return DynamicsContext(bodies=bodies, inward=inward, reads=reads, ldlt=ldlt.kernel(pattern), gravity=None if model.gravity_zero else list(model.gravity),
+    return DynamicsContext(bodies=bodies, inward=inward, ldlt=ldlt.kernel(pattern), gravity=None if model.gravity_zero else list(model.gravity),
                            loads=loads, reduction=reduction(model),
                            mass_pattern=pattern, uses_opt=any(bd.has_membrane for bd in bodies),
                            uses_cmath=emit.needs_cmath([e for bd in bodies for _, e in bd.temps + bd.assigned
