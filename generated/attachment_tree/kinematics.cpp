@@ -315,157 +315,27 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[3].joint_shape.psi(2, 10) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
 }
 
+// Each body's kinematics is a function of its own, which reads what it needs of its ancestors'
+// results where they were stored: GCC's register allocation grows faster than linearly with the
+// size of a function, and a long chain as one function took a minute to compile.
+namespace kinematics_steps {
+
+// The prescribed DOFs' profiles, sampled once per call.
+struct Samples {
+  ProfileSample ps_tr1_0;
+};
+
+// Body 1 (hub): 3 operations.
 template <class T, bool Partials>
-void GeneratedModel::kinematics(double t, const T* q, const T* y, KinematicsT<T>& out) const {
+void body0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
+           [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
-  const ProfileSample ps_tr1_0 = kanegen::evaluate(*mb_.bodies[0].translations[0].profile, t);
-  out.ud_p[0] = ps_tr1_0.qdd;
-  out.u[0] = y[0];
-  out.u[1] = y[1];
-  out.u[2] = ps_tr1_0.qd;
-  out.u[3] = y[2];
-  out.u[4] = y[3];
-  out.u[5] = y[4];
-  out.u[6] = y[5];
-  out.u[7] = y[6];
-  out.u[8] = y[7];
-  out.u[9] = y[8];
-  out.u[10] = y[9];
-  out.u[11] = y[10];
-  out.u[12] = y[11];
-  out.u[13] = y[12];
-  out.u[14] = y[13];
-  out.u[15] = y[14];
-  out.u[16] = y[15];
-  out.u[17] = y[16];
-  out.u[18] = y[17];
-  out.u[19] = y[18];
-  out.u[20] = y[19];
-  out.u[21] = y[20];
-  out.u[22] = y[21];
-  out.u[23] = y[22];
-  out.u[24] = y[23];
-  out.u[25] = y[24];
-  out.u[26] = y[25];
-  out.u[27] = y[26];
-  out.u[28] = y[27];
-  out.u[29] = y[28];
-  out.u[30] = y[29];
-  out.u[31] = y[30];
-  const T u_0 = out.u[0];
-  const T u_1 = out.u[1];
-  const T u_2 = out.u[2];
-  const T u_3 = out.u[3];
-  const T u_4 = out.u[4];
-  const T u_5 = out.u[5];
-  const T u_6 = out.u[6];
-  const T u_7 = out.u[7];
-  const T u_8 = out.u[8];
-  const T u_9 = out.u[9];
-  const T u_10 = out.u[10];
-  const T u_11 = out.u[11];
-  const T u_12 = out.u[12];
-  const T u_13 = out.u[13];
-  const T u_14 = out.u[14];
-  const T u_15 = out.u[15];
-  const T u_16 = out.u[16];
-  const T u_17 = out.u[17];
-  const T u_18 = out.u[18];
-  const T u_19 = out.u[19];
-  const T u_20 = out.u[20];
-  const T u_21 = out.u[21];
-  const T u_22 = out.u[22];
-  const T u_23 = out.u[23];
-  const T u_24 = out.u[24];
-  const T u_25 = out.u[25];
-  const T u_26 = out.u[26];
-  const T u_27 = out.u[27];
-  const T u_28 = out.u[28];
-  const T u_29 = out.u[29];
-  const T u_30 = out.u[30];
-  const T u_31 = out.u[31];
-  const T jphi3_0_0 = mb_.bodies[2].joint_shape.phi(0, 0);
-  const T jphi3_0_1 = mb_.bodies[2].joint_shape.phi(0, 1);
-  const T jphi3_0_2 = mb_.bodies[2].joint_shape.phi(0, 2);
-  const T jphi3_1_6 = mb_.bodies[2].joint_shape.phi(1, 6);
-  const T jphi3_1_7 = mb_.bodies[2].joint_shape.phi(1, 7);
-  const T jphi3_1_8 = mb_.bodies[2].joint_shape.phi(1, 8);
-  const T jphi3_1_9 = mb_.bodies[2].joint_shape.phi(1, 9);
-  const T jphi3_1_10 = mb_.bodies[2].joint_shape.phi(1, 10);
-  const T jphi3_1_11 = mb_.bodies[2].joint_shape.phi(1, 11);
-  const T jphi3_2_12 = mb_.bodies[2].joint_shape.phi(2, 12);
-  const T jphi3_2_13 = mb_.bodies[2].joint_shape.phi(2, 13);
-  const T jphi3_2_14 = mb_.bodies[2].joint_shape.phi(2, 14);
-  const T jphi3_2_15 = mb_.bodies[2].joint_shape.phi(2, 15);
-  const T jphi3_2_16 = mb_.bodies[2].joint_shape.phi(2, 16);
-  const T jphi3_2_17 = mb_.bodies[2].joint_shape.phi(2, 17);
-  const T jphi4_0_0 = mb_.bodies[3].joint_shape.phi(0, 0);
-  const T jphi4_0_1 = mb_.bodies[3].joint_shape.phi(0, 1);
-  const T jphi4_1_4 = mb_.bodies[3].joint_shape.phi(1, 4);
-  const T jphi4_1_5 = mb_.bodies[3].joint_shape.phi(1, 5);
-  const T jphi4_1_6 = mb_.bodies[3].joint_shape.phi(1, 6);
-  const T jphi4_2_7 = mb_.bodies[3].joint_shape.phi(2, 7);
-  const T jphi4_2_8 = mb_.bodies[3].joint_shape.phi(2, 8);
-  const T jphi4_2_9 = mb_.bodies[3].joint_shape.phi(2, 9);
-  const T jphi4_2_10 = mb_.bodies[3].joint_shape.phi(2, 10);
-  const T jpsi3_0_3 = mb_.bodies[2].joint_shape.psi(0, 3);
-  const T jpsi3_0_4 = mb_.bodies[2].joint_shape.psi(0, 4);
-  const T jpsi3_0_5 = mb_.bodies[2].joint_shape.psi(0, 5);
-  const T jpsi3_1_12 = mb_.bodies[2].joint_shape.psi(1, 12);
-  const T jpsi3_1_13 = mb_.bodies[2].joint_shape.psi(1, 13);
-  const T jpsi3_1_14 = mb_.bodies[2].joint_shape.psi(1, 14);
-  const T jpsi3_1_15 = mb_.bodies[2].joint_shape.psi(1, 15);
-  const T jpsi3_1_16 = mb_.bodies[2].joint_shape.psi(1, 16);
-  const T jpsi3_1_17 = mb_.bodies[2].joint_shape.psi(1, 17);
-  const T jpsi3_2_6 = mb_.bodies[2].joint_shape.psi(2, 6);
-  const T jpsi3_2_7 = mb_.bodies[2].joint_shape.psi(2, 7);
-  const T jpsi3_2_8 = mb_.bodies[2].joint_shape.psi(2, 8);
-  const T jpsi3_2_9 = mb_.bodies[2].joint_shape.psi(2, 9);
-  const T jpsi3_2_10 = mb_.bodies[2].joint_shape.psi(2, 10);
-  const T jpsi3_2_11 = mb_.bodies[2].joint_shape.psi(2, 11);
-  const T jpsi4_0_2 = mb_.bodies[3].joint_shape.psi(0, 2);
-  const T jpsi4_0_3 = mb_.bodies[3].joint_shape.psi(0, 3);
-  const T jpsi4_1_7 = mb_.bodies[3].joint_shape.psi(1, 7);
-  const T jpsi4_1_8 = mb_.bodies[3].joint_shape.psi(1, 8);
-  const T jpsi4_1_9 = mb_.bodies[3].joint_shape.psi(1, 9);
-  const T jpsi4_1_10 = mb_.bodies[3].joint_shape.psi(1, 10);
-  const T jpsi4_2_4 = mb_.bodies[3].joint_shape.psi(2, 4);
-  const T jpsi4_2_5 = mb_.bodies[3].joint_shape.psi(2, 5);
-  const T jpsi4_2_6 = mb_.bodies[3].joint_shape.psi(2, 6);
+  [[maybe_unused]] const KinematicsT<T>& kin = out;
+  [[maybe_unused]] const ProfileSample& ps_tr1_0 = samples.ps_tr1_0;
   const T pq_tr1_0 = ps_tr1_0.q;
   const T q_0 = q[0];
-  const T q_1 = q[1];
-  const T q_2 = q[2];
-  const T q_3 = q[3];
-  const T q_4 = q[4];
-  const T q_5 = q[5];
-  const T q_6 = q[6];
-  const T q_7 = q[7];
-  const T q_8 = q[8];
-  const T q_9 = q[9];
-  const T q_10 = q[10];
-  const T q_11 = q[11];
-  const T q_12 = q[12];
-  const T q_13 = q[13];
-  const T q_14 = q[14];
-  const T q_15 = q[15];
-  const T q_16 = q[16];
-  const T q_17 = q[17];
-  const T q_18 = q[18];
-  const T q_19 = q[19];
-  const T q_20 = q[20];
-  const T q_21 = q[21];
-  const T q_22 = q[22];
-  const T q_23 = q[23];
-  const T q_24 = q[24];
-  const T q_25 = q[25];
-  const T q_26 = q[26];
-  const T q_27 = q[27];
-  const T q_28 = q[28];
-  const T q_29 = q[29];
-  const T q_30 = q[30];
-
-  // Body 1 (hub): 3 operations.
+  const T u_0 = out.u[0];
+  const T u_2 = out.u[2];
   const T tb0_0 = cos(q_0);
   const T tb0_1 = sin(q_0);
   const T R0_00 = tb0_0;
@@ -519,8 +389,22 @@ void GeneratedModel::kinematics(double t, const T* q, const T* y, KinematicsT<T>
     out.W[0](2, 0) = 1.0;
     out.V[0](1, 2) = 1.0;
   }
+}
 
-  // Body 2 (beam1): 17 operations.
+// Body 2 (beam1): 17 operations.
+template <class T, bool Partials>
+void body1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
+           [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
+  [[maybe_unused]] const KinematicsT<T>& kin = out;
+  [[maybe_unused]] const ProfileSample& ps_tr1_0 = samples.ps_tr1_0;
+  const T R0_00 = kin.R_WB[0](0, 0);
+  const T R0_01 = kin.R_WB[0](0, 1);
+  const T R0_10 = kin.R_WB[0](1, 0);
+  const T R0_11 = kin.R_WB[0](1, 1);
+  const T p0_1 = kin.p_WBo[0][1];
+  const T v0_1 = kin.v_WBo[0][1];
+  const T w0_2 = kin.w_WB[0][2];
   const T tb1_0 = 0.3*R0_00;
   const T tb1_1 = 0.3*R0_10;
   const T tb1_2 = (w0_2)*(w0_2);
@@ -583,8 +467,98 @@ void GeneratedModel::kinematics(double t, const T* q, const T* y, KinematicsT<T>
     out.V[1](1, 0) = V1_0_1;
     out.V[1](1, 2) = 1.0;
   }
+}
 
-  // Body 3 (beam2): 712 operations.
+// Body 3 (beam2): 712 operations.
+template <class T, bool Partials>
+void body2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
+           [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
+  [[maybe_unused]] const KinematicsT<T>& kin = out;
+  [[maybe_unused]] const ProfileSample& ps_tr1_0 = samples.ps_tr1_0;
+  const T jphi3_0_0 = mb_.bodies[2].joint_shape.phi(0, 0);
+  const T jphi3_0_1 = mb_.bodies[2].joint_shape.phi(0, 1);
+  const T jphi3_0_2 = mb_.bodies[2].joint_shape.phi(0, 2);
+  const T jphi3_1_6 = mb_.bodies[2].joint_shape.phi(1, 6);
+  const T jphi3_1_7 = mb_.bodies[2].joint_shape.phi(1, 7);
+  const T jphi3_1_8 = mb_.bodies[2].joint_shape.phi(1, 8);
+  const T jphi3_1_9 = mb_.bodies[2].joint_shape.phi(1, 9);
+  const T jphi3_1_10 = mb_.bodies[2].joint_shape.phi(1, 10);
+  const T jphi3_1_11 = mb_.bodies[2].joint_shape.phi(1, 11);
+  const T jphi3_2_12 = mb_.bodies[2].joint_shape.phi(2, 12);
+  const T jphi3_2_13 = mb_.bodies[2].joint_shape.phi(2, 13);
+  const T jphi3_2_14 = mb_.bodies[2].joint_shape.phi(2, 14);
+  const T jphi3_2_15 = mb_.bodies[2].joint_shape.phi(2, 15);
+  const T jphi3_2_16 = mb_.bodies[2].joint_shape.phi(2, 16);
+  const T jphi3_2_17 = mb_.bodies[2].joint_shape.phi(2, 17);
+  const T jpsi3_0_3 = mb_.bodies[2].joint_shape.psi(0, 3);
+  const T jpsi3_0_4 = mb_.bodies[2].joint_shape.psi(0, 4);
+  const T jpsi3_0_5 = mb_.bodies[2].joint_shape.psi(0, 5);
+  const T jpsi3_1_12 = mb_.bodies[2].joint_shape.psi(1, 12);
+  const T jpsi3_1_13 = mb_.bodies[2].joint_shape.psi(1, 13);
+  const T jpsi3_1_14 = mb_.bodies[2].joint_shape.psi(1, 14);
+  const T jpsi3_1_15 = mb_.bodies[2].joint_shape.psi(1, 15);
+  const T jpsi3_1_16 = mb_.bodies[2].joint_shape.psi(1, 16);
+  const T jpsi3_1_17 = mb_.bodies[2].joint_shape.psi(1, 17);
+  const T jpsi3_2_6 = mb_.bodies[2].joint_shape.psi(2, 6);
+  const T jpsi3_2_7 = mb_.bodies[2].joint_shape.psi(2, 7);
+  const T jpsi3_2_8 = mb_.bodies[2].joint_shape.psi(2, 8);
+  const T jpsi3_2_9 = mb_.bodies[2].joint_shape.psi(2, 9);
+  const T jpsi3_2_10 = mb_.bodies[2].joint_shape.psi(2, 10);
+  const T jpsi3_2_11 = mb_.bodies[2].joint_shape.psi(2, 11);
+  const T q_1 = q[1];
+  const T q_2 = q[2];
+  const T q_3 = q[3];
+  const T q_4 = q[4];
+  const T q_5 = q[5];
+  const T q_6 = q[6];
+  const T q_7 = q[7];
+  const T q_8 = q[8];
+  const T q_9 = q[9];
+  const T q_10 = q[10];
+  const T q_11 = q[11];
+  const T q_12 = q[12];
+  const T q_13 = q[13];
+  const T q_14 = q[14];
+  const T q_15 = q[15];
+  const T q_16 = q[16];
+  const T q_17 = q[17];
+  const T q_18 = q[18];
+  const T q_19 = q[19];
+  const T u_1 = out.u[1];
+  const T u_3 = out.u[3];
+  const T u_4 = out.u[4];
+  const T u_5 = out.u[5];
+  const T u_6 = out.u[6];
+  const T u_7 = out.u[7];
+  const T u_8 = out.u[8];
+  const T u_9 = out.u[9];
+  const T u_10 = out.u[10];
+  const T u_11 = out.u[11];
+  const T u_12 = out.u[12];
+  const T u_13 = out.u[13];
+  const T u_14 = out.u[14];
+  const T u_15 = out.u[15];
+  const T u_16 = out.u[16];
+  const T u_17 = out.u[17];
+  const T u_18 = out.u[18];
+  const T u_19 = out.u[19];
+  const T u_20 = out.u[20];
+  const T R1_00 = kin.R_WB[1](0, 0);
+  const T R1_01 = kin.R_WB[1](0, 1);
+  const T R1_02 = kin.R_WB[1](0, 2);
+  const T R1_10 = kin.R_WB[1](1, 0);
+  const T R1_11 = kin.R_WB[1](1, 1);
+  const T R1_12 = kin.R_WB[1](1, 2);
+  const T V1_0_0 = kin.V[1](0, 0);
+  const T V1_0_1 = kin.V[1](1, 0);
+  const T a1_0 = kin.a_bias[1][0];
+  const T a1_1 = kin.a_bias[1][1];
+  const T p1_0 = kin.p_WBo[1][0];
+  const T p1_1 = kin.p_WBo[1][1];
+  const T v1_0 = kin.v_WBo[1][0];
+  const T v1_1 = kin.v_WBo[1][1];
+  const T w1_2 = kin.w_WB[1][2];
   const T tb2_0 = sin(q_1);
   const T tb2_1 = jpsi3_1_12*q_14 + jpsi3_1_13*q_15 + jpsi3_1_14*q_16 + jpsi3_1_15*q_17 + jpsi3_1_16*q_18 + jpsi3_1_17*q_19;
   const T tb2_2 = sin(tb2_1);
@@ -1155,8 +1129,167 @@ void GeneratedModel::kinematics(double t, const T* q, const T* y, KinematicsT<T>
     out.V[2](1, 20) = V2_20_1;
     out.V[2](2, 20) = V2_20_2;
   }
+}
 
-  // Body 4 (tip): 666 operations.
+// Body 4 (tip): 666 operations.
+template <class T, bool Partials>
+void body3([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
+           [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
+  [[maybe_unused]] const KinematicsT<T>& kin = out;
+  [[maybe_unused]] const ProfileSample& ps_tr1_0 = samples.ps_tr1_0;
+  const T jphi4_0_0 = mb_.bodies[3].joint_shape.phi(0, 0);
+  const T jphi4_0_1 = mb_.bodies[3].joint_shape.phi(0, 1);
+  const T jphi4_1_4 = mb_.bodies[3].joint_shape.phi(1, 4);
+  const T jphi4_1_5 = mb_.bodies[3].joint_shape.phi(1, 5);
+  const T jphi4_1_6 = mb_.bodies[3].joint_shape.phi(1, 6);
+  const T jphi4_2_7 = mb_.bodies[3].joint_shape.phi(2, 7);
+  const T jphi4_2_8 = mb_.bodies[3].joint_shape.phi(2, 8);
+  const T jphi4_2_9 = mb_.bodies[3].joint_shape.phi(2, 9);
+  const T jphi4_2_10 = mb_.bodies[3].joint_shape.phi(2, 10);
+  const T jpsi4_0_2 = mb_.bodies[3].joint_shape.psi(0, 2);
+  const T jpsi4_0_3 = mb_.bodies[3].joint_shape.psi(0, 3);
+  const T jpsi4_1_7 = mb_.bodies[3].joint_shape.psi(1, 7);
+  const T jpsi4_1_8 = mb_.bodies[3].joint_shape.psi(1, 8);
+  const T jpsi4_1_9 = mb_.bodies[3].joint_shape.psi(1, 9);
+  const T jpsi4_1_10 = mb_.bodies[3].joint_shape.psi(1, 10);
+  const T jpsi4_2_4 = mb_.bodies[3].joint_shape.psi(2, 4);
+  const T jpsi4_2_5 = mb_.bodies[3].joint_shape.psi(2, 5);
+  const T jpsi4_2_6 = mb_.bodies[3].joint_shape.psi(2, 6);
+  const T q_20 = q[20];
+  const T q_21 = q[21];
+  const T q_22 = q[22];
+  const T q_23 = q[23];
+  const T q_24 = q[24];
+  const T q_25 = q[25];
+  const T q_26 = q[26];
+  const T q_27 = q[27];
+  const T q_28 = q[28];
+  const T q_29 = q[29];
+  const T q_30 = q[30];
+  const T u_21 = out.u[21];
+  const T u_22 = out.u[22];
+  const T u_23 = out.u[23];
+  const T u_24 = out.u[24];
+  const T u_25 = out.u[25];
+  const T u_26 = out.u[26];
+  const T u_27 = out.u[27];
+  const T u_28 = out.u[28];
+  const T u_29 = out.u[29];
+  const T u_30 = out.u[30];
+  const T u_31 = out.u[31];
+  const T R2_00 = kin.R_WB[2](0, 0);
+  const T R2_01 = kin.R_WB[2](0, 1);
+  const T R2_02 = kin.R_WB[2](0, 2);
+  const T R2_10 = kin.R_WB[2](1, 0);
+  const T R2_11 = kin.R_WB[2](1, 1);
+  const T R2_12 = kin.R_WB[2](1, 2);
+  const T R2_20 = kin.R_WB[2](2, 0);
+  const T R2_21 = kin.R_WB[2](2, 1);
+  const T R2_22 = kin.R_WB[2](2, 2);
+  const T V2_0_0 = kin.V[2](0, 0);
+  const T V2_0_1 = kin.V[2](1, 0);
+  const T V2_3_0 = kin.V[2](0, 3);
+  const T V2_3_1 = kin.V[2](1, 3);
+  const T V2_3_2 = kin.V[2](2, 3);
+  const T V2_4_0 = kin.V[2](0, 4);
+  const T V2_4_1 = kin.V[2](1, 4);
+  const T V2_4_2 = kin.V[2](2, 4);
+  const T V2_5_0 = kin.V[2](0, 5);
+  const T V2_5_1 = kin.V[2](1, 5);
+  const T V2_5_2 = kin.V[2](2, 5);
+  const T V2_9_0 = kin.V[2](0, 9);
+  const T V2_9_1 = kin.V[2](1, 9);
+  const T V2_10_0 = kin.V[2](0, 10);
+  const T V2_10_1 = kin.V[2](1, 10);
+  const T V2_11_0 = kin.V[2](0, 11);
+  const T V2_11_1 = kin.V[2](1, 11);
+  const T V2_12_0 = kin.V[2](0, 12);
+  const T V2_12_1 = kin.V[2](1, 12);
+  const T V2_13_0 = kin.V[2](0, 13);
+  const T V2_13_1 = kin.V[2](1, 13);
+  const T V2_14_0 = kin.V[2](0, 14);
+  const T V2_14_1 = kin.V[2](1, 14);
+  const T V2_15_0 = kin.V[2](0, 15);
+  const T V2_15_1 = kin.V[2](1, 15);
+  const T V2_15_2 = kin.V[2](2, 15);
+  const T V2_16_0 = kin.V[2](0, 16);
+  const T V2_16_1 = kin.V[2](1, 16);
+  const T V2_16_2 = kin.V[2](2, 16);
+  const T V2_17_0 = kin.V[2](0, 17);
+  const T V2_17_1 = kin.V[2](1, 17);
+  const T V2_17_2 = kin.V[2](2, 17);
+  const T V2_18_0 = kin.V[2](0, 18);
+  const T V2_18_1 = kin.V[2](1, 18);
+  const T V2_18_2 = kin.V[2](2, 18);
+  const T V2_19_0 = kin.V[2](0, 19);
+  const T V2_19_1 = kin.V[2](1, 19);
+  const T V2_19_2 = kin.V[2](2, 19);
+  const T V2_20_0 = kin.V[2](0, 20);
+  const T V2_20_1 = kin.V[2](1, 20);
+  const T V2_20_2 = kin.V[2](2, 20);
+  const T W2_1_0 = kin.W[2](0, 1);
+  const T W2_1_1 = kin.W[2](1, 1);
+  const T W2_1_2 = kin.W[2](2, 1);
+  const T W2_6_0 = kin.W[2](0, 6);
+  const T W2_6_1 = kin.W[2](1, 6);
+  const T W2_6_2 = kin.W[2](2, 6);
+  const T W2_7_0 = kin.W[2](0, 7);
+  const T W2_7_1 = kin.W[2](1, 7);
+  const T W2_7_2 = kin.W[2](2, 7);
+  const T W2_8_0 = kin.W[2](0, 8);
+  const T W2_8_1 = kin.W[2](1, 8);
+  const T W2_8_2 = kin.W[2](2, 8);
+  const T W2_9_0 = kin.W[2](0, 9);
+  const T W2_9_1 = kin.W[2](1, 9);
+  const T W2_9_2 = kin.W[2](2, 9);
+  const T W2_10_0 = kin.W[2](0, 10);
+  const T W2_10_1 = kin.W[2](1, 10);
+  const T W2_10_2 = kin.W[2](2, 10);
+  const T W2_11_0 = kin.W[2](0, 11);
+  const T W2_11_1 = kin.W[2](1, 11);
+  const T W2_11_2 = kin.W[2](2, 11);
+  const T W2_12_0 = kin.W[2](0, 12);
+  const T W2_12_1 = kin.W[2](1, 12);
+  const T W2_12_2 = kin.W[2](2, 12);
+  const T W2_13_0 = kin.W[2](0, 13);
+  const T W2_13_1 = kin.W[2](1, 13);
+  const T W2_13_2 = kin.W[2](2, 13);
+  const T W2_14_0 = kin.W[2](0, 14);
+  const T W2_14_1 = kin.W[2](1, 14);
+  const T W2_14_2 = kin.W[2](2, 14);
+  const T W2_15_0 = kin.W[2](0, 15);
+  const T W2_15_1 = kin.W[2](1, 15);
+  const T W2_15_2 = kin.W[2](2, 15);
+  const T W2_16_0 = kin.W[2](0, 16);
+  const T W2_16_1 = kin.W[2](1, 16);
+  const T W2_16_2 = kin.W[2](2, 16);
+  const T W2_17_0 = kin.W[2](0, 17);
+  const T W2_17_1 = kin.W[2](1, 17);
+  const T W2_17_2 = kin.W[2](2, 17);
+  const T W2_18_0 = kin.W[2](0, 18);
+  const T W2_18_1 = kin.W[2](1, 18);
+  const T W2_18_2 = kin.W[2](2, 18);
+  const T W2_19_0 = kin.W[2](0, 19);
+  const T W2_19_1 = kin.W[2](1, 19);
+  const T W2_19_2 = kin.W[2](2, 19);
+  const T W2_20_0 = kin.W[2](0, 20);
+  const T W2_20_1 = kin.W[2](1, 20);
+  const T W2_20_2 = kin.W[2](2, 20);
+  const T a2_0 = kin.a_bias[2][0];
+  const T a2_1 = kin.a_bias[2][1];
+  const T al2_0 = kin.alpha_bias[2][0];
+  const T al2_1 = kin.alpha_bias[2][1];
+  const T al2_2 = kin.alpha_bias[2][2];
+  const T p2_0 = kin.p_WBo[2][0];
+  const T p2_1 = kin.p_WBo[2][1];
+  const T p2_2 = kin.p_WBo[2][2];
+  const T v2_0 = kin.v_WBo[2][0];
+  const T v2_1 = kin.v_WBo[2][1];
+  const T v2_2 = kin.v_WBo[2][2];
+  const T w2_0 = kin.w_WB[2][0];
+  const T w2_1 = kin.w_WB[2][1];
+  const T w2_2 = kin.w_WB[2][2];
   const T tb3_0 = jpsi4_2_4*q_24 + jpsi4_2_5*q_25 + jpsi4_2_6*q_26;
   const T tb3_1 = cos(tb3_0);
   const T tb3_2 = jpsi4_1_10*q_30 + jpsi4_1_7*q_27 + jpsi4_1_8*q_28 + jpsi4_1_9*q_29;
@@ -1748,6 +1881,51 @@ void GeneratedModel::kinematics(double t, const T* q, const T* y, KinematicsT<T>
     out.V[3](1, 31) = V3_31_1;
     out.V[3](2, 31) = V3_31_2;
   }
+}
+
+}  // namespace kinematics_steps
+
+template <class T, bool Partials>
+void GeneratedModel::kinematics(double t, const T* q, const T* y, KinematicsT<T>& out) const {
+  const kinematics_steps::Samples samples{kanegen::evaluate(*mb_.bodies[0].translations[0].profile, t)};
+  const ProfileSample& ps_tr1_0 = samples.ps_tr1_0;
+  out.ud_p[0] = ps_tr1_0.qdd;
+  out.u[0] = y[0];
+  out.u[1] = y[1];
+  out.u[2] = ps_tr1_0.qd;
+  out.u[3] = y[2];
+  out.u[4] = y[3];
+  out.u[5] = y[4];
+  out.u[6] = y[5];
+  out.u[7] = y[6];
+  out.u[8] = y[7];
+  out.u[9] = y[8];
+  out.u[10] = y[9];
+  out.u[11] = y[10];
+  out.u[12] = y[11];
+  out.u[13] = y[12];
+  out.u[14] = y[13];
+  out.u[15] = y[14];
+  out.u[16] = y[15];
+  out.u[17] = y[16];
+  out.u[18] = y[17];
+  out.u[19] = y[18];
+  out.u[20] = y[19];
+  out.u[21] = y[20];
+  out.u[22] = y[21];
+  out.u[23] = y[22];
+  out.u[24] = y[23];
+  out.u[25] = y[24];
+  out.u[26] = y[25];
+  out.u[27] = y[26];
+  out.u[28] = y[27];
+  out.u[29] = y[28];
+  out.u[30] = y[29];
+  out.u[31] = y[30];
+  kinematics_steps::body0<T, Partials>(mb_, q, samples, out);
+  kinematics_steps::body1<T, Partials>(mb_, q, samples, out);
+  kinematics_steps::body2<T, Partials>(mb_, q, samples, out);
+  kinematics_steps::body3<T, Partials>(mb_, q, samples, out);
 }
 
 template void GeneratedModel::kinematics<double, true>(double, const double*, const double*, KinematicsT<double>&) const;

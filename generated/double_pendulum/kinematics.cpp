@@ -36,17 +36,23 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[1].angles[0].axis == 1 && mb.bodies[1].angles[0].mode == DofMode::Free && mb.bodies[1].angles[0].coord == 1 && mb.bodies[1].angles[0].speed == 1, "body 2 (link2): elbow.r2");
 }
 
-template <class T, bool Partials>
-void GeneratedModel::kinematics(double, const T* q, const T* y, KinematicsT<T>& out) const {
-  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
-  out.u[0] = y[0];
-  out.u[1] = y[1];
-  const T u_0 = out.u[0];
-  const T u_1 = out.u[1];
-  const T q_0 = q[0];
-  const T q_1 = q[1];
+// Each body's kinematics is a function of its own, which reads what it needs of its ancestors'
+// results where they were stored: GCC's register allocation grows faster than linearly with the
+// size of a function, and a long chain as one function took a minute to compile.
+namespace kinematics_steps {
 
-  // Body 1 (link1): 3 operations.
+// The prescribed DOFs' profiles, sampled once per call.
+struct Samples {
+};
+
+// Body 1 (link1): 3 operations.
+template <class T, bool Partials>
+void body0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
+           [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
+  [[maybe_unused]] const KinematicsT<T>& kin = out;
+  const T q_0 = q[0];
+  const T u_0 = out.u[0];
   const T tb0_0 = cos(q_0);
   const T tb0_1 = sin(q_0);
   const T R0_00 = tb0_0;
@@ -89,8 +95,21 @@ void GeneratedModel::kinematics(double, const T* q, const T* y, KinematicsT<T>& 
     out.V[0].setZero();
     out.W[0](1, 0) = 1.0;
   }
+}
 
-  // Body 2 (link2): 25 operations.
+// Body 2 (link2): 25 operations.
+template <class T, bool Partials>
+void body1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
+           [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
+  [[maybe_unused]] const KinematicsT<T>& kin = out;
+  const T q_1 = q[1];
+  const T u_1 = out.u[1];
+  const T R0_00 = kin.R_WB[0](0, 0);
+  const T R0_02 = kin.R_WB[0](0, 2);
+  const T R0_20 = kin.R_WB[0](2, 0);
+  const T R0_22 = kin.R_WB[0](2, 2);
+  const T w0_1 = kin.w_WB[0][1];
   const T tb1_0 = cos(q_1);
   const T tb1_1 = sin(q_1);
   const T tb1_2 = (w0_1)*(w0_1);
@@ -161,6 +180,17 @@ void GeneratedModel::kinematics(double, const T* q, const T* y, KinematicsT<T>& 
     out.V[1](0, 0) = V1_0_0;
     out.V[1](2, 0) = V1_0_2;
   }
+}
+
+}  // namespace kinematics_steps
+
+template <class T, bool Partials>
+void GeneratedModel::kinematics(double, const T* q, const T* y, KinematicsT<T>& out) const {
+  const kinematics_steps::Samples samples{};
+  out.u[0] = y[0];
+  out.u[1] = y[1];
+  kinematics_steps::body0<T, Partials>(mb_, q, samples, out);
+  kinematics_steps::body1<T, Partials>(mb_, q, samples, out);
 }
 
 template void GeneratedModel::kinematics<double, true>(double, const double*, const double*, KinematicsT<double>&) const;

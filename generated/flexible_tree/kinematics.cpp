@@ -137,78 +137,27 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[3].joint_shape.psi(2, 5) == 0.0, "body 4 (tip): zero pattern of the connection-point shape");
 }
 
+// Each body's kinematics is a function of its own, which reads what it needs of its ancestors'
+// results where they were stored: GCC's register allocation grows faster than linearly with the
+// size of a function, and a long chain as one function took a minute to compile.
+namespace kinematics_steps {
+
+// The prescribed DOFs' profiles, sampled once per call.
+struct Samples {
+  ProfileSample ps_tr1_0;
+};
+
+// Body 1 (hub): 3 operations.
 template <class T, bool Partials>
-void GeneratedModel::kinematics(double t, const T* q, const T* y, KinematicsT<T>& out) const {
+void body0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
+           [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
-  const ProfileSample ps_tr1_0 = kanegen::evaluate(*mb_.bodies[0].translations[0].profile, t);
-  out.ud_p[0] = ps_tr1_0.qdd;
-  out.u[0] = y[0];
-  out.u[1] = y[1];
-  out.u[2] = ps_tr1_0.qd;
-  out.u[3] = y[2];
-  out.u[4] = y[3];
-  out.u[5] = y[4];
-  out.u[6] = y[5];
-  out.u[7] = y[6];
-  out.u[8] = y[7];
-  out.u[9] = y[8];
-  out.u[10] = y[9];
-  out.u[11] = y[10];
-  out.u[12] = y[11];
-  out.u[13] = y[12];
-  out.u[14] = y[13];
-  const T u_0 = out.u[0];
-  const T u_1 = out.u[1];
-  const T u_2 = out.u[2];
-  const T u_3 = out.u[3];
-  const T u_4 = out.u[4];
-  const T u_5 = out.u[5];
-  const T u_6 = out.u[6];
-  const T u_7 = out.u[7];
-  const T u_8 = out.u[8];
-  const T u_9 = out.u[9];
-  const T u_10 = out.u[10];
-  const T u_11 = out.u[11];
-  const T u_12 = out.u[12];
-  const T u_13 = out.u[13];
-  const T u_14 = out.u[14];
-  const T jphi3_0_0 = mb_.bodies[2].joint_shape.phi(0, 0);
-  const T jphi3_1_2 = mb_.bodies[2].joint_shape.phi(1, 2);
-  const T jphi3_1_3 = mb_.bodies[2].joint_shape.phi(1, 3);
-  const T jphi3_2_4 = mb_.bodies[2].joint_shape.phi(2, 4);
-  const T jphi3_2_5 = mb_.bodies[2].joint_shape.phi(2, 5);
-  const T jphi4_0_0 = mb_.bodies[3].joint_shape.phi(0, 0);
-  const T jphi4_1_2 = mb_.bodies[3].joint_shape.phi(1, 2);
-  const T jphi4_1_3 = mb_.bodies[3].joint_shape.phi(1, 3);
-  const T jphi4_2_4 = mb_.bodies[3].joint_shape.phi(2, 4);
-  const T jphi4_2_5 = mb_.bodies[3].joint_shape.phi(2, 5);
-  const T jpsi3_0_1 = mb_.bodies[2].joint_shape.psi(0, 1);
-  const T jpsi3_1_4 = mb_.bodies[2].joint_shape.psi(1, 4);
-  const T jpsi3_1_5 = mb_.bodies[2].joint_shape.psi(1, 5);
-  const T jpsi3_2_2 = mb_.bodies[2].joint_shape.psi(2, 2);
-  const T jpsi3_2_3 = mb_.bodies[2].joint_shape.psi(2, 3);
-  const T jpsi4_0_1 = mb_.bodies[3].joint_shape.psi(0, 1);
-  const T jpsi4_1_4 = mb_.bodies[3].joint_shape.psi(1, 4);
-  const T jpsi4_1_5 = mb_.bodies[3].joint_shape.psi(1, 5);
-  const T jpsi4_2_2 = mb_.bodies[3].joint_shape.psi(2, 2);
-  const T jpsi4_2_3 = mb_.bodies[3].joint_shape.psi(2, 3);
+  [[maybe_unused]] const KinematicsT<T>& kin = out;
+  [[maybe_unused]] const ProfileSample& ps_tr1_0 = samples.ps_tr1_0;
   const T pq_tr1_0 = ps_tr1_0.q;
   const T q_0 = q[0];
-  const T q_1 = q[1];
-  const T q_2 = q[2];
-  const T q_3 = q[3];
-  const T q_4 = q[4];
-  const T q_5 = q[5];
-  const T q_6 = q[6];
-  const T q_7 = q[7];
-  const T q_8 = q[8];
-  const T q_9 = q[9];
-  const T q_10 = q[10];
-  const T q_11 = q[11];
-  const T q_12 = q[12];
-  const T q_13 = q[13];
-
-  // Body 1 (hub): 3 operations.
+  const T u_0 = out.u[0];
+  const T u_2 = out.u[2];
   const T tb0_0 = cos(q_0);
   const T tb0_1 = sin(q_0);
   const T R0_00 = tb0_0;
@@ -262,8 +211,22 @@ void GeneratedModel::kinematics(double t, const T* q, const T* y, KinematicsT<T>
     out.W[0](2, 0) = 1.0;
     out.V[0](1, 2) = 1.0;
   }
+}
 
-  // Body 2 (beam1): 17 operations.
+// Body 2 (beam1): 17 operations.
+template <class T, bool Partials>
+void body1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
+           [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
+  [[maybe_unused]] const KinematicsT<T>& kin = out;
+  [[maybe_unused]] const ProfileSample& ps_tr1_0 = samples.ps_tr1_0;
+  const T R0_00 = kin.R_WB[0](0, 0);
+  const T R0_01 = kin.R_WB[0](0, 1);
+  const T R0_10 = kin.R_WB[0](1, 0);
+  const T R0_11 = kin.R_WB[0](1, 1);
+  const T p0_1 = kin.p_WBo[0][1];
+  const T v0_1 = kin.v_WBo[0][1];
+  const T w0_2 = kin.w_WB[0][2];
   const T tb1_0 = 0.3*R0_00;
   const T tb1_1 = 0.3*R0_10;
   const T tb1_2 = (w0_2)*(w0_2);
@@ -326,8 +289,54 @@ void GeneratedModel::kinematics(double t, const T* q, const T* y, KinematicsT<T>
     out.V[1](1, 0) = V1_0_1;
     out.V[1](1, 2) = 1.0;
   }
+}
 
-  // Body 3 (beam2): 397 operations.
+// Body 3 (beam2): 397 operations.
+template <class T, bool Partials>
+void body2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
+           [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
+  [[maybe_unused]] const KinematicsT<T>& kin = out;
+  [[maybe_unused]] const ProfileSample& ps_tr1_0 = samples.ps_tr1_0;
+  const T jphi3_0_0 = mb_.bodies[2].joint_shape.phi(0, 0);
+  const T jphi3_1_2 = mb_.bodies[2].joint_shape.phi(1, 2);
+  const T jphi3_1_3 = mb_.bodies[2].joint_shape.phi(1, 3);
+  const T jphi3_2_4 = mb_.bodies[2].joint_shape.phi(2, 4);
+  const T jphi3_2_5 = mb_.bodies[2].joint_shape.phi(2, 5);
+  const T jpsi3_0_1 = mb_.bodies[2].joint_shape.psi(0, 1);
+  const T jpsi3_1_4 = mb_.bodies[2].joint_shape.psi(1, 4);
+  const T jpsi3_1_5 = mb_.bodies[2].joint_shape.psi(1, 5);
+  const T jpsi3_2_2 = mb_.bodies[2].joint_shape.psi(2, 2);
+  const T jpsi3_2_3 = mb_.bodies[2].joint_shape.psi(2, 3);
+  const T q_1 = q[1];
+  const T q_2 = q[2];
+  const T q_3 = q[3];
+  const T q_4 = q[4];
+  const T q_5 = q[5];
+  const T q_6 = q[6];
+  const T q_7 = q[7];
+  const T u_1 = out.u[1];
+  const T u_3 = out.u[3];
+  const T u_4 = out.u[4];
+  const T u_5 = out.u[5];
+  const T u_6 = out.u[6];
+  const T u_7 = out.u[7];
+  const T u_8 = out.u[8];
+  const T R1_00 = kin.R_WB[1](0, 0);
+  const T R1_01 = kin.R_WB[1](0, 1);
+  const T R1_02 = kin.R_WB[1](0, 2);
+  const T R1_10 = kin.R_WB[1](1, 0);
+  const T R1_11 = kin.R_WB[1](1, 1);
+  const T R1_12 = kin.R_WB[1](1, 2);
+  const T V1_0_0 = kin.V[1](0, 0);
+  const T V1_0_1 = kin.V[1](1, 0);
+  const T a1_0 = kin.a_bias[1][0];
+  const T a1_1 = kin.a_bias[1][1];
+  const T p1_0 = kin.p_WBo[1][0];
+  const T p1_1 = kin.p_WBo[1][1];
+  const T v1_0 = kin.v_WBo[1][0];
+  const T v1_1 = kin.v_WBo[1][1];
+  const T w1_2 = kin.w_WB[1][2];
   const T tb2_0 = sin(q_1);
   const T tb2_1 = jpsi3_1_4*q_6 + jpsi3_1_5*q_7;
   const T tb2_2 = sin(tb2_1);
@@ -637,8 +646,93 @@ void GeneratedModel::kinematics(double t, const T* q, const T* y, KinematicsT<T>
     out.V[2](1, 8) = V2_8_1;
     out.V[2](2, 8) = V2_8_2;
   }
+}
 
-  // Body 4 (tip): 450 operations.
+// Body 4 (tip): 450 operations.
+template <class T, bool Partials>
+void body3([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
+           [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
+  [[maybe_unused]] const KinematicsT<T>& kin = out;
+  [[maybe_unused]] const ProfileSample& ps_tr1_0 = samples.ps_tr1_0;
+  const T jphi4_0_0 = mb_.bodies[3].joint_shape.phi(0, 0);
+  const T jphi4_1_2 = mb_.bodies[3].joint_shape.phi(1, 2);
+  const T jphi4_1_3 = mb_.bodies[3].joint_shape.phi(1, 3);
+  const T jphi4_2_4 = mb_.bodies[3].joint_shape.phi(2, 4);
+  const T jphi4_2_5 = mb_.bodies[3].joint_shape.phi(2, 5);
+  const T jpsi4_0_1 = mb_.bodies[3].joint_shape.psi(0, 1);
+  const T jpsi4_1_4 = mb_.bodies[3].joint_shape.psi(1, 4);
+  const T jpsi4_1_5 = mb_.bodies[3].joint_shape.psi(1, 5);
+  const T jpsi4_2_2 = mb_.bodies[3].joint_shape.psi(2, 2);
+  const T jpsi4_2_3 = mb_.bodies[3].joint_shape.psi(2, 3);
+  const T q_8 = q[8];
+  const T q_9 = q[9];
+  const T q_10 = q[10];
+  const T q_11 = q[11];
+  const T q_12 = q[12];
+  const T q_13 = q[13];
+  const T u_9 = out.u[9];
+  const T u_10 = out.u[10];
+  const T u_11 = out.u[11];
+  const T u_12 = out.u[12];
+  const T u_13 = out.u[13];
+  const T u_14 = out.u[14];
+  const T R2_00 = kin.R_WB[2](0, 0);
+  const T R2_01 = kin.R_WB[2](0, 1);
+  const T R2_02 = kin.R_WB[2](0, 2);
+  const T R2_10 = kin.R_WB[2](1, 0);
+  const T R2_11 = kin.R_WB[2](1, 1);
+  const T R2_12 = kin.R_WB[2](1, 2);
+  const T R2_20 = kin.R_WB[2](2, 0);
+  const T R2_21 = kin.R_WB[2](2, 1);
+  const T R2_22 = kin.R_WB[2](2, 2);
+  const T V2_0_0 = kin.V[2](0, 0);
+  const T V2_0_1 = kin.V[2](1, 0);
+  const T V2_3_0 = kin.V[2](0, 3);
+  const T V2_3_1 = kin.V[2](1, 3);
+  const T V2_3_2 = kin.V[2](2, 3);
+  const T V2_5_0 = kin.V[2](0, 5);
+  const T V2_5_1 = kin.V[2](1, 5);
+  const T V2_6_0 = kin.V[2](0, 6);
+  const T V2_6_1 = kin.V[2](1, 6);
+  const T V2_7_0 = kin.V[2](0, 7);
+  const T V2_7_1 = kin.V[2](1, 7);
+  const T V2_7_2 = kin.V[2](2, 7);
+  const T V2_8_0 = kin.V[2](0, 8);
+  const T V2_8_1 = kin.V[2](1, 8);
+  const T V2_8_2 = kin.V[2](2, 8);
+  const T W2_1_0 = kin.W[2](0, 1);
+  const T W2_1_1 = kin.W[2](1, 1);
+  const T W2_1_2 = kin.W[2](2, 1);
+  const T W2_4_0 = kin.W[2](0, 4);
+  const T W2_4_1 = kin.W[2](1, 4);
+  const T W2_4_2 = kin.W[2](2, 4);
+  const T W2_5_0 = kin.W[2](0, 5);
+  const T W2_5_1 = kin.W[2](1, 5);
+  const T W2_5_2 = kin.W[2](2, 5);
+  const T W2_6_0 = kin.W[2](0, 6);
+  const T W2_6_1 = kin.W[2](1, 6);
+  const T W2_6_2 = kin.W[2](2, 6);
+  const T W2_7_0 = kin.W[2](0, 7);
+  const T W2_7_1 = kin.W[2](1, 7);
+  const T W2_7_2 = kin.W[2](2, 7);
+  const T W2_8_0 = kin.W[2](0, 8);
+  const T W2_8_1 = kin.W[2](1, 8);
+  const T W2_8_2 = kin.W[2](2, 8);
+  const T a2_0 = kin.a_bias[2][0];
+  const T a2_1 = kin.a_bias[2][1];
+  const T al2_0 = kin.alpha_bias[2][0];
+  const T al2_1 = kin.alpha_bias[2][1];
+  const T al2_2 = kin.alpha_bias[2][2];
+  const T p2_0 = kin.p_WBo[2][0];
+  const T p2_1 = kin.p_WBo[2][1];
+  const T p2_2 = kin.p_WBo[2][2];
+  const T v2_0 = kin.v_WBo[2][0];
+  const T v2_1 = kin.v_WBo[2][1];
+  const T v2_2 = kin.v_WBo[2][2];
+  const T w2_0 = kin.w_WB[2][0];
+  const T w2_1 = kin.w_WB[2][1];
+  const T w2_2 = kin.w_WB[2][2];
   const T tb3_0 = jpsi4_1_4*q_12 + jpsi4_1_5*q_13;
   const T tb3_1 = cos(tb3_0);
   const T tb3_2 = jpsi4_2_2*q_10 + jpsi4_2_3*q_11;
@@ -999,6 +1093,34 @@ void GeneratedModel::kinematics(double t, const T* q, const T* y, KinematicsT<T>
     out.V[3](1, 14) = V3_14_1;
     out.V[3](2, 14) = V3_14_2;
   }
+}
+
+}  // namespace kinematics_steps
+
+template <class T, bool Partials>
+void GeneratedModel::kinematics(double t, const T* q, const T* y, KinematicsT<T>& out) const {
+  const kinematics_steps::Samples samples{kanegen::evaluate(*mb_.bodies[0].translations[0].profile, t)};
+  const ProfileSample& ps_tr1_0 = samples.ps_tr1_0;
+  out.ud_p[0] = ps_tr1_0.qdd;
+  out.u[0] = y[0];
+  out.u[1] = y[1];
+  out.u[2] = ps_tr1_0.qd;
+  out.u[3] = y[2];
+  out.u[4] = y[3];
+  out.u[5] = y[4];
+  out.u[6] = y[5];
+  out.u[7] = y[6];
+  out.u[8] = y[7];
+  out.u[9] = y[8];
+  out.u[10] = y[9];
+  out.u[11] = y[10];
+  out.u[12] = y[11];
+  out.u[13] = y[12];
+  out.u[14] = y[13];
+  kinematics_steps::body0<T, Partials>(mb_, q, samples, out);
+  kinematics_steps::body1<T, Partials>(mb_, q, samples, out);
+  kinematics_steps::body2<T, Partials>(mb_, q, samples, out);
+  kinematics_steps::body3<T, Partials>(mb_, q, samples, out);
 }
 
 template void GeneratedModel::kinematics<double, true>(double, const double*, const double*, KinematicsT<double>&) const;

@@ -54,42 +54,34 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[3].translations[0].axis == 2 && mb.bodies[3].translations[0].mode == DofMode::Locked && mb.bodies[3].translations[0].coord == -1 && mb.bodies[3].translations[0].speed == -1 && mb.bodies[3].translations[0].locked_value == 0.05, "body 4 (arm3): side.t3");
 }
 
+// Each body's kinematics is a function of its own, which reads what it needs of its ancestors'
+// results where they were stored: GCC's register allocation grows faster than linearly with the
+// size of a function, and a long chain as one function took a minute to compile.
+namespace kinematics_steps {
+
+// The prescribed DOFs' profiles, sampled once per call.
+struct Samples {
+};
+
+// Body 1 (base): 43 operations.
 template <class T, bool Partials>
-void GeneratedModel::kinematics(double, const T* q, const T* y, KinematicsT<T>& out) const {
+void body0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
+           [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
-  out.u[0] = y[0];
-  out.u[1] = y[1];
-  out.u[2] = y[2];
-  out.u[3] = y[3];
-  out.u[4] = y[4];
-  out.u[5] = y[5];
-  out.u[6] = y[6];
-  out.u[7] = y[7];
-  out.u[8] = y[8];
-  out.u[9] = y[9];
-  const T u_0 = out.u[0];
-  const T u_1 = out.u[1];
-  const T u_2 = out.u[2];
-  const T u_3 = out.u[3];
-  const T u_4 = out.u[4];
-  const T u_5 = out.u[5];
-  const T u_6 = out.u[6];
-  const T u_7 = out.u[7];
-  const T u_8 = out.u[8];
-  const T u_9 = out.u[9];
+  [[maybe_unused]] const KinematicsT<T>& kin = out;
   const T q_0 = q[0];
   const T q_1 = q[1];
   const T q_2 = q[2];
   const T q_3 = q[3];
-  const T q_4 = q[4];
-  const T q_5 = q[5];
-  const T q_6 = q[6];
-  const T q_7 = q[7];
   const T q_8 = q[8];
   const T q_9 = q[9];
   const T q_10 = q[10];
-
-  // Body 1 (base): 43 operations.
+  const T u_0 = out.u[0];
+  const T u_1 = out.u[1];
+  const T u_2 = out.u[2];
+  const T u_7 = out.u[7];
+  const T u_8 = out.u[8];
+  const T u_9 = out.u[9];
   const T tb0_0 = (q_2)*(q_2);
   const T tb0_1 = (q_1)*(q_1);
   const T tb0_2 = (q_3)*(q_3);
@@ -218,8 +210,34 @@ void GeneratedModel::kinematics(double, const T* q, const T* y, KinematicsT<T>& 
     out.V[0](1, 8) = 1.0;
     out.V[0](2, 9) = 1.0;
   }
+}
 
-  // Body 2 (arm1): 74 operations.
+// Body 2 (arm1): 74 operations.
+template <class T, bool Partials>
+void body1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
+           [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
+  [[maybe_unused]] const KinematicsT<T>& kin = out;
+  const T q_4 = q[4];
+  const T u_3 = out.u[3];
+  const T R0_00 = kin.R_WB[0](0, 0);
+  const T R0_01 = kin.R_WB[0](0, 1);
+  const T R0_02 = kin.R_WB[0](0, 2);
+  const T R0_10 = kin.R_WB[0](1, 0);
+  const T R0_11 = kin.R_WB[0](1, 1);
+  const T R0_12 = kin.R_WB[0](1, 2);
+  const T R0_20 = kin.R_WB[0](2, 0);
+  const T R0_21 = kin.R_WB[0](2, 1);
+  const T R0_22 = kin.R_WB[0](2, 2);
+  const T p0_0 = kin.p_WBo[0][0];
+  const T p0_1 = kin.p_WBo[0][1];
+  const T p0_2 = kin.p_WBo[0][2];
+  const T v0_0 = kin.v_WBo[0][0];
+  const T v0_1 = kin.v_WBo[0][1];
+  const T v0_2 = kin.v_WBo[0][2];
+  const T w0_0 = kin.w_WB[0][0];
+  const T w0_1 = kin.w_WB[0][1];
+  const T w0_2 = kin.w_WB[0][2];
   const T tb1_0 = cos(q_4);
   const T tb1_1 = sin(q_4);
   const T tb1_2 = 0.5*R0_00;
@@ -331,8 +349,51 @@ void GeneratedModel::kinematics(double, const T* q, const T* y, KinematicsT<T>& 
     out.V[1](1, 8) = 1.0;
     out.V[1](2, 9) = 1.0;
   }
+}
 
-  // Body 3 (arm2): 162 operations.
+// Body 3 (arm2): 162 operations.
+template <class T, bool Partials>
+void body2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
+           [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
+  [[maybe_unused]] const KinematicsT<T>& kin = out;
+  const T q_5 = q[5];
+  const T q_6 = q[6];
+  const T u_4 = out.u[4];
+  const T u_5 = out.u[5];
+  const T R1_00 = kin.R_WB[1](0, 0);
+  const T R1_01 = kin.R_WB[1](0, 1);
+  const T R1_02 = kin.R_WB[1](0, 2);
+  const T R1_10 = kin.R_WB[1](1, 0);
+  const T R1_11 = kin.R_WB[1](1, 1);
+  const T R1_12 = kin.R_WB[1](1, 2);
+  const T R1_20 = kin.R_WB[1](2, 0);
+  const T R1_21 = kin.R_WB[1](2, 1);
+  const T R1_22 = kin.R_WB[1](2, 2);
+  const T V1_0_1 = kin.V[1](1, 0);
+  const T V1_0_2 = kin.V[1](2, 0);
+  const T V1_1_0 = kin.V[1](0, 1);
+  const T V1_1_2 = kin.V[1](2, 1);
+  const T V1_2_0 = kin.V[1](0, 2);
+  const T V1_2_1 = kin.V[1](1, 2);
+  const T W1_3_0 = kin.W[1](0, 3);
+  const T W1_3_1 = kin.W[1](1, 3);
+  const T W1_3_2 = kin.W[1](2, 3);
+  const T a1_0 = kin.a_bias[1][0];
+  const T a1_1 = kin.a_bias[1][1];
+  const T a1_2 = kin.a_bias[1][2];
+  const T al1_0 = kin.alpha_bias[1][0];
+  const T al1_1 = kin.alpha_bias[1][1];
+  const T al1_2 = kin.alpha_bias[1][2];
+  const T p1_0 = kin.p_WBo[1][0];
+  const T p1_1 = kin.p_WBo[1][1];
+  const T p1_2 = kin.p_WBo[1][2];
+  const T v1_0 = kin.v_WBo[1][0];
+  const T v1_1 = kin.v_WBo[1][1];
+  const T v1_2 = kin.v_WBo[1][2];
+  const T w1_0 = kin.w_WB[1][0];
+  const T w1_1 = kin.w_WB[1][1];
+  const T w1_2 = kin.w_WB[1][2];
   const T tb2_0 = cos(q_6);
   const T tb2_1 = sin(q_5);
   const T tb2_2 = sin(q_6);
@@ -493,8 +554,34 @@ void GeneratedModel::kinematics(double, const T* q, const T* y, KinematicsT<T>& 
     out.V[2](1, 8) = 1.0;
     out.V[2](2, 9) = 1.0;
   }
+}
 
-  // Body 4 (arm3): 221 operations.
+// Body 4 (arm3): 221 operations.
+template <class T, bool Partials>
+void body3([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
+           [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
+  [[maybe_unused]] const KinematicsT<T>& kin = out;
+  const T q_7 = q[7];
+  const T u_6 = out.u[6];
+  const T R0_00 = kin.R_WB[0](0, 0);
+  const T R0_01 = kin.R_WB[0](0, 1);
+  const T R0_02 = kin.R_WB[0](0, 2);
+  const T R0_10 = kin.R_WB[0](1, 0);
+  const T R0_11 = kin.R_WB[0](1, 1);
+  const T R0_12 = kin.R_WB[0](1, 2);
+  const T R0_20 = kin.R_WB[0](2, 0);
+  const T R0_21 = kin.R_WB[0](2, 1);
+  const T R0_22 = kin.R_WB[0](2, 2);
+  const T p0_0 = kin.p_WBo[0][0];
+  const T p0_1 = kin.p_WBo[0][1];
+  const T p0_2 = kin.p_WBo[0][2];
+  const T v0_0 = kin.v_WBo[0][0];
+  const T v0_1 = kin.v_WBo[0][1];
+  const T v0_2 = kin.v_WBo[0][2];
+  const T w0_0 = kin.w_WB[0][0];
+  const T w0_1 = kin.w_WB[0][1];
+  const T w0_2 = kin.w_WB[0][2];
   const T tb3_0 = cos(q_7);
   const T tb3_1 = 0.39926252188357425*R0_02;
   const T tb3_2 = 0.9126678074548391*R0_00 + 0.08733219254516082*R0_01 - tb3_1;
@@ -643,6 +730,27 @@ void GeneratedModel::kinematics(double, const T* q, const T* y, KinematicsT<T>& 
     out.V[3](1, 8) = 1.0;
     out.V[3](2, 9) = 1.0;
   }
+}
+
+}  // namespace kinematics_steps
+
+template <class T, bool Partials>
+void GeneratedModel::kinematics(double, const T* q, const T* y, KinematicsT<T>& out) const {
+  const kinematics_steps::Samples samples{};
+  out.u[0] = y[0];
+  out.u[1] = y[1];
+  out.u[2] = y[2];
+  out.u[3] = y[3];
+  out.u[4] = y[4];
+  out.u[5] = y[5];
+  out.u[6] = y[6];
+  out.u[7] = y[7];
+  out.u[8] = y[8];
+  out.u[9] = y[9];
+  kinematics_steps::body0<T, Partials>(mb_, q, samples, out);
+  kinematics_steps::body1<T, Partials>(mb_, q, samples, out);
+  kinematics_steps::body2<T, Partials>(mb_, q, samples, out);
+  kinematics_steps::body3<T, Partials>(mb_, q, samples, out);
 }
 
 template void GeneratedModel::kinematics<double, true>(double, const double*, const double*, KinematicsT<double>&) const;

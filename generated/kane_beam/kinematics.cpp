@@ -64,24 +64,25 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[1].modal->membrane.size() == 10 && (mb.bodies[1].modal->damping.size() == 8) == true, "body 2 (beam): membrane elements, damping");
 }
 
-template <class T, bool Partials>
-void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& out) const {
-  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
-  const ProfileSample ps_ang1_0 = kanegen::evaluate(*mb_.bodies[0].angles[0].profile, t);
-  out.ud_p[0] = ps_ang1_0.qdd;
-  out.u[0] = ps_ang1_0.qd;
-  out.u[1] = y[0];
-  out.u[2] = y[1];
-  out.u[3] = y[2];
-  out.u[4] = y[3];
-  out.u[5] = y[4];
-  out.u[6] = y[5];
-  out.u[7] = y[6];
-  out.u[8] = y[7];
-  const T u_0 = out.u[0];
-  const T pq_ang1_0 = ps_ang1_0.q;
+// Each body's kinematics is a function of its own, which reads what it needs of its ancestors'
+// results where they were stored: GCC's register allocation grows faster than linearly with the
+// size of a function, and a long chain as one function took a minute to compile.
+namespace kinematics_steps {
 
-  // Body 1 (hub): 3 operations.
+// The prescribed DOFs' profiles, sampled once per call.
+struct Samples {
+  ProfileSample ps_ang1_0;
+};
+
+// Body 1 (hub): 3 operations.
+template <class T, bool Partials>
+void body0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
+           [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
+  [[maybe_unused]] const KinematicsT<T>& kin = out;
+  [[maybe_unused]] const ProfileSample& ps_ang1_0 = samples.ps_ang1_0;
+  const T pq_ang1_0 = ps_ang1_0.q;
+  const T u_0 = out.u[0];
   const T tb0_0 = cos(pq_ang1_0);
   const T tb0_1 = sin(pq_ang1_0);
   const T R0_00 = tb0_0;
@@ -124,8 +125,20 @@ void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& 
     out.V[0].setZero();
     out.W[0](2, 0) = 1.0;
   }
+}
 
-  // Body 2 (beam): 0 operations.
+// Body 2 (beam): 0 operations.
+template <class T, bool Partials>
+void body1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
+           [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
+  [[maybe_unused]] const KinematicsT<T>& kin = out;
+  [[maybe_unused]] const ProfileSample& ps_ang1_0 = samples.ps_ang1_0;
+  const T R0_00 = kin.R_WB[0](0, 0);
+  const T R0_01 = kin.R_WB[0](0, 1);
+  const T R0_10 = kin.R_WB[0](1, 0);
+  const T R0_11 = kin.R_WB[0](1, 1);
+  const T w0_2 = kin.w_WB[0][2];
   const T R1_00 = R0_00;
   const T R1_01 = R0_01;
   const T R1_10 = R0_10;
@@ -172,6 +185,26 @@ void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& 
     out.V[1].setZero();
     out.W[1](2, 0) = 1.0;
   }
+}
+
+}  // namespace kinematics_steps
+
+template <class T, bool Partials>
+void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& out) const {
+  const kinematics_steps::Samples samples{kanegen::evaluate(*mb_.bodies[0].angles[0].profile, t)};
+  const ProfileSample& ps_ang1_0 = samples.ps_ang1_0;
+  out.ud_p[0] = ps_ang1_0.qdd;
+  out.u[0] = ps_ang1_0.qd;
+  out.u[1] = y[0];
+  out.u[2] = y[1];
+  out.u[3] = y[2];
+  out.u[4] = y[3];
+  out.u[5] = y[4];
+  out.u[6] = y[5];
+  out.u[7] = y[6];
+  out.u[8] = y[7];
+  kinematics_steps::body0<T, Partials>(mb_, nullptr, samples, out);
+  kinematics_steps::body1<T, Partials>(mb_, nullptr, samples, out);
 }
 
 template void GeneratedModel::kinematics<double, true>(double, const double*, const double*, KinematicsT<double>&) const;

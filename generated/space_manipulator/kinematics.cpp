@@ -74,35 +74,29 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[2].angles[0].axis == 2 && mb.bodies[2].angles[0].mode == DofMode::Prescribed && mb.bodies[2].angles[0].coord == -1 && mb.bodies[2].angles[0].speed == 2, "body 3 (flex): joint3.r3");
 }
 
-template <class T, bool Partials>
-void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& out) const {
-  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
-  const ProfileSample ps_ang1_0 = kanegen::evaluate(*mb_.bodies[0].angles[0].profile, t);
-  const ProfileSample ps_ang2_0 = kanegen::evaluate(*mb_.bodies[1].angles[0].profile, t);
-  const ProfileSample ps_ang3_0 = kanegen::evaluate(*mb_.bodies[2].angles[0].profile, t);
-  out.ud_p[0] = ps_ang1_0.qdd;
-  out.ud_p[1] = ps_ang2_0.qdd;
-  out.ud_p[2] = ps_ang3_0.qdd;
-  out.u[0] = ps_ang1_0.qd;
-  out.u[1] = ps_ang2_0.qd;
-  out.u[2] = ps_ang3_0.qd;
-  out.u[3] = y[0];
-  out.u[4] = y[1];
-  out.u[5] = y[2];
-  out.u[6] = y[3];
-  out.u[7] = y[4];
-  out.u[8] = y[5];
-  out.u[9] = y[6];
-  out.u[10] = y[7];
-  out.u[11] = y[8];
-  const T u_0 = out.u[0];
-  const T u_1 = out.u[1];
-  const T u_2 = out.u[2];
-  const T pq_ang1_0 = ps_ang1_0.q;
-  const T pq_ang2_0 = ps_ang2_0.q;
-  const T pq_ang3_0 = ps_ang3_0.q;
+// Each body's kinematics is a function of its own, which reads what it needs of its ancestors'
+// results where they were stored: GCC's register allocation grows faster than linearly with the
+// size of a function, and a long chain as one function took a minute to compile.
+namespace kinematics_steps {
 
-  // Body 1 (link1): 3 operations.
+// The prescribed DOFs' profiles, sampled once per call.
+struct Samples {
+  ProfileSample ps_ang1_0;
+  ProfileSample ps_ang2_0;
+  ProfileSample ps_ang3_0;
+};
+
+// Body 1 (link1): 3 operations.
+template <class T, bool Partials>
+void body0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
+           [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
+  [[maybe_unused]] const KinematicsT<T>& kin = out;
+  [[maybe_unused]] const ProfileSample& ps_ang1_0 = samples.ps_ang1_0;
+  [[maybe_unused]] const ProfileSample& ps_ang2_0 = samples.ps_ang2_0;
+  [[maybe_unused]] const ProfileSample& ps_ang3_0 = samples.ps_ang3_0;
+  const T pq_ang1_0 = ps_ang1_0.q;
+  const T u_0 = out.u[0];
   const T tb0_0 = cos(pq_ang1_0);
   const T tb0_1 = sin(pq_ang1_0);
   const T R0_00 = tb0_0;
@@ -145,8 +139,24 @@ void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& 
     out.V[0].setZero();
     out.W[0](1, 0) = 1.0;
   }
+}
 
-  // Body 2 (link2): 25 operations.
+// Body 2 (link2): 25 operations.
+template <class T, bool Partials>
+void body1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
+           [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
+  [[maybe_unused]] const KinematicsT<T>& kin = out;
+  [[maybe_unused]] const ProfileSample& ps_ang1_0 = samples.ps_ang1_0;
+  [[maybe_unused]] const ProfileSample& ps_ang2_0 = samples.ps_ang2_0;
+  [[maybe_unused]] const ProfileSample& ps_ang3_0 = samples.ps_ang3_0;
+  const T pq_ang2_0 = ps_ang2_0.q;
+  const T u_1 = out.u[1];
+  const T R0_00 = kin.R_WB[0](0, 0);
+  const T R0_02 = kin.R_WB[0](0, 2);
+  const T R0_20 = kin.R_WB[0](2, 0);
+  const T R0_22 = kin.R_WB[0](2, 2);
+  const T w0_1 = kin.w_WB[0][1];
   const T tb1_0 = cos(pq_ang2_0);
   const T tb1_1 = sin(pq_ang2_0);
   const T tb1_2 = 8.0*R0_00;
@@ -232,8 +242,42 @@ void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& 
     out.V[1](0, 0) = V1_0_0;
     out.V[1](2, 0) = V1_0_2;
   }
+}
 
-  // Body 3 (flex): 81 operations.
+// Body 3 (flex): 81 operations.
+template <class T, bool Partials>
+void body2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
+           [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
+  [[maybe_unused]] const KinematicsT<T>& kin = out;
+  [[maybe_unused]] const ProfileSample& ps_ang1_0 = samples.ps_ang1_0;
+  [[maybe_unused]] const ProfileSample& ps_ang2_0 = samples.ps_ang2_0;
+  [[maybe_unused]] const ProfileSample& ps_ang3_0 = samples.ps_ang3_0;
+  const T pq_ang3_0 = ps_ang3_0.q;
+  const T u_2 = out.u[2];
+  const T R1_00 = kin.R_WB[1](0, 0);
+  const T R1_01 = kin.R_WB[1](0, 1);
+  const T R1_02 = kin.R_WB[1](0, 2);
+  const T R1_10 = kin.R_WB[1](1, 0);
+  const T R1_11 = kin.R_WB[1](1, 1);
+  const T R1_20 = kin.R_WB[1](2, 0);
+  const T R1_21 = kin.R_WB[1](2, 1);
+  const T R1_22 = kin.R_WB[1](2, 2);
+  const T V1_0_0 = kin.V[1](0, 0);
+  const T V1_0_2 = kin.V[1](2, 0);
+  const T W1_1_0 = kin.W[1](0, 1);
+  const T W1_1_2 = kin.W[1](2, 1);
+  const T a1_0 = kin.a_bias[1][0];
+  const T a1_2 = kin.a_bias[1][2];
+  const T al1_0 = kin.alpha_bias[1][0];
+  const T al1_2 = kin.alpha_bias[1][2];
+  const T p1_0 = kin.p_WBo[1][0];
+  const T p1_2 = kin.p_WBo[1][2];
+  const T v1_0 = kin.v_WBo[1][0];
+  const T v1_2 = kin.v_WBo[1][2];
+  const T w1_0 = kin.w_WB[1][0];
+  const T w1_1 = kin.w_WB[1][1];
+  const T w1_2 = kin.w_WB[1][2];
   const T tb2_0 = cos(pq_ang3_0);
   const T tb2_1 = sin(pq_ang3_0);
   const T tb2_2 = 8.0*R1_00;
@@ -338,6 +382,34 @@ void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& 
     out.V[2](1, 1) = V2_1_1;
     out.V[2](2, 1) = V2_1_2;
   }
+}
+
+}  // namespace kinematics_steps
+
+template <class T, bool Partials>
+void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& out) const {
+  const kinematics_steps::Samples samples{kanegen::evaluate(*mb_.bodies[0].angles[0].profile, t), kanegen::evaluate(*mb_.bodies[1].angles[0].profile, t), kanegen::evaluate(*mb_.bodies[2].angles[0].profile, t)};
+  const ProfileSample& ps_ang1_0 = samples.ps_ang1_0;
+  const ProfileSample& ps_ang2_0 = samples.ps_ang2_0;
+  const ProfileSample& ps_ang3_0 = samples.ps_ang3_0;
+  out.ud_p[0] = ps_ang1_0.qdd;
+  out.ud_p[1] = ps_ang2_0.qdd;
+  out.ud_p[2] = ps_ang3_0.qdd;
+  out.u[0] = ps_ang1_0.qd;
+  out.u[1] = ps_ang2_0.qd;
+  out.u[2] = ps_ang3_0.qd;
+  out.u[3] = y[0];
+  out.u[4] = y[1];
+  out.u[5] = y[2];
+  out.u[6] = y[3];
+  out.u[7] = y[4];
+  out.u[8] = y[5];
+  out.u[9] = y[6];
+  out.u[10] = y[7];
+  out.u[11] = y[8];
+  kinematics_steps::body0<T, Partials>(mb_, nullptr, samples, out);
+  kinematics_steps::body1<T, Partials>(mb_, nullptr, samples, out);
+  kinematics_steps::body2<T, Partials>(mb_, nullptr, samples, out);
 }
 
 template void GeneratedModel::kinematics<double, true>(double, const double*, const double*, KinematicsT<double>&) const;

@@ -78,23 +78,21 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[0].modal->membrane.size() == 16 && (mb.bodies[0].modal->damping.size() == 12) == true, "body 1 (beam): membrane elements, damping");
 }
 
-template <class T, bool Partials>
-void GeneratedModel::kinematics(double, const T*, const T* y, KinematicsT<T>& out) const {
-  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
-  out.u[0] = y[0];
-  out.u[1] = y[1];
-  out.u[2] = y[2];
-  out.u[3] = y[3];
-  out.u[4] = y[4];
-  out.u[5] = y[5];
-  out.u[6] = y[6];
-  out.u[7] = y[7];
-  out.u[8] = y[8];
-  out.u[9] = y[9];
-  out.u[10] = y[10];
-  out.u[11] = y[11];
+// Each body's kinematics is a function of its own, which reads what it needs of its ancestors'
+// results where they were stored: GCC's register allocation grows faster than linearly with the
+// size of a function, and a long chain as one function took a minute to compile.
+namespace kinematics_steps {
 
-  // Body 1 (beam): 0 operations.
+// The prescribed DOFs' profiles, sampled once per call.
+struct Samples {
+};
+
+// Body 1 (beam): 0 operations.
+template <class T, bool Partials>
+void body0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
+           [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
+  using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
+  [[maybe_unused]] const KinematicsT<T>& kin = out;
   out.R_WB[0](0, 0) = 1.0;
   out.R_WB[0](0, 1) = 0;
   out.R_WB[0](0, 2) = 0;
@@ -123,6 +121,26 @@ void GeneratedModel::kinematics(double, const T*, const T* y, KinematicsT<T>& ou
     out.W[0].setZero();
     out.V[0].setZero();
   }
+}
+
+}  // namespace kinematics_steps
+
+template <class T, bool Partials>
+void GeneratedModel::kinematics(double, const T*, const T* y, KinematicsT<T>& out) const {
+  const kinematics_steps::Samples samples{};
+  out.u[0] = y[0];
+  out.u[1] = y[1];
+  out.u[2] = y[2];
+  out.u[3] = y[3];
+  out.u[4] = y[4];
+  out.u[5] = y[5];
+  out.u[6] = y[6];
+  out.u[7] = y[7];
+  out.u[8] = y[8];
+  out.u[9] = y[9];
+  out.u[10] = y[10];
+  out.u[11] = y[11];
+  kinematics_steps::body0<T, Partials>(mb_, nullptr, samples, out);
 }
 
 template void GeneratedModel::kinematics<double, true>(double, const double*, const double*, KinematicsT<double>&) const;

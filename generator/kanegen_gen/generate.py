@@ -6,6 +6,8 @@ import re
 from dataclasses import dataclass
 from typing import List, Tuple
 
+import sympy as sp
+
 from . import emit
 from .dynamics import DynamicsContext, dynamics_context
 from .kinematics import tree_kinematics
@@ -46,6 +48,9 @@ class KinematicsBody:
     writes: List[Tuple[emit.Ref, object]]  # R_WB, p_WBo, ... entry by entry
     cols: List[Tuple[emit.Ref, object]]  # the non-zero entries of W, V
     ops: int
+    inputs: List[Tuple[str, emit.Ref]]  # the run-time inputs it reads (coordinates, model data, samples)
+    used_u: List[int]  # the extended speeds it reads
+    reads: List[Tuple[str, emit.Ref]]  # the ancestors' results it reads, where they were stored
 
 
 @dataclass
@@ -96,12 +101,18 @@ def kinematics_context(model):
     total_before = total_after = 0
     for o, d in zip(outs, defs):
         temps, assigned, before, after, u = emit.cse_block(d, "b%d" % (o.k - 1))
+        writes, cols = _writes(o)
+        for _, e in writes + cols:
+            u |= {str(x) for x in sp.sympify(e).free_symbols}
         used |= u
         total_before += before
         total_after += after
-        writes, cols = _writes(o)
-        bodies.append(KinematicsBody(k=o.k, name=topo.body(o.k).name, temps=temps, assigned=assigned,
-                                     writes=writes, cols=cols, ops=after))
+        mine = {n for n, _ in temps + assigned}
+        bodies.append(KinematicsBody(
+            k=o.k, name=topo.body(o.k).name, temps=temps, assigned=assigned, writes=writes, cols=cols, ops=after,
+            inputs=[(n, syms.inputs[n]) for n in sorted(u, key=_input_order) if n in syms.inputs and not n.startswith("u_")],
+            used_u=sorted(int(n[2:]) for n in u if n.startswith("u_")),
+            reads=[(n, syms.accessors[n]) for n in sorted(u - mine, key=_input_order) if n in syms.accessors]))
     samples = _samples(model)
     u_src = {s.index: emit.ref("y", [s.index_in_set]) for s in model.speeds if not s.prescribed}
     u_src.update({s.speed: emit.ref(s.name, ".qd") for s in samples})
