@@ -16,6 +16,7 @@
 #include "flexible_tree/kinematics.hpp"
 #include "free_floating_tree/kinematics.hpp"
 #include "kane_beam/kinematics.hpp"
+#include "kanegen/engine/dense_ldlt.hpp"
 #include "kanegen/engine/emitted_ldlt.hpp"
 #include "kanegen/engine/evaluator.hpp"
 #include "kanegen/engine/kane_solve.hpp"
@@ -173,7 +174,8 @@ TEST_CASE("sparse LDL^T: random SPD matrices with a given pattern against Eigen'
 }
 
 // The generated code's kernel above the straight-line limit (emitted_ldlt.hpp): loops over the dense
-// lower triangle in a given elimination order, against Eigen's LLT; the same tolerance.
+// lower triangle in a given elimination order, against Eigen's LLT; the same tolerance. And the same
+// kernel at run-time size, the generic engine's (dense_ldlt.hpp's DenseLdlt).
 template <int N>
 void check_dense_kernel(double decades) {
   std::mt19937 rng(11);
@@ -195,6 +197,12 @@ void check_dense_kernel(double decades) {
     const Eigen::VectorXd ref = Eigen::LLT<Eigen::MatrixXd>(dense).solve(Eigen::VectorXd(f));
     INFO("N " << N << " decades " << decades << " trial " << trial);
     CHECK((Eigen::VectorXd(y) - ref).norm() <= solve_tolerance(dense) * ref.norm());
+    // The generic engine's run-time-size kernel, in the natural order.
+    detail::DenseLdlt generic(N);
+    REQUIRE(generic.compute(dense));
+    Eigen::VectorXd z(N);
+    REQUIRE(detail::factor_solve(generic, Eigen::VectorXd(f), z));
+    CHECK((z - ref).norm() <= solve_tolerance(dense) * ref.norm());
   }
   Eigen::Matrix<double, N, N> b = random_spd<N>(block_pattern<N>(std::array<int, N>{}), rng, 0.0);
   b(N - 1, 0) = std::numeric_limits<double>::quiet_NaN();
@@ -220,6 +228,7 @@ void check_condition_estimates(double decades, bool diagonal = false) {
   detail::SparseLdlt<N, P> ldlt;
   detail::SmallCholesky<N> small;
   Eigen::LLT<Eigen::MatrixXd> llt(N);
+  detail::DenseLdlt generic(N);
   detail::ConditionEstimator estimator(N);
   for (int trial = 0; trial < 25; ++trial) {
     Eigen::Matrix<double, N, N> b = random_spd<N>(P, rng, decades);
@@ -232,8 +241,10 @@ void check_condition_estimates(double decades, bool diagonal = false) {
     REQUIRE(ldlt.compute(b));
     REQUIRE(small.compute(b));
     llt.compute(dense);
+    REQUIRE(generic.compute(dense));
     INFO("N " << N << " decades " << decades << " trial " << trial << " cond_1 " << exact);
-    for (const double e : {estimator.estimate(ldlt, b), estimator.estimate(small, b), estimator.estimate(llt, dense)}) {
+    for (const double e : {estimator.estimate(ldlt, b), estimator.estimate(small, b), estimator.estimate(llt, dense),
+                           estimator.estimate(generic, dense)}) {
       CHECK(e <= exact * (1.0 + 10.0 * N * std::numeric_limits<double>::epsilon() * exact));
       if (diagonal)
         CHECK(e >= exact * (1.0 - 1e-12));
@@ -265,11 +276,17 @@ TEST_CASE("sparse LDL^T: the diagnoses of the dense solve", "[sparse]") {
   auto failure_of = [&](const Eigen::Matrix<double, 7, 7>& m, const Eigen::Matrix<double, 7, 1>& rhs) {
     Dense dense;
     Sparse sparse;
+    detail::DenseLdlt generic(7);
     Eigen::VectorXd x(7);
-    std::string dense_failure, sparse_failure;
+    std::string dense_failure, sparse_failure, generic_failure;
     const bool dense_ok = detail::cholesky_solve(dense, m, rhs, x, dense_failure);
     const bool sparse_ok = detail::cholesky_solve(sparse, m, rhs, x, sparse_failure);
+    const Eigen::MatrixXd m_dynamic = m;
+    const Eigen::VectorXd rhs_dynamic = rhs;
+    const bool generic_ok = detail::cholesky_solve(generic, m_dynamic, rhs_dynamic, x, generic_failure);
     CHECK(dense_ok == sparse_ok);
+    CHECK(generic_ok == sparse_ok);
+    CHECK(generic_failure.substr(0, 12) == sparse_failure.substr(0, 12));
     return sparse_failure;
   };
   CHECK(failure_of(b, f).empty());

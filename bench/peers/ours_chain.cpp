@@ -16,7 +16,7 @@ ChainModel::ChainModel(const TreeShape& shape)
 }
 
 GenericChain::GenericChain(const ChainModel& chain)
-    : mb_(*chain.mb), data_(mb_), llt_(mb_.ny), qdd_(Eigen::VectorXd::Zero(mb_.ny)) {}
+    : mb_(*chain.mb), data_(mb_), ldlt_(mb_.ny), qdd_(Eigen::VectorXd::Zero(mb_.ny)) {}
 
 void GenericChain::bf(const double* q, const double* qd) {
   const Eigen::Map<const Eigen::VectorXd> qv(q, mb_.nq), yv(qd, mb_.ny);
@@ -25,9 +25,9 @@ void GenericChain::bf(const double* q, const double* qd) {
 
 void GenericChain::forward(const double* q, const double* qd) {
   bf(q, qd);
-  llt_.compute(data_.b);
+  ldlt_.compute(data_.b);
   qdd_ = data_.f;
-  llt_.solveInPlace(qdd_);
+  ldlt_.solve_in_place(qdd_.data());
 }
 
 namespace {

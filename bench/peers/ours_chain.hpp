@@ -101,7 +101,7 @@ class GenericChain {
   const MultibodyModel& mb_;
   MultibodyData data_;
   EvalOptions opt_;
-  Eigen::LLT<Eigen::MatrixXd> llt_;
+  detail::DenseLdlt ldlt_;  // the generic evaluator's factorisation
   Eigen::VectorXd qdd_;
 };
 

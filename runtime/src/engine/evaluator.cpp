@@ -26,7 +26,7 @@ EvaluationView::EvaluationView(const MultibodyModel& model, const double* u_, co
       f(f_, model.ny), R_WB(R_WB_), p_WBo(p_WBo_), energies(energies_) {}
 
 GenericEvaluator::GenericEvaluator(const MultibodyModel& model)
-    : Evaluator(model), data_(model), llt_(model.ny), condition_(model.ny) {
+    : Evaluator(model), data_(model), ldlt_(model.ny), condition_(model.ny) {
   set_view(EvaluationView(model, data_.u.data(), data_.ud_p.data(), data_.B.data(), data_.F.data(), data_.b.data(),
                           data_.f.data(), data_.R_WB.data(), data_.p_WBo.data(), &data_.energies));
 }
@@ -37,12 +37,12 @@ void GenericEvaluator::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd
 }
 
 bool GenericEvaluator::solve(Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) {
-  return detail::cholesky_solve(llt_, data_.b, data_.f, ydot, failure);
+  return detail::cholesky_solve(ldlt_, data_.b, data_.f, ydot, failure);
 }
 
 void GenericEvaluator::solve_again(const Eigen::Ref<const Eigen::VectorXd>& rhs, Eigen::Ref<Eigen::VectorXd> x) const {
   x = rhs;
-  if (model().ny > 0) llt_.solveInPlace(x);
+  ldlt_.solve_in_place(x.data());
 }
 
 EvaluationTangent::EvaluationTangent(const MultibodyModel& model)
@@ -61,7 +61,7 @@ void Evaluator::solve_again(const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref
 }
 
 double GenericEvaluator::condition_estimate() const {
-  return condition_.estimate(llt_, data_.b);
+  return condition_.estimate(ldlt_, data_.b);
 }
 
 namespace {

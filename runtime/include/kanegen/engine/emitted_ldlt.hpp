@@ -12,76 +12,25 @@
 
 #include <Eigen/Core>
 
+#include "kanegen/engine/dense_ldlt.hpp"
 #include "kanegen/engine/kane_solve.hpp"
 
 namespace kanegen::detail {
 
-// The kernel of a pattern too large for straight-line code (generator/kanegen_gen/ldlt.py's limit):
-// loops over the dense lower triangle in elimination order `order`. Storage: the pivots d_j, then L
-// column-major N x N (its strictly lower part). Right-looking, in panels of 4 columns: the trailing
-// update subtracts the whole panel from each entry at once, so an entry is loaded and stored once
-// per panel rather than once per column (the update is bound by those loads and stores: 2x less
-// time than column by column at N = 60).
+// The kernel of a pattern too large for straight-line code (generator/kanegen_gen/ldlt.py's limit)
+// is dense_ldlt.hpp's at the pattern's compile-time size.
 template <int N>
 void dense_ldlt_factor(const double* b, const int* order, double* out, double* inv_d) {
-  constexpr int P = 4;
-  double* L = out + N;
-  for (int j = 0; j < N; ++j)
-    for (int i = j; i < N; ++i) {
-      const int r = std::max(order[i], order[j]), c = std::min(order[i], order[j]);
-      L[i + N * j] = b[r + N * c];
-    }
-  std::array<std::array<double, N>, P> w{};  // the panel's columns before scaling: l_ij d_j
-  for (int j0 = 0; j0 < N; j0 += P) {
-    const int j1 = std::min(j0 + P, N);
-    for (int j = j0; j < j1; ++j) {
-      out[j] = L[j + N * j];
-      inv_d[j] = 1.0 / out[j];
-      std::array<double, N>& wj = w[static_cast<size_t>(j - j0)];
-      for (int i = j + 1; i < N; ++i) {
-        wj[static_cast<size_t>(i)] = L[i + N * j];
-        L[i + N * j] *= inv_d[j];
-      }
-      for (int c = j + 1; c < j1; ++c) {
-        const double wc = wj[static_cast<size_t>(c)];
-        for (int i = c; i < N; ++i) L[i + N * c] -= L[i + N * j] * wc;
-      }
-    }
-    if (j1 - j0 == P) {
-      for (int c = j1; c < N; ++c) {
-        const double w0 = w[0][static_cast<size_t>(c)], w1 = w[1][static_cast<size_t>(c)];
-        const double w2 = w[2][static_cast<size_t>(c)], w3 = w[3][static_cast<size_t>(c)];
-        const double* l0 = L + N * j0;
-        const double* l1 = l0 + N;
-        const double* l2 = l1 + N;
-        const double* l3 = l2 + N;
-        double* lc = L + N * c;
-        for (int i = c; i < N; ++i) lc[i] -= (l0[i] * w0 + l1[i] * w1) + (l2[i] * w2 + l3[i] * w3);
-      }
-    } else {
-      for (int c = j1; c < N; ++c)
-        for (int j = j0; j < j1; ++j) {
-          const double wc = w[static_cast<size_t>(j - j0)][static_cast<size_t>(c)];
-          for (int i = c; i < N; ++i) L[i + N * c] -= L[i + N * j] * wc;
-        }
-    }
-  }
+  std::array<double, 4 * N> w;  // written before it is read
+  dense_ldlt_factor_sized(std::integral_constant<int, N>{}, b, order, out, inv_d, w.data());
 }
 template <int N>
 double dense_finite_probe(const double* b) {
-  double zero = 0.0;
-  for (int c = 0; c < N; ++c)
-    for (int r = c; r < N; ++r) zero += 0.0 * b[r + N * c];
-  return zero;
+  return dense_finite_probe_sized(std::integral_constant<int, N>{}, b);
 }
 template <int N>
 void dense_ldlt_solve(const double* a, const double* inv_d, double* x) {
-  const double* L = a + N;
-  for (int j = 0; j < N; ++j)
-    for (int i = j + 1; i < N; ++i) x[i] -= L[i + N * j] * x[j];
-  for (int j = 0; j < N; ++j) x[j] *= inv_d[j];
-  for (int j = N - 1; j >= 0; --j)
-    for (int i = j + 1; i < N; ++i) x[j] -= L[i + N * j] * x[i];
+  dense_ldlt_solve_sized(std::integral_constant<int, N>{}, a, inv_d, x);
 }
 
 template <class Kernel>

@@ -16,6 +16,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include "kanegen/engine/dense_ldlt.hpp"
 #include "kanegen/engine/kane_solve.hpp"
 #include "kanegen/engine/multibody.hpp"
 
@@ -118,7 +119,7 @@ class GenericEvaluator final : public Evaluator {
 
  private:
   MultibodyData data_;
-  Eigen::LLT<Eigen::MatrixXd> llt_;
+  detail::DenseLdlt ldlt_;
   mutable detail::ConditionEstimator condition_;  // workspace of the const condition_estimate()
 };
 

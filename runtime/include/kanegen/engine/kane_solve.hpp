@@ -1,6 +1,6 @@
 #pragma once
 // Solving the reduced system b y' = f by Cholesky, with the diagnoses both engines give: the
-// factorisation is the engine's (Eigen's LLT for the generic engine's run-time sizes; for generated
+// factorisation is the engine's (dense_ldlt.hpp's DenseLdlt for the generic engine's run-time sizes; for generated
 // code the generator's straight-line LDL^T over b's structural pattern, emitted_ldlt.hpp; SparseLdlt,
 // sparse_ldlt.hpp, the same plan worked out by the C++ compiler; or the dense SmallCholesky),
 // the checks are the same.
@@ -82,7 +82,7 @@ class SmallCholesky {
   Vector inv_d_ = Vector::Zero();
 };
 
-// The same three steps on Eigen's LLT (dynamic sizes: the generic engine).
+// The same three steps on Eigen's LLT (dynamic sizes): the tests' reference.
 inline bool factor(Eigen::LLT<Eigen::MatrixXd>& llt, const Eigen::MatrixXd& b) {
   llt.compute(b);
   return llt.info() == Eigen::Success;
