@@ -13,7 +13,7 @@ out.F[i] += expr.
 """
 
 from dataclasses import dataclass, field
-from typing import Dict, List, Tuple
+from typing import List, Tuple
 
 import sympy as sp
 

@@ -60,8 +60,6 @@ class KinematicsContext:
     samples: List[Sample]
     u_list: List[Tuple[int, emit.Ref]]  # out.u[j] from y or a profile
     ud_list: List[Tuple[int, emit.Ref]]  # out.ud_p[i] from a profile
-    used_u: List[int]
-    inputs: List[Tuple[str, emit.Ref]]
     uses_q: bool
     uses_y: bool
     uses_cmath: bool
@@ -97,14 +95,13 @@ def _input_order(name):
 def kinematics_context(model):
     topo = Topology(model)
     outs, defs, syms = tree_kinematics(topo)
-    bodies, used = [], set()
+    bodies = []
     total_before = total_after = 0
     for o, d in zip(outs, defs):
         temps, assigned, before, after, u = emit.cse_block(d, "b%d" % (o.k - 1))
         writes, cols = _writes(o)
         for _, e in writes + cols:
             u |= {str(x) for x in sp.sympify(e).free_symbols}
-        used |= u
         total_before += before
         total_after += after
         mine = {n for n, _ in temps + assigned}
@@ -116,13 +113,10 @@ def kinematics_context(model):
     samples = _samples(model)
     u_src = {s.index: emit.ref("y", [s.index_in_set]) for s in model.speeds if not s.prescribed}
     u_src.update({s.speed: emit.ref(s.name, ".qd") for s in samples})
-    inputs = [(n, syms.inputs[n]) for n in sorted(syms.inputs, key=_input_order)
-              if not n.startswith("u_") and n in used]
     return KinematicsContext(
         model=model, bodies=bodies, samples=samples, u_list=[(j, u_src[j]) for j in range(model.nu)],
         ud_list=sorted((model.speeds[s.speed].index_in_set, emit.ref(s.name, ".qdd")) for s in samples),
-        used_u=sorted(int(n[2:]) for n in used if n.startswith("u_")), inputs=inputs,
-        uses_q=any(n.startswith("q_") for n, _ in inputs), uses_y=any(not s.prescribed for s in model.speeds),
+        uses_q=any(n.startswith("q_") for b in bodies for n, _ in b.inputs), uses_y=any(not s.prescribed for s in model.speeds),
         uses_cmath=emit.needs_cmath([e for b in bodies for _, e in b.temps + b.assigned + b.writes + b.cols]),
         max_joint_speeds=max([1] + [len(o.map.S) for o in outs]),
         max_parent_modes=max([1] + [o.map.Tm.cols for o in outs if o.map.Tm is not None]),

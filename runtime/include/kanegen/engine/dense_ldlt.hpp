@@ -95,9 +95,7 @@ class DenseLdlt {
   // False if b is not positive definite (a pivot is not positive, or not a number).
   bool compute(const Eigen::MatrixXd& b) {
     dense_ldlt_factor_sized(n_, b.data(), order_.data(), a_.data(), inv_d_.data(), w_.data());
-    bool positive = true;
-    for (int j = 0; j < n_; ++j) positive = positive && a_[static_cast<size_t>(j)] > 0.0;
-    return positive;
+    return pivots_positive(a_.data(), n_);
   }
   double pivot(int j) const { return a_[static_cast<size_t>(j)]; }
   int size() const { return n_; }

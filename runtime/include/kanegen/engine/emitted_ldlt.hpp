@@ -42,9 +42,7 @@ class EmittedLdlt {
   // False if b is not positive definite (a pivot is not positive, or not a number).
   bool compute(const Matrix& b) {
     Kernel::factor(b.data(), a_.data(), inv_d_.data());
-    bool positive = true;
-    for (int j = 0; j < N; ++j) positive = positive && a_[j] > 0.0;
-    return positive;
+    return pivots_positive(a_.data(), N);
   }
   bool finite(const Matrix& b) const { return Kernel::finite_probe(b.data()) == 0.0; }
   double pivot(int j) const { return a_[j]; }

@@ -29,6 +29,13 @@ inline bool all_finite(const double* p, Eigen::Index n) {
   return bad == 0;
 }
 
+// Whether the n pivots d_j of an LDL^T are positive (false for a NaN): b positive definite.
+inline bool pivots_positive(const double* d, int n) {
+  bool positive = true;
+  for (int j = 0; j < n; ++j) positive = positive && d[j] > 0.0;
+  return positive;
+}
+
 // Factorisation b = L D L^T (L unit lower triangular) of a fixed-size symmetric positive definite
 // matrix, with loops the compiler unrolls and vectorises: for the small systems of generated code,
 // Eigen's fixed-size LLT still runs its general kernels with run-time sizes, and a square root per

@@ -184,8 +184,7 @@ class SparseLdlt {
           }
         },
         std::make_index_sequence<kFactor.size()>{});
-    bool positive = true;
-    for (int j = 0; j < N; ++j) positive = positive && a[j] > 0.0;
+    const bool positive = pivots_positive(a.data(), N);
     a_ = a;
     inv_d_ = inv_d;
     return positive;
