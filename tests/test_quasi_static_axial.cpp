@@ -83,7 +83,8 @@ TEST_CASE("quasi-static axial: Kane beam spin-up peak and modelling error agains
   CHECK(diff_30 < 2.1e-3);
   // Energy: the reduced model leaves the axial accelerations out of the hub torque, so the work of the
   // prescribed spin-up (7.2e3 J) is off by a small fraction of itself; the balance must still be far
-  // below the stiffening's own energy scale. Measured 1.26e-4 of the scale: bound it at 1e-3.
+  // below the stiffening's own energy scale. Measured 1.87e-4 of the scale (1.26e-4 before the
+  // right-hand side linearised its correction): bound it at 1e-3.
   CHECK(qs.summary.relative_energy_error() < 1e-3);
 }
 
@@ -106,6 +107,54 @@ TEST_CASE("quasi-static axial: generic and generated engines agree under the opt
   CHECK(integration > 0);
   CHECK(engines < 0.1 * integration);
   CHECK(generic.summary.energy_error == Approx(generated.summary.energy_error).epsilon(1e-6));
+}
+
+TEST_CASE("quasi-static axial: the linearised correction against the evaluated one along the spin-up",
+          "[quasi_static]") {
+  // The right-hand side moves f by the membrane force's slope in eta_a instead of evaluating again at
+  // the corrected eta_a (QuasiStaticAxial::Refresh). Along the Kane beam spin-up the correction is
+  // most of y' (without it there is no stiffening: |y'_evaluated - y'_guess| reaches 300 |y'|), so
+  // the check is relative to it: what the linearisation leaves out (b and the velocity terms through
+  // the stretch) measured 1.6e-5 to 2.2e-5 of it at every state below; bound 1e-4. A slope with a
+  // wrong sign or factor leaves a difference of the order of the correction itself.
+  const Model m = with_scenario(load_model(kKaneBeam), "spin_up_6");
+  const MultibodyModel mb = build_multibody(m);
+  SimulationOptions opt = scenario_options(m, "spin_up_6");
+  opt.t_end = 10.2;
+  opt.output_dt = 1.7;
+  opt.eval.axial_dynamics = AxialDynamics::QuasiStatic;
+  RunRecorder rec;
+  REQUIRE(kanegen::test::run_simulation(mb, opt, {&rec}, Engine::Generated).completed());
+  const std::vector<int> bodies = quasi_static_axial_bodies(mb, opt.eval);
+  QuasiStaticAxial qs(mb, bodies, opt.eval), guess_only(mb, bodies, opt.eval, 0);
+  const std::unique_ptr<Evaluator> ev = make_evaluator(mb, Engine::Generated);
+  const int n = mb.nq + mb.ny + 1;
+  REQUIRE(static_cast<long>(rec.columns().size()) > n);
+  Eigen::VectorXd x(n), xr(qs.reduced_size()), y_lin(mb.ny), y_eval(mb.ny), y_guess(mb.ny);
+  std::string failure;
+  int checked = 0;
+  for (long row = 1; row < rec.rows(); ++row) {
+    const double* r = rec.data().data() + row * rec.columns().size();
+    const double t = r[0];
+    for (int i = 0; i < n - 1; ++i) x[i] = r[1 + i];
+    x[n - 1] = 0.0;
+    qs.reduce(x, xr);
+    Eigen::VectorXd x_lin(n), x_eval(n), x_guess(n);
+    qs.expand(xr, x_lin);
+    qs.expand(xr, x_eval);
+    qs.expand(xr, x_guess);
+    REQUIRE(qs.solve(*ev, t, x_lin, y_lin, failure, QuasiStaticAxial::Refresh::Linearised));
+    REQUIRE(qs.solve(*ev, t, x_eval, y_eval, failure, QuasiStaticAxial::Refresh::Evaluated));
+    REQUIRE(guess_only.solve(*ev, t, x_guess, y_guess, failure));
+    const double correction = (y_eval - y_guess).norm(), linearisation = (y_lin - y_eval).norm();
+    std::printf("t = %.1f s: |y'| %.3e, correction %.3e, linearised - evaluated %.3e (%.2e of the correction)\n", t,
+                y_eval.norm(), correction, linearisation, linearisation / correction);
+    CHECK(x_lin == x_eval);  // the same eta_a: only how it reaches y' differs
+    CHECK(correction > 0);
+    CHECK(linearisation <= 1e-4 * correction);
+    ++checked;
+  }
+  CHECK(checked == 6);
 }
 
 TEST_CASE("quasi-static axial: at rest the axial coordinates are zero, and no axial frequency is left",

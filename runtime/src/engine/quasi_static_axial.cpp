@@ -53,6 +53,22 @@ QuasiStaticAxial::QuasiStaticAxial(const MultibodyModel& model, const std::vecto
       a.coord = bm.modal_coord + a.eta;
       a.speed = model.speeds[bm.modal_speed + a.eta].index_in_set;
       a.k = bm.modal->K(a.eta, a.eta);
+      if (stiffening && j < static_cast<int>(bm.modal->G_axial.size())) {
+        // G_a's non-zero rows (the bending blocks), indexed by q and y; the zeros cost as much as
+        // the rest in a dense product at this size.
+        const Eigen::MatrixXd& G = bm.modal->G_axial[j];
+        for (int c = 0; c < bm.n_modes; ++c) {
+          MembraneRow row{bm.modal_coord + c, model.speeds[bm.modal_speed + c].index_in_set, {}};
+          for (int e = 0; e < bm.n_modes; ++e) {
+            if (G(c, e) == 0.0) continue;
+            // The membrane guess and the force's slope take eta_a out of G_a eta.
+            if (bm.modal->modes[c].family == ModeFamily::Axial || bm.modal->modes[e].family == ModeFamily::Axial)
+              throw std::logic_error("quasi-static axial coordinates: G_axial couples an axial mode");
+            row.entries.emplace_back(bm.modal_coord + e, G(c, e));
+          }
+          if (!row.entries.empty()) a.G_rows.push_back(std::move(row));
+        }
+      }
       drop_q[a.coord] = drop_y[a.speed] = true;
       axial_.push_back(a);
     }
@@ -66,6 +82,9 @@ QuasiStaticAxial::QuasiStaticAxial(const MultibodyModel& model, const std::vecto
   bE_ = Eigen::MatrixXd::Zero(model.ny, na);
   S_ = Eigen::MatrixXd::Zero(na, na);
   lambda_ = Eigen::VectorXd::Zero(na);
+  free_ = Eigen::VectorXd::Zero(model.ny);
+  dfree_ = Eigen::MatrixXd::Zero(model.ny, na);
+  membrane_slope_ = Eigen::MatrixXd::Zero(model.ny, na);
 }
 
 void QuasiStaticAxial::reduce(const Eigen::Ref<const Eigen::VectorXd>& x_full,
@@ -89,39 +108,40 @@ void QuasiStaticAxial::expand(const Eigen::Ref<const Eigen::VectorXd>& x_reduced
 // foreshortening; what is left is the stretch, 1e-3 of it on the Kane beam) and
 // u_a = -eta^T G_a eta' / k_a. G_a is non-zero only in the bending blocks, so the axial entries of eta
 // (being solved for) do not enter. Without stiffening there is no foreshortening in the model: zero.
-void QuasiStaticAxial::set_membrane_guess(Eigen::Ref<Eigen::VectorXd> x_full) const {
+// On the way, column a of membrane_slope_ gets -G_a eta on the body's modal rows: the condensed
+// membrane energy sum_r N_r^2 / (2 k_r), N_r = k_r eta_r + eta^T G_r eta / 2, has the force
+// -(N_r / k_r)(k_r e_r + G_r eta) there, so with G_r free of axial entries its slope in eta_r is
+// exactly -(k_r e_r + G_r eta) (the k_r e_r part is added by membrane_slopes()).
+void QuasiStaticAxial::set_membrane_guess(Eigen::Ref<Eigen::VectorXd> x_full) {
   const int nq = model_.nq;
   for (const AxialMode& a : axial_) x_full[a.coord] = x_full[nq + a.speed] = 0.0;
   if (!rates_from_membrane_) return;
-  for (const AxialMode& a : axial_) {
-    const BodyModel& bm = model_.bodies[a.body - 1];
-    const int j = a.eta - bm.modal->family_offset[static_cast<int>(ModeFamily::Axial)];
-    if (j >= static_cast<int>(bm.modal->G_axial.size())) continue;
-    const Eigen::MatrixXd& G = bm.modal->G_axial[j];
-    const auto eta = x_full.segment(bm.modal_coord, bm.n_modes);
+  for (size_t i = 0; i < axial_.size(); ++i) {
+    const AxialMode& a = axial_[i];
     double q = 0.0, qdot_half = 0.0;
-    for (int c = 0; c < bm.n_modes; ++c) {
-      const double Ge_c = G.col(c).dot(eta);
-      q += Ge_c * eta[c];
-      qdot_half += Ge_c * x_full[nq + model_.speeds[bm.modal_speed + c].index_in_set];
+    for (const MembraneRow& row : a.G_rows) {
+      double Ge_c = 0.0;
+      for (const auto& [coord, g] : row.entries) Ge_c += g * x_full[coord];
+      q += Ge_c * x_full[row.coord];
+      qdot_half += Ge_c * x_full[nq + row.speed];
+      membrane_slope_(row.speed, static_cast<int>(i)) = -Ge_c;
     }
     x_full[a.coord] = -0.5 * q / a.k;
     x_full[nq + a.speed] = -qdot_half / a.k;
   }
 }
 
-// y' of b y' = f + E lambda with the axial accelerations zero, on the factorisation of the last
-// ev.solve() (ydot holds b^-1 f on entry); lambda_ is left with the reaction (-lambda the net axial load).
-// S = E^T b^-1 E is na x na with na 1 to a few: its Cholesky factor and the solves are plain loops,
-// where Eigen's dynamic-size LLT and products spent more on their set-up than on the arithmetic.
-bool QuasiStaticAxial::constrained_solve(Evaluator& ev, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) {
-  const int na = axial_count(), ny = model_.ny;
+// The axial block of the last ev.solve()'s factorisation: b^-1 E (bE_) and the Cholesky factor of
+// S = E^T b^-1 E (S_'s lower triangle). S is na x na with na 1 to a few: the factor and its solves
+// are plain loops, where Eigen's dynamic-size LLT and products spent more on their set-up than on
+// the arithmetic.
+bool QuasiStaticAxial::factor_axial_block(Evaluator& ev, std::string& failure) {
+  const int na = axial_count();
   for (int i = 0; i < na; ++i) {
     unit_.setZero();
     unit_[axial_[i].speed] = 1.0;
     ev.solve_again(unit_, bE_.col(i));
   }
-  // The lower triangle of S, overwritten by its Cholesky factor L (S = L L^T).
   const auto L = [this](int i, int j) -> double& { return S_(i, j); };
   for (int j = 0; j < na; ++j)
     for (int i = j; i < na; ++i) L(i, j) = bE_(axial_[i].speed, j);
@@ -139,6 +159,14 @@ bool QuasiStaticAxial::constrained_solve(Evaluator& ev, Eigen::Ref<Eigen::Vector
       L(i, j) = s / L(j, j);
     }
   }
+  return true;
+}
+
+// y' of b y' = f + E lambda with the axial accelerations zero, from ydot = b^-1 f on entry and the
+// factor_axial_block() of the same b; lambda_ is left with the reaction (-lambda the net axial load).
+void QuasiStaticAxial::project(Eigen::Ref<Eigen::VectorXd> ydot) {
+  const int na = axial_count(), ny = model_.ny;
+  const auto L = [this](int i, int j) { return S_(i, j); };
   // lambda = -S^-1 r, r the axial entries of b^-1 f: L z = -r, then L^T lambda = z.
   for (int i = 0; i < na; ++i) {
     double s = -ydot[axial_[i].speed];
@@ -155,25 +183,52 @@ bool QuasiStaticAxial::constrained_solve(Evaluator& ev, Eigen::Ref<Eigen::Vector
     for (int i = 0; i < ny; ++i) ydot[i] += col[i] * lambda_[j];
   }
   for (const AxialMode& a : axial_) ydot[a.speed] = 0.0;  // zero to rounding already
-  return true;
+}
+
+// Column a of dfree_: b^-1 of the membrane force's slope in eta_a (set_membrane_guess()), on the
+// factorisation of the last ev.solve().
+void QuasiStaticAxial::membrane_slopes(Evaluator& ev) {
+  for (size_t i = 0; i < axial_.size(); ++i) {
+    const int col = static_cast<int>(i);
+    if (rates_from_membrane_)
+      ev.solve_again(membrane_slope_.col(col), dfree_.col(col));
+    else
+      dfree_.col(col).setZero();
+    dfree_.col(col) -= axial_[i].k * bE_.col(col);
+  }
 }
 
 bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd> x_full,
-                             Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) {
-  const int nq = model_.nq, ny = model_.ny;
+                             Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure, Refresh refresh) {
+  const int nq = model_.nq, ny = model_.ny, na = axial_count();
   set_membrane_guess(x_full);
-  for (int it = 0;; ++it) {
+  const auto evaluate = [&]() {
     ev.evaluate(t, x_full.head(nq), x_full.segment(nq, ny), opt_);
-    if (!ev.solve(ydot, failure)) return false;
-    if (!constrained_solve(ev, ydot, failure)) return false;
-    if (it == corrections_) break;
+    if (!ev.solve(ydot, failure) || !factor_axial_block(ev, failure)) return false;
+    free_ = ydot;  // b^-1 f, before the projection
+    project(ydot);
+    return true;
+  };
+  if (!evaluate()) return false;
+  if (refresh == Refresh::Linearised && corrections_ > 0) membrane_slopes(ev);
+  for (int it = 0; it < corrections_; ++it) {
     // r = -lambda has slope -K_aa in eta_a up to the centrifugal softening (~Omega^2/omega_a^2): from
     // the membrane guess, one correction leaves 1e-5 of the stretch it corrects (Kane beam, 6 rad/s).
-    for (size_t i = 0; i < axial_.size(); ++i) x_full[axial_[i].coord] += -lambda_[static_cast<int>(i)] / axial_[i].k;
+    for (int i = 0; i < na; ++i) {
+      const double delta = -lambda_[i] / axial_[i].k;
+      x_full[axial_[i].coord] += delta;
+      if (refresh == Refresh::Linearised) free_ += delta * dfree_.col(i);
+    }
+    if (refresh == Refresh::Evaluated) {
+      if (!evaluate()) return false;
+    } else {
+      ydot = free_;
+      project(ydot);
+    }
   }
   double step = 0.0, size = 0.0;
-  for (size_t i = 0; i < axial_.size(); ++i) {
-    step = std::max(step, std::abs(lambda_[static_cast<int>(i)] / axial_[i].k));
+  for (int i = 0; i < na; ++i) {
+    step = std::max(step, std::abs(lambda_[i] / axial_[i].k));
     size = std::max(size, std::abs(x_full[axial_[i].coord]));
   }
   last_relative_residual_ = step / std::max(size, 1e-300);
@@ -199,7 +254,8 @@ Eigen::Ref<const Eigen::VectorXd> MultibodySystem::full_state(const Eigen::Ref<c
   return x_full_;
 }
 
-bool MultibodySystem::rhs_reduced(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot) {
+bool MultibodySystem::rhs_reduced(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
+                                  bool at_output) {
   const int nq = model_.nq, ny = model_.ny;
   if (stop_.stop_requested()) {
     failure_ = "stop requested";
@@ -210,7 +266,9 @@ bool MultibodySystem::rhs_reduced(double t, const Eigen::Ref<const Eigen::Vector
     return false;
   }
   qs_->expand(x, x_full_);
-  if (!qs_->solve(ev_, t, x_full_, ydot_, failure_)) return false;
+  using Refresh = QuasiStaticAxial::Refresh;
+  if (!qs_->solve(ev_, t, x_full_, ydot_, failure_, at_output ? Refresh::Evaluated : Refresh::Linearised))
+    return false;
   const EvaluationView& v = ev_.view();
   power_prescribed_ = prescribed_forces(model_, v, ydot_, lambda_);
   rates_of_coordinates(x_full_.head(nq), xdot_full_.head(nq));

@@ -15,7 +15,15 @@
 //     eta_a = -eta^T G_a eta / (2 k_a) (zero stretch, known from the bending coordinates); the stretch
 //     that carries the axial force is what the corrections find. r is affine in eta_a up to the
 //     centrifugal softening, with slope -K_aa (modal stiffness): eta_a <- eta_a + K_aa^-1 r,
-//     `corrections` times (each one more evaluation);
+//     `corrections` times. A correction moves f by the membrane force's slope in eta_a, which is
+//     exact and cheap (-(k_r e_r + G_r eta)); it also moves b and the velocity terms, through the
+//     stretch. The right-hand side updates f by that slope alone and solves again on the same
+//     factorisation (Refresh::Linearised: one evaluation per call, not two); the output rows
+//     evaluate again at the corrected state (Refresh::Evaluated), so that energies, positions, b and
+//     f belong to it. On the Kane beam spin-up the linearised y' is within 2e-5 of the correction's
+//     own effect on y' (which is most of y': without it there is no stiffening), and the modelling
+//     error against the full model is 1.79e-4 m, against 1.65e-4 m with one evaluated correction
+//     and 1.87e-4 m converged (docs/numerics.md);
 //   - the axial speeds are the rate of that guess, u_a = -eta^T G_a eta' / k_a (the foreshortening
 //     rate, whose Coriolis load on in-plane bending is first order in the spin: without it the Kane
 //     beam's tip is off by 8 mm); the rate of the stretch, and every axial acceleration (in the hub
@@ -25,6 +33,7 @@
 // and difference Jacobians need. It is built on the condensed membrane energy, whose axial force
 // N_r = k_r eta_r + eta^T G_r eta / 2 is the stretch.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -56,27 +65,42 @@ class QuasiStaticAxial {
   void reduce(const Eigen::Ref<const Eigen::VectorXd>& x_full, Eigen::Ref<Eigen::VectorXd> x_reduced) const;
   void expand(const Eigen::Ref<const Eigen::VectorXd>& x_reduced, Eigen::Ref<Eigen::VectorXd> x_full) const;
 
-  // Fills the axial coordinates and speeds of x_full (expanded) with their equilibrium and rate,
-  // leaves `ev` evaluated at that state and y' (size ny, axial entries zero) in ydot. False, with
-  // `failure`, if an evaluation cannot be solved. Allocates nothing.
+  // How a correction of eta_a reaches y': by the membrane force's exact slope on the factorisation
+  // already made (Linearised: one evaluation per call; `ev` is left evaluated at the membrane
+  // guess), or by evaluating again at the corrected state (Evaluated: 1 + corrections evaluations;
+  // `ev` is left evaluated at the state filled in).
+  enum class Refresh { Linearised, Evaluated };
+
+  // Fills the axial coordinates and speeds of x_full (expanded) with their equilibrium and rate and
+  // y' (size ny, axial entries zero) into ydot. False, with `failure`, if an evaluation cannot be
+  // solved. Allocates nothing.
   bool solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd> x_full, Eigen::Ref<Eigen::VectorXd> ydot,
-             std::string& failure);
+             std::string& failure, Refresh refresh = Refresh::Linearised);
 
   // max |K_aa^-1 r| / max(|eta_a|, tiny) at the final state of the last solve(): the correction the
-  // next iteration would make, relative to eta_a (how far from equilibrium the state is left).
+  // next iteration would make, relative to eta_a (how far from equilibrium the state is left; for
+  // Refresh::Linearised, from the equilibrium of the linearised f).
   double last_relative_residual() const { return last_relative_residual_; }
   int axial_count() const { return static_cast<int>(axial_.size()); }
 
  private:
+  struct MembraneRow {  // row c of G_a: (coordinate of eta_e in q, G_a(c, e)) over its non-zeros
+    int coord = 0;      // eta_c's index in q
+    int speed = 0;      // eta_c's speed in y
+    std::vector<std::pair<int, double>> entries;
+  };
   struct AxialMode {
     int body = 0;       // 1..N
     int eta = 0;        // index in the body's modal coordinates
     int coord = 0;      // index in q
     int speed = 0;      // index in y
     double k = 0;       // modal stiffness
+    std::vector<MembraneRow> G_rows;  // stiffening on
   };
-  void set_membrane_guess(Eigen::Ref<Eigen::VectorXd> x_full) const;
-  bool constrained_solve(Evaluator& ev, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure);
+  void set_membrane_guess(Eigen::Ref<Eigen::VectorXd> x_full);
+  bool factor_axial_block(Evaluator& ev, std::string& failure);
+  void project(Eigen::Ref<Eigen::VectorXd> ydot);
+  void membrane_slopes(Evaluator& ev);
 
   const MultibodyModel& model_;
   EvalOptions opt_;
@@ -89,6 +113,9 @@ class QuasiStaticAxial {
   Eigen::MatrixXd bE_;  // ny x na: b^-1 E
   Eigen::MatrixXd S_;   // na x na: E^T b^-1 E, then its Cholesky factor
   Eigen::VectorXd lambda_;
+  Eigen::VectorXd free_;   // ny: b^-1 f without the reaction, updated by the linearised corrections
+  Eigen::MatrixXd membrane_slope_;  // ny x na: d f / d eta_a of the membrane force, less k_a e_a
+  Eigen::MatrixXd dfree_;           // ny x na: b^-1 d f / d eta_a (membrane_slopes())
   double last_relative_residual_ = 0;
 };
 

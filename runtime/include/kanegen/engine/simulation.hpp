@@ -47,6 +47,10 @@ class MultibodySystem {
   Eigen::Ref<const Eigen::VectorXd> full_state(const Eigen::Ref<const Eigen::VectorXd>& x) const;
   // x' = F(t, x); false (with failure()) if b is not positive definite or the state is not finite.
   bool rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot);
+  // rhs() with every result (view(), lambda(), energies) belonging to full_state(x): reduced, the
+  // corrected axial coordinates are evaluated again instead of linearised (QuasiStaticAxial::Refresh).
+  // For output rows; the same as rhs() when not reduced.
+  bool rhs_at_output(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot);
   const std::string& failure() const { return failure_; }
   const MultibodyModel& model() const { return model_; }
   const EvaluationView& view() const { return ev_.view(); }
@@ -72,7 +76,8 @@ class MultibodySystem {
  private:
   void rates_of_coordinates(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> qdot) const;
   // rhs() of the reduced state (defined in quasi_static_axial.cpp).
-  bool rhs_reduced(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot);
+  bool rhs_reduced(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
+                   bool at_output);
 
   const MultibodyModel& model_;
   Evaluator& ev_;
