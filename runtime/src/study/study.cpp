@@ -190,8 +190,12 @@ std::vector<RunSetup> default_plan(const MultibodyModel& model, const StudyOptio
   // usable step (a rigid model: the output interval).
   const FrequencyRange f = kept_frequencies(model, opt.eval);
   const double h_limit = f.highest > 0 ? 2.785 / f.highest : opt.output_dt;
+  // The full plan steps by sqrt(2)-ish rather than 2: rk4's error goes as h^4, so a factor of 2
+  // moves it 16 times and the fastest step within a tolerance could be missed by up to 2x in cost.
+  const std::vector<double> factors =
+      quick ? std::vector<double>{1.2, 0.8, 0.4, 0.2, 0.1} : std::vector<double>{1.2, 0.8, 0.6, 0.4, 0.3, 0.2, 0.1};
   for (const char* method : quick ? std::vector<const char*>{"rk4"} : std::vector<const char*>{"rk4", "rk4-dense"})
-    for (double factor : {1.2, 0.8, 0.4, 0.2, 0.1}) {
+    for (double factor : factors) {
       const double h = factor * h_limit;
       if (opt.t_end / h > static_cast<double>(opt.max_steps)) continue;
       plan.push_back({method, h});
