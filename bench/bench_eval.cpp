@@ -21,6 +21,7 @@
 #include "kanegen/beam/modal_data.hpp"
 #include "kanegen/engine/jacobian.hpp"
 #include "kanegen/engine/kane_solve.hpp"
+#include "kanegen/engine/quasi_static_axial.hpp"
 #include "kanegen/engine/simulation.hpp"
 #include "kanegen/engine/sparse_ldlt.hpp"
 #include "kanegen/model/loader.hpp"
@@ -76,6 +77,33 @@ void BM_RightHandSide(benchmark::State& state, const char* name, Engine engine) 
   x.head(fx.mb.nq) = fx.q;
   for (auto _ : state) {
     sys.rhs(0.3, x, xd);
+    benchmark::DoNotOptimize(xd.data());
+  }
+}
+
+// The reduced right-hand side of quasi-static axial coordinates (generated engine): the integrators'
+// (one evaluation, the correction linearised) and the output rows' (evaluated again at the
+// corrected state, QuasiStaticAxial::Refresh), against "rhs/generated/", the full model's.
+void BM_QuasiStaticRightHandSide(benchmark::State& state, const char* name, bool output_row) {
+  Fixture fx(name);
+  const std::unique_ptr<Evaluator> ev = make_evaluator(fx.mb, Engine::Generated);
+  EvalOptions opt;
+  opt.axial_dynamics = AxialDynamics::QuasiStatic;
+  MultibodySystem sys(*ev, opt);
+  if (!sys.reduce_quasi_static_axial()) {
+    state.SkipWithError("no beam with axial modes");
+    return;
+  }
+  Eigen::VectorXd x_full(fx.mb.nq + fx.mb.ny + 1);
+  x_full << fx.q, fx.y, 0.0;
+  Eigen::VectorXd x(sys.state_size()), xd(sys.state_size());
+  // The reduced state: the full one without the axial coordinates and speeds (reduce() drops them).
+  QuasiStaticAxial(fx.mb, quasi_static_axial_bodies(fx.mb, opt), opt).reduce(x_full, x);
+  for (auto _ : state) {
+    if (output_row)
+      sys.rhs_at_output(0.3, x, xd);
+    else
+      sys.rhs(0.3, x, xd);
     benchmark::DoNotOptimize(xd.data());
   }
 }
@@ -237,6 +265,11 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark((std::string("evaluate/composite/") + m).c_str(), BM_Evaluate, m, KaneMethod::Composite);
     benchmark::RegisterBenchmark((std::string("rhs/generic/") + m).c_str(), BM_RightHandSide, m, Engine::Generic);
     benchmark::RegisterBenchmark((std::string("rhs/generated/") + m).c_str(), BM_RightHandSide, m, Engine::Generated);
+    if (std::string(m) != "double_pendulum") {
+      benchmark::RegisterBenchmark((std::string("rhs/quasi_static/") + m).c_str(), BM_QuasiStaticRightHandSide, m, false);
+      benchmark::RegisterBenchmark((std::string("output_row/quasi_static/") + m).c_str(), BM_QuasiStaticRightHandSide, m,
+                                   true);
+    }
     benchmark::RegisterBenchmark((std::string("jacobian/exact/") + m).c_str(), BM_Jacobian, m, JacobianBench::Exact);
     benchmark::RegisterBenchmark((std::string("jacobian/central/") + m).c_str(), BM_Jacobian, m, JacobianBench::Central);
     benchmark::RegisterBenchmark((std::string("jacobian/forward_difference/") + m).c_str(), BM_Jacobian, m,
