@@ -82,6 +82,7 @@ QuasiStaticAxial::QuasiStaticAxial(const MultibodyModel& model, const std::vecto
   bE_ = Eigen::MatrixXd::Zero(model.ny, na);
   S_ = Eigen::MatrixXd::Zero(na, na);
   lambda_ = Eigen::VectorXd::Zero(na);
+  inverse_diagonal_ = Eigen::VectorXd::Zero(na);
   free_ = Eigen::VectorXd::Zero(model.ny);
   dfree_ = Eigen::MatrixXd::Zero(model.ny, na);
   membrane_slope_ = Eigen::MatrixXd::Zero(model.ny, na);
@@ -153,31 +154,37 @@ bool QuasiStaticAxial::factor_axial_block(Evaluator& ev, std::string& failure) {
       return false;
     }
     L(j, j) = std::sqrt(d);
+    inverse_diagonal_[j] = 1.0 / L(j, j);
     for (int i = j + 1; i < na; ++i) {
       double s = L(i, j);
       for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k);
-      L(i, j) = s / L(j, j);
+      L(i, j) = s * inverse_diagonal_[j];
     }
   }
   return true;
 }
 
-// y' of b y' = f + E lambda with the axial accelerations zero, from ydot = b^-1 f on entry and the
-// factor_axial_block() of the same b; lambda_ is left with the reaction (-lambda the net axial load).
-void QuasiStaticAxial::project(Eigen::Ref<Eigen::VectorXd> ydot) {
-  const int na = axial_count(), ny = model_.ny;
+// lambda_ = -S^-1 r, the reaction that zeroes the axial accelerations, r the axial entries of
+// free = b^-1 f, on the factor_axial_block() of the same b: L z = -r, then L^T lambda = z.
+void QuasiStaticAxial::reaction(const Eigen::VectorXd& free) {
+  const int na = axial_count();
   const auto L = [this](int i, int j) { return S_(i, j); };
-  // lambda = -S^-1 r, r the axial entries of b^-1 f: L z = -r, then L^T lambda = z.
   for (int i = 0; i < na; ++i) {
-    double s = -ydot[axial_[i].speed];
+    double s = -free[axial_[i].speed];
     for (int k = 0; k < i; ++k) s -= L(i, k) * lambda_[k];
-    lambda_[i] = s / L(i, i);
+    lambda_[i] = s * inverse_diagonal_[i];
   }
   for (int i = na - 1; i >= 0; --i) {
     double s = lambda_[i];
     for (int k = i + 1; k < na; ++k) s -= L(k, i) * lambda_[k];
-    lambda_[i] = s / L(i, i);
+    lambda_[i] = s * inverse_diagonal_[i];
   }
+}
+
+// y' of b y' = f + E lambda with the axial accelerations zero: ydot = b^-1 f on entry, lambda_ its
+// reaction().
+void QuasiStaticAxial::add_reaction(Eigen::Ref<Eigen::VectorXd> ydot) const {
+  const int na = axial_count(), ny = model_.ny;
   for (int j = 0; j < na; ++j) {
     const double* col = bE_.col(j).data();
     for (int i = 0; i < ny; ++i) ydot[i] += col[i] * lambda_[j];
@@ -202,11 +209,11 @@ bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd
                              Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure, Refresh refresh) {
   const int nq = model_.nq, ny = model_.ny, na = axial_count();
   set_membrane_guess(x_full);
+  // free_ = b^-1 f and lambda_ its reaction at the current x_full.
   const auto evaluate = [&]() {
     ev.evaluate(t, x_full.head(nq), x_full.segment(nq, ny), opt_);
-    if (!ev.solve(ydot, failure) || !factor_axial_block(ev, failure)) return false;
-    free_ = ydot;  // b^-1 f, before the projection
-    project(ydot);
+    if (!ev.solve(free_, failure) || !factor_axial_block(ev, failure)) return false;
+    reaction(free_);
     return true;
   };
   if (!evaluate()) return false;
@@ -222,10 +229,11 @@ bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd
     if (refresh == Refresh::Evaluated) {
       if (!evaluate()) return false;
     } else {
-      ydot = free_;
-      project(ydot);
+      reaction(free_);
     }
   }
+  ydot = free_;
+  add_reaction(ydot);
   double step = 0.0, size = 0.0;
   for (int i = 0; i < na; ++i) {
     step = std::max(step, std::abs(lambda_[i] / axial_[i].k));

@@ -99,7 +99,8 @@ class QuasiStaticAxial {
   };
   void set_membrane_guess(Eigen::Ref<Eigen::VectorXd> x_full);
   bool factor_axial_block(Evaluator& ev, std::string& failure);
-  void project(Eigen::Ref<Eigen::VectorXd> ydot);
+  void reaction(const Eigen::VectorXd& free);
+  void add_reaction(Eigen::Ref<Eigen::VectorXd> ydot) const;
   void membrane_slopes(Evaluator& ev);
 
   const MultibodyModel& model_;
@@ -111,8 +112,9 @@ class QuasiStaticAxial {
   // Workspace.
   Eigen::VectorXd unit_;
   Eigen::MatrixXd bE_;  // ny x na: b^-1 E
-  Eigen::MatrixXd S_;   // na x na: E^T b^-1 E, then its Cholesky factor
+  Eigen::MatrixXd S_;   // na x na: E^T b^-1 E, then its Cholesky factor (lower triangle)
   Eigen::VectorXd lambda_;
+  Eigen::VectorXd inverse_diagonal_;  // na: 1 / diag of S's Cholesky factor
   Eigen::VectorXd free_;   // ny: b^-1 f without the reaction, updated by the linearised corrections
   Eigen::MatrixXd membrane_slope_;  // ny x na: d f / d eta_a of the membrane force, less k_a e_a
   Eigen::MatrixXd dfree_;           // ny x na: b^-1 d f / d eta_a (membrane_slopes())
