@@ -63,11 +63,22 @@ bool configure(void* mem, SundialsSession& s, SundialsCallbackData& data, const 
   ok = ok && ARKStepSStolerances(mem, opt.rtol, opt.atol) == ARK_SUCCESS;
   ok = ok && ARKStepSetLinearSolver(mem, s.solver, s.matrix) == ARK_SUCCESS;
   if (opt.use_system_jacobian(run.sys)) ok = ok && ARKStepSetJacFn(mem, sundials_jacobian) == ARK_SUCCESS;
-  // Nonlinear solver: ARKODE's defaults, measured adequate once the iteration matrix follows h (below): Newton
-  // stops when its estimated stage error is below 0.1 in the weighted norm of the error test, at most 3
-  // iterations, the trivial predictor (the dense-output predictors extrapolate the interpolant, which for stiff
-  // components is not meaningful; on the oscillator predictor 1 saved 4 % of the evaluations, and a Newton
-  // tolerance of 0.001 instead of 0.1 changed no error).
+  // Nonlinear solver: Newton stops when its estimated stage error is below 0.1 in the weighted norm of the error
+  // test (ARKODE's default; 0.3 or 0.001 changed neither the errors nor the cost measurably), at most 3
+  // iterations. The stages start from the maximum-order predictor, the interpolant of the last step extrapolated,
+  // and that interpolant is the cubic Hermite one (degree 3: y and f at both ends of the step, nothing to evaluate
+  // for it; ESDIRK547's default, degree 4, evaluates f 2 to 3 more times per step whenever it is used, for the
+  // predictor and for every step with an output time). Measured with `kanegen study --axial quasi-static
+  // --integrators arkode-esdirk5` (rhs evaluations, trivial predictor and default degree -> these):
+  //   kane_beam spin_up_6, rtol 1e-5:                 7,968 -> 3,975, tip error 3.2e-7 -> 5.7e-7 m
+  //   kane_beam_stiff1000, rtol 1e-4:                 3,021 ->   859, 7.9e-7 -> 2.3e-7 m
+  //   space_manipulator spin_up_deploy, rtol 1e-5:   27,265 -> 16,427, 4.6e-7 -> 5.4e-7 m
+  // The interpolant's own error shows only at the tightest tolerances (manipulator, rtol 1e-7: 6.0e-9 -> 6.6e-9 m);
+  // degree 2 lost a factor of 10 to 20 at every tolerance. Predictor 1 with degree 4 cost more than the trivial
+  // predictor (8,520 evaluations on the Kane beam at 1e-4), the variable- and cutoff-order predictors (2, 3) fell
+  // in between.
+  ok = ok && ARKStepSetInterpolantDegree(mem, 3) == ARK_SUCCESS;
+  ok = ok && ARKStepSetPredictorMethod(mem, 1) == ARK_SUCCESS;
   // A new Newton iteration matrix I - gamma J (J itself is reused) whenever gamma = h a_ii changes at all. ARKODE's
   // default (0.2) keeps the old matrix for a change of h below 20 % and with it the convergence-rate estimate of
   // the previous step; on a linear problem that rate is ~1e-8, so the first Newton correction, off by the relative
