@@ -81,10 +81,9 @@ void BM_RightHandSide(benchmark::State& state, const char* name, Engine engine) 
   }
 }
 
-// The reduced right-hand side of quasi-static axial coordinates (generated engine): the integrators'
-// (one evaluation, the correction linearised) and the output rows' (evaluated again at the
-// corrected state, QuasiStaticAxial::Refresh), against "rhs/generated/", the full model's.
-void BM_QuasiStaticRightHandSide(benchmark::State& state, const char* name, bool output_row) {
+// The reduced right-hand side of quasi-static axial coordinates (generated engine: one evaluation, the
+// correction linearised), against "rhs/generated/", the full model's.
+void BM_QuasiStaticRightHandSide(benchmark::State& state, const char* name) {
   Fixture fx(name);
   const std::unique_ptr<Evaluator> ev = make_evaluator(fx.mb, Engine::Generated);
   EvalOptions opt;
@@ -100,10 +99,7 @@ void BM_QuasiStaticRightHandSide(benchmark::State& state, const char* name, bool
   // The reduced state: the full one without the axial coordinates and speeds (reduce() drops them).
   QuasiStaticAxial(fx.mb, quasi_static_axial_bodies(fx.mb, opt), opt).reduce(x_full, x);
   for (auto _ : state) {
-    if (output_row)
-      sys.rhs_at_output(0.3, x, xd);
-    else
-      sys.rhs(0.3, x, xd);
+    sys.rhs(0.3, x, xd);
     benchmark::DoNotOptimize(xd.data());
   }
 }
@@ -265,11 +261,8 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark((std::string("evaluate/composite/") + m).c_str(), BM_Evaluate, m, KaneMethod::Composite);
     benchmark::RegisterBenchmark((std::string("rhs/generic/") + m).c_str(), BM_RightHandSide, m, Engine::Generic);
     benchmark::RegisterBenchmark((std::string("rhs/generated/") + m).c_str(), BM_RightHandSide, m, Engine::Generated);
-    if (std::string(m) != "double_pendulum") {
-      benchmark::RegisterBenchmark((std::string("rhs/quasi_static/") + m).c_str(), BM_QuasiStaticRightHandSide, m, false);
-      benchmark::RegisterBenchmark((std::string("output_row/quasi_static/") + m).c_str(), BM_QuasiStaticRightHandSide, m,
-                                   true);
-    }
+    if (std::string(m) != "double_pendulum")
+      benchmark::RegisterBenchmark((std::string("rhs/quasi_static/") + m).c_str(), BM_QuasiStaticRightHandSide, m);
     benchmark::RegisterBenchmark((std::string("jacobian/exact/") + m).c_str(), BM_Jacobian, m, JacobianBench::Exact);
     benchmark::RegisterBenchmark((std::string("jacobian/central/") + m).c_str(), BM_Jacobian, m, JacobianBench::Central);
     benchmark::RegisterBenchmark((std::string("jacobian/forward_difference/") + m).c_str(), BM_Jacobian, m,

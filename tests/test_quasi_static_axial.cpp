@@ -83,8 +83,9 @@ TEST_CASE("quasi-static axial: Kane beam spin-up peak and modelling error agains
   CHECK(diff_30 < 2.1e-3);
   // Energy: the reduced model leaves the axial accelerations out of the hub torque, so the work of the
   // prescribed spin-up (7.2e3 J) is off by a small fraction of itself; the balance must still be far
-  // below the stiffening's own energy scale. Measured 1.87e-4 of the scale (1.26e-4 before the
-  // right-hand side linearised its correction): bound it at 1e-3.
+  // below the stiffening's own energy scale. Measured 6.5e-5 of the scale (1.26e-4 when the correction
+  // was evaluated again, 1.87e-4 with the rhs linearised and the output rows evaluated again: the
+  // energies now belong to the model integrated): bound it at 1e-3.
   CHECK(qs.summary.relative_energy_error() < 1e-3);
 }
 

@@ -100,8 +100,7 @@ int main() {
       std::printf("%-18s %-26s %ld allocations in 10 calls\n", name, c.what, c.n);
       if (c.n != 0) ++failures;
     }
-    // The reduced state of quasi-static axial coordinates: the linearised correction (rhs) and the
-    // evaluated one of the output rows.
+    // The reduced state of quasi-static axial coordinates (one evaluation, the correction linearised).
     EvalOptions qs = opt;
     qs.axial_dynamics = AxialDynamics::QuasiStatic;
     MultibodySystem generic_qs(*generic, qs), generated_qs(*generated, qs);
@@ -113,8 +112,6 @@ int main() {
       const Check reduced[] = {
           {"rhs, quasi-static, generic", allocations_of([&] { generic_qs.rhs(0.7, xr, xrd); })},
           {"rhs, quasi-static, generated", allocations_of([&] { generated_qs.rhs(0.7, xr, xrd); })},
-          {"output, quasi-static, generic", allocations_of([&] { generic_qs.rhs_at_output(0.7, xr, xrd); })},
-          {"output, quasi-static, generated", allocations_of([&] { generated_qs.rhs_at_output(0.7, xr, xrd); })},
       };
       for (const Check& c : reduced) {
         std::printf("%-18s %-26s %ld allocations in 10 calls\n", name, c.what, c.n);

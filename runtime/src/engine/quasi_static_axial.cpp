@@ -83,6 +83,7 @@ QuasiStaticAxial::QuasiStaticAxial(const MultibodyModel& model, const std::vecto
   S_ = Eigen::MatrixXd::Zero(na, na);
   lambda_ = Eigen::VectorXd::Zero(na);
   inverse_diagonal_ = Eigen::VectorXd::Zero(na);
+  guess_ = Eigen::VectorXd::Zero(na);
   free_ = Eigen::VectorXd::Zero(model.ny);
   dfree_ = Eigen::MatrixXd::Zero(model.ny, na);
   membrane_slope_ = Eigen::MatrixXd::Zero(model.ny, na);
@@ -209,6 +210,7 @@ bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd
                              Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure, Refresh refresh) {
   const int nq = model_.nq, ny = model_.ny, na = axial_count();
   set_membrane_guess(x_full);
+  for (int i = 0; i < na; ++i) guess_[i] = x_full[axial_[i].coord];
   // free_ = b^-1 f and lambda_ its reaction at the current x_full.
   const auto evaluate = [&]() {
     ev.evaluate(t, x_full.head(nq), x_full.segment(nq, ny), opt_);
@@ -234,6 +236,14 @@ bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd
   }
   ydot = free_;
   add_reaction(ydot);
+  // The membrane guess has no stretch (N_r = 0), so the strain energy of a stretch delta_r is k_r delta_r^2 / 2
+  // exactly; evaluated again, the evaluator has it already.
+  stretch_energy_ = 0.0;
+  if (refresh == Refresh::Linearised)
+    for (int i = 0; i < na; ++i) {
+      const double delta = x_full[axial_[i].coord] - guess_[i];
+      stretch_energy_ += 0.5 * axial_[i].k * delta * delta;
+    }
   double step = 0.0, size = 0.0;
   for (int i = 0; i < na; ++i) {
     step = std::max(step, std::abs(lambda_[i] / axial_[i].k));
@@ -254,6 +264,8 @@ bool MultibodySystem::reduce_quasi_static_axial() {
   x_full_ = Eigen::VectorXd::Zero(qs_->full_size());
   xdot_full_ = Eigen::VectorXd::Zero(qs_->full_size());
   jacobian_.reset();
+  reduced_view_.emplace(ev_.view());
+  reduced_view_->energies = &reduced_energies_;
   return true;
 }
 
@@ -262,8 +274,7 @@ Eigen::Ref<const Eigen::VectorXd> MultibodySystem::full_state(const Eigen::Ref<c
   return x_full_;
 }
 
-bool MultibodySystem::rhs_reduced(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
-                                  bool at_output) {
+bool MultibodySystem::rhs_reduced(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot) {
   const int nq = model_.nq, ny = model_.ny;
   if (stop_.stop_requested()) {
     failure_ = "stop requested";
@@ -274,10 +285,10 @@ bool MultibodySystem::rhs_reduced(double t, const Eigen::Ref<const Eigen::Vector
     return false;
   }
   qs_->expand(x, x_full_);
-  using Refresh = QuasiStaticAxial::Refresh;
-  if (!qs_->solve(ev_, t, x_full_, ydot_, failure_, at_output ? Refresh::Evaluated : Refresh::Linearised))
-    return false;
+  if (!qs_->solve(ev_, t, x_full_, ydot_, failure_)) return false;
   const EvaluationView& v = ev_.view();
+  reduced_energies_ = *v.energies;
+  reduced_energies_.strain += qs_->stretch_energy();
   power_prescribed_ = prescribed_forces(model_, v, ydot_, lambda_);
   rates_of_coordinates(x_full_.head(nq), xdot_full_.head(nq));
   xdot_full_.segment(nq, ny) = ydot_;

@@ -75,7 +75,7 @@ Eigen::VectorXd MultibodySystem::initial_state() const {
 }
 
 bool MultibodySystem::rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot) {
-  if (qs_) return rhs_reduced(t, x, xdot, false);
+  if (qs_) return rhs_reduced(t, x, xdot);
   const int nq = model_.nq, ny = model_.ny;
   if (stop_.stop_requested()) {
     failure_ = "stop requested";
@@ -109,11 +109,6 @@ bool MultibodySystem::rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, 
     return state_failure();
   }
   return true;
-}
-
-bool MultibodySystem::rhs_at_output(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
-                                    Eigen::Ref<Eigen::VectorXd> xdot) {
-  return qs_ ? rhs_reduced(t, x, xdot, true) : rhs(t, x, xdot);
 }
 
 OdeSystem MultibodySystem::ode() {
@@ -296,7 +291,7 @@ SimulationSummary simulate(Evaluator& ev, const SimulationOptions& opt, const st
 
   auto observe = [&](double t, const Eigen::Ref<const Eigen::VectorXd>& x) -> bool {
     // Re-evaluated at the output time so that energies and actuator forces belong to it.
-    if (!sys.rhs_at_output(t, x, xdot)) {
+    if (!sys.rhs(t, x, xdot)) {
       if (!stop.stop_requested()) sum.stop_reason = at_time("evaluation failed", t) + ": " + sys.failure();
       return false;
     }

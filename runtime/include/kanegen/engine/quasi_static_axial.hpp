@@ -17,13 +17,14 @@
 //     centrifugal softening, with slope -K_aa (modal stiffness): eta_a <- eta_a + K_aa^-1 r,
 //     `corrections` times. A correction moves f by the membrane force's slope in eta_a, which is
 //     exact and cheap (-(k_r e_r + G_r eta)); it also moves b and the velocity terms, through the
-//     stretch. The right-hand side updates f by that slope alone and solves again on the same
-//     factorisation (Refresh::Linearised: one evaluation per call, not two); the output rows
-//     evaluate again at the corrected state (Refresh::Evaluated), so that energies, positions, b and
-//     f belong to it. On the Kane beam spin-up the linearised y' is within 2e-5 of the correction's
-//     own effect on y' (which is most of y': without it there is no stiffening), and the modelling
-//     error against the full model is 1.79e-4 m, against 1.65e-4 m with one evaluated correction
-//     and 1.87e-4 m converged (docs/numerics.md);
+//     stretch (relative order: the strain). The right-hand side updates f by that slope alone and
+//     solves again on the same factorisation (Refresh::Linearised: one evaluation per call, not
+//     two), and what it reports is of that model: b, f, positions and energies of the evaluation at
+//     the membrane guess, with the stretch's strain energy k_r delta_r^2 / 2 added (stretch_energy());
+//     the axial coordinates are the corrected ones. On the Kane beam spin-up the linearised y' is
+//     within 2e-5 of the correction's own effect on y' (which is most of y': without it there is no
+//     stiffening), and the modelling error against the full model is 1.79e-4 m, against 1.65e-4 m
+//     with one evaluated correction (Refresh::Evaluated) and 1.87e-4 m converged (docs/numerics.md);
 //   - the axial speeds are the rate of that guess, u_a = -eta^T G_a eta' / k_a (the foreshortening
 //     rate, whose Coriolis load on in-plane bending is first order in the spin: without it the Kane
 //     beam's tip is off by 8 mm); the rate of the stretch, and every axial acceleration (in the hub
@@ -66,9 +67,9 @@ class QuasiStaticAxial {
   void expand(const Eigen::Ref<const Eigen::VectorXd>& x_reduced, Eigen::Ref<Eigen::VectorXd> x_full) const;
 
   // How a correction of eta_a reaches y': by the membrane force's exact slope on the factorisation
-  // already made (Linearised: one evaluation per call; `ev` is left evaluated at the membrane
-  // guess), or by evaluating again at the corrected state (Evaluated: 1 + corrections evaluations;
-  // `ev` is left evaluated at the state filled in).
+  // already made (Linearised: one evaluation per call, what MultibodySystem uses; `ev` is left
+  // evaluated at the membrane guess), or by evaluating again at the corrected state (Evaluated:
+  // 1 + corrections evaluations; `ev` is left evaluated at the state filled in).
   enum class Refresh { Linearised, Evaluated };
 
   // Fills the axial coordinates and speeds of x_full (expanded) with their equilibrium and rate and
@@ -82,6 +83,9 @@ class QuasiStaticAxial {
   // Refresh::Linearised, from the equilibrium of the linearised f).
   double last_relative_residual() const { return last_relative_residual_; }
   int axial_count() const { return static_cast<int>(axial_.size()); }
+  // The strain energy of the stretch that the last solve() found and `ev`'s evaluation does not have:
+  // sum k_r delta_r^2 / 2 over the corrections delta_r from the membrane guess (Linearised), 0 (Evaluated).
+  double stretch_energy() const { return stretch_energy_; }
 
  private:
   struct MembraneRow {  // row c of G_a: (coordinate of eta_e in q, G_a(c, e)) over its non-zeros
@@ -115,6 +119,8 @@ class QuasiStaticAxial {
   Eigen::MatrixXd S_;   // na x na: E^T b^-1 E, then its Cholesky factor (lower triangle)
   Eigen::VectorXd lambda_;
   Eigen::VectorXd inverse_diagonal_;  // na: 1 / diag of S's Cholesky factor
+  Eigen::VectorXd guess_;             // na: eta_a of the membrane guess
+  double stretch_energy_ = 0;
   Eigen::VectorXd free_;   // ny: b^-1 f without the reaction, updated by the linearised corrections
   Eigen::MatrixXd membrane_slope_;  // ny x na: d f / d eta_a of the membrane force, less k_a e_a
   Eigen::MatrixXd dfree_;           // ny x na: b^-1 d f / d eta_a (membrane_slopes())

@@ -47,13 +47,12 @@ class MultibodySystem {
   Eigen::Ref<const Eigen::VectorXd> full_state(const Eigen::Ref<const Eigen::VectorXd>& x) const;
   // x' = F(t, x); false (with failure()) if b is not positive definite or the state is not finite.
   bool rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot);
-  // rhs() with every result (view(), lambda(), energies) belonging to full_state(x): reduced, the
-  // corrected axial coordinates are evaluated again instead of linearised (QuasiStaticAxial::Refresh).
-  // For output rows; the same as rhs() when not reduced.
-  bool rhs_at_output(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot);
   const std::string& failure() const { return failure_; }
   const MultibodyModel& model() const { return model_; }
-  const EvaluationView& view() const { return ev_.view(); }
+  // The evaluation of the last rhs() call. Reduced, it is the evaluator's at the membrane guess of the
+  // axial coordinates, as the right-hand side used it (QuasiStaticAxial::Refresh::Linearised), with the
+  // stretch's strain energy added to the energies.
+  const EvaluationView& view() const { return qs_ ? *reduced_view_ : ev_.view(); }
   const Eigen::VectorXd& ydot() const { return ydot_; }
   // Generalized forces at the prescribed DOFs and their power, at the last rhs() call.
   const Eigen::VectorXd& lambda() const { return lambda_; }
@@ -76,8 +75,7 @@ class MultibodySystem {
  private:
   void rates_of_coordinates(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> qdot) const;
   // rhs() of the reduced state (defined in quasi_static_axial.cpp).
-  bool rhs_reduced(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
-                   bool at_output);
+  bool rhs_reduced(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot);
 
   const MultibodyModel& model_;
   Evaluator& ev_;
@@ -94,6 +92,8 @@ class MultibodySystem {
   std::unique_ptr<QuasiStaticAxial> qs_;      // set by reduce_quasi_static_axial()
   int reduced_size_ = 0;
   Eigen::VectorXd x_full_, xdot_full_;        // reduced: the full state and its rate at the last rhs()
+  Energies reduced_energies_;                 // reduced: the evaluator's, with the stretch's strain energy
+  std::optional<EvaluationView> reduced_view_;  // reduced: the evaluator's view onto reduced_energies_
 };
 
 // What a run does, apart from which engine evaluates and who observes. The defaults here are the
