@@ -49,9 +49,9 @@ std::vector<int> quasi_static_axial_bodies(const MultibodyModel& model, const Ev
 
 class QuasiStaticAxial {
  public:
-  // Corrections of eta_a from the membrane guess per right-hand side (1: two evaluations). Measured
-  // on the Kane beam spin_up_6 (docs/numerics.md): a second one moves the tip by 2e-5 m, a tenth of
-  // the option's modelling error; none (no stretch, no stiffening) lets the beam fold.
+  // Corrections of eta_a from the membrane guess per right-hand side. Linearised, the first reaches the
+  // linearised f's equilibrium (more change nothing); evaluated, a second one moves the Kane beam's tip
+  // by 2e-5 m (docs/numerics.md). None (no stretch, no stiffening) lets the beam fold.
   static constexpr int kDefaultCorrections = 1;
 
   // Set-up (allocates). Throws std::invalid_argument if `bodies` is empty or stiffening is on with a
