@@ -129,6 +129,12 @@ TEST_CASE("quasi-static axial: the linearised correction against the evaluated o
   const std::vector<int> bodies = quasi_static_axial_bodies(mb, opt.eval);
   QuasiStaticAxial qs(mb, bodies, opt.eval), guess_only(mb, bodies, opt.eval, 0);
   const std::unique_ptr<Evaluator> ev = make_evaluator(mb, Engine::Generated);
+  // The simulation driver's system, whose view reports the linearised model with the stretch's strain
+  // energy k delta^2 / 2 added to the evaluation at the membrane guess (N = 0 there, so it is exact).
+  const std::unique_ptr<Evaluator> ev_system = make_evaluator(mb, Engine::Generated);
+  MultibodySystem system(*ev_system, opt.eval);
+  REQUIRE(system.reduce_quasi_static_axial());
+  Eigen::VectorXd xr_dot(system.state_size());
   const int n = mb.nq + mb.ny + 1;
   REQUIRE(static_cast<long>(rec.columns().size()) > n);
   Eigen::VectorXd x(n), xr(qs.reduced_size()), y_lin(mb.ny), y_eval(mb.ny), y_guess(mb.ny);
@@ -146,7 +152,14 @@ TEST_CASE("quasi-static axial: the linearised correction against the evaluated o
     qs.expand(xr, x_guess);
     REQUIRE(qs.solve(*ev, t, x_lin, y_lin, failure, QuasiStaticAxial::Refresh::Linearised));
     REQUIRE(qs.solve(*ev, t, x_eval, y_eval, failure, QuasiStaticAxial::Refresh::Evaluated));
+    const double strain_evaluated = ev->view().energies->strain;
     REQUIRE(guess_only.solve(*ev, t, x_guess, y_guess, failure));
+    REQUIRE(system.rhs(t, xr, xr_dot));
+    CHECK(system.full_state(xr) == x_lin);
+    // Strain energy: the evaluation at the corrected state sums the same energy another way (N^2 / 2k
+    // against the guess's terms plus k delta^2 / 2); measured 2.6e-14 relative over a whole run, bound 1e-12.
+    CHECK(system.view().energies->strain == Approx(strain_evaluated).epsilon(1e-12));
+    CHECK(system.view().energies->strain > ev->view().energies->strain);  // the guess's: no stretch
     const double correction = (y_eval - y_guess).norm(), linearisation = (y_lin - y_eval).norm();
     std::printf("t = %.1f s: |y'| %.3e, correction %.3e, linearised - evaluated %.3e (%.2e of the correction)\n", t,
                 y_eval.norm(), correction, linearisation, linearisation / correction);
