@@ -11,7 +11,7 @@ order, body by body).
 
 import math
 from dataclasses import dataclass, field
-from typing import Dict, List, Optional
+from typing import Dict, Optional
 
 import sympy as sp
 

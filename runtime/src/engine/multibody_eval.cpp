@@ -56,7 +56,7 @@ struct JointFrame {
 // Connection point O_k* and frame n^{k*}: the parent's motion carried through the rigid offset and,
 // on a beam parent, the deformation at the point (paper eqs. 14, 28, 29). With `partials`, starts
 // W, V of body k as the partial velocities of O_k*; else leaves the parent's modal columns of O_k*
-// (phi* on top, E psi* below, parent components) in the parent map for parent_map_of().
+// (phi* on top, E psi* below, parent components) in the parent map for composite_body_terms().
 JointFrame connection_frame(const MultibodyModel& model, MultibodyData& d, const BodyModel& bm, int ki, const VecRef& q,
                             bool partials) {
   JointFrame j;
