@@ -4,7 +4,6 @@ body's generalized forces gen = -h - M acc; stiffness and the condensed membrane
 non-zero entries of K and G_axial. Then B and F by the composite recursion (composite.py). Every
 statement is (target, sympy expression); the template writes the C++."""
 
-import re
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Tuple
 
@@ -324,17 +323,14 @@ class DynamicsContext:
     ops: int
 
 
-def _natural(name):
-    return [int(t) if t.isdigit() else t for t in re.split(r"(\d+)", name)]
-
-
 def dynamics_context(model, topo, outs, syms):
     """Per body its own terms, the composite recursion, the applied loads, the reduction to
     b y' = f and b's LDL^T."""
     bodies = [body_dynamics(model, topo, o) for o in outs]
     inward = composite.inward_pass(topo, outs, bodies)
     def reads_of(exprs):
-        return sorted(((n, syms.accessors[n]) for n in _names(exprs) if n in syms.accessors), key=lambda x: _natural(x[0]))
+        return sorted(((n, syms.accessors[n]) for n in _names(exprs) if n in syms.accessors),
+                      key=lambda x: emit.natural_key(x[0]))
 
     for bd in bodies:
         bd.reads = reads_of([e for _, e in bd.temps + bd.assigned + bd.acc + bd.gen + bd.nu + bd.stiffness]

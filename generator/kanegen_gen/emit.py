@@ -5,6 +5,7 @@ C++ text made here is the printing of an expression or a reference, by the `cxx`
 """
 
 import os
+import re
 from dataclasses import dataclass
 from typing import Tuple
 
@@ -77,6 +78,11 @@ class Ref:
             else:
                 out.append("(%s)" % ", ".join("%d" % i for i in part))
         return "".join(out)
+
+
+def natural_key(name):
+    """Sort key that orders the numbers inside a name by value (q_2 before q_10)."""
+    return [int(t) if t.isdigit() else t for t in re.split(r"(\d+)", name)]
 
 
 def ref(*path):

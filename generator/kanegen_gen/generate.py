@@ -89,7 +89,7 @@ def _writes(o):
 
 
 def _input_order(name):
-    return (name.split("_")[0], [int(x) if x.isdigit() else x for x in re.split(r"(\d+)", name)])
+    return (name.split("_")[0], emit.natural_key(name))
 
 
 def kinematics_context(model):

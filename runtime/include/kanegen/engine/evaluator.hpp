@@ -13,7 +13,6 @@
 #include <optional>
 #include <string>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "kanegen/engine/dense_ldlt.hpp"

@@ -1,9 +1,9 @@
 #pragma once
 // Solving the reduced system b y' = f by Cholesky, with the diagnoses both engines give: the
-// factorisation is the engine's (dense_ldlt.hpp's DenseLdlt for the generic engine's run-time sizes; for generated
-// code the generator's straight-line LDL^T over b's structural pattern, emitted_ldlt.hpp; SparseLdlt,
-// sparse_ldlt.hpp, the same plan worked out by the C++ compiler; or the dense SmallCholesky),
-// the checks are the same.
+// factorisation is the engine's (dense_ldlt.hpp's DenseLdlt for the generic engine's run-time
+// sizes; for generated code the generator's straight-line LDL^T over b's structural pattern,
+// emitted_ldlt.hpp; SparseLdlt, sparse_ldlt.hpp, the same plan worked out by the C++ compiler;
+// or the dense SmallCholesky), the checks are the same.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
