@@ -29,7 +29,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 # arkode: the ESDIRK methods (runtime/src/integrate/arkode_method.cpp)
-find_package(SUNDIALS REQUIRED COMPONENTS cvode arkode nvecserial sunmatrixdense sunlinsoldense)
+find_package(SUNDIALS REQUIRED COMPONENTS cvode arkode nvecserial sunmatrixdense)
 
 add_library(kanegen_warnings INTERFACE)
 target_compile_options(kanegen_warnings INTERFACE -Wall -Wextra -Wpedantic)

@@ -38,7 +38,6 @@ target_include_directories(kanegen_pyruntime SYSTEM PUBLIC ${Boost_INCLUDE_DIRS}
 target_compile_definitions(kanegen_pyruntime PUBLIC KANEGEN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(kanegen_pyruntime
   PUBLIC Eigen3::Eigen SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
-         SUNDIALS::sunlinsoldense_shared
   PRIVATE kanegen_warnings)
 
 # The bundled models' generated code (runtime/CMakeLists.txt's kanegen_models, the CLI's objects), in

@@ -17,8 +17,7 @@ target_include_directories(kanegen_runtime PUBLIC
 target_link_libraries(kanegen_runtime
   PUBLIC Eigen3::Eigen
   PRIVATE yaml-cpp $<BUILD_INTERFACE:kanegen_warnings>  # warnings: this build only, not exported
-  PUBLIC SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
-         SUNDIALS::sunlinsoldense_shared)
+  PUBLIC SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared)
 target_include_directories(kanegen_runtime SYSTEM PUBLIC ${Boost_INCLUDE_DIRS})
 target_compile_definitions(kanegen_runtime PUBLIC KANEGEN_VERSION="${PROJECT_VERSION}")
 

@@ -6,6 +6,8 @@ include(Catch)
 file(GLOB KANEGEN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(kanegen_tests main.cpp ${KANEGEN_TEST_SOURCES})
 target_link_libraries(kanegen_tests PRIVATE kanegen_runtime kanegen_models Catch2::Catch2 kanegen_warnings yaml-cpp)
+# The runtime's private headers, for white-box tests of its parts (test_sundials_linear_algebra.cpp).
+target_include_directories(kanegen_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
 target_compile_definitions(kanegen_tests PRIVATE
   KANEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   KANEGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -1,7 +1,9 @@
 // The callbacks shared by the CVODE and ARKODE back ends (sundials_common.hpp).
 #include "sundials_common.hpp"
 
-#include <sunlinsol/sunlinsol_dense.h>
+#include "eigen_dense_lu.hpp"
+#include "serial_vector_ops.hpp"
+
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <cmath>
@@ -96,9 +98,11 @@ bool SundialsSession::create(Run& run, const SundialsCallbackData& data, const E
     setup_failed(run, data, "allocating vectors");
     return false;
   }
+  use_eigen_vector_ops(y);
+  use_eigen_vector_ops(y_out);
   Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(y), n) = x;
-  solver = SUNLinSol_Dense(y, matrix, context);
-  if (!solver) setup_failed(run, data, "SUNLinSol_Dense");
+  solver = make_eigen_dense_lu(context, n);
+  if (!solver) setup_failed(run, data, "allocating the dense LU solver");
   return solver != nullptr;
 }
 

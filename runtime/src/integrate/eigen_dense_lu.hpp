@@ -1,0 +1,21 @@
+// The direct linear solver of CVODE's and ARKODE's Newton iterations: the LU with partial pivoting
+// of the dense Newton matrix (I - gamma J, which SUNDIALS forms in its dense SUNMatrix) by Eigen,
+// in place of SUNLinSol_Dense. Same factorisation, same pivoting; Eigen's is blocked and vectorised
+// where SUNDIALS' dense GETRF/GETRS are scalar column loops: GETRS alone was 12.5 % of the
+// instructions of an ESDIRK5 run of the space manipulator, and the run takes 8 % fewer with this one
+// (callgrind, docs/numerics.md). Private to runtime/src/integrate/.
+#pragma once
+
+#include <sundials/sundials_context.h>
+#include <sundials/sundials_linearsolver.h>
+
+namespace kanegen::integrate_detail {
+
+// A SUNLinearSolver of type SUNLINEARSOLVER_DIRECT for n x n SUNDIALS dense matrices; all storage
+// allocated here, none in setup or solve. Setup returns SUNLS_LUFACT_FAIL (recoverable: the
+// integrator retries with a smaller step) when a pivot is exactly zero or not finite, and
+// SUNLinSolLastFlag then gives its 1-based column, as SUNLinSol_Dense does. nullptr if allocation
+// fails. Free with SUNLinSolFree.
+SUNLinearSolver make_eigen_dense_lu(SUNContext context, long n);
+
+}  // namespace kanegen::integrate_detail
