@@ -79,6 +79,18 @@ bool configure(void* mem, SundialsSession& s, SundialsCallbackData& data, const 
   // in between.
   ok = ok && ARKStepSetInterpolantDegree(mem, 3) == ARK_SUCCESS;
   ok = ok && ARKStepSetPredictorMethod(mem, 1) == ARK_SUCCESS;
+  // The stage derivative f(z_i) from the converged Newton solution, f_i = (z_i - a_i) / (h A_ii), instead of one
+  // more evaluation of f at z_i: one evaluation per implicit stage fewer (6 of ESDIRK547's 7 stages). f_i is then
+  // off by the Newton residual, which the convergence test keeps below 0.1 of the error test's weighted norm.
+  // Measured (`kanegen study --axial quasi-static --integrators arkode-esdirk4,arkode-esdirk5`, evaluations and tip
+  // error, evaluating -> deducing):
+  //   space_manipulator spin_up_deploy, esdirk5 rtol 1e-5:  16,156 -> 9,726, 5.4e-7 -> 9.5e-7 m, 39.3 -> 26.3 ms
+  //                                     esdirk5 rtol 1e-6:  30,769 -> 17,196, 8.2e-8 -> 1.2e-7 m
+  //                                     esdirk4 rtol 1e-5:  13,100 -> 8,086, 1.56e-5 -> 1.48e-5 m
+  //   kane_beam spin_up_6, esdirk5 rtol 1e-5:                3,852 -> 2,978, 9.4e-7 -> 5.4e-7 m, 17.5 -> 8.3 ms
+  //   kane_beam_stiff1000, esdirk5 rtol 1e-4:                  857 -> 509, 2.2e-7 -> 2.6e-7 m, 4.8 -> 3.8 ms
+  // The error per evaluation is better at every tolerance; the oscillator tests' bounds hold.
+  ok = ok && ARKStepSetDeduceImplicitRhs(mem, SUNTRUE) == ARK_SUCCESS;
   // A new Newton iteration matrix I - gamma J (J itself is reused) whenever gamma = h a_ii changes at all. ARKODE's
   // default (0.2) keeps the old matrix for a change of h below 20 % and with it the convergence-rate estimate of
   // the previous step; on a linear problem that rate is ~1e-8, so the first Newton correction, off by the relative
