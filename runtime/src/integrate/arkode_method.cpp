@@ -1,5 +1,5 @@
 // The SUNDIALS ARKODE back end: ARKStep with an implicit, L-stable, stiffly accurate ESDIRK table of order 3, 4 or 5
-// (Kennedy & Carpenter's ARK324L2SA and ARK436L2SA implicit parts, ESDIRK547L2SA), modified Newton with the dense direct
+// (Kennedy & Carpenter's ESDIRK325L2SA, ARK436L2SA's implicit part, ESDIRK547L2SA), modified Newton with the dense direct
 // linear solver and the user Jacobian when OdeSystem::jacobian is set (else ARKODE's difference quotients).
 //
 // Why L-stable one-step methods: undamped stiff modes (axial beam modes) have eigenvalues on the imaginary axis,
@@ -44,7 +44,12 @@ const SundialsApi kArkode{"ARKODE", ARK_ONE_STEP, ARKStepFree, ARKStepEvolve, AR
 
 ARKODE_DIRKTableID esdirk_table(int order) {
   switch (order) {
-    case 3: return ARKODE_ARK324L2SA_DIRK_4_2_3;
+    // ESDIRK325L2SA (Kennedy & Carpenter 2016, stage order 2, 5 stages), not ARK324L2SA's implicit part (4
+    // stages): tip error and evaluations of esdirk3 at rtol 1e-5, ARK324 -> ESDIRK325 (quasi-static axial, one run):
+    // manipulator spin_up_deploy 7.7e-5 m, 14,948 -> 1.3e-5 m, 13,395; Kane beam spin_up_6 9.5e-5 m, 2,989 ->
+    // 2.1e-5 m, 2,757. The same trial of ESDIRK436L2SA for order 4 and ESDIRK547L2SA2 for order 5 moved error
+    // and cost together (Kane beam, rtol 1e-6: 8.6e-7 -> 1.5e-6 m at 3,620 -> 3,612 evaluations): not kept.
+    case 3: return ARKODE_ESDIRK325L2SA_5_2_3;
     case 4: return ARKODE_ARK436L2SA_DIRK_6_3_4;
     // Not ARK548L2SA_DIRK_8_4_5: on x' = i w x its embedded solution is as accurate as the main one (|R - R_hat|
     // is 1/9.7 of |R - exp(z)| at every w h from 0.025 to 0.8), so the error test passes steps 10 times too long;

@@ -68,7 +68,7 @@ std::string integrator_descriptions() {
          "rk4-dense: classical Runge-Kutta 4, fixed step, outputs by cubic Hermite interpolation (no split steps)\n"
          "cvode-bdf: SUNDIALS CVODE, BDF orders 1-5, Newton with dense direct solver, for stiff systems\n"
          "cvode-adams: SUNDIALS CVODE, Adams-Moulton orders 1-12, Newton with dense direct solver\n"
-         "arkode-esdirk3: SUNDIALS ARKODE, L-stable ESDIRK 3(2), 4 stages (ARK324L2SA), Newton, dense solver\n"
+         "arkode-esdirk3: SUNDIALS ARKODE, L-stable ESDIRK 3(2), 5 stages (ESDIRK325L2SA), Newton, dense solver\n"
          "arkode-esdirk4: SUNDIALS ARKODE, L-stable ESDIRK 4(3), 6 stages (ARK436L2SA), Newton, dense solver\n"
          "arkode-esdirk5: SUNDIALS ARKODE, L-stable ESDIRK 5(4), 7 stages (ESDIRK547L2SA), Newton, dense solver\n"
          "gen-alpha: generalized-alpha (first-order form), order 2, numerical damping rho_inf, adaptive step\n"
