@@ -119,19 +119,33 @@ int main() {
       }
     }
   }
-  // The step loops of the implicit one-step methods: a run of 1000 steps must allocate exactly as often as one of
-  // 100 (the set-up allocates its workspaces, ARKODE its memory; the steps do not). The oscillator, one output.
+  // The step loops of the implicit methods: a run of 1000 steps must allocate exactly as often as one of 100 (the
+  // set-up allocates its workspaces, SUNDIALS its memory; the steps do not). Twelve oscillators, so that the
+  // 24 x 24 Newton matrix takes Eigen's blocked LU (above 16 x 16) under CVODE and ARKODE; one output.
   {
+    constexpr int pairs = 12;
     OdeSystem osc;
-    osc.size = 2;
+    osc.size = 2 * pairs;
     osc.rhs = [](double, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xd) {
-      xd[0] = x[1];
-      xd[1] = -x[0];
+      for (int k = 0; k < pairs; ++k) {
+        xd[2 * k] = (1.0 + 0.1 * k) * x[2 * k + 1];
+        xd[2 * k + 1] = -(1.0 + 0.1 * k) * x[2 * k];
+      }
       return true;
     };
-    Eigen::VectorXd x0(2);
-    x0 << 1, 0;
-    for (const char* method : {"gen-alpha-fixed", "gen-alpha", "arkode-esdirk5"}) {
+    // The Jacobian given: SUNDIALS' own difference quotients allocate a vector header per Jacobian (N_VCloneEmpty in
+    // arkLsDenseDQJac and cvLsDenseDQJac), which is theirs, not the step loop's.
+    osc.jacobian = [](double, const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref<Eigen::MatrixXd> J) {
+      J.setZero();
+      for (int k = 0; k < pairs; ++k) {
+        J(2 * k, 2 * k + 1) = 1.0 + 0.1 * k;
+        J(2 * k + 1, 2 * k) = -(1.0 + 0.1 * k);
+      }
+      return true;
+    };
+    Eigen::VectorXd x0 = Eigen::VectorXd::Zero(2 * pairs);
+    for (int k = 0; k < pairs; ++k) x0[2 * k] = 1.0;
+    for (const char* method : {"gen-alpha-fixed", "gen-alpha", "arkode-esdirk5", "cvode-bdf"}) {
       IntegratorOptions io;
       io.method = method;
       io.fixed_step = 1e-2;
