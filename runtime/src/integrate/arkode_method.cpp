@@ -48,7 +48,8 @@ ARKODE_DIRKTableID esdirk_table(int order) {
     // stages): tip error and evaluations of esdirk3 at rtol 1e-5, ARK324 -> ESDIRK325 (quasi-static axial, one run):
     // manipulator spin_up_deploy 7.7e-5 m, 14,948 -> 1.3e-5 m, 13,395; Kane beam spin_up_6 9.5e-5 m, 2,989 ->
     // 2.1e-5 m, 2,757. The same trial of ESDIRK436L2SA for order 4 and ESDIRK547L2SA2 for order 5 moved error
-    // and cost together (Kane beam, rtol 1e-6: 8.6e-7 -> 1.5e-6 m at 3,620 -> 3,612 evaluations): not kept.
+    // and cost together (esdirk4, Kane beam, rtol 1e-6: 8.6e-7 -> 1.5e-6 m at 3,620 -> 3,612 evaluations; esdirk5,
+    // manipulator, rtol 1e-5: 9.5e-7 -> 1.3e-6 m at 9,726 -> 9,324): not kept.
     case 3: return ARKODE_ESDIRK325L2SA_5_2_3;
     case 4: return ARKODE_ARK436L2SA_DIRK_6_3_4;
     // Not ARK548L2SA_DIRK_8_4_5: on x' = i w x its embedded solution is as accurate as the main one (|R - R_hat|
