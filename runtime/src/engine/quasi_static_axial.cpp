@@ -244,12 +244,6 @@ bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd
       const double delta = x_full[axial_[i].coord] - guess_[i];
       stretch_energy_ += 0.5 * axial_[i].k * delta * delta;
     }
-  double step = 0.0, size = 0.0;
-  for (int i = 0; i < na; ++i) {
-    step = std::max(step, std::abs(lambda_[i] / axial_[i].k));
-    size = std::max(size, std::abs(x_full[axial_[i].coord]));
-  }
-  last_relative_residual_ = step / std::max(size, 1e-300);
   return true;
 }
 

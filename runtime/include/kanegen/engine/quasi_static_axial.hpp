@@ -78,10 +78,6 @@ class QuasiStaticAxial {
   bool solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd> x_full, Eigen::Ref<Eigen::VectorXd> ydot,
              std::string& failure, Refresh refresh = Refresh::Linearised);
 
-  // max |K_aa^-1 r| / max(|eta_a|, tiny) at the final state of the last solve(): the correction the
-  // next iteration would make, relative to eta_a (how far from equilibrium the state is left; for
-  // Refresh::Linearised, from the equilibrium of the linearised f).
-  double last_relative_residual() const { return last_relative_residual_; }
   int axial_count() const { return static_cast<int>(axial_.size()); }
   // The strain energy of the stretch that the last solve() found and `ev`'s evaluation does not have:
   // sum k_r delta_r^2 / 2 over the corrections delta_r from the membrane guess (Linearised), 0 (Evaluated).
@@ -124,7 +120,6 @@ class QuasiStaticAxial {
   Eigen::VectorXd free_;   // ny: b^-1 f without the reaction, updated by the linearised corrections
   Eigen::MatrixXd membrane_slope_;  // ny x na: d f / d eta_a of the membrane force, less k_a e_a
   Eigen::MatrixXd dfree_;           // ny x na: b^-1 d f / d eta_a (membrane_slopes())
-  double last_relative_residual_ = 0;
 };
 
 }  // namespace kanegen
