@@ -26,7 +26,8 @@ EvaluationView::EvaluationView(const MultibodyModel& model, const double* u_, co
       f(f_, model.ny), R_WB(R_WB_), p_WBo(p_WBo_), energies(energies_) {}
 
 GenericEvaluator::GenericEvaluator(const MultibodyModel& model)
-    : Evaluator(model), data_(model), ldlt_(model.ny), condition_(model.ny) {
+    : Evaluator(model), data_(model), ldlt_(model.ny), held_b_(model.ny, model.ny), held_f_(model.ny),
+      condition_(model.ny) {
   set_view(EvaluationView(model, data_.u.data(), data_.ud_p.data(), data_.B.data(), data_.F.data(), data_.b.data(),
                           data_.f.data(), data_.R_WB.data(), data_.p_WBo.data(), &data_.energies));
 }
@@ -37,7 +38,15 @@ void GenericEvaluator::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd
 }
 
 bool GenericEvaluator::solve(Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) {
+  factored_b_ = &data_.b;
   return detail::cholesky_solve(ldlt_, data_.b, data_.f, ydot, failure);
+}
+
+bool GenericEvaluator::solve_holding(const std::vector<int>& held, Eigen::Ref<Eigen::VectorXd> ydot,
+                                     std::string& failure) {
+  detail::hold_speeds(data_.b, data_.f, held, held_b_, held_f_);
+  factored_b_ = &held_b_;
+  return detail::cholesky_solve(ldlt_, held_b_, held_f_, ydot, failure);
 }
 
 void GenericEvaluator::solve_again(const Eigen::Ref<const Eigen::VectorXd>& rhs, Eigen::Ref<Eigen::VectorXd> x) const {
@@ -60,8 +69,12 @@ void Evaluator::solve_again(const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref
   throw std::logic_error("solve_again: not implemented by this evaluator");
 }
 
+bool Evaluator::solve_holding(const std::vector<int>&, Eigen::Ref<Eigen::VectorXd>, std::string&) {
+  throw std::logic_error("solve_holding: not implemented by this evaluator");
+}
+
 double GenericEvaluator::condition_estimate() const {
-  return condition_.estimate(ldlt_, data_.b);
+  return condition_.estimate(ldlt_, *factored_b_);
 }
 
 namespace {

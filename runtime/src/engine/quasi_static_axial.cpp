@@ -78,14 +78,13 @@ QuasiStaticAxial::QuasiStaticAxial(const MultibodyModel& model, const std::vecto
   for (int i = 0; i < model.ny; ++i)
     if (!drop_y[i]) kept_y_.push_back(i);
   const int na = axial_count();
-  unit_ = Eigen::VectorXd::Zero(model.ny);
-  bE_ = Eigen::MatrixXd::Zero(model.ny, na);
-  S_ = Eigen::MatrixXd::Zero(na, na);
+  for (const AxialMode& a : axial_) axial_speeds_.push_back(a.speed);
   lambda_ = Eigen::VectorXd::Zero(na);
-  inverse_diagonal_ = Eigen::VectorXd::Zero(na);
+  shift_ = Eigen::VectorXd::Zero(na);
   guess_ = Eigen::VectorXd::Zero(na);
   free_ = Eigen::VectorXd::Zero(model.ny);
-  dfree_ = Eigen::MatrixXd::Zero(model.ny, na);
+  correction_force_ = Eigen::VectorXd::Zero(model.ny);
+  correction_ = Eigen::VectorXd::Zero(model.ny);
   membrane_slope_ = Eigen::MatrixXd::Zero(model.ny, na);
 }
 
@@ -113,7 +112,7 @@ void QuasiStaticAxial::expand(const Eigen::Ref<const Eigen::VectorXd>& x_reduced
 // On the way, column a of membrane_slope_ gets -G_a eta on the body's modal rows: the condensed
 // membrane energy sum_r N_r^2 / (2 k_r), N_r = k_r eta_r + eta^T G_r eta / 2, has the force
 // -(N_r / k_r)(k_r e_r + G_r eta) there, so with G_r free of axial entries its slope in eta_r is
-// exactly -(k_r e_r + G_r eta) (the k_r e_r part is added by membrane_slopes()).
+// exactly -(k_r e_r + G_r eta) (the k_r e_r part, on the axial row, is the shift in reaction()).
 void QuasiStaticAxial::set_membrane_guess(Eigen::Ref<Eigen::VectorXd> x_full) {
   const int nq = model_.nq;
   for (const AxialMode& a : axial_) x_full[a.coord] = x_full[nq + a.speed] = 0.0;
@@ -133,76 +132,13 @@ void QuasiStaticAxial::set_membrane_guess(Eigen::Ref<Eigen::VectorXd> x_full) {
   }
 }
 
-// The axial block of the last ev.solve()'s factorisation: b^-1 E (bE_) and the Cholesky factor of
-// S = E^T b^-1 E (S_'s lower triangle). S is na x na with na 1 to a few: the factor and its solves
-// are plain loops, where Eigen's dynamic-size LLT and products spent more on their set-up than on
-// the arithmetic.
-bool QuasiStaticAxial::factor_axial_block(Evaluator& ev, std::string& failure) {
-  const int na = axial_count();
-  for (int i = 0; i < na; ++i) {
-    unit_.setZero();
-    unit_[axial_[i].speed] = 1.0;
-    ev.solve_again(unit_, bE_.col(i));
-  }
-  const auto L = [this](int i, int j) -> double& { return S_(i, j); };
-  for (int j = 0; j < na; ++j)
-    for (int i = j; i < na; ++i) L(i, j) = bE_(axial_[i].speed, j);
-  for (int j = 0; j < na; ++j) {
-    double d = L(j, j);
-    for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
-    if (!(d > 0.0)) {
-      failure = "quasi-static axial coordinates: the axial block of b^-1 is not positive definite";
-      return false;
-    }
-    L(j, j) = std::sqrt(d);
-    inverse_diagonal_[j] = 1.0 / L(j, j);
-    for (int i = j + 1; i < na; ++i) {
-      double s = L(i, j);
-      for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k);
-      L(i, j) = s * inverse_diagonal_[j];
-    }
-  }
-  return true;
-}
-
-// lambda_ = -S^-1 r, the reaction that zeroes the axial accelerations, r the axial entries of
-// free = b^-1 f, on the factor_axial_block() of the same b: L z = -r, then L^T lambda = z.
-void QuasiStaticAxial::reaction(const Eigen::VectorXd& free) {
-  const int na = axial_count();
-  const auto L = [this](int i, int j) { return S_(i, j); };
-  for (int i = 0; i < na; ++i) {
-    double s = -free[axial_[i].speed];
-    for (int k = 0; k < i; ++k) s -= L(i, k) * lambda_[k];
-    lambda_[i] = s * inverse_diagonal_[i];
-  }
-  for (int i = na - 1; i >= 0; --i) {
-    double s = lambda_[i];
-    for (int k = i + 1; k < na; ++k) s -= L(k, i) * lambda_[k];
-    lambda_[i] = s * inverse_diagonal_[i];
-  }
-}
-
-// y' of b y' = f + E lambda with the axial accelerations zero: ydot = b^-1 f on entry, lambda_ its
-// reaction().
-void QuasiStaticAxial::add_reaction(Eigen::Ref<Eigen::VectorXd> ydot) const {
-  const int na = axial_count(), ny = model_.ny;
-  for (int j = 0; j < na; ++j) {
-    const double* col = bE_.col(j).data();
-    for (int i = 0; i < ny; ++i) ydot[i] += col[i] * lambda_[j];
-  }
-  for (const AxialMode& a : axial_) ydot[a.speed] = 0.0;  // zero to rounding already
-}
-
-// Column a of dfree_: b^-1 of the membrane force's slope in eta_a (set_membrane_guess()), on the
-// factorisation of the last ev.solve().
-void QuasiStaticAxial::membrane_slopes(Evaluator& ev) {
-  for (size_t i = 0; i < axial_.size(); ++i) {
-    const int col = static_cast<int>(i);
-    if (rates_from_membrane_)
-      ev.solve_again(membrane_slope_.col(col), dfree_.col(col));
-    else
-      dfree_.col(col).setZero();
-    dfree_.col(col) -= axial_[i].k * bE_.col(col);
+// lambda_ = b_ao y'_o - f_a + k_a shift_a: the reaction on the axial rows that keeps their
+// accelerations zero, for y'_o = free_ (whose axial entries are zero) and f moved by the linearised
+// corrections shift_ from the evaluation. b is symmetric: the rows are read as its columns.
+void QuasiStaticAxial::reaction(const EvaluationView& v) {
+  for (int i = 0; i < axial_count(); ++i) {
+    const AxialMode& a = axial_[static_cast<size_t>(i)];
+    lambda_[i] = v.b.col(a.speed).dot(free_) - v.f[a.speed] + a.k * shift_[i];
   }
 }
 
@@ -211,31 +147,41 @@ bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd
   const int nq = model_.nq, ny = model_.ny, na = axial_count();
   set_membrane_guess(x_full);
   for (int i = 0; i < na; ++i) guess_[i] = x_full[axial_[i].coord];
-  // free_ = b^-1 f and lambda_ its reaction at the current x_full.
+  // free_ = y' with the axial accelerations zero and lambda_ its reaction, at the current x_full.
   const auto evaluate = [&]() {
     ev.evaluate(t, x_full.head(nq), x_full.segment(nq, ny), opt_);
-    if (!ev.solve(free_, failure) || !factor_axial_block(ev, failure)) return false;
-    reaction(free_);
+    if (!ev.solve_holding(axial_speeds_, free_, failure)) return false;
+    shift_.setZero();
+    reaction(ev.view());
     return true;
   };
   if (!evaluate()) return false;
-  if (refresh == Refresh::Linearised && corrections_ > 0) membrane_slopes(ev);
   for (int it = 0; it < corrections_; ++it) {
     // r = -lambda has slope -K_aa in eta_a up to the centrifugal softening (~Omega^2/omega_a^2): from
     // the membrane guess, one correction leaves 1e-5 of the stretch it corrects (Kane beam, 6 rad/s).
+    // Linearised, a correction delta moves f by delta (membrane_slope_ - k_a e_a): the axial part only
+    // shifts the reaction, the bending part moves y'_o by b_oo^-1 of it, one solve on the same
+    // factorisation for all the axial modes together.
+    if (refresh == Refresh::Linearised && rates_from_membrane_) correction_force_.setZero();
     for (int i = 0; i < na; ++i) {
       const double delta = -lambda_[i] / axial_[i].k;
       x_full[axial_[i].coord] += delta;
-      if (refresh == Refresh::Linearised) free_ += delta * dfree_.col(i);
+      if (refresh == Refresh::Linearised) {
+        shift_[i] += delta;
+        if (rates_from_membrane_) correction_force_ += delta * membrane_slope_.col(i);
+      }
     }
     if (refresh == Refresh::Evaluated) {
       if (!evaluate()) return false;
-    } else {
-      reaction(free_);
+      continue;
     }
+    if (rates_from_membrane_) {
+      ev.solve_again(correction_force_, correction_);
+      free_ += correction_;
+    }
+    if (it + 1 < corrections_) reaction(ev.view());
   }
   ydot = free_;
-  add_reaction(ydot);
   // The membrane guess has no stretch (N_r = 0), so the strain energy of a stretch delta_r is k_r delta_r^2 / 2
   // exactly; evaluated again, the evaluator has it already.
   stretch_energy_ = 0.0;

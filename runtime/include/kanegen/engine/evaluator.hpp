@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -89,6 +90,14 @@ class Evaluator {
   // x = b^-1 rhs with the factorisation of the last successful solve() (size ny). Allocates nothing.
   // Both engines have it; the default throws std::logic_error.
   virtual void solve_again(const Eigen::Ref<const Eigen::VectorXd>& rhs, Eigen::Ref<Eigen::VectorXd> x) const;
+  // Solves b y' = f of the last evaluation with the accelerations of the speeds `held` (indices into
+  // y) zero and their rows left out: b_oo y'_o = f_o, y'_held = 0 (the quasi-static axial
+  // coordinates, whose rows are a balance of forces: quasi_static_axial.hpp). It factorises b with the
+  // held rows and columns cleared to their diagonal entries (detail::hold_speeds()); solve_again() and
+  // condition_estimate() then work on that matrix, and rhs entries at held speeds come back divided
+  // by b's diagonal. The view's b and f stay as evaluated. Same failures as solve(). Allocates
+  // nothing. Both engines have it; the default throws std::logic_error.
+  virtual bool solve_holding(const std::vector<int>& held, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure);
 
   const EvaluationView& view() const { return *view_; }  // set by every evaluator's constructor
   const MultibodyModel& model() const { return model_; }
@@ -114,11 +123,15 @@ class GenericEvaluator final : public Evaluator {
   double condition_estimate() const override;
   Engine engine() const override { return Engine::Generic; }
   void solve_again(const Eigen::Ref<const Eigen::VectorXd>& rhs, Eigen::Ref<Eigen::VectorXd> x) const override;
+  bool solve_holding(const std::vector<int>& held, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override;
   const MultibodyData& data() const { return data_; }
 
  private:
   MultibodyData data_;
   detail::DenseLdlt ldlt_;
+  Eigen::MatrixXd held_b_;  // solve_holding()'s b and f
+  Eigen::VectorXd held_f_;
+  const Eigen::MatrixXd* factored_b_ = &data_.b;  // the b of the last solve, for condition_estimate()
   mutable detail::ConditionEstimator condition_;  // workspace of the const condition_estimate()
 };
 

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "kanegen/engine/dual.hpp"
 #include "kanegen/engine/evaluator.hpp"
@@ -44,9 +45,15 @@ class GeneratedEvaluator final : public Evaluator {
     energies_ = Energies{w.kinetic, w.strain, w.potential, w.power_loads, w.power_damping};
   }
   bool solve(Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override {
+    factored_b_ = &work_->b;
     return detail::cholesky_solve(llt_, work_->b, work_->f, ydot, failure);
   }
-  double condition_estimate() const override { return condition_.estimate(llt_, work_->b); }
+  bool solve_holding(const std::vector<int>& held, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override {
+    detail::hold_speeds(work_->b, work_->f, held, held_->b, held_->f);
+    factored_b_ = &held_->b;
+    return detail::cholesky_solve(llt_, held_->b, held_->f, ydot, failure);
+  }
+  double condition_estimate() const override { return condition_.estimate(llt_, *factored_b_); }
   Engine engine() const override { return Engine::Generated; }
   bool exact_derivative() const override { return true; }
   void evaluate_tangent(double t, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& y,
@@ -86,6 +93,12 @@ class GeneratedEvaluator final : public Evaluator {
   GeneratedModel generated_;
   std::unique_ptr<Dynamics> work_;  // on the heap: fixed-size and large for big trees
   std::unique_ptr<DualWork> dual_;  // the same for the dual numbers of evaluate_tangent()
+  struct HeldSystem {  // solve_holding()'s b and f
+    decltype(Dynamics::b) b;
+    decltype(Dynamics::f) f;
+  };
+  std::unique_ptr<HeldSystem> held_ = std::make_unique<HeldSystem>();
+  const decltype(Dynamics::b)* factored_b_ = &work_->b;  // the b of the last solve, for condition_estimate()
   Energies energies_;
   // Over b's structural pattern, which the generator emits with the assembly that writes b.
   detail::EmittedLdlt<typename GeneratedModel::MassLdltKernel> llt_;

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -188,6 +189,23 @@ bool cholesky_solve(Factor& fac, const BMatrix& b, const FVector& f, YVector& yd
   if (factor_solve(fac, f, ydot)) return true;
   if (!out_of_range(fac, b, f, failure)) failure = "non-finite derivative: y' overflowed from finite b and f";
   return false;
+}
+
+// b and f with the rows and columns of the speeds `held` cleared to b's diagonal and f zero there, into
+// hb and hf (sized as b and f): the system whose solution has the held accelerations zero and the
+// others those of b_oo y'_o = f_o (Evaluator::solve_holding()). Keeping the diagonal leaves the
+// pivots and the condition estimate in b's own scale.
+template <class BMatrix, class FVector, class HMatrix, class HVector>
+void hold_speeds(const BMatrix& b, const FVector& f, const std::vector<int>& held, HMatrix& hb, HVector& hf) {
+  hb = b;
+  hf = f;
+  for (const int i : held) {
+    const double d = b(i, i);
+    hb.row(i).setZero();
+    hb.col(i).setZero();
+    hb(i, i) = d;
+    hf[i] = 0.0;
+  }
 }
 
 // Estimate of cond_1(b) = |b|_1 |b^-1|_1 on the factorisation of the last solve: |b^-1|_1 by Hager's

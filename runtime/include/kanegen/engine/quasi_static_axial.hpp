@@ -7,10 +7,10 @@
 // unchanged) from the full model's Kane equations b y' = f:
 //
 //   - the axial accelerations are set to zero and the axial rows become a balance of forces: with
-//     a reaction lambda on the axial rows only, b y' = f + E lambda with E^T y' = 0, so
-//     lambda = -(E^T b^-1 E)^-1 E^T b^-1 f on the engine's own factorisation of b (solve_again), and
-//     r = -lambda = f_a - b_ao y'_o is the net axial load (membrane, centrifugal, inertia of the
-//     other accelerations, loads);
+//     a reaction lambda on the axial rows only, b y' = f + E lambda with E^T y' = 0, so the other
+//     rows are b_oo y'_o = f_o (the engine's factorisation of b with the axial rows and columns held:
+//     Evaluator::solve_holding()), lambda = b_ao y'_o - f_a, and r = -lambda = f_a - b_ao y'_o is
+//     the net axial load (membrane, centrifugal, inertia of the other accelerations, loads);
 //   - the first guess is the membrane part of the equilibrium, the foreshortening
 //     eta_a = -eta^T G_a eta / (2 k_a) (zero stretch, known from the bending coordinates); the stretch
 //     that carries the axial force is what the corrections find. r is affine in eta_a up to the
@@ -98,28 +98,24 @@ class QuasiStaticAxial {
     std::vector<MembraneRow> G_rows;  // stiffening on
   };
   void set_membrane_guess(Eigen::Ref<Eigen::VectorXd> x_full);
-  bool factor_axial_block(Evaluator& ev, std::string& failure);
-  void reaction(const Eigen::VectorXd& free);
-  void add_reaction(Eigen::Ref<Eigen::VectorXd> ydot) const;
-  void membrane_slopes(Evaluator& ev);
+  void reaction(const EvaluationView& v);
 
   const MultibodyModel& model_;
   EvalOptions opt_;
   int corrections_;
   std::vector<AxialMode> axial_;
+  std::vector<int> axial_speeds_;     // axial_'s speeds, held by Evaluator::solve_holding()
   std::vector<int> kept_q_, kept_y_;  // full indices of the reduced state's q and y entries
   bool rates_from_membrane_ = false;  // stiffening on: the foreshortening rate
   // Workspace.
-  Eigen::VectorXd unit_;
-  Eigen::MatrixXd bE_;  // ny x na: b^-1 E
-  Eigen::MatrixXd S_;   // na x na: E^T b^-1 E, then its Cholesky factor (lower triangle)
-  Eigen::VectorXd lambda_;
-  Eigen::VectorXd inverse_diagonal_;  // na: 1 / diag of S's Cholesky factor
-  Eigen::VectorXd guess_;             // na: eta_a of the membrane guess
+  Eigen::VectorXd lambda_;  // na: the reaction on the axial rows
+  Eigen::VectorXd shift_;   // na: the linearised corrections since the evaluation
+  Eigen::VectorXd guess_;   // na: eta_a of the membrane guess
   double stretch_energy_ = 0;
-  Eigen::VectorXd free_;   // ny: b^-1 f without the reaction, updated by the linearised corrections
-  Eigen::MatrixXd membrane_slope_;  // ny x na: d f / d eta_a of the membrane force, less k_a e_a
-  Eigen::MatrixXd dfree_;           // ny x na: b^-1 d f / d eta_a (membrane_slopes())
+  Eigen::VectorXd free_;              // ny: y' with the axial accelerations zero, moved by the corrections
+  Eigen::MatrixXd membrane_slope_;    // ny x na: d f / d eta_a of the membrane force, less k_a e_a
+  Eigen::VectorXd correction_force_;  // ny: the corrections' move of f on the bending rows
+  Eigen::VectorXd correction_;        // ny: b_oo^-1 of it
 };
 
 }  // namespace kanegen
