@@ -3,7 +3,6 @@
 #include "kanegen/engine/quasi_static_axial.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <stdexcept>
 
 #include "kanegen/engine/jacobian.hpp"
