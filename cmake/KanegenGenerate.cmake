@@ -1,8 +1,10 @@
-# kanegen_generate_model(<target> NAME <name> MODEL <model.yaml> [OUTPUT_DIR <dir>])
+# kanegen_generate_model(<target> NAME <name> MODEL <model.yaml> [OUTPUT_DIR <dir>]
+#                        [GENERATOR_ARGS <arg>...])
 #
 # Runs the code generator (generator/, python3 -m kanegen_gen) on a model file at build time and
 # compiles the generated sources (kinematics.cpp, dynamics.cpp, dynamics_dual.cpp, registry.cpp) into <target>. The
 # generated headers are found as "<name>/kinematics.hpp" (OUTPUT_DIR is on the include path).
+# GENERATOR_ARGS go to `kanegen_gen generate` (for example --column-walk loop).
 # The generation depends on the model file, the generator's sources, the templates and the export
 # tool, so any of them changing regenerates. The registry.cpp registers the model at static
 # initialisation, so <target> must link the objects directly (an executable or OBJECT library).
@@ -13,7 +15,7 @@
 set(KANEGEN_GENERATED_FILES kinematics.hpp kinematics.cpp dynamics_impl.hpp dynamics.cpp dynamics_dual.cpp registry.cpp)
 
 function(kanegen_generate_model target)
-  cmake_parse_arguments(G "" "NAME;MODEL;OUTPUT_DIR" "" ${ARGN})
+  cmake_parse_arguments(G "" "NAME;MODEL;OUTPUT_DIR" "GENERATOR_ARGS" ${ARGN})
   if(NOT G_NAME OR NOT G_MODEL)
     message(FATAL_ERROR "kanegen_generate_model(${target}): NAME and MODEL are required")
   endif()
@@ -38,7 +40,7 @@ function(kanegen_generate_model target)
     COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${KANEGEN_GENERATOR_DIR} PYTHONHASHSEED=0
             KANEGEN_TEMPLATES=${KANEGEN_TEMPLATE_DIR}
             ${KANEGEN_PYTHON} -m kanegen_gen generate ${G_MODEL} --out ${G_OUTPUT_DIR}/${G_NAME}
-            --export-tool ${_export}
+            --export-tool ${_export} ${G_GENERATOR_ARGS}
     DEPENDS ${_export_dep} ${G_MODEL} ${_gen_sources}
     COMMENT "kanegen_gen: generating ${G_NAME}"
     VERBATIM)

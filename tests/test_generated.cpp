@@ -15,6 +15,7 @@
 #include "double_pendulum/kinematics.hpp"
 #include "engine_test_models.hpp"
 #include "flexible_tree/kinematics.hpp"
+#include "flexible_tree_walk_loop/kinematics.hpp"
 #include "free_floating_tree/kinematics.hpp"
 #include "kane_beam/kinematics.hpp"
 #include "kanegen/engine/body_inertia.hpp"
@@ -263,6 +264,14 @@ TEST_CASE("generated Kane's equations: B, F, b, f, energies", "[generated]") {
     compare_dynamics<g::GeneratedModel, g::Dynamics>(kFlexibleTree, with, 10.0);
     compare_dynamics<g::GeneratedModel, g::Dynamics>(kFlexibleTree, without, 10.0);
     compare_dynamics<g::GeneratedModel, g::Dynamics>(kFlexibleTree, cubic, 10.0);
+  }
+  SECTION("flexible tree, the column walk generated as the runtime's loop") {
+    // The form the generator takes for trees above its limit (composite.py's WALK_UNROLL_LIMIT):
+    // the walk through beams with joints on them, a prescribed speed and two joint speeds on one body.
+    namespace g = kanegen::generated::flexible_tree_walk_loop;
+    compare_dynamics<g::GeneratedModel, g::Dynamics>(KANEGEN_WALK_LOOP_MODEL, with, 10.0);
+    compare_dynamics<g::GeneratedModel, g::Dynamics>(KANEGEN_WALK_LOOP_MODEL, without, 10.0);
+    compare_dynamics<g::GeneratedModel, g::Dynamics>(KANEGEN_WALK_LOOP_MODEL, cubic, 10.0);
   }
 }
 

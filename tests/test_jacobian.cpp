@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -19,12 +20,15 @@ namespace {
 
 using namespace kanegen;
 
-const char* const kModels[] = {
-    "models/double_pendulum.yaml", "models/kane_beam.yaml", "models/space_manipulator.yaml",
-    "models/two_segment_beam.yaml", "tests/data/models/generated/flexible_tree.yaml",
-    "tests/data/models/generated/free_floating_tree.yaml", "tests/data/models/generated/attachment_tree.yaml"};
-
 std::string source_path(const char* rel) { return std::string(KANEGEN_SOURCE_DIR) + "/" + rel; }
+
+// With flexible_tree once more, its column walk generated as the runtime's loop (generator/generated.cmake).
+const std::vector<std::string> kModels = {
+    source_path("models/double_pendulum.yaml"), source_path("models/kane_beam.yaml"),
+    source_path("models/space_manipulator.yaml"), source_path("models/two_segment_beam.yaml"),
+    source_path("tests/data/models/generated/flexible_tree.yaml"),
+    source_path("tests/data/models/generated/free_floating_tree.yaml"),
+    source_path("tests/data/models/generated/attachment_tree.yaml"), KANEGEN_WALK_LOOP_MODEL};
 
 // A random state: coordinates as the engine tests make them (angles O(1), unit quaternions, small
 // modal amplitudes), speeds U(-1, 1), W U(-1, 1) (nothing depends on it).
@@ -65,8 +69,8 @@ TEST_CASE("dual numbers: arithmetic and elementary functions carry the derivativ
 
 TEST_CASE("exact Jacobian (generated) against central differences at 50 random states per model", "[jacobian]") {
   double worst_overall = 0;
-  for (const char* rel : kModels) {
-    const Model m = load_model(source_path(rel));
+  for (const std::string& path : kModels) {
+    const Model m = load_model(path);
     const MultibodyModel mb = build_multibody(m);
     EvalOptions opt;
     opt.geometric_stiffening = m.options.geometric_stiffening;
@@ -98,12 +102,12 @@ TEST_CASE("exact Jacobian (generated) against central differences at 50 random s
       const double d = relative_difference(Jcd, Jx), dg = relative_difference(Jgeneric, Jx);
       worst = std::max(worst, d);
       worst_generic = std::max(worst_generic, dg);
-      INFO(rel << " trial " << trial << ": |J_cd - J_exact| / |J_exact| = " << d << ", generic engine's " << dg);
+      INFO(path << " trial " << trial << ": |J_cd - J_exact| / |J_exact| = " << d << ", generic engine's " << dg);
       CHECK(d <= kTol);
       CHECK(dg <= kTol);
       CHECK(Jx.col(n - 1).isZero(0.0));
     }
-    WARN(rel << ": worst relative difference, generated central differences " << worst << ", generic " << worst_generic);
+    WARN(path << ": worst relative difference, generated central differences " << worst << ", generic " << worst_generic);
     worst_overall = std::max({worst_overall, worst, worst_generic});
   }
   CHECK(worst_overall > 0);  // the two methods are different computations
@@ -170,8 +174,8 @@ TEST_CASE("CVODE BDF with the exact Jacobian: the same motion as with difference
 // (rounding takes over). So at h = 2.5e-4 the exact Jacobian agrees to ~5e-11, and 1e-9 leaves a
 // margin of 20 while an error in any term of J larger than 1e-9 of its norm is caught.
 TEST_CASE("exact Jacobian against Richardson-extrapolated central differences", "[jacobian]") {
-  for (const char* rel : kModels) {
-    const Model m = load_model(source_path(rel));
+  for (const std::string& path : kModels) {
+    const Model m = load_model(path);
     const MultibodyModel mb = build_multibody(m);
     EvalOptions opt;
     opt.geometric_stiffening = m.options.geometric_stiffening;
@@ -202,7 +206,7 @@ TEST_CASE("exact Jacobian against Richardson-extrapolated central differences", 
       }
       worst = std::max(worst, relative_difference(JR, Jx));
     }
-    WARN(rel << ": worst |J_richardson - J_exact| / |J_exact| = " << worst);
+    WARN(path << ": worst |J_richardson - J_exact| / |J_exact| = " << worst);
     CHECK(worst <= 1e-9);
   }
 }

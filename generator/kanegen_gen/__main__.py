@@ -15,6 +15,7 @@ def _deterministic():
 
 
 def main(argv=None):
+    from .composite import WALK_FORMS
     ap = argparse.ArgumentParser(prog="kanegen_gen")
     sub = ap.add_subparsers(dest="cmd", required=True)
     g = sub.add_parser("generate", help="generate C++ for a model file")
@@ -23,6 +24,9 @@ def main(argv=None):
     g.add_argument("--export-tool")
     g.add_argument("--scenario")
     g.add_argument("--json", action="store_true", help="MODEL is an export JSON file, not a model file")
+    g.add_argument("--column-walk", choices=WALK_FORMS, default="auto",
+                   help="the composite recursion's column walk: unrolled per column and ancestor, a loop of the "
+                        "runtime over the ancestors, or auto (unrolled up to a size; default)")
     g.add_argument("--report", action="store_true",
                    help="print op counts against an everything-present generation (all 6 DOFs free, gravity on)")
     e = sub.add_parser("export", help="print the model's export JSON")
@@ -49,7 +53,7 @@ def main(argv=None):
         sys.stderr.write("kanegen_gen: %s\n" % err)
         return 1
     try:
-        ops = generate(model, args.out)
+        ops = generate(model, args.out, args.column_walk)
     except ValueError as err:  # a model or runtime layout the generator was not written for
         sys.stderr.write("kanegen_gen: %s\n" % err)
         return 1

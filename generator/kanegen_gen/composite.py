@@ -9,7 +9,13 @@ Every intermediate is a local (a number or a symbol when it folds), so each expr
 of the recursion and zeros and ones of the scene propagate (a revolute joint's S is a unit vector,
 a rigid link's offset is constant). Returns statements for the template, in order:
 ("local", name, expr), ("B", r, c, expr) for out.B(r, c) = expr with r <= c, ("F", i, expr) for
-out.F[i] += expr.
+out.F[i] += expr, ("walk", k, c, rows, ops, f) for the column walk of speed c as a loop.
+
+The column walk is the recursion's O(N^2) part: unrolled, flexible chains spend most of their
+compile time in it (12 flexible links: 70 % of the dual-number translation unit). Above
+WALK_UNROLL_LIMIT operations over the tree it is emitted as calls of the runtime's loop
+(kanegen/engine/column_walk.hpp) instead, one per own column with a parent: the same arithmetic
+over the kinematics' stored S, Tm, R_BP and p_PoBo_P, without the zeros folded.
 """
 
 from dataclasses import dataclass, field
@@ -18,6 +24,23 @@ from typing import List, Tuple
 import sympy as sp
 
 from . import emit
+
+# Operations of the unrolled column walk over the whole tree above which it is a loop. Measured
+# (unrolled walk; the loop's count): space_manipulator 94 (1,113), attachment_tree 2,301 (4,800),
+# a rigid chain of 60 links 12,209 (93,810: its unit joint axes and constant offsets fold away
+# unrolled), 8 flexible links 13,412 (18,144), 12 flexible links 32,696 (42,768).
+WALK_UNROLL_LIMIT = 15000
+WALK_FORMS = ("auto", "unrolled", "loop")
+
+
+def walk_step_ops(n_modes, n_joint_speeds):
+    """Operations of one step of the loop (column_walk.hpp) into a parent: Tm^T f, R_BP^T on f's
+    halves, r_P x fv, S^T f."""
+    return 11 * n_modes + 42 + 11 * n_joint_speeds
+
+
+class _WalkTooLarge(Exception):
+    pass
 
 
 def _sum(terms):
@@ -113,11 +136,40 @@ def own_columns(topo, o):
     return cols
 
 
-def inward_pass(topo, outs, bodies):
+def inward_pass(topo, outs, bodies, walk="auto"):
     """The composite recursion over every body, from the last to the first (children have larger
-    numbers than their parents). `bodies`: the BodyDynamics (their mk pattern); returns InwardBody
+    numbers than their parents). `bodies`: the BodyDynamics (their mk pattern); `walk`: the column
+    walk's form (WALK_FORMS; auto: unrolled up to WALK_UNROLL_LIMIT operations). Returns InwardBody
     per body, in the order emitted."""
+    if walk not in WALK_FORMS:
+        raise ValueError("column walk %r: expected one of %s" % (walk, ", ".join(WALK_FORMS)))
+    if walk == "auto":
+        # The deepest bodies come first and have the longest walks: a tree over the limit gives up
+        # after little of the unrolled work.
+        try:
+            return _inward_pass(topo, outs, bodies, loop=False, limit=WALK_UNROLL_LIMIT)
+        except _WalkTooLarge:
+            return _inward_pass(topo, outs, bodies, loop=True, limit=None)
+    return _inward_pass(topo, outs, bodies, loop=walk == "loop", limit=None)
+
+
+def _walk_rows(topo, outs, k):
+    """B's rows the walk of a column of body k writes: every speed of k's ancestors, and the
+    operations of the loop."""
+    rows, ops, child = [], 0, k
+    while topo.parent[child]:
+        p = topo.parent[child]
+        pb = topo.body(p)
+        joint = sorted(outs[p - 1].map.S)
+        rows += [pb.modal_speed + r for r in range(pb.n_modes)] + joint
+        ops += walk_step_ops(pb.n_modes, len(joint))
+        child = p
+    return rows, ops
+
+
+def _inward_pass(topo, outs, bodies, loop, limit):
     n = topo.n
+    walk_ops = 0
     # Per body, the workspace entries written so far: M_k's pattern and all of gen_k (the body's own
     # terms, on the way out), then what its children add.
     written = {bd.k: {_mk(bd.k - 1, i, j) for i, j, _ in bd.mk} | {_gen(bd.k - 1, i) for i in range(6 + bd.M)}
@@ -142,7 +194,12 @@ def inward_pass(topo, outs, bodies):
             col = [em.local("cm%d_%d_%d" % (ki, c, i), col[i]) for i in range(NB)]
             for r in range(c + 1):
                 em.entry(own[r][0], sc, _sum([own[r][1][i] * col[i] for i in range(NB)]))
-            f, child = col[0:6], k
+            if loop:
+                if topo.parent[k]:
+                    rows, ops = _walk_rows(topo, outs, k)
+                    ib.statements.append(("walk", k, sc, rows, ops, sp.Tuple(*col[0:6])))
+                continue
+            f, child, start = col[0:6], k, len(ib.statements)
             while topo.parent[child]:
                 pm, p = outs[child - 1].map, topo.parent[child]
                 pb = topo.body(p)
@@ -152,6 +209,10 @@ def inward_pass(topo, outs, bodies):
                 for sp_, s_p in cols[p][:len(outs[p - 1].map.S)]:
                     em.entry(sp_, sc, _sum([s_p[i] * f[i] for i in range(6)]))
                 child = p
+            if limit is not None:
+                walk_ops += sum(_statement_ops(st) for st in ib.statements[start:])
+                if walk_ops > limit:
+                    raise _WalkTooLarge()
         for sc, s in own:
             em.force(sc, _sum([s[i] * fc[i] for i in range(NB)]))
         p = topo.parent[k]
@@ -186,6 +247,8 @@ def inward_pass(topo, outs, bodies):
 
 
 def _statement_ops(st):
+    if st[0] == "walk":
+        return st[4] + emit.ops(st[-1])
     return emit.ops(st[-1]) + (1 if st[0] == "F" or (st[0] == "acc" and not st[2]) else 0)
 
 

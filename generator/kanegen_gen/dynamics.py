@@ -302,11 +302,35 @@ def mass_pattern(model, inward):
     out.B.setZero(), so a factorisation may eliminate over this pattern alone."""
     pos = {s.index: s.index_in_set for s in model.speeds if not s.prescribed}
     pattern = [[False] * model.ny for _ in range(model.ny)]
-    for ib in inward:
-        for st in ib.statements:
-            if st[0] == "B" and st[1] in pos and st[2] in pos:
-                pattern[pos[st[1]]][pos[st[2]]] = pattern[pos[st[2]]][pos[st[1]]] = True
+    entries = [(st[1], st[2]) for ib in inward for st in ib.statements if st[0] == "B"]
+    entries += [(r, st[2]) for ib in inward for st in ib.statements if st[0] == "walk" for r in st[3]]
+    for r, c in entries:
+        if r in pos and c in pos:
+            pattern[pos[r]][pos[c]] = pattern[pos[c]][pos[r]] = True
     return pattern
+
+
+@dataclass
+class WalkBody:
+    """A body as the column walk's loop reads it (kanegen/engine/column_walk.hpp's WalkBody)."""
+    parent: int
+    modal_speed: int
+    n_modes: int
+    joint_speeds: List[int]  # kin.S's column order
+
+    def initializer(self):
+        js = self.joint_speeds + [0] * (6 - len(self.joint_speeds))
+        return "{%d, %d, %d, %d, {{%s}}}" % (self.parent, self.modal_speed, self.n_modes, len(self.joint_speeds),
+                                             ", ".join(str(j) for j in js))
+
+
+def walk_bodies(topo, outs):
+    out = []
+    for o in outs:
+        b = topo.body(o.k)
+        out.append(WalkBody(parent=topo.parent[o.k], modal_speed=b.modal_speed if b.n_modes else 0,
+                            n_modes=b.n_modes, joint_speeds=sorted(o.map.S)))
+    return out
 
 
 @dataclass
@@ -317,17 +341,19 @@ class DynamicsContext:
     loads: List[LoadTerms]
     reduction: Reduction
     mass_pattern: List[List[bool]]  # b's structural non-zeros, row-major
+    walk_bodies: Optional[List[WalkBody]]  # the column walk's table, None when it is unrolled
     ldlt: ldlt.Kernel  # b's LDL^T over that pattern
     uses_opt: bool
     uses_cmath: bool
     ops: int
 
 
-def dynamics_context(model, topo, outs, syms):
-    """Per body its own terms, the composite recursion, the applied loads, the reduction to
-    b y' = f and b's LDL^T."""
+def dynamics_context(model, topo, outs, syms, column_walk="auto"):
+    """Per body its own terms, the composite recursion (its column walk in the form `column_walk`,
+    composite.WALK_FORMS), the applied loads, the reduction to b y' = f and b's LDL^T."""
     bodies = [body_dynamics(model, topo, o) for o in outs]
-    inward = composite.inward_pass(topo, outs, bodies)
+    inward = composite.inward_pass(topo, outs, bodies, column_walk)
+    looped = any(st[0] == "walk" for ib in inward for st in ib.statements)
     def reads_of(exprs):
         return sorted(((n, syms.accessors[n]) for n in _names(exprs) if n in syms.accessors),
                       key=lambda x: emit.natural_key(x[0]))
@@ -345,7 +371,7 @@ def dynamics_context(model, topo, outs, syms):
     pattern = mass_pattern(model, inward)
     return DynamicsContext(bodies=bodies, inward=inward, ldlt=ldlt.kernel(pattern), gravity=None if model.gravity_zero else list(model.gravity),
                            loads=loads, reduction=reduction(model),
-                           mass_pattern=pattern, uses_opt=any(bd.has_membrane for bd in bodies),
+                           mass_pattern=pattern, walk_bodies=walk_bodies(topo, outs) if looped else None, uses_opt=any(bd.has_membrane for bd in bodies),
                            uses_cmath=emit.needs_cmath([e for bd in bodies for _, e in bd.temps + bd.assigned
                                                         + bd.inertia.temps + bd.inertia.assigned]
                                                        + [st[-1] for ib in inward for st in ib.statements]),

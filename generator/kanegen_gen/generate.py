@@ -92,7 +92,7 @@ def _input_order(name):
     return (name.split("_")[0], emit.natural_key(name))
 
 
-def kinematics_context(model):
+def kinematics_context(model, column_walk="auto"):
     topo = Topology(model)
     outs, defs, syms = tree_kinematics(topo)
     bodies = []
@@ -120,7 +120,7 @@ def kinematics_context(model):
         uses_cmath=emit.needs_cmath([e for b in bodies for _, e in b.temps + b.assigned + b.writes + b.cols]),
         max_joint_speeds=max([1] + [len(o.map.S) for o in outs]),
         max_parent_modes=max([1] + [o.map.Tm.cols for o in outs if o.map.Tm is not None]),
-        ops=total_after, ops_before=total_before, dyn=dynamics_context(model, topo, outs, syms))
+        ops=total_after, ops_before=total_before, dyn=dynamics_context(model, topo, outs, syms, column_walk))
 
 
 def report(model):
@@ -134,12 +134,13 @@ def report(model):
     return "\n".join(lines) + "\n"
 
 
-def generate(model, out_dir):
+def generate(model, out_dir, column_walk="auto"):
     """Writes the generated files of `model` (an ExportedModel, or the export JSON as a dict) into
-    out_dir; returns {output: op count}."""
+    out_dir, the column walk in the form `column_walk` (composite.WALK_FORMS); returns {output: op
+    count}."""
     if isinstance(model, dict):
         model = from_json(model)
-    ctx = kinematics_context(model)
+    ctx = kinematics_context(model, column_walk)
     os.makedirs(out_dir, exist_ok=True)
     files = {"kinematics.hpp": "kinematics.hpp.j2", "kinematics.cpp": "kinematics.cpp.j2",
              "dynamics_impl.hpp": "dynamics_impl.hpp.j2", "dynamics.cpp": "dynamics.cpp.j2",
