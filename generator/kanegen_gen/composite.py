@@ -25,10 +25,11 @@ import sympy as sp
 
 from . import emit
 
-# Operations of the unrolled column walk over the whole tree above which it is a loop. Measured
-# (unrolled walk; the loop's count): space_manipulator 94 (1,113), attachment_tree 2,301 (4,800),
-# a rigid chain of 60 links 12,209 (93,810: its unit joint axes and constant offsets fold away
-# unrolled), 8 flexible links 13,412 (18,144), 12 flexible links 32,696 (42,768).
+# Operations of the unrolled column walk over the whole tree above which it is a loop, counted as
+# the walk is emitted (before dead locals are pruned: a rigid chain of 60 links 12,402). Measured
+# after pruning (unrolled walk; the loop's count): space_manipulator 94 (1,113), attachment_tree
+# 2,301 (4,800), the chain of 60 links 12,209 (93,810: its unit joint axes and constant offsets fold
+# away unrolled), 8 flexible links 13,412 (18,144), 12 flexible links 32,696 (42,768).
 WALK_UNROLL_LIMIT = 15000
 WALK_FORMS = ("auto", "unrolled", "loop")
 
