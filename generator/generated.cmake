@@ -18,22 +18,27 @@ foreach(_i RANGE 0 ${_last} 2)
   kanegen_generate_model(kanegen_tests NAME ${_name} MODEL ${_file} OUTPUT_DIR ${KANEGEN_GENERATED_DIR})
   list(APPEND _golden_names ${_name})
 endforeach()
-# flexible_tree once more with the composite recursion's column walk as the runtime's loop, the
-# form the generator takes above composite.py's WALK_UNROLL_LIMIT (which no test tree reaches): the
-# same file under another name, since the registry keys generated code by the model's content.
-set(_walk_source ${CMAKE_CURRENT_SOURCE_DIR}/data/models/generated/flexible_tree.yaml)
-set(KANEGEN_WALK_LOOP_MODEL ${CMAKE_CURRENT_BINARY_DIR}/data/flexible_tree_walk_loop.yaml)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_walk_source})
-file(READ ${_walk_source} _yaml)
-string(REPLACE "\nname: flexible_tree\n" "\nname: flexible_tree_walk_loop\n" _walk_yaml "${_yaml}")
-if(_walk_yaml STREQUAL _yaml)
-  message(FATAL_ERROR "generated.cmake: ${_walk_source} has no line 'name: flexible_tree'")
-endif()
-file(CONFIGURE OUTPUT ${KANEGEN_WALK_LOOP_MODEL} CONTENT "${_walk_yaml}" @ONLY)
-kanegen_generate_model(kanegen_tests NAME flexible_tree_walk_loop MODEL ${KANEGEN_WALK_LOOP_MODEL}
-                       OUTPUT_DIR ${KANEGEN_GENERATED_DIR} GENERATOR_ARGS --column-walk loop)
-target_compile_definitions(kanegen_tests PRIVATE KANEGEN_WALK_LOOP_MODEL="${KANEGEN_WALK_LOOP_MODEL}")
-list(APPEND _golden_names flexible_tree_walk_loop)
+# flexible_tree and free_floating_tree once more with the composite recursion's column walk as the
+# runtime's loop, the form the generator takes above composite.py's WALK_UNROLL_LIMIT (which no
+# test tree reaches): each the same file under another name, <model>_walk_loop, since the registry
+# keys generated code by the model's content. Between them the loop walks through beams with joints
+# on them, rigid parents, a branch, joints of 1, 2 and 6 speeds and a prescribed speed.
+set(KANEGEN_WALK_LOOP_DIR ${CMAKE_CURRENT_BINARY_DIR}/data)
+foreach(_base flexible_tree free_floating_tree)
+  set(_source ${CMAKE_CURRENT_SOURCE_DIR}/data/models/generated/${_base}.yaml)
+  set(_name ${_base}_walk_loop)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_source})
+  file(READ ${_source} _yaml)
+  string(REGEX REPLACE "(^|\n)name: ${_base}\n" "\\1name: ${_name}\n" _walk_yaml "${_yaml}")
+  if(_walk_yaml STREQUAL _yaml)
+    message(FATAL_ERROR "generated.cmake: ${_source} has no line 'name: ${_base}'")
+  endif()
+  file(CONFIGURE OUTPUT ${KANEGEN_WALK_LOOP_DIR}/${_name}.yaml CONTENT "${_walk_yaml}" @ONLY)
+  kanegen_generate_model(kanegen_tests NAME ${_name} MODEL ${KANEGEN_WALK_LOOP_DIR}/${_name}.yaml
+                         OUTPUT_DIR ${KANEGEN_GENERATED_DIR} GENERATOR_ARGS --column-walk loop)
+  list(APPEND _golden_names ${_name})
+endforeach()
+target_compile_definitions(kanegen_tests PRIVATE KANEGEN_WALK_LOOP_DIR="${KANEGEN_WALK_LOOP_DIR}")
 set(_golden_args)
 foreach(_name ${_golden_names})
   foreach(_f ${KANEGEN_GENERATED_FILES})

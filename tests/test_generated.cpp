@@ -16,6 +16,7 @@
 #include "engine_test_models.hpp"
 #include "flexible_tree/kinematics.hpp"
 #include "flexible_tree_walk_loop/kinematics.hpp"
+#include "free_floating_tree_walk_loop/kinematics.hpp"
 #include "free_floating_tree/kinematics.hpp"
 #include "kane_beam/kinematics.hpp"
 #include "kanegen/engine/body_inertia.hpp"
@@ -132,6 +133,9 @@ const std::string kFloating = std::string(KANEGEN_TEST_DATA) + "/models/generate
 const std::string kManipulator = std::string(KANEGEN_SOURCE_DIR) + "/models/space_manipulator.yaml";
 const std::string kTwoSegment = std::string(KANEGEN_SOURCE_DIR) + "/models/two_segment_beam.yaml";
 const std::string kAttachmentTree = std::string(KANEGEN_TEST_DATA) + "/models/generated/attachment_tree.yaml";
+// The two trees above generated with the column walk as the runtime's loop (generator/generated.cmake).
+const std::string kFlexibleTreeLoop = std::string(KANEGEN_WALK_LOOP_DIR) + "/flexible_tree_walk_loop.yaml";
+const std::string kFloatingLoop = std::string(KANEGEN_WALK_LOOP_DIR) + "/free_floating_tree_walk_loop.yaml";
 
 }  // namespace
 
@@ -265,13 +269,17 @@ TEST_CASE("generated Kane's equations: B, F, b, f, energies", "[generated]") {
     compare_dynamics<g::GeneratedModel, g::Dynamics>(kFlexibleTree, without, 10.0);
     compare_dynamics<g::GeneratedModel, g::Dynamics>(kFlexibleTree, cubic, 10.0);
   }
-  SECTION("flexible tree, the column walk generated as the runtime's loop") {
-    // The form the generator takes for trees above its limit (composite.py's WALK_UNROLL_LIMIT):
-    // the walk through beams with joints on them, a prescribed speed and two joint speeds on one body.
+  // The column walk as the runtime's loop, the form the generator takes for trees above its limit
+  // (composite.py's WALK_UNROLL_LIMIT).
+  SECTION("flexible tree, the column walk as a loop (through beams, a prescribed speed)") {
     namespace g = kanegen::generated::flexible_tree_walk_loop;
-    compare_dynamics<g::GeneratedModel, g::Dynamics>(KANEGEN_WALK_LOOP_MODEL, with, 10.0);
-    compare_dynamics<g::GeneratedModel, g::Dynamics>(KANEGEN_WALK_LOOP_MODEL, without, 10.0);
-    compare_dynamics<g::GeneratedModel, g::Dynamics>(KANEGEN_WALK_LOOP_MODEL, cubic, 10.0);
+    compare_dynamics<g::GeneratedModel, g::Dynamics>(kFlexibleTreeLoop, with, 10.0);
+    compare_dynamics<g::GeneratedModel, g::Dynamics>(kFlexibleTreeLoop, without, 10.0);
+    compare_dynamics<g::GeneratedModel, g::Dynamics>(kFlexibleTreeLoop, cubic, 10.0);
+  }
+  SECTION("free-floating tree, the column walk as a loop (rigid parents, a branch, 6 root speeds)") {
+    namespace g = kanegen::generated::free_floating_tree_walk_loop;
+    compare_dynamics<g::GeneratedModel, g::Dynamics>(kFloatingLoop, with, 10.0);
   }
 }
 

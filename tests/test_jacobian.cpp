@@ -22,13 +22,15 @@ using namespace kanegen;
 
 std::string source_path(const char* rel) { return std::string(KANEGEN_SOURCE_DIR) + "/" + rel; }
 
-// With flexible_tree once more, its column walk generated as the runtime's loop (generator/generated.cmake).
+// With two test trees once more, their column walk generated as the runtime's loop (generator/generated.cmake).
 const std::vector<std::string> kModels = {
     source_path("models/double_pendulum.yaml"), source_path("models/kane_beam.yaml"),
     source_path("models/space_manipulator.yaml"), source_path("models/two_segment_beam.yaml"),
     source_path("tests/data/models/generated/flexible_tree.yaml"),
     source_path("tests/data/models/generated/free_floating_tree.yaml"),
-    source_path("tests/data/models/generated/attachment_tree.yaml"), KANEGEN_WALK_LOOP_MODEL};
+    source_path("tests/data/models/generated/attachment_tree.yaml"),
+    std::string(KANEGEN_WALK_LOOP_DIR) + "/flexible_tree_walk_loop.yaml",
+    std::string(KANEGEN_WALK_LOOP_DIR) + "/free_floating_tree_walk_loop.yaml"};
 
 // A random state: coordinates as the engine tests make them (angles O(1), unit quaternions, small
 // modal amplitudes), speeds U(-1, 1), W U(-1, 1) (nothing depends on it).

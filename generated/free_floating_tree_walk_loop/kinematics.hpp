@@ -1,0 +1,134 @@
+// GENERATED FILE: do not edit. Regenerate with `python3 -m kanegen_gen generate` (generator/README.md).
+// Model: free_floating_tree_walk_loop
+// Model content hash (SHA-256): 11ce701f8a8a0f50eda178ead5f59c4201b6f905a2bff71d8e0506b042a4ef74
+// Generator: kanegen_gen 0.1.0, sympy 1.11.1
+// Operations (sympy.count_ops after CSE): kinematics 500 (before CSE 1666), dynamics 2246
+//
+// Kinematics and partial velocities of every body, specialised for this model: the recursion of
+// runtime/src/engine/multibody_eval.cpp unrolled at generation time (same conventions, world
+// components). Numeric model data (connection-point shapes, profiles) is read at run time from the
+// MultibodyModel given to the constructor, which checks that it has the structure generated for.
+#pragma once
+#include <array>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "kanegen/engine/dual.hpp"
+#include "kanegen/engine/multibody.hpp"
+
+namespace kanegen::generated::free_floating_tree_walk_loop {
+
+constexpr int kBodies = 4;
+constexpr int kNq = 11;
+constexpr int kNu = 10;
+constexpr int kNy = 10;
+constexpr int kNp = 0;
+constexpr int kMaxJointSpeeds = 6;  // at least 1
+constexpr int kMaxParentModes = 1;  // at least 1
+constexpr const char* kModelName = "free_floating_tree_walk_loop";
+constexpr const char* kContentHash = "11ce701f8a8a0f50eda178ead5f59c4201b6f905a2bff71d8e0506b042a4ef74";
+
+// Per body (index k-1), as in MultibodyData. T: double, or kanegen::Dual for the exact Jacobian
+// (values and one directional derivative).
+template <class T>
+struct KinematicsT {
+  Eigen::Matrix<T, kNu, 1> u;  // extended speeds (free from y, prescribed from profiles)
+  Eigen::Matrix<T, kNp, 1> ud_p;  // prescribed accelerations
+  std::array<Eigen::Matrix<T, 3, 3>, kBodies> R_WB;
+  std::array<Eigen::Matrix<T, 3, 1>, kBodies> p_WBo, w_WB, v_WBo, a_bias, alpha_bias;
+  std::array<Eigen::Matrix<T, 3, kNu>, kBodies> W, V;  // kinematics<T, true> only
+  // The composite recursion's inputs (MultibodyData::ParentMap, body components): S, the joint's
+  // own columns in extended-speed order; R_BP, p_PoBo_P and Tm for bodies with a parent.
+  std::array<Eigen::Matrix<T, 6, kMaxJointSpeeds>, kBodies> S;
+  std::array<Eigen::Matrix<T, 3, 3>, kBodies> R_BP;
+  std::array<Eigen::Matrix<T, 3, 1>, kBodies> p_PoBo_P;
+  std::array<Eigen::Matrix<T, 6, kMaxParentModes>, kBodies> Tm;
+};
+using Kinematics = KinematicsT<double>;
+
+class GeneratedModel;
+
+// evaluate()'s workspace for the composite recursion: per body (index k-1) M_k's upper triangle and
+// its generalized forces gen_k, to which each child adds its composite. Each body's part of
+// evaluate() is a function of its own (dynamics_impl.hpp); these are what passes between them.
+template <class T>
+struct CompositeT {
+  Eigen::Matrix<T, 6, 6> Mk0;
+  Eigen::Matrix<T, 6, 1> gen0;
+  Eigen::Matrix<T, 6, 6> Mk1;
+  Eigen::Matrix<T, 6, 1> gen1;
+  Eigen::Matrix<T, 6, 6> Mk2;
+  Eigen::Matrix<T, 6, 1> gen2;
+  Eigen::Matrix<T, 6, 6> Mk3;
+  Eigen::Matrix<T, 6, 1> gen3;
+};
+
+// Kane's equations over the extended speeds and the reduced system, as in MultibodyData.
+template <class T>
+struct DynamicsT {
+  explicit DynamicsT(const GeneratedModel&) {}  // fixed-size: nothing to size
+  KinematicsT<T> kin;
+  CompositeT<T> composite;
+  Eigen::Matrix<T, kNu, kNu> B;
+  Eigen::Matrix<T, kNu, 1> F;
+  Eigen::Matrix<T, kNy, kNy> b;
+  Eigen::Matrix<T, kNy, 1> f;
+  T kinetic = 0, strain = 0, potential = 0, power_damping = 0, power_loads = 0;
+};
+using Dynamics = DynamicsT<double>;
+using DualDynamics = DynamicsT<Dual>;
+
+class GeneratedModel {
+ public:
+  static constexpr int kStateNq = kNq, kStateNy = kNy;  // for code templated on the model
+  // Throws std::invalid_argument if `mb` does not have the structure this code was generated for.
+  // `mb` must outlive this object.
+  explicit GeneratedModel(const MultibodyModel& mb);
+
+  // R_WB, p_WBo, w_WB, v_WBo, bias accelerations, the composite inputs and, with Partials, W, V of
+  // every body at (t, q, y). Allocates nothing. Instantiated (kinematics.cpp) without Partials for
+  // T = double and T = Dual (what evaluate() runs), with them for double only.
+  template <class T, bool Partials = true>
+  void kinematics(double t, const T* q, const T* y, KinematicsT<T>& out) const;
+
+  // Kinematics, then B, F, the reduced b, f and the energies, as kanegen::evaluate (composite
+  // method) with the same options. Allocates nothing. With T = Dual, q and y carry a direction and
+  // every result its derivative along it. Instantiated for double (dynamics.cpp) and Dual (dynamics_dual.cpp).
+  template <class T>
+  void evaluate(double t, const T* q, const T* y, const EvalOptions& opt, DynamicsT<T>& out) const;
+
+  const MultibodyModel& model() const { return mb_; }
+
+  // b's structural pattern (1: the assembly above can write the entry; symmetric). The entries it
+  // cannot write stay zero, so the solve of b y' = f factorises over this pattern only
+  // (kanegen/engine/sparse_ldlt.hpp: the elimination order and fill are worked out at compile time).
+  static constexpr std::array<std::array<bool, kNy>, kNy> kMassPattern{{
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 0, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 0, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 0, 1, 1, 1}},
+      {{1, 1, 1, 0, 0, 0, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+  }};
+
+  // The LDL^T of b over kMassPattern (kanegen/engine/emitted_ldlt.hpp runs it; planned by
+  // generator/kanegen_gen/ldlt.py): minimum-degree order, 42 entries of L (0 of them fill),
+  // 512 operations to factorise and solve, straight-line. Defined in dynamics.cpp.
+  struct MassLdltKernel {
+    static constexpr int kN = kNy, kStored = 52;
+    static constexpr std::array<int, kNy> kOrder{6, 9, 8, 7, 5, 4, 3, 2, 1, 0};
+    static void factor(const double* b, double* out, double* inv_d);
+    static double finite_probe(const double* b);
+    static void solve(const double* a, const double* inv_d, double* x);
+  };
+
+ private:
+  const MultibodyModel& mb_;
+};
+
+}  // namespace kanegen::generated::free_floating_tree_walk_loop
