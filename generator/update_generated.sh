@@ -5,10 +5,11 @@
 set -eu
 build=${1:?usage: generator/update_generated.sh BUILD_DIR}
 root=$(cd "$(dirname "$0")/.." && pwd)
-# <model>_walk_loop: the test tree under another name, its column walk as a loop
-# (generator/generated.cmake).
+# <model>_walk_loop: a test tree under another name, its column walk as a loop (the list is
+# generator/generated.cmake's; the build tree has what it made).
 names=$(for model in "$root"/models/*.yaml "$root"/tests/data/models/generated/*.yaml; do basename "$model" .yaml; done)
-for name in $names flexible_tree_walk_loop free_floating_tree_walk_loop; do
+variants=$(cd "$build/generated" && ls -d *_walk_loop)
+for name in $names $variants; do
   d="$build/generated/$name"
   [ -d "$d" ] || { echo "update_generated: $d missing (build the tree first)" >&2; exit 1; }
   mkdir -p "$root/generated/$name"
