@@ -141,7 +141,7 @@ class GeneratedModel {
   // generator/kanegen_gen/ldlt.py): minimum-degree order, 465 entries of L (0 of them fill),
   // 12307 operations to factorise and solve, as loops over the dense lower triangle. Defined in dynamics.cpp.
   struct MassLdltKernel {
-    static constexpr int kN = kNy, kStored = 992;
+    static constexpr int kN = kNy, kStored = 992, kOperations = 12307;
     static constexpr std::array<int, kNy> kOrder{30, 29, 28, 27, 26, 25, 24, 23, 22, 21, 20, 19, 18, 17, 16, 15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0};
     static void factor(const double* b, double* out, double* inv_d);
     static double finite_probe(const double* b);

@@ -108,7 +108,7 @@ class GeneratedModel {
   // generator/kanegen_gen/ldlt.py): minimum-degree order, 1 entries of L (0 of them fill),
   // 11 operations to factorise and solve, straight-line. Defined in dynamics.cpp.
   struct MassLdltKernel {
-    static constexpr int kN = kNy, kStored = 3;
+    static constexpr int kN = kNy, kStored = 3, kOperations = 11;
     static constexpr std::array<int, kNy> kOrder{1, 0};
     static void factor(const double* b, double* out, double* inv_d);
     static double finite_probe(const double* b);

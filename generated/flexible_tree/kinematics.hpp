@@ -124,7 +124,7 @@ class GeneratedModel {
   // generator/kanegen_gen/ldlt.py): minimum-degree order, 91 entries of L (0 of them fill),
   // 1393 operations to factorise and solve, straight-line. Defined in dynamics.cpp.
   struct MassLdltKernel {
-    static constexpr int kN = kNy, kStored = 105;
+    static constexpr int kN = kNy, kStored = 105, kOperations = 1393;
     static constexpr std::array<int, kNy> kOrder{13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0};
     static void factor(const double* b, double* out, double* inv_d);
     static double finite_probe(const double* b);

@@ -120,7 +120,7 @@ class GeneratedModel {
   // generator/kanegen_gen/ldlt.py): minimum-degree order, 42 entries of L (0 of them fill),
   // 512 operations to factorise and solve, straight-line. Defined in dynamics.cpp.
   struct MassLdltKernel {
-    static constexpr int kN = kNy, kStored = 52;
+    static constexpr int kN = kNy, kStored = 52, kOperations = 512;
     static constexpr std::array<int, kNy> kOrder{6, 9, 8, 7, 5, 4, 3, 2, 1, 0};
     static void factor(const double* b, double* out, double* inv_d);
     static double finite_probe(const double* b);

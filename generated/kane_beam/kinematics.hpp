@@ -114,7 +114,7 @@ class GeneratedModel {
   // generator/kanegen_gen/ldlt.py): minimum-degree order, 7 entries of L (0 of them fill),
   // 69 operations to factorise and solve, straight-line. Defined in dynamics.cpp.
   struct MassLdltKernel {
-    static constexpr int kN = kNy, kStored = 15;
+    static constexpr int kN = kNy, kStored = 15, kOperations = 69;
     static constexpr std::array<int, kNy> kOrder{1, 0, 7, 6, 5, 4, 3, 2};
     static void factor(const double* b, double* out, double* inv_d);
     static double finite_probe(const double* b);

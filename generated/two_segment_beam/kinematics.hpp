@@ -116,7 +116,7 @@ class GeneratedModel {
   // generator/kanegen_gen/ldlt.py): minimum-degree order, 14 entries of L (0 of them fill),
   // 138 operations to factorise and solve, straight-line. Defined in dynamics.cpp.
   struct MassLdltKernel {
-    static constexpr int kN = kNy, kStored = 26;
+    static constexpr int kN = kNy, kStored = 26, kOperations = 138;
     static constexpr std::array<int, kNy> kOrder{3, 2, 1, 0, 11, 10, 9, 8, 7, 6, 5, 4};
     static void factor(const double* b, double* out, double* inv_d);
     static double finite_probe(const double* b);

@@ -8,6 +8,8 @@
 #include <random>
 #include <string>
 
+#include "../engine_test_models.hpp"
+#include "kanegen/engine/evaluator.hpp"
 #include "kanegen/engine/jacobian.hpp"
 #include "kanegen/engine/simulation.hpp"
 #include "kanegen/integrate/integrator.hpp"
@@ -118,6 +120,27 @@ int main() {
         if (c.n != 0) ++failures;
       }
     }
+  }
+  // A rigid chain of 40 links, which the generic evaluator solves by the articulated-body recursion.
+  {
+    std::vector<test::LinkSpec> links(40, {1.0, 0.5, 0.08, 1.0});
+    links[0].joint_x = 0.0;
+    const Model m = test::pendulum_chain(links, 9.81);
+    const MultibodyModel mb = build_multibody(m);
+    GenericEvaluator ev(mb);
+    Eigen::VectorXd q = Eigen::VectorXd::Constant(mb.nq, 0.2), y = Eigen::VectorXd::Constant(mb.ny, -0.3);
+    Eigen::VectorXd ydot(mb.ny), again(mb.ny);
+    std::string failure;
+    double condition = 0;
+    const long n = allocations_of([&] {
+      ev.evaluate(0.7, q, y, EvalOptions{});
+      ev.solve(ydot, failure);
+      ev.solve_again(ydot, again);
+      condition = ev.condition_estimate();
+    });
+    std::printf("%-18s %-26s %ld allocations in 10 calls (articulated: %s, cond %.3g)\n", "chain40",
+                "solve, generic engine", n, ev.articulated() ? "yes" : "no", condition);
+    if (n != 0 || !ev.articulated()) ++failures;
   }
   // The step loops of the implicit methods: a run of 1000 steps must allocate exactly as often as one of 100 (the
   // set-up allocates its workspaces, SUNDIALS its memory; the steps do not). Twelve oscillators, so that the

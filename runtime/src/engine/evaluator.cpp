@@ -25,20 +25,24 @@ EvaluationView::EvaluationView(const MultibodyModel& model, const double* u_, co
     : u(u_, model.nu), ud_p(ud_p_, model.np), B(B_, model.nu, model.nu), F(F_, model.nu), b(b_, model.ny, model.ny),
       f(f_, model.ny), R_WB(R_WB_), p_WBo(p_WBo_), energies(energies_) {}
 
-GenericEvaluator::GenericEvaluator(const MultibodyModel& model)
+GenericEvaluator::GenericEvaluator(const MultibodyModel& model, MassSolve how)
     : Evaluator(model), data_(model), ldlt_(model.ny), held_b_(model.ny, model.ny), held_f_(model.ny),
       condition_(model.ny) {
   set_view(EvaluationView(model, data_.u.data(), data_.ud_p.data(), data_.B.data(), data_.F.data(), data_.b.data(),
                           data_.f.data(), data_.R_WB.data(), data_.p_WBo.data(), &data_.energies));
+  articulated_ = detail::generic_articulated_solve(model, data_, how);
 }
 
 void GenericEvaluator::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                                 const Eigen::Ref<const Eigen::VectorXd>& y, const EvalOptions& opt) {
   kanegen::evaluate(model(), data_, t, q, y, opt);
+  composite_evaluated_ = opt.method == KaneMethod::Composite;
 }
 
 bool GenericEvaluator::solve(Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) {
   factored_b_ = &data_.b;
+  articulated_factored_ = articulated_ && composite_evaluated_;
+  if (articulated_factored_) return detail::cholesky_solve(*articulated_, data_.b, data_.f, ydot, failure);
   return detail::cholesky_solve(ldlt_, data_.b, data_.f, ydot, failure);
 }
 
@@ -46,10 +50,15 @@ bool GenericEvaluator::solve_holding(const std::vector<int>& held, Eigen::Ref<Ei
                                      std::string& failure) {
   detail::hold_speeds(data_.b, data_.f, held, held_b_, held_f_);
   factored_b_ = &held_b_;
+  articulated_factored_ = false;
   return detail::cholesky_solve(ldlt_, held_b_, held_f_, ydot, failure);
 }
 
 void GenericEvaluator::solve_again(const Eigen::Ref<const Eigen::VectorXd>& rhs, Eigen::Ref<Eigen::VectorXd> x) const {
+  if (articulated_factored_) {
+    articulated_->solve(rhs.data(), x.data());
+    return;
+  }
   x = rhs;
   ldlt_.solve_in_place(x.data());
 }
@@ -74,6 +83,7 @@ bool Evaluator::solve_holding(const std::vector<int>&, Eigen::Ref<Eigen::VectorX
 }
 
 double GenericEvaluator::condition_estimate() const {
+  if (articulated_factored_) return condition_.estimate(*articulated_, *factored_b_);
   return condition_.estimate(ldlt_, *factored_b_);
 }
 

@@ -99,6 +99,11 @@ class DenseLdlt {
   }
   double pivot(int j) const { return a_[static_cast<size_t>(j)]; }
   int size() const { return n_; }
+  // Floating-point operations of compute() and one solve (a multiply and an add count 2).
+  static long operations(int n) {
+    const long m = n;
+    return 2 * m * m * m / 3 + 4 * m * m;
+  }
   // x := b^-1 x.
   void solve_in_place(double* x) const { dense_ldlt_solve_sized(n_, a_.data(), inv_d_.data(), x); }
 

@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include "kanegen/engine/articulated_solve.hpp"
 #include "kanegen/engine/dense_ldlt.hpp"
 #include "kanegen/engine/kane_solve.hpp"
 #include "kanegen/engine/multibody.hpp"
@@ -116,7 +117,8 @@ class Evaluator {
 // velocities, bias accelerations, per-body terms) for tests and diagnostics.
 class GenericEvaluator final : public Evaluator {
  public:
-  explicit GenericEvaluator(const MultibodyModel& model);
+  // MassSolve: how solve() solves (articulated_solve.hpp); throws std::invalid_argument as it says.
+  explicit GenericEvaluator(const MultibodyModel& model, MassSolve how = MassSolve::Auto);
   void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& y,
                 const EvalOptions& opt) override;
   bool solve(Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override;
@@ -125,10 +127,18 @@ class GenericEvaluator final : public Evaluator {
   void solve_again(const Eigen::Ref<const Eigen::VectorXd>& rhs, Eigen::Ref<Eigen::VectorXd> x) const override;
   bool solve_holding(const std::vector<int>& held, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override;
   const MultibodyData& data() const { return data_; }
+  // Whether solve() runs the articulated-body recursion (articulated_solve.hpp) after a composite
+  // evaluation: a tree of rigid bodies on which it costs fewer operations than the dense LDL^T.
+  bool articulated() const { return articulated_.has_value(); }
 
  private:
   MultibodyData data_;
   detail::DenseLdlt ldlt_;
+  // For a tree of rigid bodies on which it costs fewer operations than ldlt_ (the composite
+  // method's kinematics leaves what it reads: solve() falls back to ldlt_ after the other methods).
+  std::optional<detail::ArticulatedSolve> articulated_;
+  bool composite_evaluated_ = false;
+  bool articulated_factored_ = false;  // which factorisation the last solve made
   Eigen::MatrixXd held_b_;  // solve_holding()'s b and f
   Eigen::VectorXd held_f_;
   const Eigen::MatrixXd* factored_b_ = &data_.b;  // the b of the last solve, for condition_estimate()

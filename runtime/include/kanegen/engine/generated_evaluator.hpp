@@ -5,10 +5,12 @@
 // generated model.
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
 
+#include "kanegen/engine/articulated_solve.hpp"
 #include "kanegen/engine/dual.hpp"
 #include "kanegen/engine/evaluator.hpp"
 #include "kanegen/engine/generated_registry.hpp"
@@ -30,13 +32,15 @@ struct DualOf<DT<double>> {
 template <class GeneratedModel, class Dynamics>
 class GeneratedEvaluator final : public Evaluator {
  public:
-  // Throws std::invalid_argument if `mb` has another structure than the one generated for.
-  explicit GeneratedEvaluator(const MultibodyModel& mb)
+  // Throws std::invalid_argument if `mb` has another structure than the one generated for, or (as
+  // MassSolve says) for MassSolve::Articulated on a model with beams.
+  explicit GeneratedEvaluator(const MultibodyModel& mb, MassSolve how = MassSolve::Auto)
       : Evaluator(mb), generated_(mb), work_(std::make_unique<Dynamics>(generated_)),
         dual_(std::make_unique<DualWork>(generated_)) {
     const Dynamics& w = *work_;
     set_view(EvaluationView(mb, w.kin.u.data(), w.kin.ud_p.data(), w.B.data(), w.F.data(), w.b.data(), w.f.data(),
                             w.kin.R_WB.data(), w.kin.p_WBo.data(), &energies_));
+    articulated_ = detail::generated_articulated_solve(mb, w.kin, GeneratedModel::MassLdltKernel::kOperations, how);
   }
   void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& y,
                 const EvalOptions& opt) override {
@@ -46,6 +50,7 @@ class GeneratedEvaluator final : public Evaluator {
   }
   bool solve(Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override {
     factored_b_ = &work_->b;
+    if (articulated_) return detail::cholesky_solve(*articulated_, work_->b, work_->f, ydot, failure);
     return detail::cholesky_solve(llt_, work_->b, work_->f, ydot, failure);
   }
   bool solve_holding(const std::vector<int>& held, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override {
@@ -53,7 +58,10 @@ class GeneratedEvaluator final : public Evaluator {
     factored_b_ = &held_->b;
     return detail::cholesky_solve(llt_, held_->b, held_->f, ydot, failure);
   }
-  double condition_estimate() const override { return condition_.estimate(llt_, *factored_b_); }
+  double condition_estimate() const override {
+    if (articulated_factored()) return condition_.estimate(*articulated_, *factored_b_);
+    return condition_.estimate(llt_, *factored_b_);
+  }
   Engine engine() const override { return Engine::Generated; }
   bool exact_derivative() const override { return true; }
   void evaluate_tangent(double t, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& y,
@@ -76,8 +84,12 @@ class GeneratedEvaluator final : public Evaluator {
     out.power_damping = d.power_damping.d;
   }
   void solve_again(const Eigen::Ref<const Eigen::VectorXd>& rhs, Eigen::Ref<Eigen::VectorXd> x) const override {
-    if (kNy > 0) detail::factor_solve(llt_, rhs, x);
+    if (articulated_factored()) articulated_->solve(rhs.data(), x.data());
+    else if (kNy > 0) detail::factor_solve(llt_, rhs, x);
   }
+  // Whether solve() runs the articulated-body recursion (a tree of rigid bodies on which it costs
+  // fewer operations than the LDL^T of b); solve_holding() always factorises the held b.
+  bool articulated() const { return articulated_.has_value(); }
   // The generated workspace (kinematics, partial velocities, B, F), for tests.
   const Dynamics& dynamics() const { return *work_; }
 
@@ -102,6 +114,8 @@ class GeneratedEvaluator final : public Evaluator {
   Energies energies_;
   // Over b's structural pattern, which the generator emits with the assembly that writes b.
   detail::EmittedLdlt<typename GeneratedModel::MassLdltKernel> llt_;
+  std::optional<detail::ArticulatedSolve> articulated_;
+  bool articulated_factored() const { return articulated_ && factored_b_ == &work_->b; }
   mutable detail::ConditionEstimator condition_{kNy};  // workspace of the const condition_estimate()
 };
 
