@@ -41,7 +41,8 @@ struct Alternating {
   }
 };
 
-// forward: the generated LDL^T; forward_llt: Eigen's LLT of the same b.
+// forward: as the generated evaluator solves (the articulated-body recursion where preferred);
+// forward_ldlt: the generated LDL^T; forward_llt: Eigen's LLT of the same b.
 template <class Gen, void (Gen::*Forward)(const double*, const double*)>
 void BM_GeneratedForward(benchmark::State& state, TreeShape shape) {
   const ChainModel chain(shape);
@@ -139,6 +140,8 @@ int main(int argc, char** argv) {
     using Gen = typename decltype(gen)::type;
     benchmark::RegisterBenchmark(name(shape, "generated", "forward").c_str(), BM_GeneratedForward<Gen, &Gen::forward>,
                                  shape);
+    benchmark::RegisterBenchmark(name(shape, "generated", "forward_ldlt").c_str(),
+                                 BM_GeneratedForward<Gen, &Gen::forward_ldlt>, shape);
     benchmark::RegisterBenchmark(name(shape, "generated", "forward_llt").c_str(),
                                  BM_GeneratedForward<Gen, &Gen::forward_llt>, shape);
     benchmark::RegisterBenchmark(name(shape, "generated", "bf").c_str(), BM_GeneratedBf<Gen>, shape);

@@ -16,7 +16,8 @@ ChainModel::ChainModel(const TreeShape& shape)
 }
 
 GenericChain::GenericChain(const ChainModel& chain)
-    : mb_(*chain.mb), data_(mb_), ldlt_(mb_.ny), qdd_(Eigen::VectorXd::Zero(mb_.ny)) {}
+    : mb_(*chain.mb), data_(mb_), ldlt_(mb_.ny), articulated_(detail::generic_articulated_solve(mb_, data_)),
+      qdd_(Eigen::VectorXd::Zero(mb_.ny)) {}
 
 void GenericChain::bf(const double* q, const double* qd) {
   const Eigen::Map<const Eigen::VectorXd> qv(q, mb_.nq), yv(qd, mb_.ny);
@@ -25,6 +26,11 @@ void GenericChain::bf(const double* q, const double* qd) {
 
 void GenericChain::forward(const double* q, const double* qd) {
   bf(q, qd);
+  if (articulated_) {
+    articulated_->compute();
+    articulated_->solve(data_.f.data(), qdd_.data());
+    return;
+  }
   ldlt_.compute(data_.b);
   qdd_ = data_.f;
   ldlt_.solve_in_place(qdd_.data());

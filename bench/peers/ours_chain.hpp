@@ -2,11 +2,13 @@
 // Our side of the comparison: the tree's model file (made by tools/chain/make_chain.py at configure
 // time), its generated code (kanegen_generate_model) and the generic engine.
 //
-// Full forward dynamics, ours: b and f of Kane's equations, then y' from b y' = f by the generated
-// LDL^T over b's pattern (what the generated evaluator runs; forward_llt: Eigen's fixed-size LLT
-// instead, to compare) -- the same output as mj_forward's qacc.
+// Full forward dynamics, ours: b and f of Kane's equations, then y' from b y' = f as the evaluators
+// solve it: the articulated-body recursion where it costs fewer operations than the LDL^T of b
+// (engine/articulated_solve.hpp), else the generated LDL^T over b's pattern (forward_ldlt: that
+// LDL^T always; forward_llt: Eigen's fixed-size LLT, to compare) -- the same output as mj_forward's qacc.
 // Speeds y are the joint angle rates, so b is the joint-space mass matrix the peers compute.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,7 @@
 #include "chain30/kinematics.hpp"
 #include "chain60/kinematics.hpp"
 #endif
+#include "kanegen/engine/articulated_solve.hpp"
 #include "kanegen/engine/emitted_ldlt.hpp"
 #include "kanegen/engine/multibody.hpp"
 #include "kanegen/model/model.hpp"
@@ -44,13 +47,22 @@ template <class Model_, class Dynamics_, int N>
 class GeneratedChain {
  public:
   static constexpr int kLinks = N;
-  explicit GeneratedChain(const ChainModel& chain) : model_(*chain.mb), dyn_(model_) {}
+  explicit GeneratedChain(const ChainModel& chain)
+      : model_(*chain.mb), dyn_(model_),
+        articulated_(detail::generated_articulated_solve(*chain.mb, dyn_.kin, Model_::MassLdltKernel::kOperations)) {}
   void bf(const double* q, const double* qd) { model_.evaluate(0.0, q, qd, opt_, dyn_); }
   void forward(const double* q, const double* qd) {
+    if (!articulated_) return forward_ldlt(q, qd);
+    bf(q, qd);
+    articulated_->compute();
+    articulated_->solve(dyn_.f.data(), qdd_.data());
+  }
+  void forward_ldlt(const double* q, const double* qd) {
     bf(q, qd);
     ldlt_.compute(dyn_.b);
     ldlt_.solve(dyn_.f, qdd_);
   }
+  bool articulated() const { return articulated_.has_value(); }
   void forward_llt(const double* q, const double* qd) {
     bf(q, qd);
     llt_.compute(dyn_.b);
@@ -65,6 +77,7 @@ class GeneratedChain {
   Dynamics_ dyn_;
   EvalOptions opt_;
   detail::EmittedLdlt<typename Model_::MassLdltKernel> ldlt_;
+  std::optional<detail::ArticulatedSolve> articulated_;
   Eigen::LLT<Eigen::Matrix<double, N, N>> llt_;
   Eigen::Matrix<double, N, 1> qdd_ = Eigen::Matrix<double, N, 1>::Zero();
 };
@@ -101,7 +114,8 @@ class GenericChain {
   const MultibodyModel& mb_;
   MultibodyData data_;
   EvalOptions opt_;
-  detail::DenseLdlt ldlt_;  // the generic evaluator's factorisation
+  detail::DenseLdlt ldlt_;  // the generic evaluator's factorisations, chosen as it chooses
+  std::optional<detail::ArticulatedSolve> articulated_;
   Eigen::VectorXd qdd_;
 };
 
