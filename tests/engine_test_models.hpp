@@ -47,6 +47,15 @@ inline DofSpec prescribed_dof(const std::string& profile) {
   return d;
 }
 
+inline Profile sine_profile(const std::string& name, double amplitude, double omega) {
+  Profile p;
+  p.name = name;
+  p.type = ProfileType::Sine;
+  p.amplitude = amplitude;
+  p.omega = omega;
+  return p;
+}
+
 inline void finish(Model& m) {
   std::vector<int> parent(m.bodies.size() + 1, 0);
   for (size_t k = 1; k <= m.bodies.size(); ++k) parent[k] = m.body_number(m.joints[k - 1].parent);
@@ -133,12 +142,7 @@ inline Model flexible_tree(BeamMassModel mm) {
   m.bodies.push_back(beam_body("beam1", {segment(1.2, 3), segment(0.8, 2, 6e-4, 0.8e-7, 1.5e-7)}, {1, 1, 2, 2}, mm));
   m.bodies.push_back(beam_body("beam2", {segment(1.5, 4)}, {1, 1, 2, 2}, mm));
   m.bodies.push_back(rigid_body("tip", 0.5, Vec3(0.05, 0, 0), Vec3(1e-3, 2e-3, 2e-3)));
-  Profile p;
-  p.name = "shake";
-  p.type = ProfileType::Sine;
-  p.amplitude = 0.05;
-  p.omega = 3.0;
-  m.profiles[p.name] = p;
+  m.profiles["shake"] = sine_profile("shake", 0.05, 3.0);
   Joint j0 = joint("hub_joint", "ground", "hub", Vec3(0, 0, 0));
   j0.rotation[2] = free_dof(0.2, 0.5);
   j0.translation[1] = prescribed_dof("shake");

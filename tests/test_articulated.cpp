@@ -23,13 +23,17 @@ using namespace kanegen;
 // A free-floating tree with one of its joints' speeds prescribed: free and prescribed columns mixed.
 Model floating_tree_with_prescribed_joint() {
   Model m = test::free_floating_tree();
-  Profile wave;
-  wave.name = "wave";
-  wave.type = ProfileType::Sine;
-  wave.amplitude = 0.4;
-  wave.omega = 2.0;
-  m.profiles[wave.name] = wave;
+  m.profiles["wave"] = test::sine_profile("wave", 0.4, 2.0);
   m.joints[2].rotation[2] = test::prescribed_dof("wave");  // the wrist: two free rotations and this one
+  test::finish(m);
+  return m;
+}
+
+// A chain with its second joint locked at an angle (a body without speeds, welded to its parent).
+Model chain_with_weld() {
+  Model m = test::pendulum_chain({{1.0, 0.5, 0.1, 0.0}, {0.3, 0.2, 0.01, 1.0}, {2.0, 0.4, 0.3, 0.4}, {0.5, 0.3, 0.05, 0.8}}, 9.81);
+  m.joints[1].rotation[1] = DofSpec{};
+  m.joints[1].rotation[1].initial = 0.7;
   test::finish(m);
   return m;
 }
@@ -62,7 +66,8 @@ void check_solution(const Eigen::MatrixXd& b, const Eigen::VectorXd& f, const Ei
 }  // namespace
 
 TEST_CASE("articulated-body solve: applicable to trees of rigid bodies only", "[articulated]") {
-  CHECK(detail::ArticulatedSolve::applicable(build_multibody(test::free_floating_tree())));
+  const Model floating = test::free_floating_tree();  // build_multibody() refers to the model: it is held
+  CHECK(detail::ArticulatedSolve::applicable(build_multibody(floating)));
   const Model chain = test::pendulum_chain({{1.0, 0.5, 0.1, 0.0}, {2.0, 0.3, 0.2, 1.0}}, 9.81);
   CHECK(detail::ArticulatedSolve::applicable(build_multibody(chain)));
   const Model flexible = test::flexible_tree(BeamMassModel::Consistent);
@@ -72,7 +77,7 @@ TEST_CASE("articulated-body solve: applicable to trees of rigid bodies only", "[
 }
 
 TEST_CASE("articulated-body solve: the generic engine's trees against the LDL^T of b", "[articulated]") {
-  const Model m = GENERATE(as<Model>{}, test::free_floating_tree(), floating_tree_with_prescribed_joint(),
+  const Model m = GENERATE(as<Model>{}, test::free_floating_tree(), floating_tree_with_prescribed_joint(), chain_with_weld(),
                            test::pendulum_chain({{1.0, 0.5, 0.1, 0.0}, {0.3, 0.2, 0.01, 1.0}, {2.0, 0.4, 0.3, 0.4}}, 9.81));
   const MultibodyModel mb = build_multibody(m);
   INFO(m.name << ", " << mb.ny << " speeds, " << mb.np << " prescribed");
@@ -149,10 +154,12 @@ TEST_CASE("articulated-body solve: generated kinematics' columns (ascending spee
 }
 
 TEST_CASE("articulated-body solve: the generic evaluator asked for either solve", "[articulated]") {
-  const MultibodyModel mb = build_multibody(floating_tree_with_prescribed_joint());
+  const Model m = floating_tree_with_prescribed_joint();  // the engine model refers to its profiles
+  const MultibodyModel mb = build_multibody(m);
   GenericEvaluator aba(mb, MassSolve::Articulated), ldlt(mb, MassSolve::Ldlt);
   compare_evaluators(mb, aba, ldlt, 5);
-  const MultibodyModel flexible = build_multibody(test::flexible_tree(BeamMassModel::Consistent));
+  const Model flexible_model = test::flexible_tree(BeamMassModel::Consistent);
+  const MultibodyModel flexible = build_multibody(flexible_model);
   CHECK_THROWS_AS(GenericEvaluator(flexible, MassSolve::Articulated), std::invalid_argument);
   CHECK_FALSE(GenericEvaluator(flexible).articulated());
 }
