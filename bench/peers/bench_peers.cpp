@@ -4,8 +4,9 @@
 // peer has been checked to compute the same mass matrix and accelerations (peer_check.hpp).
 //
 // Names: peers/<tree>/<who>/<what>, <tree> = chain<N> | tree<N>, <who> = generated | generic | mujoco | dart | simbody,
-// <what> = forward (full forward dynamics: ours b, f and the Cholesky solve; mj_forward; DART's
-// computeForwardDynamics; Simbody's realize to Acceleration) | bf (ours: b and f only) |
+// <what> = forward (full forward dynamics: ours b, f and the solve as the evaluators make it; mj_forward;
+// DART's computeForwardDynamics; Simbody's realize to Acceleration) | forward_ldlt, forward_llt (ours
+// with the generated LDL^T, Eigen's LLT) | bf (ours: b and f only) |
 // mass_matrix (peers: the joint-space mass matrix from q). Every case alternates between the two
 // states of ChainState, so that no side can return a cached result.
 #include <benchmark/benchmark.h>
