@@ -90,7 +90,7 @@ bool ArticulatedSolve::chosen(const MultibodyModel& mb, MassSolve how, long ldlt
     case MassSolve::Auto:
       break;
   }
-  return preferred(mb, ldlt_operations);
+  return applicable(mb) && operations(mb) < ldlt_operations;
 }
 
 long ArticulatedSolve::operations(const MultibodyModel& mb) {
@@ -125,11 +125,13 @@ ArticulatedSolve::ArticulatedSolve(const MultibodyModel& mb, std::vector<TreeMap
     for (size_t c = 0; c < cols.size(); ++c) {
       const SpeedInfo& s = mb.speeds[static_cast<size_t>(cols[c])];
       if (s.prescribed) continue;  // a known acceleration: its column is in f, not in b
-      b.column.push_back(static_cast<int>(c));
-      b.speed.push_back(s.index_in_set);
+      if (b.n == 6) throw std::invalid_argument("ArticulatedSolve: a joint of " + mb.name + " has more than 6 free speeds");
+      b.column[static_cast<size_t>(b.n)] = static_cast<int>(c);
+      b.speed[static_cast<size_t>(b.n)] = s.index_in_set;
+      ++b.n;
     }
     b.first_pivot = first_pivot;
-    first_pivot += static_cast<int>(b.column.size());
+    first_pivot += b.n;
     BodyInertiaTerms terms(0);
     body_inertia(*bm.invariants, Eigen::VectorXd(), Eigen::VectorXd(), Vec3::Zero(), terms);
     M_[i] = terms.M.topLeftCorner<6, 6>();
@@ -156,7 +158,7 @@ bool ArticulatedSolve::compute() {
   for (int i = nb - 1; i >= 0; --i) {
     const size_t k = static_cast<size_t>(i);
     const Body& b = bodies_[k];
-    const int n = static_cast<int>(b.column.size());
+    const int n = b.n;
     Columns& S = S_[k];
     Columns& U = U_[k];
     Columns& W = W_[k];
@@ -207,7 +209,7 @@ bool ArticulatedSolve::solve(const double* f, double* x) const {
   for (int i = nb - 1; i >= 0; --i) {
     const size_t k = static_cast<size_t>(i);
     const Body& b = bodies_[k];
-    const int n = static_cast<int>(b.speed.size());
+    const int n = b.n;
     auto& u = u_[k];
     const Columns& S = S_[k];
     const Columns& W = W_[k];
@@ -240,7 +242,7 @@ bool ArticulatedSolve::solve(const double* f, double* x) const {
     const Mat6& LD = LD_[k];
     const Columns& S = S_[k];
     const Columns& W = W_[k];
-    const int n = static_cast<int>(b.speed.size());
+    const int n = b.n;
     for (int j = 0; j < n; ++j)
       for (int c = 0; c < j; ++c) u[j] -= LD(j, c) * u[c];
     for (int j = 0; j < n; ++j) u[j] /= LD(j, j);

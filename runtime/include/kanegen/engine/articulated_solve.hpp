@@ -29,9 +29,9 @@
 
 namespace kanegen {
 
-// How an evaluator solves b y' = f. Auto: the articulated-body recursion where
-// ArticulatedSolve::preferred(), else the engine's LDL^T; Ldlt, Articulated: that one (Articulated
-// throws std::invalid_argument for a model with beams).
+// How an evaluator solves b y' = f. Auto: the articulated-body recursion where it applies and counts
+// fewer operations than the engine's LDL^T (ArticulatedSolve::chosen()), else the LDL^T; Ldlt,
+// Articulated: that one (Articulated throws std::invalid_argument for a model with beams).
 enum class MassSolve { Auto, Ldlt, Articulated };
 
 }  // namespace kanegen
@@ -58,11 +58,8 @@ class ArticulatedSolve {
   // Floating-point operations of compute() plus one solve() for `mb` (applicable), as the counts
   // of the LDL^T kernels are given: what an engine compares to choose.
   static long operations(const MultibodyModel& mb);
-  // The engines' rule: applicable, and fewer operations than the LDL^T of b (`ldlt_operations`).
-  static bool preferred(const MultibodyModel& mb, long ldlt_operations) {
-    return applicable(mb) && operations(mb) < ldlt_operations;
-  }
-  // Whether an evaluator asked for `how` uses the recursion (throws as MassSolve says).
+  // Whether an evaluator asked for `how` uses the recursion (throws as MassSolve says). The rule of
+  // Auto: applicable, and fewer operations than the LDL^T of b (`ldlt_operations`).
   static bool chosen(const MultibodyModel& mb, MassSolve how, long ldlt_operations);
 
   // `maps[k-1]`: body k's S, R_BP and r_P in the engine's workspace. Throws std::invalid_argument
@@ -87,8 +84,9 @@ class ArticulatedSolve {
   using Columns = std::array<Vec6, 6>;
   struct Body {
     int parent = -1;           // index into bodies_, -1 for a root
-    std::vector<int> column;   // the free speeds' columns of S
-    std::vector<int> speed;    // and their indices in y
+    int n = 0;                      // free speeds (a joint has at most 6)
+    std::array<int, 6> column{};    // their columns of S
+    std::array<int, 6> speed{};     // and their indices in y
     int first_pivot = 0;
     int first_child = -1;      // the child the inward pass meets first (the highest-numbered), -1: a leaf
   };

@@ -50,16 +50,18 @@ class GeneratedEvaluator final : public Evaluator {
   }
   bool solve(Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override {
     factored_b_ = &work_->b;
-    if (articulated_) return detail::cholesky_solve(*articulated_, work_->b, work_->f, ydot, failure);
+    articulated_factored_ = articulated_.has_value();
+    if (articulated_factored_) return detail::cholesky_solve(*articulated_, work_->b, work_->f, ydot, failure);
     return detail::cholesky_solve(llt_, work_->b, work_->f, ydot, failure);
   }
   bool solve_holding(const std::vector<int>& held, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override {
     detail::hold_speeds(work_->b, work_->f, held, held_->b, held_->f);
     factored_b_ = &held_->b;
+    articulated_factored_ = false;
     return detail::cholesky_solve(llt_, held_->b, held_->f, ydot, failure);
   }
   double condition_estimate() const override {
-    if (articulated_factored()) return condition_.estimate(*articulated_, *factored_b_);
+    if (articulated_factored_) return condition_.estimate(*articulated_, *factored_b_);
     return condition_.estimate(llt_, *factored_b_);
   }
   Engine engine() const override { return Engine::Generated; }
@@ -84,7 +86,7 @@ class GeneratedEvaluator final : public Evaluator {
     out.power_damping = d.power_damping.d;
   }
   void solve_again(const Eigen::Ref<const Eigen::VectorXd>& rhs, Eigen::Ref<Eigen::VectorXd> x) const override {
-    if (articulated_factored()) articulated_->solve(rhs.data(), x.data());
+    if (articulated_factored_) articulated_->solve(rhs.data(), x.data());
     else if (kNy > 0) detail::factor_solve(llt_, rhs, x);
   }
   // Whether solve() runs the articulated-body recursion (a tree of rigid bodies on which it costs
@@ -115,7 +117,7 @@ class GeneratedEvaluator final : public Evaluator {
   // Over b's structural pattern, which the generator emits with the assembly that writes b.
   detail::EmittedLdlt<typename GeneratedModel::MassLdltKernel> llt_;
   std::optional<detail::ArticulatedSolve> articulated_;
-  bool articulated_factored() const { return articulated_ && factored_b_ == &work_->b; }
+  bool articulated_factored_ = false;  // which factorisation the last solve made
   mutable detail::ConditionEstimator condition_{kNy};  // workspace of the const condition_estimate()
 };
 
