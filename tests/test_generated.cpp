@@ -8,6 +8,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -49,13 +50,19 @@ void check_close(const A& gen, const B& ref, const std::string& what) {
 
 enum class Stage { Static, Velocity, Full };
 
-template <class Generated, class Kin>
+// Kinematics against kanegen::evaluate in stages. The generated code forms no partial velocities
+// (the composite recursion does not need them), so those of the free speeds are checked through
+// its dual-number kinematics: along y = e_i with q fixed, the derivative of w_WB, v_WBo is the
+// column of W, V of that speed (exactly: both are linear in the speeds).
+template <class Generated, template <class> class KinT>
 void compare_with_engine(const std::string& path, Stage stage, double t_max) {
   const Model m = load_model(path);
   const MultibodyModel mb = build_multibody(m);
   const Generated gen(mb);
   MultibodyData d(mb);
-  Kin k;
+  KinT<double> k;
+  KinT<Dual> kd;
+  std::vector<Dual> q_dual(static_cast<size_t>(mb.nq)), y_dual(static_cast<size_t>(mb.ny));
   std::mt19937 rng(20261214);
   std::uniform_real_distribution<double> U(-1, 1), T(0, t_max);
   for (int trial = 0; trial < 50; ++trial) {
@@ -76,11 +83,24 @@ void compare_with_engine(const std::string& path, Stage stage, double t_max) {
       check_close(k.u, d.u, "u");
       check_close(k.w_WB[b], d.w_WB[b], "w_WB" + body);
       check_close(k.v_WBo[b], d.v_WBo[b], "v_WBo" + body);
-      check_close(k.W[b], d.W[b], "W" + body);
-      check_close(k.V[b], d.V[b], "V" + body);
       if (stage == Stage::Velocity) continue;
       check_close(k.alpha_bias[b], d.alpha_bias[b], "alpha_bias" + body);
       check_close(k.a_bias[b], d.a_bias[b], "a_bias" + body);
+    }
+    if (stage == Stage::Static) continue;
+    for (int i = 0; i < mb.nq; ++i) q_dual[static_cast<size_t>(i)] = Dual(q[i]);
+    for (int j = 0; j < mb.nu; ++j) {
+      const SpeedInfo& s = mb.speeds[static_cast<size_t>(j)];
+      if (s.prescribed) continue;
+      for (int i = 0; i < mb.ny; ++i) y_dual[static_cast<size_t>(i)] = Dual(y[i], i == s.index_in_set ? 1.0 : 0.0);
+      gen.kinematics(t, q_dual.data(), y_dual.data(), kd);
+      for (int b = 0; b < static_cast<int>(mb.bodies.size()); ++b) {
+        const std::string what = " of body " + std::to_string(b + 1) + ", speed " + s.name;
+        const Eigen::Vector3d W_col(kd.w_WB[b][0].d, kd.w_WB[b][1].d, kd.w_WB[b][2].d);
+        const Eigen::Vector3d V_col(kd.v_WBo[b][0].d, kd.v_WBo[b][1].d, kd.v_WBo[b][2].d);
+        check_close(W_col, d.W[b].col(j), "W" + what);
+        check_close(V_col, d.V[b].col(j), "V" + what);
+      }
     }
   }
 }
@@ -141,45 +161,45 @@ const std::string kFloatingLoop = std::string(KANEGEN_WALK_LOOP_DIR) + "/free_fl
 
 TEST_CASE("generated kinematics: double pendulum", "[generated]") {
   namespace g = kanegen::generated::double_pendulum;
-  SECTION("static") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kPendulum, Stage::Static, 10.0); }
-  SECTION("velocity") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kPendulum, Stage::Velocity, 10.0); }
-  SECTION("full") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kPendulum, Stage::Full, 10.0); }
+  SECTION("static") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kPendulum, Stage::Static, 10.0); }
+  SECTION("velocity") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kPendulum, Stage::Velocity, 10.0); }
+  SECTION("full") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kPendulum, Stage::Full, 10.0); }
 }
 
 TEST_CASE("generated kinematics: Kane's spinning beam (prescribed hub angle)", "[generated]") {
   namespace g = kanegen::generated::kane_beam;
   // t over the spin-up (15 s) and after it, where the profile is a different formula.
-  SECTION("static") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kKaneBeam, Stage::Static, 30.0); }
-  SECTION("velocity") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kKaneBeam, Stage::Velocity, 30.0); }
-  SECTION("full") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kKaneBeam, Stage::Full, 30.0); }
+  SECTION("static") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kKaneBeam, Stage::Static, 30.0); }
+  SECTION("velocity") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kKaneBeam, Stage::Velocity, 30.0); }
+  SECTION("full") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kKaneBeam, Stage::Full, 30.0); }
 }
 
 TEST_CASE("generated kinematics: flexible tree (joints on beams, prescribed translation)", "[generated]") {
   namespace g = kanegen::generated::flexible_tree;
-  SECTION("static") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kFlexibleTree, Stage::Static, 10.0); }
-  SECTION("velocity") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kFlexibleTree, Stage::Velocity, 10.0); }
-  SECTION("full") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kFlexibleTree, Stage::Full, 10.0); }
+  SECTION("static") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kFlexibleTree, Stage::Static, 10.0); }
+  SECTION("velocity") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kFlexibleTree, Stage::Velocity, 10.0); }
+  SECTION("full") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kFlexibleTree, Stage::Full, 10.0); }
 }
 
 TEST_CASE("generated kinematics: free-floating tree (Euler parameters, locked angle and offset)", "[generated]") {
   namespace g = kanegen::generated::free_floating_tree;
-  SECTION("static") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kFloating, Stage::Static, 10.0); }
-  SECTION("velocity") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kFloating, Stage::Velocity, 10.0); }
-  SECTION("full") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kFloating, Stage::Full, 10.0); }
+  SECTION("static") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kFloating, Stage::Static, 10.0); }
+  SECTION("velocity") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kFloating, Stage::Velocity, 10.0); }
+  SECTION("full") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kFloating, Stage::Full, 10.0); }
 }
 
 TEST_CASE("generated kinematics: space manipulator (three prescribed joints, two beams)", "[generated]") {
   namespace g = kanegen::generated::space_manipulator;
-  SECTION("static") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kManipulator, Stage::Static, 30.0); }
-  SECTION("velocity") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kManipulator, Stage::Velocity, 30.0); }
-  SECTION("full") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kManipulator, Stage::Full, 30.0); }
+  SECTION("static") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kManipulator, Stage::Static, 30.0); }
+  SECTION("velocity") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kManipulator, Stage::Velocity, 30.0); }
+  SECTION("full") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kManipulator, Stage::Full, 30.0); }
 }
 
 TEST_CASE("generated kinematics: two-segment beam (clamped, applied tip load)", "[generated]") {
   namespace g = kanegen::generated::two_segment_beam;
-  SECTION("static") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kTwoSegment, Stage::Static, 5.0); }
-  SECTION("velocity") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kTwoSegment, Stage::Velocity, 5.0); }
-  SECTION("full") { compare_with_engine<g::GeneratedModel, g::Kinematics>(kTwoSegment, Stage::Full, 5.0); }
+  SECTION("static") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kTwoSegment, Stage::Static, 5.0); }
+  SECTION("velocity") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kTwoSegment, Stage::Velocity, 5.0); }
+  SECTION("full") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kTwoSegment, Stage::Full, 5.0); }
 }
 
 TEST_CASE("generated code refuses a model of another structure", "[generated]") {
@@ -295,7 +315,7 @@ TEST_CASE("generated code with attachment modes equals the generic engine", "[ge
   // beam1: 6 at the child and 6 at the load; beam2: 6 at its tip (child and load there: one set).
   REQUIRE(attachment == 18);
   namespace g = kanegen::generated::attachment_tree;
-  compare_with_engine<g::GeneratedModel, g::Kinematics>(kAttachmentTree, Stage::Full, 10.0);
+  compare_with_engine<g::GeneratedModel, g::KinematicsT>(kAttachmentTree, Stage::Full, 10.0);
   EvalOptions with, without, full;
   without.geometric_stiffening = false;
   full.membrane = MembraneEnergy::Full;

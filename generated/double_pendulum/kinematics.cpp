@@ -2,7 +2,7 @@
 // Model: double_pendulum
 // Model content hash (SHA-256): 939673d6fce1e2d09117d64f92e59cddd914e2ab4e516b67e42ec8a723055430
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 28 (before CSE 41), dynamics 125
+// Operations (sympy.count_ops after CSE): kinematics 27 (before CSE 40), dynamics 125
 #include "double_pendulum/kinematics.hpp"
 
 #include <cmath>
@@ -46,7 +46,7 @@ struct Samples {
 };
 
 // Body 1 (link1): 3 operations.
-template <class T, bool Partials>
+template <class T>
 void body0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
            [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
@@ -90,15 +90,10 @@ void body0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T*
   out.S[0](3, 0) = 0;
   out.S[0](4, 0) = 1.0;
   out.S[0](5, 0) = 0;
-  if constexpr (Partials) {
-    out.W[0].setZero();
-    out.V[0].setZero();
-    out.W[0](1, 0) = 1.0;
-  }
 }
 
-// Body 2 (link2): 25 operations.
-template <class T, bool Partials>
+// Body 2 (link2): 24 operations.
+template <class T>
 void body1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
            [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
@@ -124,8 +119,6 @@ void body1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T*
   const T v1_2 = -R0_00*w0_1;
   const T a1_0 = -R0_00*tb1_2;
   const T a1_2 = -R0_20*tb1_2;
-  const T V1_0_0 = R0_20;
-  const T V1_0_2 = -R0_00;
   const T RBP1_0_0 = tb1_0;
   const T RBP1_0_2 = -tb1_1;
   const T RBP1_2_0 = tb1_1;
@@ -172,29 +165,20 @@ void body1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T*
   out.p_PoBo_P[1][0] = 1.0;
   out.p_PoBo_P[1][1] = 0;
   out.p_PoBo_P[1][2] = 0;
-  if constexpr (Partials) {
-    out.W[1].setZero();
-    out.V[1].setZero();
-    out.W[1](1, 0) = 1.0;
-    out.W[1](1, 1) = 1.0;
-    out.V[1](0, 0) = V1_0_0;
-    out.V[1](2, 0) = V1_0_2;
-  }
 }
 
 }  // namespace kinematics_steps
 
-template <class T, bool Partials>
+template <class T>
 void GeneratedModel::kinematics(double, const T* q, const T* y, KinematicsT<T>& out) const {
   const kinematics_steps::Samples samples{};
   out.u[0] = y[0];
   out.u[1] = y[1];
-  kinematics_steps::body0<T, Partials>(mb_, q, samples, out);
-  kinematics_steps::body1<T, Partials>(mb_, q, samples, out);
+  kinematics_steps::body0<T>(mb_, q, samples, out);
+  kinematics_steps::body1<T>(mb_, q, samples, out);
 }
 
-template void GeneratedModel::kinematics<double, true>(double, const double*, const double*, KinematicsT<double>&) const;
-template void GeneratedModel::kinematics<double, false>(double, const double*, const double*, KinematicsT<double>&) const;
-template void GeneratedModel::kinematics<Dual, false>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
+template void GeneratedModel::kinematics<double>(double, const double*, const double*, KinematicsT<double>&) const;
+template void GeneratedModel::kinematics<Dual>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
 
 }  // namespace kanegen::generated::double_pendulum

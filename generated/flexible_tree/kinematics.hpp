@@ -2,7 +2,7 @@
 // Model: flexible_tree
 // Model content hash (SHA-256): 4b0f729ebdd3045178d3cc5b905257c357d868315a72161172c604e277a21523
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 867 (before CSE 7412), dynamics 4966
+// Operations (sympy.count_ops after CSE): kinematics 724 (before CSE 6286), dynamics 4966
 //
 // Kinematics and partial velocities of every body, specialised for this model: the recursion of
 // runtime/src/engine/multibody_eval.cpp unrolled at generation time (same conventions, world
@@ -37,7 +37,6 @@ struct KinematicsT {
   Eigen::Matrix<T, kNp, 1> ud_p;  // prescribed accelerations
   std::array<Eigen::Matrix<T, 3, 3>, kBodies> R_WB;
   std::array<Eigen::Matrix<T, 3, 1>, kBodies> p_WBo, w_WB, v_WBo, a_bias, alpha_bias;
-  std::array<Eigen::Matrix<T, 3, kNu>, kBodies> W, V;  // kinematics<T, true> only
   // The composite recursion's inputs (MultibodyData::ParentMap, body components): S, the joint's
   // own columns in extended-speed order; R_BP, p_PoBo_P and Tm for bodies with a parent.
   std::array<Eigen::Matrix<T, 6, kMaxJointSpeeds>, kBodies> S;
@@ -86,10 +85,9 @@ class GeneratedModel {
   // `mb` must outlive this object.
   explicit GeneratedModel(const MultibodyModel& mb);
 
-  // R_WB, p_WBo, w_WB, v_WBo, bias accelerations, the composite inputs and, with Partials, W, V of
-  // every body at (t, q, y). Allocates nothing. Instantiated (kinematics.cpp) without Partials for
-  // T = double and T = Dual (what evaluate() runs), with them for double only.
-  template <class T, bool Partials = true>
+  // R_WB, p_WBo, w_WB, v_WBo, bias accelerations and the composite inputs of every body at
+  // (t, q, y). Allocates nothing. Instantiated (kinematics.cpp) for T = double and T = Dual.
+  template <class T>
   void kinematics(double t, const T* q, const T* y, KinematicsT<T>& out) const;
 
   // Kinematics, then B, F, the reduced b, f and the energies, as kanegen::evaluate (composite

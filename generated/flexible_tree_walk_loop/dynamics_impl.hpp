@@ -2,7 +2,7 @@
 // Model: flexible_tree_walk_loop
 // Model content hash (SHA-256): cd9fe336818937b7a41ef5e3508b7beafcffffc9d3e2d9a4a551f1f705feb64a
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 867 (before CSE 7412), dynamics 5925
+// Operations (sympy.count_ops after CSE): kinematics 724 (before CSE 6286), dynamics 5925
 //
 // Kane's equations by the composite-body recursion (runtime/src/engine/composite_assembly.cpp).
 // On the way out, per body: acc_k, v_B, w_B, g_B unrolled; M_k(eta), h_k over the inertia
@@ -1760,7 +1760,7 @@ void inward0(DynamicsT<T>& out) {
 
 template <class T>
 void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOptions& opt, DynamicsT<T>& out) const {
-  kinematics<T, false>(t, q, y, out.kin);
+  kinematics(t, q, y, out.kin);
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
   [[maybe_unused]] CompositeT<T>& ws = out.composite;
   out.B.setZero();

@@ -2,7 +2,7 @@
 // Model: free_floating_tree
 // Model content hash (SHA-256): f14156c00e3c377c60ae67640875dd999a9c734937a241183fe1a76b1756bc46
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 500 (before CSE 1666), dynamics 1944
+// Operations (sympy.count_ops after CSE): kinematics 477 (before CSE 1567), dynamics 1944
 //
 // Kane's equations in double precision (dynamics_impl.hpp) and the LDL^T of b (kinematics.hpp).
 #include "free_floating_tree/dynamics_impl.hpp"

@@ -2,7 +2,7 @@
 // Model: free_floating_tree
 // Model content hash (SHA-256): f14156c00e3c377c60ae67640875dd999a9c734937a241183fe1a76b1756bc46
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 500 (before CSE 1666), dynamics 1944
+// Operations (sympy.count_ops after CSE): kinematics 477 (before CSE 1567), dynamics 1944
 //
 // Kane's equations by the composite-body recursion (runtime/src/engine/composite_assembly.cpp).
 // On the way out, per body: acc_k, v_B, w_B, g_B unrolled; M_k(eta), h_k over the inertia
@@ -981,7 +981,7 @@ void inward0(DynamicsT<T>& out) {
 
 template <class T>
 void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOptions& opt, DynamicsT<T>& out) const {
-  kinematics<T, false>(t, q, y, out.kin);
+  kinematics(t, q, y, out.kin);
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
   [[maybe_unused]] CompositeT<T>& ws = out.composite;
   out.B.setZero();

@@ -2,7 +2,7 @@
 // Model: free_floating_tree
 // Model content hash (SHA-256): f14156c00e3c377c60ae67640875dd999a9c734937a241183fe1a76b1756bc46
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 500 (before CSE 1666), dynamics 1944
+// Operations (sympy.count_ops after CSE): kinematics 477 (before CSE 1567), dynamics 1944
 //
 // Registers this model's generated code in kanegen::GeneratedRegistry, as an Evaluator whose view
 // maps this code's fixed-size workspace (kanegen/engine/generated_evaluator.hpp).

@@ -2,7 +2,7 @@
 // Model: free_floating_tree_walk_loop
 // Model content hash (SHA-256): 11ce701f8a8a0f50eda178ead5f59c4201b6f905a2bff71d8e0506b042a4ef74
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 500 (before CSE 1666), dynamics 2246
+// Operations (sympy.count_ops after CSE): kinematics 477 (before CSE 1567), dynamics 2246
 //
 // Kane's equations by the composite-body recursion (runtime/src/engine/composite_assembly.cpp).
 // On the way out, per body: acc_k, v_B, w_B, g_B unrolled; M_k(eta), h_k over the inertia
@@ -891,7 +891,7 @@ void inward0(DynamicsT<T>& out) {
 
 template <class T>
 void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOptions& opt, DynamicsT<T>& out) const {
-  kinematics<T, false>(t, q, y, out.kin);
+  kinematics(t, q, y, out.kin);
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
   [[maybe_unused]] CompositeT<T>& ws = out.composite;
   out.B.setZero();

@@ -2,7 +2,7 @@
 // Model: free_floating_tree_walk_loop
 // Model content hash (SHA-256): 11ce701f8a8a0f50eda178ead5f59c4201b6f905a2bff71d8e0506b042a4ef74
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 500 (before CSE 1666), dynamics 2246
+// Operations (sympy.count_ops after CSE): kinematics 477 (before CSE 1567), dynamics 2246
 #include "free_floating_tree_walk_loop/kinematics.hpp"
 
 #include <cmath>
@@ -64,7 +64,7 @@ struct Samples {
 };
 
 // Body 1 (base): 43 operations.
-template <class T, bool Partials>
+template <class T>
 void body0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
            [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
@@ -200,20 +200,10 @@ void body0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T*
   out.S[0](3, 5) = 0;
   out.S[0](4, 5) = 0;
   out.S[0](5, 5) = 0;
-  if constexpr (Partials) {
-    out.W[0].setZero();
-    out.V[0].setZero();
-    out.W[0](0, 0) = 1.0;
-    out.W[0](1, 1) = 1.0;
-    out.W[0](2, 2) = 1.0;
-    out.V[0](0, 7) = 1.0;
-    out.V[0](1, 8) = 1.0;
-    out.V[0](2, 9) = 1.0;
-  }
 }
 
-// Body 2 (arm1): 74 operations.
-template <class T, bool Partials>
+// Body 2 (arm1): 71 operations.
+template <class T>
 void body1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
            [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
@@ -275,15 +265,6 @@ void body1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T*
   const T a1_0 = tb1_11*w0_1 - tb1_9*w0_2;
   const T a1_1 = -tb1_11*w0_0 + tb1_12*w0_2;
   const T a1_2 = -tb1_12*w0_1 + tb1_9*w0_0;
-  const T W1_3_0 = R0_02;
-  const T W1_3_1 = R0_12;
-  const T W1_3_2 = R0_22;
-  const T V1_0_1 = -tb1_4;
-  const T V1_0_2 = tb1_3;
-  const T V1_1_0 = tb1_4;
-  const T V1_1_2 = -tb1_2;
-  const T V1_2_0 = -tb1_3;
-  const T V1_2_1 = tb1_2;
   const T RBP1_0_0 = tb1_0;
   const T RBP1_0_1 = tb1_1;
   const T RBP1_1_0 = -tb1_1;
@@ -330,29 +311,10 @@ void body1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T*
   out.p_PoBo_P[1][0] = 0.5;
   out.p_PoBo_P[1][1] = 0;
   out.p_PoBo_P[1][2] = 0;
-  if constexpr (Partials) {
-    out.W[1].setZero();
-    out.V[1].setZero();
-    out.W[1](0, 0) = 1.0;
-    out.W[1](1, 1) = 1.0;
-    out.W[1](2, 2) = 1.0;
-    out.W[1](0, 3) = W1_3_0;
-    out.W[1](1, 3) = W1_3_1;
-    out.W[1](2, 3) = W1_3_2;
-    out.V[1](1, 0) = V1_0_1;
-    out.V[1](2, 0) = V1_0_2;
-    out.V[1](0, 1) = V1_1_0;
-    out.V[1](2, 1) = V1_1_2;
-    out.V[1](0, 2) = V1_2_0;
-    out.V[1](1, 2) = V1_2_1;
-    out.V[1](0, 7) = 1.0;
-    out.V[1](1, 8) = 1.0;
-    out.V[1](2, 9) = 1.0;
-  }
 }
 
-// Body 3 (arm2): 162 operations.
-template <class T, bool Partials>
+// Body 3 (arm2): 145 operations.
+template <class T>
 void body2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
            [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
@@ -370,15 +332,6 @@ void body2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T*
   const T R1_20 = kin.R_WB[1](2, 0);
   const T R1_21 = kin.R_WB[1](2, 1);
   const T R1_22 = kin.R_WB[1](2, 2);
-  const T V1_0_1 = kin.V[1](1, 0);
-  const T V1_0_2 = kin.V[1](2, 0);
-  const T V1_1_0 = kin.V[1](0, 1);
-  const T V1_1_2 = kin.V[1](2, 1);
-  const T V1_2_0 = kin.V[1](0, 2);
-  const T V1_2_1 = kin.V[1](1, 2);
-  const T W1_3_0 = kin.W[1](0, 3);
-  const T W1_3_1 = kin.W[1](1, 3);
-  const T W1_3_2 = kin.W[1](2, 3);
   const T a1_0 = kin.a_bias[1][0];
   const T a1_1 = kin.a_bias[1][1];
   const T a1_2 = kin.a_bias[1][2];
@@ -402,71 +355,50 @@ void body2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T*
   const T tb2_5 = tb2_2*tb2_4;
   const T tb2_6 = R1_01*tb2_4;
   const T tb2_7 = R1_02*tb2_1;
-  const T tb2_8 = tb2_6 + tb2_7;
-  const T tb2_9 = tb2_0*tb2_4;
-  const T tb2_10 = tb2_0*tb2_1;
-  const T tb2_11 = R1_11*tb2_4;
-  const T tb2_12 = R1_12*tb2_1;
-  const T tb2_13 = tb2_11 + tb2_12;
-  const T tb2_14 = R1_21*tb2_4;
-  const T tb2_15 = R1_22*tb2_1;
-  const T tb2_16 = tb2_14 + tb2_15;
-  const T tb2_17 = 0.8*R1_00;
-  const T tb2_18 = 0.8*R1_10;
-  const T tb2_19 = 0.8*R1_20;
-  const T tb2_20 = R1_00*u_4 + tb2_6*u_5 + tb2_7*u_5;
-  const T tb2_21 = R1_10*u_4 + tb2_11*u_5 + tb2_12*u_5;
-  const T tb2_22 = R1_20*u_4 + tb2_14*u_5 + tb2_15*u_5;
-  const T tb2_23 = tb2_18*w1_2;
-  const T tb2_24 = tb2_17*w1_2 - tb2_19*w1_0;
-  const T tb2_25 = tb2_17*w1_1;
-  const T tb2_26 = u_4*u_5;
-  const T tb2_27 = tb2_26*tb2_4;
-  const T tb2_28 = tb2_1*tb2_26;
-  const T tb2_29 = 0.8*R1_10*w1_0 - tb2_25;
-  const T tb2_30 = 0.8*R1_20*w1_1 - tb2_23;
+  const T tb2_8 = tb2_0*tb2_4;
+  const T tb2_9 = tb2_0*tb2_1;
+  const T tb2_10 = R1_11*tb2_4;
+  const T tb2_11 = R1_12*tb2_1;
+  const T tb2_12 = R1_21*tb2_4;
+  const T tb2_13 = R1_22*tb2_1;
+  const T tb2_14 = 0.8*R1_00;
+  const T tb2_15 = 0.8*R1_10;
+  const T tb2_16 = 0.8*R1_20;
+  const T tb2_17 = R1_00*u_4 + tb2_6*u_5 + tb2_7*u_5;
+  const T tb2_18 = R1_10*u_4 + tb2_10*u_5 + tb2_11*u_5;
+  const T tb2_19 = R1_20*u_4 + tb2_12*u_5 + tb2_13*u_5;
+  const T tb2_20 = tb2_15*w1_2;
+  const T tb2_21 = tb2_14*w1_2 - tb2_16*w1_0;
+  const T tb2_22 = tb2_14*w1_1;
+  const T tb2_23 = u_4*u_5;
+  const T tb2_24 = tb2_23*tb2_4;
+  const T tb2_25 = tb2_1*tb2_23;
+  const T tb2_26 = 0.8*R1_10*w1_0 - tb2_22;
+  const T tb2_27 = 0.8*R1_20*w1_1 - tb2_20;
   const T R2_00 = R1_00*tb2_0 + R1_01*tb2_3 - R1_02*tb2_5;
-  const T R2_01 = tb2_8;
-  const T R2_02 = R1_00*tb2_2 - R1_01*tb2_10 + R1_02*tb2_9;
+  const T R2_01 = tb2_6 + tb2_7;
+  const T R2_02 = R1_00*tb2_2 - R1_01*tb2_9 + R1_02*tb2_8;
   const T R2_10 = R1_10*tb2_0 + R1_11*tb2_3 - R1_12*tb2_5;
-  const T R2_11 = tb2_13;
-  const T R2_12 = R1_10*tb2_2 - R1_11*tb2_10 + R1_12*tb2_9;
+  const T R2_11 = tb2_10 + tb2_11;
+  const T R2_12 = R1_10*tb2_2 - R1_11*tb2_9 + R1_12*tb2_8;
   const T R2_20 = R1_20*tb2_0 + R1_21*tb2_3 - R1_22*tb2_5;
-  const T R2_21 = tb2_16;
-  const T R2_22 = R1_20*tb2_2 - R1_21*tb2_10 + R1_22*tb2_9;
-  const T p2_0 = p1_0 + tb2_17;
-  const T p2_1 = p1_1 + tb2_18;
-  const T p2_2 = p1_2 + tb2_19;
-  const T w2_0 = tb2_20 + w1_0;
-  const T w2_1 = tb2_21 + w1_1;
-  const T w2_2 = tb2_22 + w1_2;
-  const T v2_0 = tb2_19*w1_1 - tb2_23 + v1_0;
-  const T v2_1 = tb2_24 + v1_1;
-  const T v2_2 = tb2_18*w1_0 - tb2_25 + v1_2;
-  const T al2_0 = -R1_01*tb2_28 + R1_02*tb2_27 + al1_0 - tb2_21*w1_2 + tb2_22*w1_1;
-  const T al2_1 = -R1_11*tb2_28 + R1_12*tb2_27 + al1_1 + tb2_20*w1_2 - tb2_22*w1_0;
-  const T al2_2 = -R1_21*tb2_28 + R1_22*tb2_27 + al1_2 - tb2_20*w1_1 + tb2_21*w1_0;
-  const T a2_0 = a1_0 + al1_1*tb2_19 - al1_2*tb2_18 - tb2_24*w1_2 + tb2_29*w1_1;
-  const T a2_1 = a1_1 - al1_0*tb2_19 + al1_2*tb2_17 - tb2_29*w1_0 + tb2_30*w1_2;
-  const T a2_2 = a1_2 + al1_0*tb2_18 - al1_1*tb2_17 + tb2_24*w1_0 - tb2_30*w1_1;
-  const T W2_3_0 = W1_3_0;
-  const T W2_3_1 = W1_3_1;
-  const T W2_3_2 = W1_3_2;
-  const T W2_4_0 = R1_00;
-  const T W2_4_1 = R1_10;
-  const T W2_4_2 = R1_20;
-  const T W2_5_0 = tb2_8;
-  const T W2_5_1 = tb2_13;
-  const T W2_5_2 = tb2_16;
-  const T V2_0_1 = V1_0_1 - tb2_19;
-  const T V2_0_2 = V1_0_2 + tb2_18;
-  const T V2_1_0 = V1_1_0 + tb2_19;
-  const T V2_1_2 = V1_1_2 - tb2_17;
-  const T V2_2_0 = V1_2_0 - tb2_18;
-  const T V2_2_1 = V1_2_1 + tb2_17;
-  const T V2_3_0 = 0.8*R1_20*W1_3_1 - W1_3_2*tb2_18;
-  const T V2_3_1 = -W1_3_0*tb2_19 + W1_3_2*tb2_17;
-  const T V2_3_2 = 0.8*R1_10*W1_3_0 - W1_3_1*tb2_17;
+  const T R2_21 = tb2_12 + tb2_13;
+  const T R2_22 = R1_20*tb2_2 - R1_21*tb2_9 + R1_22*tb2_8;
+  const T p2_0 = p1_0 + tb2_14;
+  const T p2_1 = p1_1 + tb2_15;
+  const T p2_2 = p1_2 + tb2_16;
+  const T w2_0 = tb2_17 + w1_0;
+  const T w2_1 = tb2_18 + w1_1;
+  const T w2_2 = tb2_19 + w1_2;
+  const T v2_0 = tb2_16*w1_1 - tb2_20 + v1_0;
+  const T v2_1 = tb2_21 + v1_1;
+  const T v2_2 = tb2_15*w1_0 - tb2_22 + v1_2;
+  const T al2_0 = -R1_01*tb2_25 + R1_02*tb2_24 + al1_0 - tb2_18*w1_2 + tb2_19*w1_1;
+  const T al2_1 = -R1_11*tb2_25 + R1_12*tb2_24 + al1_1 + tb2_17*w1_2 - tb2_19*w1_0;
+  const T al2_2 = -R1_21*tb2_25 + R1_22*tb2_24 + al1_2 - tb2_17*w1_1 + tb2_18*w1_0;
+  const T a2_0 = a1_0 + al1_1*tb2_16 - al1_2*tb2_15 - tb2_21*w1_2 + tb2_26*w1_1;
+  const T a2_1 = a1_1 - al1_0*tb2_16 + al1_2*tb2_14 - tb2_26*w1_0 + tb2_27*w1_2;
+  const T a2_2 = a1_2 + al1_0*tb2_15 - al1_1*tb2_14 + tb2_21*w1_0 - tb2_27*w1_1;
   const T S2_3_0 = tb2_0;
   const T S2_5_0 = tb2_2;
   const T S2_4_1 = (tb2_1)*(tb2_1) + (tb2_4)*(tb2_4);
@@ -476,8 +408,8 @@ void body2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T*
   const T RBP2_1_1 = tb2_4;
   const T RBP2_1_2 = tb2_1;
   const T RBP2_2_0 = tb2_2;
-  const T RBP2_2_1 = -tb2_10;
-  const T RBP2_2_2 = tb2_9;
+  const T RBP2_2_1 = -tb2_9;
+  const T RBP2_2_2 = tb2_8;
   out.R_WB[2](0, 0) = R2_00;
   out.R_WB[2](0, 1) = R2_01;
   out.R_WB[2](0, 2) = R2_02;
@@ -526,38 +458,10 @@ void body2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T*
   out.p_PoBo_P[2][0] = 0.8;
   out.p_PoBo_P[2][1] = 0;
   out.p_PoBo_P[2][2] = 0;
-  if constexpr (Partials) {
-    out.W[2].setZero();
-    out.V[2].setZero();
-    out.W[2](0, 0) = 1.0;
-    out.W[2](1, 1) = 1.0;
-    out.W[2](2, 2) = 1.0;
-    out.W[2](0, 3) = W2_3_0;
-    out.W[2](1, 3) = W2_3_1;
-    out.W[2](2, 3) = W2_3_2;
-    out.W[2](0, 4) = W2_4_0;
-    out.W[2](1, 4) = W2_4_1;
-    out.W[2](2, 4) = W2_4_2;
-    out.W[2](0, 5) = W2_5_0;
-    out.W[2](1, 5) = W2_5_1;
-    out.W[2](2, 5) = W2_5_2;
-    out.V[2](1, 0) = V2_0_1;
-    out.V[2](2, 0) = V2_0_2;
-    out.V[2](0, 1) = V2_1_0;
-    out.V[2](2, 1) = V2_1_2;
-    out.V[2](0, 2) = V2_2_0;
-    out.V[2](1, 2) = V2_2_1;
-    out.V[2](0, 3) = V2_3_0;
-    out.V[2](1, 3) = V2_3_1;
-    out.V[2](2, 3) = V2_3_2;
-    out.V[2](0, 7) = 1.0;
-    out.V[2](1, 8) = 1.0;
-    out.V[2](2, 9) = 1.0;
-  }
 }
 
-// Body 4 (arm3): 221 operations.
-template <class T, bool Partials>
+// Body 4 (arm3): 218 operations.
+template <class T>
 void body3([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
            [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
@@ -590,79 +494,64 @@ void body3([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T*
   const T tb3_5 = 0.24740395925452294*tb3_4;
   const T tb3_6 = 0.39926252188357425*R0_00 - 0.39926252188357425*R0_01 + 0.8253356149096783*R0_02;
   const T tb3_7 = 0.9689124217106447*tb3_6;
-  const T tb3_8 = 0.18339637486817395*R0_00 + 0.7855160468424707*R0_01 + 0.5910417158189339*R0_02;
-  const T tb3_9 = 0.39926252188357425*R0_12;
-  const T tb3_10 = 0.9126678074548391*R0_10 + 0.08733219254516082*R0_11 - tb3_9;
-  const T tb3_11 = 0.08733219254516082*R0_10 + 0.9126678074548391*R0_11 + tb3_9;
-  const T tb3_12 = 0.24740395925452294*tb3_11;
-  const T tb3_13 = 0.39926252188357425*R0_10 - 0.39926252188357425*R0_11 + 0.8253356149096783*R0_12;
-  const T tb3_14 = 0.9689124217106447*tb3_13;
-  const T tb3_15 = 0.18339637486817395*R0_10 + 0.7855160468424707*R0_11 + 0.5910417158189339*R0_12;
-  const T tb3_16 = 0.39926252188357425*R0_22;
-  const T tb3_17 = 0.9126678074548391*R0_20 + 0.08733219254516082*R0_21 - tb3_16;
-  const T tb3_18 = 0.08733219254516082*R0_20 + 0.9126678074548391*R0_21 + tb3_16;
-  const T tb3_19 = 0.24740395925452294*tb3_18;
-  const T tb3_20 = 0.39926252188357425*R0_20 - 0.39926252188357425*R0_21 + 0.8253356149096783*R0_22;
-  const T tb3_21 = 0.9689124217106447*tb3_20;
-  const T tb3_22 = 0.18339637486817395*R0_20 + 0.7855160468424707*R0_21 + 0.5910417158189339*R0_22;
-  const T tb3_23 = 0.019963126094178715*R0_00 + 0.04126678074548392*R0_02;
-  const T tb3_24 = 0.3800368739058213*R0_01 + tb3_23;
-  const T tb3_25 = 0.019963126094178715*R0_10 + 0.04126678074548392*R0_12;
-  const T tb3_26 = 0.3800368739058213*R0_11 + tb3_25;
-  const T tb3_27 = 0.019963126094178715*R0_20 + 0.04126678074548392*R0_22;
-  const T tb3_28 = 0.3800368739058213*R0_21 + tb3_27;
-  const T tb3_29 = 0.9689124217106447*u_6;
-  const T tb3_30 = 0.24740395925452294*u_6;
-  const T tb3_31 = tb3_29*tb3_4 + tb3_30*tb3_6;
-  const T tb3_32 = tb3_11*tb3_29 + tb3_13*tb3_30;
-  const T tb3_33 = tb3_18*tb3_29 + tb3_20*tb3_30;
-  const T tb3_34 = 0.4*R0_21;
-  const T tb3_35 = 0.4*w0_2;
-  const T tb3_36 = R0_11*tb3_35;
-  const T tb3_37 = -0.019963126094178715*R0_21 + tb3_27;
-  const T tb3_38 = -0.019963126094178715*R0_11 + tb3_25;
-  const T tb3_39 = tb3_37*w0_1 - tb3_38*w0_2;
-  const T tb3_40 = -0.019963126094178715*R0_01 + tb3_23;
-  const T tb3_41 = tb3_37*w0_0;
-  const T tb3_42 = R0_01*tb3_35 - tb3_34*w0_0;
-  const T tb3_43 = 0.4*R0_01*w0_1;
-  const T tb3_44 = tb3_38*w0_0 - tb3_40*w0_1;
-  const T tb3_45 = 0.4*R0_11*w0_0 - tb3_43;
-  const T tb3_46 = tb3_40*w0_2 - tb3_41;
-  const T tb3_47 = 0.4*R0_21*w0_1 - tb3_36;
+  const T tb3_8 = 0.39926252188357425*R0_12;
+  const T tb3_9 = 0.9126678074548391*R0_10 + 0.08733219254516082*R0_11 - tb3_8;
+  const T tb3_10 = 0.08733219254516082*R0_10 + 0.9126678074548391*R0_11 + tb3_8;
+  const T tb3_11 = 0.24740395925452294*tb3_10;
+  const T tb3_12 = 0.39926252188357425*R0_10 - 0.39926252188357425*R0_11 + 0.8253356149096783*R0_12;
+  const T tb3_13 = 0.9689124217106447*tb3_12;
+  const T tb3_14 = 0.39926252188357425*R0_22;
+  const T tb3_15 = 0.9126678074548391*R0_20 + 0.08733219254516082*R0_21 - tb3_14;
+  const T tb3_16 = 0.08733219254516082*R0_20 + 0.9126678074548391*R0_21 + tb3_14;
+  const T tb3_17 = 0.24740395925452294*tb3_16;
+  const T tb3_18 = 0.39926252188357425*R0_20 - 0.39926252188357425*R0_21 + 0.8253356149096783*R0_22;
+  const T tb3_19 = 0.9689124217106447*tb3_18;
+  const T tb3_20 = 0.019963126094178715*R0_00 + 0.04126678074548392*R0_02;
+  const T tb3_21 = 0.019963126094178715*R0_10 + 0.04126678074548392*R0_12;
+  const T tb3_22 = 0.019963126094178715*R0_20 + 0.04126678074548392*R0_22;
+  const T tb3_23 = 0.9689124217106447*u_6;
+  const T tb3_24 = 0.24740395925452294*u_6;
+  const T tb3_25 = tb3_23*tb3_4 + tb3_24*tb3_6;
+  const T tb3_26 = tb3_10*tb3_23 + tb3_12*tb3_24;
+  const T tb3_27 = tb3_16*tb3_23 + tb3_18*tb3_24;
+  const T tb3_28 = 0.4*R0_21;
+  const T tb3_29 = 0.4*w0_2;
+  const T tb3_30 = R0_11*tb3_29;
+  const T tb3_31 = -0.019963126094178715*R0_21 + tb3_22;
+  const T tb3_32 = -0.019963126094178715*R0_11 + tb3_21;
+  const T tb3_33 = tb3_31*w0_1 - tb3_32*w0_2;
+  const T tb3_34 = -0.019963126094178715*R0_01 + tb3_20;
+  const T tb3_35 = tb3_31*w0_0;
+  const T tb3_36 = R0_01*tb3_29 - tb3_28*w0_0;
+  const T tb3_37 = 0.4*R0_01*w0_1;
+  const T tb3_38 = tb3_32*w0_0 - tb3_34*w0_1;
+  const T tb3_39 = 0.4*R0_11*w0_0 - tb3_37;
+  const T tb3_40 = tb3_34*w0_2 - tb3_35;
+  const T tb3_41 = 0.4*R0_21*w0_1 - tb3_30;
   const T R3_00 = tb3_0*tb3_2 + tb3_3*tb3_5 - tb3_3*tb3_7;
-  const T R3_01 = tb3_8;
+  const T R3_01 = 0.18339637486817395*R0_00 + 0.7855160468424707*R0_01 + 0.5910417158189339*R0_02;
   const T R3_02 = -tb3_0*tb3_5 + tb3_0*tb3_7 + tb3_2*tb3_3;
-  const T R3_10 = tb3_0*tb3_10 + tb3_12*tb3_3 - tb3_14*tb3_3;
-  const T R3_11 = tb3_15;
-  const T R3_12 = -tb3_0*tb3_12 + tb3_0*tb3_14 + tb3_10*tb3_3;
-  const T R3_20 = tb3_0*tb3_17 + tb3_19*tb3_3 - tb3_21*tb3_3;
-  const T R3_21 = tb3_22;
-  const T R3_22 = -tb3_0*tb3_19 + tb3_0*tb3_21 + tb3_17*tb3_3;
-  const T p3_0 = p0_0 + tb3_24;
-  const T p3_1 = p0_1 + tb3_26;
-  const T p3_2 = p0_2 + tb3_28;
-  const T w3_0 = tb3_31 + w0_0;
-  const T w3_1 = tb3_32 + w0_1;
-  const T w3_2 = tb3_33 + w0_2;
-  const T v3_0 = tb3_34*w0_1 - tb3_36 + tb3_39 + v0_0;
-  const T v3_1 = tb3_40*w0_2 - tb3_41 + tb3_42 + v0_1;
-  const T v3_2 = 0.4*R0_11*w0_0 - tb3_43 + tb3_44 + v0_2;
-  const T al3_0 = -tb3_32*w0_2 + tb3_33*w0_1;
-  const T al3_1 = tb3_31*w0_2 - tb3_33*w0_0;
-  const T al3_2 = -tb3_31*w0_1 + tb3_32*w0_0;
-  const T a3_0 = -tb3_42*w0_2 + tb3_44*w0_1 + tb3_45*w0_1 - tb3_46*w0_2;
-  const T a3_1 = tb3_39*w0_2 - tb3_44*w0_0 - tb3_45*w0_0 + tb3_47*w0_2;
-  const T a3_2 = -tb3_39*w0_1 + tb3_42*w0_0 + tb3_46*w0_0 - tb3_47*w0_1;
-  const T W3_6_0 = tb3_8;
-  const T W3_6_1 = tb3_15;
-  const T W3_6_2 = tb3_22;
-  const T V3_0_1 = -tb3_28;
-  const T V3_0_2 = tb3_26;
-  const T V3_1_0 = tb3_28;
-  const T V3_1_2 = -tb3_24;
-  const T V3_2_0 = -tb3_26;
-  const T V3_2_1 = tb3_24;
+  const T R3_10 = tb3_0*tb3_9 + tb3_11*tb3_3 - tb3_13*tb3_3;
+  const T R3_11 = 0.18339637486817395*R0_10 + 0.7855160468424707*R0_11 + 0.5910417158189339*R0_12;
+  const T R3_12 = -tb3_0*tb3_11 + tb3_0*tb3_13 + tb3_3*tb3_9;
+  const T R3_20 = tb3_0*tb3_15 + tb3_17*tb3_3 - tb3_19*tb3_3;
+  const T R3_21 = 0.18339637486817395*R0_20 + 0.7855160468424707*R0_21 + 0.5910417158189339*R0_22;
+  const T R3_22 = -tb3_0*tb3_17 + tb3_0*tb3_19 + tb3_15*tb3_3;
+  const T p3_0 = 0.3800368739058213*R0_01 + p0_0 + tb3_20;
+  const T p3_1 = 0.3800368739058213*R0_11 + p0_1 + tb3_21;
+  const T p3_2 = 0.3800368739058213*R0_21 + p0_2 + tb3_22;
+  const T w3_0 = tb3_25 + w0_0;
+  const T w3_1 = tb3_26 + w0_1;
+  const T w3_2 = tb3_27 + w0_2;
+  const T v3_0 = tb3_28*w0_1 - tb3_30 + tb3_33 + v0_0;
+  const T v3_1 = tb3_34*w0_2 - tb3_35 + tb3_36 + v0_1;
+  const T v3_2 = 0.4*R0_11*w0_0 - tb3_37 + tb3_38 + v0_2;
+  const T al3_0 = -tb3_26*w0_2 + tb3_27*w0_1;
+  const T al3_1 = tb3_25*w0_2 - tb3_27*w0_0;
+  const T al3_2 = -tb3_25*w0_1 + tb3_26*w0_0;
+  const T a3_0 = -tb3_36*w0_2 + tb3_38*w0_1 + tb3_39*w0_1 - tb3_40*w0_2;
+  const T a3_1 = tb3_33*w0_2 - tb3_38*w0_0 - tb3_39*w0_0 + tb3_41*w0_2;
+  const T a3_2 = -tb3_33*w0_1 + tb3_36*w0_0 + tb3_40*w0_0 - tb3_41*w0_1;
   const T RBP3_0_0 = 0.9126678074548391*tb3_0 - 0.3652440867704621*tb3_3;
   const T RBP3_0_1 = 0.08733219254516082*tb3_0 + 0.612648046024985*tb3_3;
   const T RBP3_0_2 = -0.39926252188357425*tb3_0 - 0.7008988006702387*tb3_3;
@@ -711,30 +600,11 @@ void body3([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T*
   out.p_PoBo_P[3][0] = 0.019963126094178715;
   out.p_PoBo_P[3][1] = 0.3800368739058213;
   out.p_PoBo_P[3][2] = 0.04126678074548392;
-  if constexpr (Partials) {
-    out.W[3].setZero();
-    out.V[3].setZero();
-    out.W[3](0, 0) = 1.0;
-    out.W[3](1, 1) = 1.0;
-    out.W[3](2, 2) = 1.0;
-    out.W[3](0, 6) = W3_6_0;
-    out.W[3](1, 6) = W3_6_1;
-    out.W[3](2, 6) = W3_6_2;
-    out.V[3](1, 0) = V3_0_1;
-    out.V[3](2, 0) = V3_0_2;
-    out.V[3](0, 1) = V3_1_0;
-    out.V[3](2, 1) = V3_1_2;
-    out.V[3](0, 2) = V3_2_0;
-    out.V[3](1, 2) = V3_2_1;
-    out.V[3](0, 7) = 1.0;
-    out.V[3](1, 8) = 1.0;
-    out.V[3](2, 9) = 1.0;
-  }
 }
 
 }  // namespace kinematics_steps
 
-template <class T, bool Partials>
+template <class T>
 void GeneratedModel::kinematics(double, const T* q, const T* y, KinematicsT<T>& out) const {
   const kinematics_steps::Samples samples{};
   out.u[0] = y[0];
@@ -747,14 +617,13 @@ void GeneratedModel::kinematics(double, const T* q, const T* y, KinematicsT<T>& 
   out.u[7] = y[7];
   out.u[8] = y[8];
   out.u[9] = y[9];
-  kinematics_steps::body0<T, Partials>(mb_, q, samples, out);
-  kinematics_steps::body1<T, Partials>(mb_, q, samples, out);
-  kinematics_steps::body2<T, Partials>(mb_, q, samples, out);
-  kinematics_steps::body3<T, Partials>(mb_, q, samples, out);
+  kinematics_steps::body0<T>(mb_, q, samples, out);
+  kinematics_steps::body1<T>(mb_, q, samples, out);
+  kinematics_steps::body2<T>(mb_, q, samples, out);
+  kinematics_steps::body3<T>(mb_, q, samples, out);
 }
 
-template void GeneratedModel::kinematics<double, true>(double, const double*, const double*, KinematicsT<double>&) const;
-template void GeneratedModel::kinematics<double, false>(double, const double*, const double*, KinematicsT<double>&) const;
-template void GeneratedModel::kinematics<Dual, false>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
+template void GeneratedModel::kinematics<double>(double, const double*, const double*, KinematicsT<double>&) const;
+template void GeneratedModel::kinematics<Dual>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
 
 }  // namespace kanegen::generated::free_floating_tree_walk_loop

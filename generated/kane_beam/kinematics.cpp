@@ -75,7 +75,7 @@ struct Samples {
 };
 
 // Body 1 (hub): 3 operations.
-template <class T, bool Partials>
+template <class T>
 void body0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
            [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
@@ -120,15 +120,10 @@ void body0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T*
   out.S[0](3, 0) = 0;
   out.S[0](4, 0) = 0;
   out.S[0](5, 0) = 1.0;
-  if constexpr (Partials) {
-    out.W[0].setZero();
-    out.V[0].setZero();
-    out.W[0](2, 0) = 1.0;
-  }
 }
 
 // Body 2 (beam): 0 operations.
-template <class T, bool Partials>
+template <class T>
 void body1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
            [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
@@ -180,16 +175,11 @@ void body1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T*
   out.p_PoBo_P[1][0] = 0;
   out.p_PoBo_P[1][1] = 0;
   out.p_PoBo_P[1][2] = 0;
-  if constexpr (Partials) {
-    out.W[1].setZero();
-    out.V[1].setZero();
-    out.W[1](2, 0) = 1.0;
-  }
 }
 
 }  // namespace kinematics_steps
 
-template <class T, bool Partials>
+template <class T>
 void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& out) const {
   const kinematics_steps::Samples samples{kanegen::evaluate(*mb_.bodies[0].angles[0].profile, t)};
   const ProfileSample& ps_ang1_0 = samples.ps_ang1_0;
@@ -203,12 +193,11 @@ void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& 
   out.u[6] = y[5];
   out.u[7] = y[6];
   out.u[8] = y[7];
-  kinematics_steps::body0<T, Partials>(mb_, nullptr, samples, out);
-  kinematics_steps::body1<T, Partials>(mb_, nullptr, samples, out);
+  kinematics_steps::body0<T>(mb_, nullptr, samples, out);
+  kinematics_steps::body1<T>(mb_, nullptr, samples, out);
 }
 
-template void GeneratedModel::kinematics<double, true>(double, const double*, const double*, KinematicsT<double>&) const;
-template void GeneratedModel::kinematics<double, false>(double, const double*, const double*, KinematicsT<double>&) const;
-template void GeneratedModel::kinematics<Dual, false>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
+template void GeneratedModel::kinematics<double>(double, const double*, const double*, KinematicsT<double>&) const;
+template void GeneratedModel::kinematics<Dual>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
 
 }  // namespace kanegen::generated::kane_beam

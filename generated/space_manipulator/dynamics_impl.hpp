@@ -2,7 +2,7 @@
 // Model: space_manipulator
 // Model content hash (SHA-256): 2b1b0102d19b054fe57209066b386e14f2c62da25f58afd9661d88124fd39995
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 109 (before CSE 186), dynamics 1829
+// Operations (sympy.count_ops after CSE): kinematics 100 (before CSE 169), dynamics 1829
 //
 // Kane's equations by the composite-body recursion (runtime/src/engine/composite_assembly.cpp).
 // On the way out, per body: acc_k, v_B, w_B, g_B unrolled; M_k(eta), h_k over the inertia
@@ -1053,7 +1053,7 @@ void inward0(DynamicsT<T>& out) {
 
 template <class T>
 void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOptions& opt, DynamicsT<T>& out) const {
-  kinematics<T, false>(t, q, y, out.kin);
+  kinematics(t, q, y, out.kin);
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
   [[maybe_unused]] CompositeT<T>& ws = out.composite;
   out.B.setZero();

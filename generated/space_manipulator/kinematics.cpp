@@ -2,7 +2,7 @@
 // Model: space_manipulator
 // Model content hash (SHA-256): 2b1b0102d19b054fe57209066b386e14f2c62da25f58afd9661d88124fd39995
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 109 (before CSE 186), dynamics 1829
+// Operations (sympy.count_ops after CSE): kinematics 100 (before CSE 169), dynamics 1829
 #include "space_manipulator/kinematics.hpp"
 
 #include <cmath>
@@ -87,7 +87,7 @@ struct Samples {
 };
 
 // Body 1 (link1): 3 operations.
-template <class T, bool Partials>
+template <class T>
 void body0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
            [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
@@ -134,15 +134,10 @@ void body0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T*
   out.S[0](3, 0) = 0;
   out.S[0](4, 0) = 1.0;
   out.S[0](5, 0) = 0;
-  if constexpr (Partials) {
-    out.W[0].setZero();
-    out.V[0].setZero();
-    out.W[0](1, 0) = 1.0;
-  }
 }
 
-// Body 2 (link2): 25 operations.
-template <class T, bool Partials>
+// Body 2 (link2): 24 operations.
+template <class T>
 void body1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
            [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
@@ -183,10 +178,6 @@ void body1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T*
   const T al1_2 = -tb1_4*w0_1;
   const T a1_0 = -tb1_2*tb1_6;
   const T a1_2 = -tb1_3*tb1_6;
-  const T W1_1_0 = R0_02;
-  const T W1_1_2 = R0_22;
-  const T V1_0_0 = tb1_3;
-  const T V1_0_2 = -tb1_2;
   const T RBP1_0_0 = tb1_0;
   const T RBP1_0_1 = tb1_1;
   const T RBP1_1_0 = -tb1_1;
@@ -233,19 +224,10 @@ void body1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T*
   out.p_PoBo_P[1][0] = 8.0;
   out.p_PoBo_P[1][1] = 0;
   out.p_PoBo_P[1][2] = 0;
-  if constexpr (Partials) {
-    out.W[1].setZero();
-    out.V[1].setZero();
-    out.W[1](1, 0) = 1.0;
-    out.W[1](0, 1) = W1_1_0;
-    out.W[1](2, 1) = W1_1_2;
-    out.V[1](0, 0) = V1_0_0;
-    out.V[1](2, 0) = V1_0_2;
-  }
 }
 
-// Body 3 (flex): 81 operations.
-template <class T, bool Partials>
+// Body 3 (flex): 73 operations.
+template <class T>
 void body2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
            [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
@@ -263,10 +245,6 @@ void body2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T*
   const T R1_20 = kin.R_WB[1](2, 0);
   const T R1_21 = kin.R_WB[1](2, 1);
   const T R1_22 = kin.R_WB[1](2, 2);
-  const T V1_0_0 = kin.V[1](0, 0);
-  const T V1_0_2 = kin.V[1](2, 0);
-  const T W1_1_0 = kin.W[1](0, 1);
-  const T W1_1_2 = kin.W[1](2, 1);
   const T a1_0 = kin.a_bias[1][0];
   const T a1_2 = kin.a_bias[1][2];
   const T al1_0 = kin.alpha_bias[1][0];
@@ -313,15 +291,6 @@ void body2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T*
   const T a2_0 = a1_0 - al1_2*tb2_3 + tb2_10*w1_1 - tb2_8*w1_2;
   const T a2_1 = -al1_0*tb2_4 + al1_2*tb2_2 - tb2_10*w1_0 + tb2_11*w1_2;
   const T a2_2 = a1_2 + al1_0*tb2_3 - tb2_11*w1_1 + tb2_8*w1_0;
-  const T W2_1_0 = W1_1_0;
-  const T W2_1_2 = W1_1_2;
-  const T W2_2_0 = R1_02;
-  const T W2_2_2 = R1_22;
-  const T V2_0_0 = V1_0_0 + tb2_4;
-  const T V2_0_2 = V1_0_2 - tb2_2;
-  const T V2_1_0 = -W1_1_2*tb2_3;
-  const T V2_1_1 = -W1_1_0*tb2_4 + W1_1_2*tb2_2;
-  const T V2_1_2 = W1_1_0*tb2_3;
   const T RBP2_0_0 = tb2_0;
   const T RBP2_0_1 = tb2_1;
   const T RBP2_1_0 = -tb2_1;
@@ -368,25 +337,11 @@ void body2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T*
   out.p_PoBo_P[2][0] = 8.0;
   out.p_PoBo_P[2][1] = 0;
   out.p_PoBo_P[2][2] = 0;
-  if constexpr (Partials) {
-    out.W[2].setZero();
-    out.V[2].setZero();
-    out.W[2](1, 0) = 1.0;
-    out.W[2](0, 1) = W2_1_0;
-    out.W[2](2, 1) = W2_1_2;
-    out.W[2](0, 2) = W2_2_0;
-    out.W[2](2, 2) = W2_2_2;
-    out.V[2](0, 0) = V2_0_0;
-    out.V[2](2, 0) = V2_0_2;
-    out.V[2](0, 1) = V2_1_0;
-    out.V[2](1, 1) = V2_1_1;
-    out.V[2](2, 1) = V2_1_2;
-  }
 }
 
 }  // namespace kinematics_steps
 
-template <class T, bool Partials>
+template <class T>
 void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& out) const {
   const kinematics_steps::Samples samples{kanegen::evaluate(*mb_.bodies[0].angles[0].profile, t), kanegen::evaluate(*mb_.bodies[1].angles[0].profile, t), kanegen::evaluate(*mb_.bodies[2].angles[0].profile, t)};
   const ProfileSample& ps_ang1_0 = samples.ps_ang1_0;
@@ -407,13 +362,12 @@ void GeneratedModel::kinematics(double t, const T*, const T* y, KinematicsT<T>& 
   out.u[9] = y[6];
   out.u[10] = y[7];
   out.u[11] = y[8];
-  kinematics_steps::body0<T, Partials>(mb_, nullptr, samples, out);
-  kinematics_steps::body1<T, Partials>(mb_, nullptr, samples, out);
-  kinematics_steps::body2<T, Partials>(mb_, nullptr, samples, out);
+  kinematics_steps::body0<T>(mb_, nullptr, samples, out);
+  kinematics_steps::body1<T>(mb_, nullptr, samples, out);
+  kinematics_steps::body2<T>(mb_, nullptr, samples, out);
 }
 
-template void GeneratedModel::kinematics<double, true>(double, const double*, const double*, KinematicsT<double>&) const;
-template void GeneratedModel::kinematics<double, false>(double, const double*, const double*, KinematicsT<double>&) const;
-template void GeneratedModel::kinematics<Dual, false>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
+template void GeneratedModel::kinematics<double>(double, const double*, const double*, KinematicsT<double>&) const;
+template void GeneratedModel::kinematics<Dual>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
 
 }  // namespace kanegen::generated::space_manipulator

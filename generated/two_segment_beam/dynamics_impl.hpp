@@ -914,7 +914,7 @@ void inward0(DynamicsT<T>& out) {
 template <class T>
 void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOptions& opt, DynamicsT<T>& out) const {
   using Vec3T = Eigen::Matrix<T, 3, 1>;
-  kinematics<T, false>(t, q, y, out.kin);
+  kinematics(t, q, y, out.kin);
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
   [[maybe_unused]] CompositeT<T>& ws = out.composite;
   out.B.setZero();

@@ -88,7 +88,7 @@ struct Samples {
 };
 
 // Body 1 (beam): 0 operations.
-template <class T, bool Partials>
+template <class T>
 void body0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
            [[maybe_unused]] const Samples& samples, KinematicsT<T>& out) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
@@ -117,15 +117,11 @@ void body0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T*
   out.alpha_bias[0][0] = 0;
   out.alpha_bias[0][1] = 0;
   out.alpha_bias[0][2] = 0;
-  if constexpr (Partials) {
-    out.W[0].setZero();
-    out.V[0].setZero();
-  }
 }
 
 }  // namespace kinematics_steps
 
-template <class T, bool Partials>
+template <class T>
 void GeneratedModel::kinematics(double, const T*, const T* y, KinematicsT<T>& out) const {
   const kinematics_steps::Samples samples{};
   out.u[0] = y[0];
@@ -140,11 +136,10 @@ void GeneratedModel::kinematics(double, const T*, const T* y, KinematicsT<T>& ou
   out.u[9] = y[9];
   out.u[10] = y[10];
   out.u[11] = y[11];
-  kinematics_steps::body0<T, Partials>(mb_, nullptr, samples, out);
+  kinematics_steps::body0<T>(mb_, nullptr, samples, out);
 }
 
-template void GeneratedModel::kinematics<double, true>(double, const double*, const double*, KinematicsT<double>&) const;
-template void GeneratedModel::kinematics<double, false>(double, const double*, const double*, KinematicsT<double>&) const;
-template void GeneratedModel::kinematics<Dual, false>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
+template void GeneratedModel::kinematics<double>(double, const double*, const double*, KinematicsT<double>&) const;
+template void GeneratedModel::kinematics<Dual>(double, const Dual*, const Dual*, KinematicsT<Dual>&) const;
 
 }  // namespace kanegen::generated::two_segment_beam

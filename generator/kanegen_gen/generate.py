@@ -46,7 +46,6 @@ class KinematicsBody:
     temps: List[Tuple[str, object]]
     assigned: List[Tuple[str, object]]
     writes: List[Tuple[emit.Ref, object]]  # R_WB, p_WBo, ... entry by entry
-    cols: List[Tuple[emit.Ref, object]]  # the non-zero entries of W, V
     ops: int
     inputs: List[Tuple[str, emit.Ref]]  # the run-time inputs it reads (coordinates, model data, samples)
     used_u: List[int]  # the extended speeds it reads
@@ -76,8 +75,6 @@ def _writes(o):
     for fld in ("p_WBo", "w_WB", "v_WBo", "a_bias", "alpha_bias"):
         M = getattr(o, fld)
         writes += [(emit.ref("out." + fld, [ki, i]), M[i]) for i in range(3)]
-    cols = [(emit.ref("out." + fld, [ki], (i, j)), D[j][i])
-            for fld, D in (("W", o.W), ("V", o.V)) for j in sorted(D) for i in range(3) if D[j][i] != 0]
     pm = o.map
     for c, j in enumerate(sorted(pm.S)):
         writes += [(emit.ref("out.S", [ki], (i, c)), pm.S[j][i]) for i in range(6)]
@@ -85,7 +82,7 @@ def _writes(o):
         writes += [(emit.ref("out.R_BP", [ki], (i, j)), pm.R_BP[i, j]) for i in range(3) for j in range(3)]
         writes += [(emit.ref("out.p_PoBo_P", [ki, i]), pm.r_P[i]) for i in range(3)]
         writes += [(emit.ref("out.Tm", [ki], (i, r)), pm.Tm[i, r]) for r in range(pm.Tm.cols) for i in range(6)]
-    return writes, cols
+    return writes
 
 
 def _input_order(name):
@@ -99,14 +96,14 @@ def kinematics_context(model, column_walk="auto"):
     total_before = total_after = 0
     for o, d in zip(outs, defs):
         temps, assigned, before, after, u = emit.cse_block(d, "b%d" % (o.k - 1))
-        writes, cols = _writes(o)
-        for _, e in writes + cols:
+        writes = _writes(o)
+        for _, e in writes:
             u |= {str(x) for x in sp.sympify(e).free_symbols}
         total_before += before
         total_after += after
         mine = {n for n, _ in temps + assigned}
         bodies.append(KinematicsBody(
-            k=o.k, name=topo.body(o.k).name, temps=temps, assigned=assigned, writes=writes, cols=cols, ops=after,
+            k=o.k, name=topo.body(o.k).name, temps=temps, assigned=assigned, writes=writes, ops=after,
             inputs=[(n, syms.inputs[n]) for n in sorted(u, key=_input_order) if n in syms.inputs and not n.startswith("u_")],
             used_u=sorted(int(n[2:]) for n in u if n.startswith("u_")),
             reads=[(n, syms.accessors[n]) for n in sorted(u - mine, key=_input_order) if n in syms.accessors]))
@@ -117,7 +114,7 @@ def kinematics_context(model, column_walk="auto"):
         model=model, bodies=bodies, samples=samples, u_list=[(j, u_src[j]) for j in range(model.nu)],
         ud_list=sorted((model.speeds[s.speed].index_in_set, emit.ref(s.name, ".qdd")) for s in samples),
         uses_q=any(n.startswith("q_") for b in bodies for n, _ in b.inputs), uses_y=any(not s.prescribed for s in model.speeds),
-        uses_cmath=emit.needs_cmath([e for b in bodies for _, e in b.temps + b.assigned + b.writes + b.cols]),
+        uses_cmath=emit.needs_cmath([e for b in bodies for _, e in b.temps + b.assigned + b.writes]),
         max_joint_speeds=max([1] + [len(o.map.S) for o in outs]),
         max_parent_modes=max([1] + [o.map.Tm.cols for o in outs if o.map.Tm is not None]),
         ops=total_after, ops_before=total_before, dyn=dynamics_context(model, topo, outs, syms, column_walk))

@@ -1,16 +1,21 @@
 """Symbolic tree walk at generation time: the recursion of runtime/src/engine/multibody_eval.cpp.
 
-Each body's results (R_WB, p_WBo, w_WB, v_WBo, a_bias, alpha_bias, the non-zero columns of W, V)
-are expressed in the coordinates q_i, extended speeds u_j, prescribed joint values and run-time
+Each body's results (R_WB, p_WBo, w_WB, v_WBo, a_bias, alpha_bias and the composite recursion's
+inputs) are expressed in the coordinates q_i, extended speeds u_j, prescribed joint values and run-time
 constants (the connection-point shapes), and in the parent's results. A parent result that is a
 number (a constant rotation, a zero) enters its children as that number, so the zeros of the
 scene propagate; any other parent result enters as the symbol of the local variable that holds
 it, so expressions stay the size of one recursion step (the generated code keeps the same
 order, body by body).
+
+The partial velocities W, V (the generic engine's per-body form) are not formed: the composite
+recursion maps velocities from parent to child and never needs them, and their columns grow as the
+tree's speeds do, so for a chain of N bodies they were O(N^2) of the generated kinematics (60 % of
+the lines at 12 flexible links) for tests alone.
 """
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Dict, Optional
 
 import sympy as sp
@@ -90,8 +95,6 @@ class BodyKinematics:
     v_WBo: sp.Matrix
     a_bias: sp.Matrix
     alpha_bias: sp.Matrix
-    W: Dict[int, sp.Matrix] = field(default_factory=dict)  # speed -> column (world components)
-    V: Dict[int, sp.Matrix] = field(default_factory=dict)
     map: Optional["ParentMap"] = None  # None for a body on ground
 
 
@@ -108,16 +111,14 @@ class ParentMap:
 
 @dataclass
 class JointFrame:
-    """The joint frame n^{k*} at the connection point: orientation, motion and partial velocities
-    (world components), before the joint's own translation and rotation."""
+    """The joint frame n^{k*} at the connection point: orientation and motion (world components),
+    before the joint's own translation and rotation."""
     R_WJ: sp.Matrix
     p_WJ: sp.Matrix
     w_WJ: sp.Matrix
     v_WJ: sp.Matrix
     alpha_WJ: sp.Matrix
     a_WJ: sp.Matrix
-    W: Dict[int, sp.Matrix]
-    V: Dict[int, sp.Matrix]
 
 
 @dataclass
@@ -192,32 +193,23 @@ def _joint_frame(topo, b, k, parents, syms):
     R_PJ = sp.Matrix([[num(x) for x in row] for row in b.R_PJ])
     if b.parent == 0:
         return JointFrame(R_WJ=R_PJ, p_WJ=sp.Matrix([num(x) for x in b.joint_position]), w_WJ=zero3(),
-                          v_WJ=zero3(), alpha_WJ=zero3(), a_WJ=zero3(), W={}, V={}), None
+                          v_WJ=zero3(), alpha_WJ=zero3(), a_WJ=zero3()), None
     pk, pb = parents[b.parent], topo.body(b.parent)
     R_WP, w_P = pk.R_WB, pk.w_WB
     cp = _connection_point(b, k, pb, syms)
     r_W = R_WP * cp.d_P
     rd_W = R_WP * cp.dd_P
     wrel_W = R_WP * (cp.E * cp.th_d)
-    W = dict(pk.W)
-    V = {j: pk.V.get(j, zero3()) - cross(r_W, pk.W.get(j, zero3())) for j in sorted(set(pk.V) | set(pk.W))}
-    if b.joint_on_beam:
-        RE, RP = R_WP * cp.E * cp.psi, R_WP * cp.phi
-        for r in range(pb.n_modes):
-            j = pb.modal_speed + r
-            W[j] = W.get(j, zero3()) + RE[:, r]
-            V[j] = V.get(j, zero3()) + RP[:, r]
     return JointFrame(
         R_WJ=R_WP * cp.C * R_PJ, p_WJ=pk.p_WBo + r_W, w_WJ=w_P + wrel_W,
         v_WJ=pk.v_WBo + cross(w_P, r_W) + rd_W,
         alpha_WJ=pk.alpha_bias + cross(w_P, wrel_W) + R_WP * cp.Ed_thd,
-        a_WJ=pk.a_bias + cross(pk.alpha_bias, r_W) + cross(w_P, cross(w_P, r_W)) + 2 * cross(w_P, rd_W),
-        W=W, V=V), cp
+        a_WJ=pk.a_bias + cross(pk.alpha_bias, r_W) + cross(w_P, cross(w_P, r_W)) + 2 * cross(w_P, rd_W)), cp
 
 
 def _translate(b, k, jf, syms):
     """Stage 2: the joint's translation zeta along n^{k*}. Returns the origin's p, v, a_bias and
-    zeta (joint components), and updates the partial velocities of jf in place."""
+    zeta (joint components)."""
     zeta, zetad = zero3(), zero3()
     for t in b.translations:
         if t.free:
@@ -230,18 +222,12 @@ def _translate(b, k, jf, syms):
     v_WBo = jf.v_WJ + cross(jf.w_WJ, rho_W) + zetad_W
     a_bias = (jf.a_WJ + cross(jf.alpha_WJ, rho_W) + cross(jf.w_WJ, cross(jf.w_WJ, rho_W))
               + 2 * cross(jf.w_WJ, zetad_W))
-    for j in list(jf.W):
-        jf.V[j] = jf.V.get(j, zero3()) - cross(rho_W, jf.W[j])
-    for t in b.translations:
-        if t.speed >= 0:
-            jf.V[t.speed] = jf.V.get(t.speed, zero3()) + jf.R_WJ[:, t.axis]
     return p_WBo, v_WBo, a_bias, zeta
 
 
 def _rotate(b, k, jf, syms):
     """Stage 3: the rotation of n^k relative to n^{k*} (Euler parameters or an angle sequence).
-    Returns R_WB, w_WB, alpha_bias, R_JB and the rotation speeds' axes (joint components), and adds
-    the rotation columns of jf.W."""
+    Returns R_WB, w_WB, alpha_bias, R_JB and the rotation speeds' axes (joint components)."""
     R_JB = sp.eye(3)
     axes = {}
     wrel_J, wreld_bias_J = zero3(), zero3()
@@ -250,9 +236,7 @@ def _rotate(b, k, jf, syms):
         R_JB = quaternion_rotation(syms.q(c), syms.q(c + 1), syms.q(c + 2), syms.q(c + 3))
         wrel_J = vec(syms.u(b.quat_speed), syms.u(b.quat_speed + 1), syms.u(b.quat_speed + 2))
         for a in range(3):
-            j = b.quat_speed + a
-            jf.W[j] = jf.W.get(j, zero3()) + jf.R_WJ[:, a]
-            axes[j] = sp.eye(3)[:, a]
+            axes[b.quat_speed + a] = sp.eye(3)[:, a]
     for ang in ([] if b.quaternion else b.angles):
         if ang.free:
             th, thd = syms.q(ang.coord), syms.u(ang.speed)
@@ -262,7 +246,6 @@ def _rotate(b, k, jf, syms):
         wreld_bias_J = wreld_bias_J + cross(wrel_J, axis_J) * thd
         wrel_J = wrel_J + axis_J * thd
         if ang.speed >= 0:
-            jf.W[ang.speed] = jf.W.get(ang.speed, zero3()) + jf.R_WJ * axis_J
             axes[ang.speed] = axis_J
         if ang.mode == "locked":
             cs, sn = num(math.cos(ang.locked_value)), num(math.sin(ang.locked_value))
@@ -300,7 +283,7 @@ def _parent_map(b, pb, cp, zeta, R_JB, axes):
     return ParentMap(R_BP=R_BP, r_P=cp.d_P + rho_P, Tm=Tm, S=S)
 
 
-def _as_locals(k, R_WB, p_WBo, w_WB, v_WBo, a_bias, alpha_bias, W, V, pmap, syms):
+def _as_locals(k, R_WB, p_WBo, w_WB, v_WBo, a_bias, alpha_bias, pmap, syms):
     """Stage 4: every result that is not a number becomes a local of the generated code (children
     see the local's symbol). Returns the BodyKinematics and the (local, expression) list."""
     ki, defs, acc = k - 1, [], syms.accessors
@@ -315,16 +298,9 @@ def _as_locals(k, R_WB, p_WBo, w_WB, v_WBo, a_bias, alpha_bias, W, V, pmap, syms
                     R[i, j] = _symbolise(M[i, j], "%s%d_%d" % (name, ki, i), defs, emit.ref("kin." + fld, [ki, i]), acc)
         return R
 
-    def cols(name, D):
-        return {j: sp.Matrix([_symbolise(D[j][i], "%s%d_%d_%d" % (name, ki, j, i), defs,
-                                         emit.ref("kin." + name, [ki], (i, j)), acc) for i in range(3)])
-                for j in sorted(D)}
-
     out = BodyKinematics(k=k, R_WB=mat("R", "R_WB", R_WB), p_WBo=mat("p", "p_WBo", p_WBo),
                          w_WB=mat("w", "w_WB", w_WB), v_WBo=mat("v", "v_WBo", v_WBo),
                          alpha_bias=mat("al", "alpha_bias", alpha_bias), a_bias=mat("a", "a_bias", a_bias))
-    out.W = cols("W", W)
-    out.V = cols("V", V)
     sc = {j: c for c, j in enumerate(sorted(pmap.S))}  # the speed's column of kin.S
 
     def entries(name, fld, M, col=lambda j: j):
@@ -348,7 +324,7 @@ def body_kinematics(topo, k, parents, syms):
     p_WBo, v_WBo, a_bias, zeta = _translate(b, k, jf, syms)
     R_WB, w_WB, alpha_bias, R_JB, axes = _rotate(b, k, jf, syms)
     pmap = _parent_map(b, topo.body(b.parent) if b.parent else None, cp, zeta, R_JB, axes)
-    return _as_locals(k, R_WB, p_WBo, w_WB, v_WBo, a_bias, alpha_bias, jf.W, jf.V, pmap, syms)
+    return _as_locals(k, R_WB, p_WBo, w_WB, v_WBo, a_bias, alpha_bias, pmap, syms)
 
 
 def tree_kinematics(topo):
