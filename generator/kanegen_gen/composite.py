@@ -31,6 +31,12 @@ from . import emit
 # 2,301 (4,800), the chain of 60 links 12,209 (93,810: its unit joint axes and constant offsets fold
 # away unrolled), 8 flexible links 13,412 (18,144), 12 flexible links 32,696 (42,768).
 WALK_UNROLL_LIMIT = 15000
+# Nor is it unrolled where that saves less than half of the loop's operations (and is more than
+# WALK_UNROLL_FLOOR): there the folded zeros buy little at run time, and the unrolled walk is most of
+# the compile time (8 flexible links, 13,412 against 18,144: the four files compiled in longer than
+# those of 12 flexible links with the loop).
+WALK_UNROLL_RATIO = 0.5
+WALK_UNROLL_FLOOR = 5000
 WALK_FORMS = ("auto", "unrolled", "loop")
 
 
@@ -55,6 +61,15 @@ class InwardBody:
     statements: List[Tuple] = field(default_factory=list)
     ops: int = 0  # after pruning
     reads: List[Tuple] = field(default_factory=list)  # kinematics results the statements read
+    parent: int = 0  # the parent's number, 0 on ground
+    own: List[int] = field(default_factory=list)  # the body's own speeds (B's columns it starts)
+    size: int = 6  # 6 + modes: the body's composite is size x size
+    parent_size: int = 6
+
+    def speed(self, i):
+        """C++ of speed index i in the generated step: s[j] for the body's own j-th speed (an
+        argument, so that bodies of the same make share the code; share.py), else the number."""
+        return "s[%d]" % self.own.index(i) if i in self.own else "%d" % i
 
 
 class _Emitter:
@@ -140,15 +155,17 @@ def own_columns(topo, o):
 def inward_pass(topo, outs, bodies, walk="auto"):
     """The composite recursion over every body, from the last to the first (children have larger
     numbers than their parents). `bodies`: the BodyDynamics (their mk pattern); `walk`: the column
-    walk's form (WALK_FORMS; auto: unrolled up to WALK_UNROLL_LIMIT operations). Returns InwardBody
+    walk's form (WALK_FORMS; auto: unrolled up to WALK_UNROLL_LIMIT operations, and up to half the
+    loop's above WALK_UNROLL_FLOOR). Returns InwardBody
     per body, in the order emitted."""
     if walk not in WALK_FORMS:
         raise ValueError("column walk %r: expected one of %s" % (walk, ", ".join(WALK_FORMS)))
     if walk == "auto":
         # The deepest bodies come first and have the longest walks: a tree over the limit gives up
         # after little of the unrolled work.
+        limit = min(WALK_UNROLL_LIMIT, max(WALK_UNROLL_FLOOR, WALK_UNROLL_RATIO * loop_walk_ops(topo, outs)))
         try:
-            return _inward_pass(topo, outs, bodies, loop=False, limit=WALK_UNROLL_LIMIT)
+            return _inward_pass(topo, outs, bodies, loop=False, limit=limit)
         except _WalkTooLarge:
             return _inward_pass(topo, outs, bodies, loop=True, limit=None)
     return _inward_pass(topo, outs, bodies, loop=walk == "loop", limit=None)
@@ -168,6 +185,12 @@ def _walk_rows(topo, outs, k):
     return rows, ops
 
 
+def loop_walk_ops(topo, outs):
+    """Operations of the column walk over the whole tree as the runtime's loop: one walk per own
+    column of a body with a parent."""
+    return sum(len(own_columns(topo, o)) * _walk_rows(topo, outs, o.k)[1] for o in outs if topo.parent[o.k])
+
+
 def _inward_pass(topo, outs, bodies, loop, limit):
     n = topo.n
     walk_ops = 0
@@ -180,7 +203,8 @@ def _inward_pass(topo, outs, bodies, loop, limit):
     for k in range(n, 0, -1):
         o, b, ki = outs[k - 1], topo.body(k), k - 1
         NB = 6 + b.n_modes
-        ib = InwardBody(k=k, name=b.name)
+        ib = InwardBody(k=k, name=b.name, parent=topo.parent[k], own=[sc for sc, _ in cols[k]], size=NB,
+                        parent_size=6 + topo.body(topo.parent[k]).n_modes if topo.parent[k] else 6)
         em = _Emitter(ib)
         mc = {}
         for i in range(NB):

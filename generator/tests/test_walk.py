@@ -47,6 +47,10 @@ class WalkForm(unittest.TestCase):
         cls.ctx = {form: kinematics_context(model, form) for form in ("auto", "unrolled", "loop")}
         with mock.patch.object(composite, "WALK_UNROLL_LIMIT", 100):
             cls.small_limit = kinematics_context(model, "auto")
+        # flexible_tree's unrolled walk is below the floor, and saves more than half of the loop's.
+        with mock.patch.multiple(composite, WALK_UNROLL_FLOOR=0, WALK_UNROLL_RATIO=1e-3):
+            cls.small_saving = kinematics_context(model, "auto")
+        cls.model = model
 
     def test_auto_unrolls_below_the_limit(self):
         self.assertEqual(_walks(self.ctx["auto"]), [])
@@ -56,6 +60,17 @@ class WalkForm(unittest.TestCase):
     def test_auto_loops_above_the_limit(self):
         self.assertEqual(len(_walks(self.small_limit)), len(_walks(self.ctx["loop"])))
         self.assertIsNotNone(self.small_limit.dyn.walk_bodies)
+
+    def test_auto_loops_where_unrolling_saves_little(self):
+        self.assertEqual(len(_walks(self.small_saving)), len(_walks(self.ctx["loop"])))
+        self.assertIsNotNone(self.small_saving.dyn.walk_bodies)
+
+    def test_the_loop_operations_are_those_of_its_walks(self):
+        from kanegen_gen.kinematics import tree_kinematics
+        from kanegen_gen.topology import Topology
+        topo = Topology(self.model)
+        outs, _, _ = tree_kinematics(topo)
+        self.assertEqual(composite.loop_walk_ops(topo, outs), sum(st[4] for st in _walks(self.ctx["loop"])))
 
     def test_one_walk_per_own_column_below_the_root(self):
         # flexible_tree: hub (2 joint speeds, a root), beam1 (6 modes), beam2 (1 joint speed,
