@@ -6,7 +6,8 @@
 set(KANEGEN_TEST_GENERATED_MODELS
     flexible_tree ${CMAKE_CURRENT_SOURCE_DIR}/data/models/generated/flexible_tree.yaml
     free_floating_tree ${CMAKE_CURRENT_SOURCE_DIR}/data/models/generated/free_floating_tree.yaml
-    attachment_tree ${CMAKE_CURRENT_SOURCE_DIR}/data/models/generated/attachment_tree.yaml)
+    attachment_tree ${CMAKE_CURRENT_SOURCE_DIR}/data/models/generated/attachment_tree.yaml
+    flexible_chain ${CMAKE_CURRENT_SOURCE_DIR}/data/models/generated/flexible_chain.yaml)
 set(KANEGEN_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
 set(_golden_names ${KANEGEN_BUNDLED_MODEL_NAMES})
 list(LENGTH KANEGEN_TEST_GENERATED_MODELS _n)
@@ -23,6 +24,7 @@ endforeach()
 # test tree reaches): each the same file under another name, <model>_walk_loop, since the registry
 # keys generated code by the model's content. Between them the loop walks through beams with joints
 # on them, rigid parents, a branch, joints of 1, 2 and 6 speeds and a prescribed speed.
+# (flexible_chain takes the loop by itself: composite.py's WALK_UNROLL_RATIO.)
 set(KANEGEN_WALK_LOOP_DIR ${CMAKE_CURRENT_BINARY_DIR}/data)
 foreach(_base flexible_tree free_floating_tree)
   set(_source ${CMAKE_CURRENT_SOURCE_DIR}/data/models/generated/${_base}.yaml)

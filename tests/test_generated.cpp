@@ -15,6 +15,7 @@
 #include "attachment_tree/kinematics.hpp"
 #include "double_pendulum/kinematics.hpp"
 #include "engine_test_models.hpp"
+#include "flexible_chain/kinematics.hpp"
 #include "flexible_tree/kinematics.hpp"
 #include "flexible_tree_walk_loop/kinematics.hpp"
 #include "free_floating_tree_walk_loop/kinematics.hpp"
@@ -153,7 +154,9 @@ const std::string kFloating = std::string(KANEGEN_TEST_DATA) + "/models/generate
 const std::string kManipulator = std::string(KANEGEN_SOURCE_DIR) + "/models/space_manipulator.yaml";
 const std::string kTwoSegment = std::string(KANEGEN_SOURCE_DIR) + "/models/two_segment_beam.yaml";
 const std::string kAttachmentTree = std::string(KANEGEN_TEST_DATA) + "/models/generated/attachment_tree.yaml";
-// The two trees above generated with the column walk as the runtime's loop (generator/generated.cmake).
+// Five equal flexible links: their generated steps are shared (generator/kanegen_gen/share.py).
+const std::string kFlexibleChain = std::string(KANEGEN_TEST_DATA) + "/models/generated/flexible_chain.yaml";
+// Two trees above generated with the column walk as the runtime's loop (generator/generated.cmake).
 const std::string kFlexibleTreeLoop = std::string(KANEGEN_WALK_LOOP_DIR) + "/flexible_tree_walk_loop.yaml";
 const std::string kFloatingLoop = std::string(KANEGEN_WALK_LOOP_DIR) + "/free_floating_tree_walk_loop.yaml";
 
@@ -179,6 +182,13 @@ TEST_CASE("generated kinematics: flexible tree (joints on beams, prescribed tran
   SECTION("static") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kFlexibleTree, Stage::Static, 10.0); }
   SECTION("velocity") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kFlexibleTree, Stage::Velocity, 10.0); }
   SECTION("full") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kFlexibleTree, Stage::Full, 10.0); }
+}
+
+TEST_CASE("generated kinematics: chain of equal flexible links (shared steps)", "[generated]") {
+  namespace g = kanegen::generated::flexible_chain;
+  SECTION("static") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kFlexibleChain, Stage::Static, 10.0); }
+  SECTION("velocity") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kFlexibleChain, Stage::Velocity, 10.0); }
+  SECTION("full") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kFlexibleChain, Stage::Full, 10.0); }
 }
 
 TEST_CASE("generated kinematics: free-floating tree (Euler parameters, locked angle and offset)", "[generated]") {
@@ -296,6 +306,14 @@ TEST_CASE("generated Kane's equations: B, F, b, f, energies", "[generated]") {
     compare_dynamics<g::GeneratedModel, g::Dynamics>(kFlexibleTreeLoop, with, 10.0);
     compare_dynamics<g::GeneratedModel, g::Dynamics>(kFlexibleTreeLoop, without, 10.0);
     compare_dynamics<g::GeneratedModel, g::Dynamics>(kFlexibleTreeLoop, cubic, 10.0);
+  }
+  // Equal links: links 3 to 5 run one outward step, links 3 and 4 one inward step (the column walk
+  // as the runtime's loop, which the generator takes for this chain; generator/kanegen_gen/share.py).
+  SECTION("chain of equal flexible links (shared steps)") {
+    namespace g = kanegen::generated::flexible_chain;
+    compare_dynamics<g::GeneratedModel, g::Dynamics>(kFlexibleChain, with, 10.0);
+    compare_dynamics<g::GeneratedModel, g::Dynamics>(kFlexibleChain, without, 10.0);
+    compare_dynamics<g::GeneratedModel, g::Dynamics>(kFlexibleChain, cubic, 10.0);
   }
   SECTION("free-floating tree, the column walk as a loop (rigid parents, a branch, 6 root speeds)") {
     namespace g = kanegen::generated::free_floating_tree_walk_loop;

@@ -29,6 +29,7 @@ const std::vector<std::string> kModels = {
     source_path("tests/data/models/generated/flexible_tree.yaml"),
     source_path("tests/data/models/generated/free_floating_tree.yaml"),
     source_path("tests/data/models/generated/attachment_tree.yaml"),
+    source_path("tests/data/models/generated/flexible_chain.yaml"),
     std::string(KANEGEN_WALK_LOOP_DIR) + "/flexible_tree_walk_loop.yaml",
     std::string(KANEGEN_WALK_LOOP_DIR) + "/free_floating_tree_walk_loop.yaml"};
 

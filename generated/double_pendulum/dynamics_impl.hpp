@@ -31,11 +31,11 @@ namespace evaluate_steps {
 // membrane and damping forces into out. 4 operations for acc, v_B, w_B, g_B.
 template <class T>
 void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
-              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out) {
+              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
+              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
-  CompositeT<T>& ws = out.composite;
   const Vec3T gravity(0.0, 0.0, -9.81);
   const auto R0_20 = kin.R_WB[0](2, 0);
   const auto R0_22 = kin.R_WB[0](2, 2);
@@ -71,23 +71,23 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T h_5 = -i0_Js_0_0*wB_0*wB_1 + tm0_0*wB_0*wB_1;
   const Vec3T c_B(c_0, 0, 0);
   // gen_k = -h_k - M_k acc over the non-zero entries of M_k and acc (+ gravity).
-  ws.gen0[0] = -h_0;
-  ws.gen0[1] = -h_1;
-  ws.gen0[2] = -h_2;
-  ws.gen0[3] = -h_3;
-  ws.gen0[4] = -h_4;
-  ws.gen0[5] = -h_5;
-  ws.Mk0(0, 0) = inv.mass;
-  ws.Mk0(1, 1) = inv.mass;
-  ws.Mk0(1, 5) = c_0;
-  ws.Mk0(2, 2) = inv.mass;
-  ws.Mk0(2, 4) = -c_0;
-  ws.Mk0(3, 3) = J_00;
-  ws.Mk0(4, 4) = J_11;
-  ws.Mk0(5, 5) = J_22;
+  gen[0] = -h_0;
+  gen[1] = -h_1;
+  gen[2] = -h_2;
+  gen[3] = -h_3;
+  gen[4] = -h_4;
+  gen[5] = -h_5;
+  Mk(0, 0) = inv.mass;
+  Mk(1, 1) = inv.mass;
+  Mk(1, 5) = c_0;
+  Mk(2, 2) = inv.mass;
+  Mk(2, 4) = -c_0;
+  Mk(3, 3) = J_00;
+  Mk(4, 4) = J_11;
+  Mk(5, 5) = J_22;
   const Vec3T g_B(gB0_0_0, 0, gB0_2_0);
-  ws.gen0.template head<3>() += inv.mass * g_B;
-  ws.gen0.template segment<3>(3) += c_B.cross(g_B);
+  gen.template head<3>() += inv.mass * g_B;
+  gen.template segment<3>(3) += c_B.cross(g_B);
   const T nu4 = wB0_1_0;
   out.kinetic += 0.5 * (J_11*(nu4)*(nu4));
   out.potential -= gravity.dot(inv.mass * kin.p_WBo[0] + kin.R_WB[0] * c_B);
@@ -97,11 +97,11 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
 // membrane and damping forces into out. 16 operations for acc, v_B, w_B, g_B.
 template <class T>
 void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
-              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out) {
+              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
+              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
-  CompositeT<T>& ws = out.composite;
   const Vec3T gravity(0.0, 0.0, -9.81);
   const auto R1_00 = kin.R_WB[1](0, 0);
   const auto R1_02 = kin.R_WB[1](0, 2);
@@ -149,23 +149,23 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   // gen_k = -h_k - M_k acc over the non-zero entries of M_k and acc (+ gravity).
   const T a0 = acc1_0_0;
   const T a2 = acc1_2_0;
-  ws.gen1[0] = -a0*inv.mass - h_0;
-  ws.gen1[1] = -h_1;
-  ws.gen1[2] = -a2*inv.mass - h_2;
-  ws.gen1[3] = -h_3;
-  ws.gen1[4] = a2*c_0 - h_4;
-  ws.gen1[5] = -h_5;
-  ws.Mk1(0, 0) = inv.mass;
-  ws.Mk1(1, 1) = inv.mass;
-  ws.Mk1(1, 5) = c_0;
-  ws.Mk1(2, 2) = inv.mass;
-  ws.Mk1(2, 4) = -c_0;
-  ws.Mk1(3, 3) = J_00;
-  ws.Mk1(4, 4) = J_11;
-  ws.Mk1(5, 5) = J_22;
+  gen[0] = -a0*inv.mass - h_0;
+  gen[1] = -h_1;
+  gen[2] = -a2*inv.mass - h_2;
+  gen[3] = -h_3;
+  gen[4] = a2*c_0 - h_4;
+  gen[5] = -h_5;
+  Mk(0, 0) = inv.mass;
+  Mk(1, 1) = inv.mass;
+  Mk(1, 5) = c_0;
+  Mk(2, 2) = inv.mass;
+  Mk(2, 4) = -c_0;
+  Mk(3, 3) = J_00;
+  Mk(4, 4) = J_11;
+  Mk(5, 5) = J_22;
   const Vec3T g_B(gB1_0_0, 0, gB1_2_0);
-  ws.gen1.template head<3>() += inv.mass * g_B;
-  ws.gen1.template segment<3>(3) += c_B.cross(g_B);
+  gen.template head<3>() += inv.mass * g_B;
+  gen.template segment<3>(3) += c_B.cross(g_B);
   const T nu0 = vB1_0_0;
   const T nu2 = vB1_2_0;
   const T nu4 = wB1_1_0;
@@ -175,19 +175,20 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
 
 // Body 2 (link2), composite recursion: 19 operations.
 template <class T>
-void inward1(DynamicsT<T>& out) {
+void inward1(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk,
+            [[maybe_unused]] Eigen::Matrix<T, 6, 1>& gen, [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mkp,
+            [[maybe_unused]] Eigen::Matrix<T, 6, 1>& genp, [[maybe_unused]] const std::array<int, 1>& s) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
-  [[maybe_unused]] CompositeT<T>& ws = out.composite;
   const auto RBP1_0_2 = kin.R_BP[1](0, 2);
   const auto RBP1_2_2 = kin.R_BP[1](2, 2);
-  const T mc1_0_0 = ws.Mk1(0, 0);
-  const T mc1_2_2 = ws.Mk1(2, 2);
-  const T mc1_2_4 = ws.Mk1(2, 4);
-  const T mc1_4_4 = ws.Mk1(4, 4);
-  const T fc1_0 = ws.gen1[0];
-  const T fc1_2 = ws.gen1[2];
-  const T fc1_4 = ws.gen1[4];
+  const T mc1_0_0 = Mk(0, 0);
+  const T mc1_2_2 = Mk(2, 2);
+  const T mc1_2_4 = Mk(2, 4);
+  const T mc1_4_4 = Mk(4, 4);
+  const T fc1_0 = gen[0];
+  const T fc1_2 = gen[2];
+  const T fc1_4 = gen[4];
   out.B(1, 1) = mc1_4_4;
   const T cw1_0_0v2 = RBP1_2_2*mc1_2_4;
   const T cw1_0_0w1 = -cw1_0_0v2 + mc1_4_4;
@@ -196,20 +197,20 @@ void inward1(DynamicsT<T>& out) {
   const T x1_0_4 = -RBP1_0_2*mc1_0_0;
   const T x1_2_4 = -RBP1_2_2*mc1_2_2 + mc1_2_4;
   const T x1_4_4 = -RBP1_2_2*mc1_2_4 + mc1_4_4;
-  ws.Mk0(4, 4) += -RBP1_0_2*x1_0_4 - RBP1_2_2*x1_2_4 + x1_4_4;
+  Mkp(4, 4) += -RBP1_0_2*x1_0_4 - RBP1_2_2*x1_2_4 + x1_4_4;
   const T ft1_v2 = RBP1_0_2*fc1_0 + RBP1_2_2*fc1_2;
   const T ft1_w1 = fc1_4 - ft1_v2;
-  ws.gen0[4] += ft1_w1;
+  genp[4] += ft1_w1;
 }
 
 // Body 1 (link1), composite recursion: 1 operations.
 template <class T>
-void inward0(DynamicsT<T>& out) {
+void inward0(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk,
+            [[maybe_unused]] Eigen::Matrix<T, 6, 1>& gen, [[maybe_unused]] const std::array<int, 1>& s) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
-  [[maybe_unused]] CompositeT<T>& ws = out.composite;
-  const T mc0_4_4 = ws.Mk0(4, 4);
-  const T fc0_4 = ws.gen0[4];
+  const T mc0_4_4 = Mk(4, 4);
+  const T fc0_4 = gen[4];
   out.B(0, 0) = mc0_4_4;
   out.F[0] += fc0_4;
 }
@@ -224,10 +225,10 @@ void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOption
   out.B.setZero();
   out.F.setZero();
   out.kinetic = out.strain = out.potential = out.power_damping = out.power_loads = 0.0;
-  evaluate_steps::outward0(mb_, q, opt, out);
-  evaluate_steps::outward1(mb_, q, opt, out);
-  evaluate_steps::inward1(out);
-  evaluate_steps::inward0(out);
+  evaluate_steps::outward0(mb_, q, opt, out, 0, ws.Mk0, ws.gen0);
+  evaluate_steps::outward1(mb_, q, opt, out, 1, ws.Mk1, ws.gen1);
+  evaluate_steps::inward1(out, 1, ws.Mk1, ws.gen1, ws.Mk0, ws.gen0, {{1}});
+  evaluate_steps::inward0(out, 0, ws.Mk0, ws.gen0, {{0}});
 
   out.B.template triangularView<Eigen::StrictlyLower>() = out.B.transpose();
 

@@ -42,11 +42,11 @@ constexpr detail::WalkBody kWalkBodies[kBodies] = {
 // membrane and damping forces into out. 30 operations for acc, v_B, w_B.
 template <class T>
 void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
-              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out) {
+              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
+              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
-  CompositeT<T>& ws = out.composite;
   const auto R0_00 = kin.R_WB[0](0, 0);
   const auto R0_01 = kin.R_WB[0](0, 1);
   const auto R0_02 = kin.R_WB[0](0, 2);
@@ -115,27 +115,27 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T h_4 = -tm0_6*wB_0 + tm0_8*wB_2;
   const T h_5 = tm0_7*wB_0 - tm0_8*wB_1;
   // gen_k = -h_k - M_k acc over the non-zero entries of M_k and acc (+ gravity).
-  ws.gen0[0] = -h_0;
-  ws.gen0[1] = -h_1;
-  ws.gen0[2] = -h_2;
-  ws.gen0[3] = -h_3;
-  ws.gen0[4] = -h_4;
-  ws.gen0[5] = -h_5;
-  ws.Mk0(0, 0) = inv.mass;
-  ws.Mk0(0, 4) = c_2;
-  ws.Mk0(0, 5) = -c_1;
-  ws.Mk0(1, 1) = inv.mass;
-  ws.Mk0(1, 3) = -c_2;
-  ws.Mk0(1, 5) = c_0;
-  ws.Mk0(2, 2) = inv.mass;
-  ws.Mk0(2, 3) = c_1;
-  ws.Mk0(2, 4) = -c_0;
-  ws.Mk0(3, 3) = J_00;
-  ws.Mk0(3, 4) = J_01;
-  ws.Mk0(3, 5) = J_02;
-  ws.Mk0(4, 4) = J_11;
-  ws.Mk0(4, 5) = J_12;
-  ws.Mk0(5, 5) = J_22;
+  gen[0] = -h_0;
+  gen[1] = -h_1;
+  gen[2] = -h_2;
+  gen[3] = -h_3;
+  gen[4] = -h_4;
+  gen[5] = -h_5;
+  Mk(0, 0) = inv.mass;
+  Mk(0, 4) = c_2;
+  Mk(0, 5) = -c_1;
+  Mk(1, 1) = inv.mass;
+  Mk(1, 3) = -c_2;
+  Mk(1, 5) = c_0;
+  Mk(2, 2) = inv.mass;
+  Mk(2, 3) = c_1;
+  Mk(2, 4) = -c_0;
+  Mk(3, 3) = J_00;
+  Mk(3, 4) = J_01;
+  Mk(3, 5) = J_02;
+  Mk(4, 4) = J_11;
+  Mk(4, 5) = J_12;
+  Mk(5, 5) = J_22;
   const T nu0 = vB0_0_0;
   const T nu1 = vB0_1_0;
   const T nu2 = vB0_2_0;
@@ -149,11 +149,11 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
 // membrane and damping forces into out. 60 operations for acc, v_B, w_B.
 template <class T>
 void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
-              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out) {
+              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
+              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
-  CompositeT<T>& ws = out.composite;
   const auto R1_00 = kin.R_WB[1](0, 0);
   const auto R1_01 = kin.R_WB[1](0, 1);
   const auto R1_02 = kin.R_WB[1](0, 2);
@@ -220,20 +220,20 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T a3 = acc1_3_0;
   const T a4 = acc1_4_0;
   const T a5 = acc1_5_0;
-  ws.gen1[0] = -a0*inv.mass - h_0;
-  ws.gen1[1] = -a1*inv.mass - a5*c_0 - h_1;
-  ws.gen1[2] = -a2*inv.mass + a4*c_0 - h_2;
-  ws.gen1[3] = -J_00*a3 - h_3;
-  ws.gen1[4] = -J_11*a4 + a2*c_0 - h_4;
-  ws.gen1[5] = -J_22*a5 - a1*c_0 - h_5;
-  ws.Mk1(0, 0) = inv.mass;
-  ws.Mk1(1, 1) = inv.mass;
-  ws.Mk1(1, 5) = c_0;
-  ws.Mk1(2, 2) = inv.mass;
-  ws.Mk1(2, 4) = -c_0;
-  ws.Mk1(3, 3) = J_00;
-  ws.Mk1(4, 4) = J_11;
-  ws.Mk1(5, 5) = J_22;
+  gen[0] = -a0*inv.mass - h_0;
+  gen[1] = -a1*inv.mass - a5*c_0 - h_1;
+  gen[2] = -a2*inv.mass + a4*c_0 - h_2;
+  gen[3] = -J_00*a3 - h_3;
+  gen[4] = -J_11*a4 + a2*c_0 - h_4;
+  gen[5] = -J_22*a5 - a1*c_0 - h_5;
+  Mk(0, 0) = inv.mass;
+  Mk(1, 1) = inv.mass;
+  Mk(1, 5) = c_0;
+  Mk(2, 2) = inv.mass;
+  Mk(2, 4) = -c_0;
+  Mk(3, 3) = J_00;
+  Mk(4, 4) = J_11;
+  Mk(5, 5) = J_22;
   const T nu0 = vB1_0_0;
   const T nu1 = vB1_1_0;
   const T nu2 = vB1_2_0;
@@ -247,11 +247,11 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
 // membrane and damping forces into out. 60 operations for acc, v_B, w_B.
 template <class T>
 void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
-              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out) {
+              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
+              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
-  CompositeT<T>& ws = out.composite;
   const auto R2_00 = kin.R_WB[2](0, 0);
   const auto R2_01 = kin.R_WB[2](0, 1);
   const auto R2_02 = kin.R_WB[2](0, 2);
@@ -329,23 +329,23 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T a3 = acc2_3_0;
   const T a4 = acc2_4_0;
   const T a5 = acc2_5_0;
-  ws.gen2[0] = -a0*inv.mass + a5*c_1 - h_0;
-  ws.gen2[1] = -a1*inv.mass - a5*c_0 - h_1;
-  ws.gen2[2] = -a2*inv.mass - a3*c_1 + a4*c_0 - h_2;
-  ws.gen2[3] = -J_00*a3 - J_01*a4 - a2*c_1 - h_3;
-  ws.gen2[4] = -J_01*a3 - J_11*a4 + a2*c_0 - h_4;
-  ws.gen2[5] = -J_22*a5 + a0*c_1 - a1*c_0 - h_5;
-  ws.Mk2(0, 0) = inv.mass;
-  ws.Mk2(0, 5) = -c_1;
-  ws.Mk2(1, 1) = inv.mass;
-  ws.Mk2(1, 5) = c_0;
-  ws.Mk2(2, 2) = inv.mass;
-  ws.Mk2(2, 3) = c_1;
-  ws.Mk2(2, 4) = -c_0;
-  ws.Mk2(3, 3) = J_00;
-  ws.Mk2(3, 4) = J_01;
-  ws.Mk2(4, 4) = J_11;
-  ws.Mk2(5, 5) = J_22;
+  gen[0] = -a0*inv.mass + a5*c_1 - h_0;
+  gen[1] = -a1*inv.mass - a5*c_0 - h_1;
+  gen[2] = -a2*inv.mass - a3*c_1 + a4*c_0 - h_2;
+  gen[3] = -J_00*a3 - J_01*a4 - a2*c_1 - h_3;
+  gen[4] = -J_01*a3 - J_11*a4 + a2*c_0 - h_4;
+  gen[5] = -J_22*a5 + a0*c_1 - a1*c_0 - h_5;
+  Mk(0, 0) = inv.mass;
+  Mk(0, 5) = -c_1;
+  Mk(1, 1) = inv.mass;
+  Mk(1, 5) = c_0;
+  Mk(2, 2) = inv.mass;
+  Mk(2, 3) = c_1;
+  Mk(2, 4) = -c_0;
+  Mk(3, 3) = J_00;
+  Mk(3, 4) = J_01;
+  Mk(4, 4) = J_11;
+  Mk(5, 5) = J_22;
   const T nu0 = vB2_0_0;
   const T nu1 = vB2_1_0;
   const T nu2 = vB2_2_0;
@@ -359,11 +359,11 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
 // membrane and damping forces into out. 60 operations for acc, v_B, w_B.
 template <class T>
 void outward3([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
-              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out) {
+              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
+              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
-  CompositeT<T>& ws = out.composite;
   const auto R3_00 = kin.R_WB[3](0, 0);
   const auto R3_01 = kin.R_WB[3](0, 1);
   const auto R3_02 = kin.R_WB[3](0, 2);
@@ -441,23 +441,23 @@ void outward3([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T a3 = acc3_3_0;
   const T a4 = acc3_4_0;
   const T a5 = acc3_5_0;
-  ws.gen3[0] = -a0*inv.mass - a4*c_2 - h_0;
-  ws.gen3[1] = -a1*inv.mass + a3*c_2 - a5*c_0 - h_1;
-  ws.gen3[2] = -a2*inv.mass + a4*c_0 - h_2;
-  ws.gen3[3] = -J_00*a3 - J_02*a5 + a1*c_2 - h_3;
-  ws.gen3[4] = -J_11*a4 - a0*c_2 + a2*c_0 - h_4;
-  ws.gen3[5] = -J_02*a3 - J_22*a5 - a1*c_0 - h_5;
-  ws.Mk3(0, 0) = inv.mass;
-  ws.Mk3(0, 4) = c_2;
-  ws.Mk3(1, 1) = inv.mass;
-  ws.Mk3(1, 3) = -c_2;
-  ws.Mk3(1, 5) = c_0;
-  ws.Mk3(2, 2) = inv.mass;
-  ws.Mk3(2, 4) = -c_0;
-  ws.Mk3(3, 3) = J_00;
-  ws.Mk3(3, 5) = J_02;
-  ws.Mk3(4, 4) = J_11;
-  ws.Mk3(5, 5) = J_22;
+  gen[0] = -a0*inv.mass - a4*c_2 - h_0;
+  gen[1] = -a1*inv.mass + a3*c_2 - a5*c_0 - h_1;
+  gen[2] = -a2*inv.mass + a4*c_0 - h_2;
+  gen[3] = -J_00*a3 - J_02*a5 + a1*c_2 - h_3;
+  gen[4] = -J_11*a4 - a0*c_2 + a2*c_0 - h_4;
+  gen[5] = -J_02*a3 - J_22*a5 - a1*c_0 - h_5;
+  Mk(0, 0) = inv.mass;
+  Mk(0, 4) = c_2;
+  Mk(1, 1) = inv.mass;
+  Mk(1, 3) = -c_2;
+  Mk(1, 5) = c_0;
+  Mk(2, 2) = inv.mass;
+  Mk(2, 4) = -c_0;
+  Mk(3, 3) = J_00;
+  Mk(3, 5) = J_02;
+  Mk(4, 4) = J_11;
+  Mk(5, 5) = J_22;
   const T nu0 = vB3_0_0;
   const T nu1 = vB3_1_0;
   const T nu2 = vB3_2_0;
@@ -469,38 +469,39 @@ void outward3([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
 
 // Body 4 (arm3), composite recursion: 477 operations.
 template <class T>
-void inward3(DynamicsT<T>& out) {
+void inward3(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk,
+            [[maybe_unused]] Eigen::Matrix<T, 6, 1>& gen, [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mkp,
+            [[maybe_unused]] Eigen::Matrix<T, 6, 1>& genp, [[maybe_unused]] const std::array<int, 1>& s) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
-  [[maybe_unused]] CompositeT<T>& ws = out.composite;
   const auto RBP3_0_0 = kin.R_BP[3](0, 0);
   const auto RBP3_0_1 = kin.R_BP[3](0, 1);
   const auto RBP3_0_2 = kin.R_BP[3](0, 2);
   const auto RBP3_2_0 = kin.R_BP[3](2, 0);
   const auto RBP3_2_1 = kin.R_BP[3](2, 1);
   const auto RBP3_2_2 = kin.R_BP[3](2, 2);
-  const T mc3_0_0 = ws.Mk3(0, 0);
-  const T mc3_0_4 = ws.Mk3(0, 4);
-  const T mc3_1_1 = ws.Mk3(1, 1);
-  const T mc3_1_3 = ws.Mk3(1, 3);
-  const T mc3_1_5 = ws.Mk3(1, 5);
-  const T mc3_2_2 = ws.Mk3(2, 2);
-  const T mc3_2_4 = ws.Mk3(2, 4);
-  const T mc3_3_3 = ws.Mk3(3, 3);
-  const T mc3_3_5 = ws.Mk3(3, 5);
-  const T mc3_4_4 = ws.Mk3(4, 4);
-  const T mc3_5_5 = ws.Mk3(5, 5);
-  const T fc3_0 = ws.gen3[0];
-  const T fc3_1 = ws.gen3[1];
-  const T fc3_2 = ws.gen3[2];
-  const T fc3_3 = ws.gen3[3];
-  const T fc3_4 = ws.gen3[4];
-  const T fc3_5 = ws.gen3[5];
+  const T mc3_0_0 = Mk(0, 0);
+  const T mc3_0_4 = Mk(0, 4);
+  const T mc3_1_1 = Mk(1, 1);
+  const T mc3_1_3 = Mk(1, 3);
+  const T mc3_1_5 = Mk(1, 5);
+  const T mc3_2_2 = Mk(2, 2);
+  const T mc3_2_4 = Mk(2, 4);
+  const T mc3_3_3 = Mk(3, 3);
+  const T mc3_3_5 = Mk(3, 5);
+  const T mc3_4_4 = Mk(4, 4);
+  const T mc3_5_5 = Mk(5, 5);
+  const T fc3_0 = gen[0];
+  const T fc3_1 = gen[1];
+  const T fc3_2 = gen[2];
+  const T fc3_3 = gen[3];
+  const T fc3_4 = gen[4];
+  const T fc3_5 = gen[5];
   const T cm3_0_0 = 0.9999999999999999*mc3_0_4;
   const T cm3_0_2 = 0.9999999999999999*mc3_2_4;
   const T cm3_0_4 = 0.9999999999999999*mc3_4_4;
   out.B(6, 6) = 0.9999999999999999*cm3_0_4;
-  {  // speed 6's column up the ancestors of body 4
+  {  // the column of speed 6 up the ancestors
     const T wf[6] = {cm3_0_0, 0, cm3_0_2, 0, cm3_0_4, 0};
     detail::walk_column<T>(kin, kWalkBodies, 4, 6, wf, out.B);
   }
@@ -532,47 +533,48 @@ void inward3(DynamicsT<T>& out) {
   const T x3_5_3 = RBP3_0_0*mc3_3_5 + RBP3_2_0*mc3_5_5 + 0.19220192755065293*mc3_1_5;
   const T x3_5_4 = RBP3_0_1*mc3_3_5 + RBP3_2_1*mc3_5_5 - 0.004230862308611607*mc3_1_5;
   const T x3_5_5 = RBP3_0_2*mc3_3_5 + RBP3_2_2*mc3_5_5 - 0.05401602909844393*mc3_1_5;
-  ws.Mk0(0, 0) += RBP3_0_0*x3_0_0 + RBP3_2_0*x3_2_0 + 0.18339637486817395*x3_1_0;
-  ws.Mk0(0, 1) = RBP3_0_0*x3_0_1 + RBP3_2_0*x3_2_1 + 0.18339637486817395*x3_1_1;
-  ws.Mk0(0, 2) = RBP3_0_0*x3_0_2 + RBP3_2_0*x3_2_2 + 0.18339637486817395*x3_1_2;
-  ws.Mk0(0, 3) = RBP3_0_0*x3_0_3 + RBP3_2_0*x3_2_3 + 0.18339637486817395*x3_1_3;
-  ws.Mk0(0, 4) += RBP3_0_0*x3_0_4 + RBP3_2_0*x3_2_4 + 0.18339637486817395*x3_1_4;
-  ws.Mk0(0, 5) += RBP3_0_0*x3_0_5 + RBP3_2_0*x3_2_5 + 0.18339637486817395*x3_1_5;
-  ws.Mk0(1, 1) += RBP3_0_1*x3_0_1 + RBP3_2_1*x3_2_1 + 0.7855160468424707*x3_1_1;
-  ws.Mk0(1, 2) = RBP3_0_1*x3_0_2 + RBP3_2_1*x3_2_2 + 0.7855160468424707*x3_1_2;
-  ws.Mk0(1, 3) += RBP3_0_1*x3_0_3 + RBP3_2_1*x3_2_3 + 0.7855160468424707*x3_1_3;
-  ws.Mk0(1, 4) = RBP3_0_1*x3_0_4 + RBP3_2_1*x3_2_4 + 0.7855160468424707*x3_1_4;
-  ws.Mk0(1, 5) += RBP3_0_1*x3_0_5 + RBP3_2_1*x3_2_5 + 0.7855160468424707*x3_1_5;
-  ws.Mk0(2, 2) += RBP3_0_2*x3_0_2 + RBP3_2_2*x3_2_2 + 0.5910417158189339*x3_1_2;
-  ws.Mk0(2, 3) += RBP3_0_2*x3_0_3 + RBP3_2_2*x3_2_3 + 0.5910417158189339*x3_1_3;
-  ws.Mk0(2, 4) += RBP3_0_2*x3_0_4 + RBP3_2_2*x3_2_4 + 0.5910417158189339*x3_1_4;
-  ws.Mk0(2, 5) = RBP3_0_2*x3_0_5 + RBP3_2_2*x3_2_5 + 0.5910417158189339*x3_1_5;
-  ws.Mk0(3, 3) += RBP3_0_0*x3_3_3 + RBP3_2_0*x3_5_3 + x3_0_3*(-0.04126678074548392*RBP3_0_1 + 0.3800368739058213*RBP3_0_2) + 0.19220192755065293*x3_1_3 + x3_2_3*(-0.04126678074548392*RBP3_2_1 + 0.3800368739058213*RBP3_2_2) + 0.18339637486817395*x3_4_3;
-  ws.Mk0(3, 4) += RBP3_0_0*x3_3_4 + RBP3_2_0*x3_5_4 + x3_0_4*(-0.04126678074548392*RBP3_0_1 + 0.3800368739058213*RBP3_0_2) + 0.19220192755065293*x3_1_4 + x3_2_4*(-0.04126678074548392*RBP3_2_1 + 0.3800368739058213*RBP3_2_2) + 0.18339637486817395*x3_4_4;
-  ws.Mk0(3, 5) += RBP3_0_0*x3_3_5 + RBP3_2_0*x3_5_5 + x3_0_5*(-0.04126678074548392*RBP3_0_1 + 0.3800368739058213*RBP3_0_2) + 0.19220192755065293*x3_1_5 + x3_2_5*(-0.04126678074548392*RBP3_2_1 + 0.3800368739058213*RBP3_2_2) + 0.18339637486817395*x3_4_5;
-  ws.Mk0(4, 4) += RBP3_0_1*x3_3_4 + RBP3_2_1*x3_5_4 + x3_0_4*(0.04126678074548392*RBP3_0_0 - 0.019963126094178715*RBP3_0_2) - 0.004230862308611607*x3_1_4 + x3_2_4*(0.04126678074548392*RBP3_2_0 - 0.019963126094178715*RBP3_2_2) + 0.7855160468424707*x3_4_4;
-  ws.Mk0(4, 5) += RBP3_0_1*x3_3_5 + RBP3_2_1*x3_5_5 + x3_0_5*(0.04126678074548392*RBP3_0_0 - 0.019963126094178715*RBP3_0_2) - 0.004230862308611607*x3_1_5 + x3_2_5*(0.04126678074548392*RBP3_2_0 - 0.019963126094178715*RBP3_2_2) + 0.7855160468424707*x3_4_5;
-  ws.Mk0(5, 5) += RBP3_0_2*x3_3_5 + RBP3_2_2*x3_5_5 + x3_0_5*(-0.3800368739058213*RBP3_0_0 + 0.019963126094178715*RBP3_0_1) - 0.05401602909844393*x3_1_5 + x3_2_5*(-0.3800368739058213*RBP3_2_0 + 0.019963126094178715*RBP3_2_1) + 0.5910417158189339*x3_4_5;
+  Mkp(0, 0) += RBP3_0_0*x3_0_0 + RBP3_2_0*x3_2_0 + 0.18339637486817395*x3_1_0;
+  Mkp(0, 1) = RBP3_0_0*x3_0_1 + RBP3_2_0*x3_2_1 + 0.18339637486817395*x3_1_1;
+  Mkp(0, 2) = RBP3_0_0*x3_0_2 + RBP3_2_0*x3_2_2 + 0.18339637486817395*x3_1_2;
+  Mkp(0, 3) = RBP3_0_0*x3_0_3 + RBP3_2_0*x3_2_3 + 0.18339637486817395*x3_1_3;
+  Mkp(0, 4) += RBP3_0_0*x3_0_4 + RBP3_2_0*x3_2_4 + 0.18339637486817395*x3_1_4;
+  Mkp(0, 5) += RBP3_0_0*x3_0_5 + RBP3_2_0*x3_2_5 + 0.18339637486817395*x3_1_5;
+  Mkp(1, 1) += RBP3_0_1*x3_0_1 + RBP3_2_1*x3_2_1 + 0.7855160468424707*x3_1_1;
+  Mkp(1, 2) = RBP3_0_1*x3_0_2 + RBP3_2_1*x3_2_2 + 0.7855160468424707*x3_1_2;
+  Mkp(1, 3) += RBP3_0_1*x3_0_3 + RBP3_2_1*x3_2_3 + 0.7855160468424707*x3_1_3;
+  Mkp(1, 4) = RBP3_0_1*x3_0_4 + RBP3_2_1*x3_2_4 + 0.7855160468424707*x3_1_4;
+  Mkp(1, 5) += RBP3_0_1*x3_0_5 + RBP3_2_1*x3_2_5 + 0.7855160468424707*x3_1_5;
+  Mkp(2, 2) += RBP3_0_2*x3_0_2 + RBP3_2_2*x3_2_2 + 0.5910417158189339*x3_1_2;
+  Mkp(2, 3) += RBP3_0_2*x3_0_3 + RBP3_2_2*x3_2_3 + 0.5910417158189339*x3_1_3;
+  Mkp(2, 4) += RBP3_0_2*x3_0_4 + RBP3_2_2*x3_2_4 + 0.5910417158189339*x3_1_4;
+  Mkp(2, 5) = RBP3_0_2*x3_0_5 + RBP3_2_2*x3_2_5 + 0.5910417158189339*x3_1_5;
+  Mkp(3, 3) += RBP3_0_0*x3_3_3 + RBP3_2_0*x3_5_3 + x3_0_3*(-0.04126678074548392*RBP3_0_1 + 0.3800368739058213*RBP3_0_2) + 0.19220192755065293*x3_1_3 + x3_2_3*(-0.04126678074548392*RBP3_2_1 + 0.3800368739058213*RBP3_2_2) + 0.18339637486817395*x3_4_3;
+  Mkp(3, 4) += RBP3_0_0*x3_3_4 + RBP3_2_0*x3_5_4 + x3_0_4*(-0.04126678074548392*RBP3_0_1 + 0.3800368739058213*RBP3_0_2) + 0.19220192755065293*x3_1_4 + x3_2_4*(-0.04126678074548392*RBP3_2_1 + 0.3800368739058213*RBP3_2_2) + 0.18339637486817395*x3_4_4;
+  Mkp(3, 5) += RBP3_0_0*x3_3_5 + RBP3_2_0*x3_5_5 + x3_0_5*(-0.04126678074548392*RBP3_0_1 + 0.3800368739058213*RBP3_0_2) + 0.19220192755065293*x3_1_5 + x3_2_5*(-0.04126678074548392*RBP3_2_1 + 0.3800368739058213*RBP3_2_2) + 0.18339637486817395*x3_4_5;
+  Mkp(4, 4) += RBP3_0_1*x3_3_4 + RBP3_2_1*x3_5_4 + x3_0_4*(0.04126678074548392*RBP3_0_0 - 0.019963126094178715*RBP3_0_2) - 0.004230862308611607*x3_1_4 + x3_2_4*(0.04126678074548392*RBP3_2_0 - 0.019963126094178715*RBP3_2_2) + 0.7855160468424707*x3_4_4;
+  Mkp(4, 5) += RBP3_0_1*x3_3_5 + RBP3_2_1*x3_5_5 + x3_0_5*(0.04126678074548392*RBP3_0_0 - 0.019963126094178715*RBP3_0_2) - 0.004230862308611607*x3_1_5 + x3_2_5*(0.04126678074548392*RBP3_2_0 - 0.019963126094178715*RBP3_2_2) + 0.7855160468424707*x3_4_5;
+  Mkp(5, 5) += RBP3_0_2*x3_3_5 + RBP3_2_2*x3_5_5 + x3_0_5*(-0.3800368739058213*RBP3_0_0 + 0.019963126094178715*RBP3_0_1) - 0.05401602909844393*x3_1_5 + x3_2_5*(-0.3800368739058213*RBP3_2_0 + 0.019963126094178715*RBP3_2_1) + 0.5910417158189339*x3_4_5;
   const T ft3_v0 = RBP3_0_0*fc3_0 + RBP3_2_0*fc3_2 + 0.18339637486817395*fc3_1;
   const T ft3_v1 = RBP3_0_1*fc3_0 + RBP3_2_1*fc3_2 + 0.7855160468424707*fc3_1;
   const T ft3_v2 = RBP3_0_2*fc3_0 + RBP3_2_2*fc3_2 + 0.5910417158189339*fc3_1;
   const T ft3_w0 = RBP3_0_0*fc3_3 + RBP3_2_0*fc3_5 + 0.18339637486817395*fc3_4 - 0.04126678074548392*ft3_v1 + 0.3800368739058213*ft3_v2;
   const T ft3_w1 = RBP3_0_1*fc3_3 + RBP3_2_1*fc3_5 + 0.7855160468424707*fc3_4 + 0.04126678074548392*ft3_v0 - 0.019963126094178715*ft3_v2;
   const T ft3_w2 = RBP3_0_2*fc3_3 + RBP3_2_2*fc3_5 + 0.5910417158189339*fc3_4 - 0.3800368739058213*ft3_v0 + 0.019963126094178715*ft3_v1;
-  ws.gen0[0] += ft3_v0;
-  ws.gen0[1] += ft3_v1;
-  ws.gen0[2] += ft3_v2;
-  ws.gen0[3] += ft3_w0;
-  ws.gen0[4] += ft3_w1;
-  ws.gen0[5] += ft3_w2;
+  genp[0] += ft3_v0;
+  genp[1] += ft3_v1;
+  genp[2] += ft3_v2;
+  genp[3] += ft3_w0;
+  genp[4] += ft3_w1;
+  genp[5] += ft3_w2;
 }
 
 // Body 3 (arm2), composite recursion: 579 operations.
 template <class T>
-void inward2(DynamicsT<T>& out) {
+void inward2(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk,
+            [[maybe_unused]] Eigen::Matrix<T, 6, 1>& gen, [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mkp,
+            [[maybe_unused]] Eigen::Matrix<T, 6, 1>& genp, [[maybe_unused]] const std::array<int, 2>& s) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
-  [[maybe_unused]] CompositeT<T>& ws = out.composite;
   const auto RBP2_0_0 = kin.R_BP[2](0, 0);
   const auto RBP2_0_1 = kin.R_BP[2](0, 1);
   const auto RBP2_0_2 = kin.R_BP[2](0, 2);
@@ -584,23 +586,23 @@ void inward2(DynamicsT<T>& out) {
   const auto S2_3_0 = kin.S[2](3, 0);
   const auto S2_4_1 = kin.S[2](4, 1);
   const auto S2_5_0 = kin.S[2](5, 0);
-  const T mc2_0_0 = ws.Mk2(0, 0);
-  const T mc2_0_5 = ws.Mk2(0, 5);
-  const T mc2_1_1 = ws.Mk2(1, 1);
-  const T mc2_1_5 = ws.Mk2(1, 5);
-  const T mc2_2_2 = ws.Mk2(2, 2);
-  const T mc2_2_3 = ws.Mk2(2, 3);
-  const T mc2_2_4 = ws.Mk2(2, 4);
-  const T mc2_3_3 = ws.Mk2(3, 3);
-  const T mc2_3_4 = ws.Mk2(3, 4);
-  const T mc2_4_4 = ws.Mk2(4, 4);
-  const T mc2_5_5 = ws.Mk2(5, 5);
-  const T fc2_0 = ws.gen2[0];
-  const T fc2_1 = ws.gen2[1];
-  const T fc2_2 = ws.gen2[2];
-  const T fc2_3 = ws.gen2[3];
-  const T fc2_4 = ws.gen2[4];
-  const T fc2_5 = ws.gen2[5];
+  const T mc2_0_0 = Mk(0, 0);
+  const T mc2_0_5 = Mk(0, 5);
+  const T mc2_1_1 = Mk(1, 1);
+  const T mc2_1_5 = Mk(1, 5);
+  const T mc2_2_2 = Mk(2, 2);
+  const T mc2_2_3 = Mk(2, 3);
+  const T mc2_2_4 = Mk(2, 4);
+  const T mc2_3_3 = Mk(3, 3);
+  const T mc2_3_4 = Mk(3, 4);
+  const T mc2_4_4 = Mk(4, 4);
+  const T mc2_5_5 = Mk(5, 5);
+  const T fc2_0 = gen[0];
+  const T fc2_1 = gen[1];
+  const T fc2_2 = gen[2];
+  const T fc2_3 = gen[3];
+  const T fc2_4 = gen[4];
+  const T fc2_5 = gen[5];
   const T cm2_0_0 = S2_5_0*mc2_0_5;
   const T cm2_0_1 = S2_5_0*mc2_1_5;
   const T cm2_0_2 = S2_3_0*mc2_2_3;
@@ -608,7 +610,7 @@ void inward2(DynamicsT<T>& out) {
   const T cm2_0_4 = S2_3_0*mc2_3_4;
   const T cm2_0_5 = S2_5_0*mc2_5_5;
   out.B(4, 4) = S2_3_0*cm2_0_3 + S2_5_0*cm2_0_5;
-  {  // speed 4's column up the ancestors of body 3
+  {  // the column of speed 4 up the ancestors
     const T wf[6] = {cm2_0_0, cm2_0_1, cm2_0_2, cm2_0_3, cm2_0_4, cm2_0_5};
     detail::walk_column<T>(kin, kWalkBodies, 3, 4, wf, out.B);
   }
@@ -617,7 +619,7 @@ void inward2(DynamicsT<T>& out) {
   const T cm2_1_4 = S2_4_1*mc2_4_4;
   out.B(4, 5) = S2_3_0*cm2_1_3;
   out.B(5, 5) = S2_4_1*cm2_1_4;
-  {  // speed 5's column up the ancestors of body 3
+  {  // the column of speed 5 up the ancestors
     const T wf[6] = {0, 0, cm2_1_2, cm2_1_3, cm2_1_4, 0};
     detail::walk_column<T>(kin, kWalkBodies, 3, 5, wf, out.B);
   }
@@ -648,80 +650,81 @@ void inward2(DynamicsT<T>& out) {
   const T x2_5_3 = RBP2_2_0*mc2_5_5;
   const T x2_5_4 = -0.8*RBP2_0_2*mc2_0_5 - 0.8*RBP2_1_2*mc2_1_5 + RBP2_2_1*mc2_5_5;
   const T x2_5_5 = 0.8*RBP2_0_1*mc2_0_5 + 0.8*RBP2_1_1*mc2_1_5 + RBP2_2_2*mc2_5_5;
-  ws.Mk1(0, 0) += RBP2_0_0*x2_0_0 + RBP2_2_0*x2_2_0;
-  ws.Mk1(0, 1) = RBP2_0_0*x2_0_1 + RBP2_2_0*x2_2_1;
-  ws.Mk1(0, 2) = RBP2_0_0*x2_0_2 + RBP2_2_0*x2_2_2;
-  ws.Mk1(0, 3) = RBP2_0_0*x2_0_3 + RBP2_2_0*x2_2_3;
-  ws.Mk1(0, 4) = RBP2_0_0*x2_0_4 + RBP2_2_0*x2_2_4;
-  ws.Mk1(0, 5) = RBP2_0_0*x2_0_5 + RBP2_2_0*x2_2_5;
-  ws.Mk1(1, 1) += RBP2_0_1*x2_0_1 + RBP2_1_1*x2_1_1 + RBP2_2_1*x2_2_1;
-  ws.Mk1(1, 2) = RBP2_0_1*x2_0_2 + RBP2_1_1*x2_1_2 + RBP2_2_1*x2_2_2;
-  ws.Mk1(1, 3) = RBP2_0_1*x2_0_3 + RBP2_1_1*x2_1_3 + RBP2_2_1*x2_2_3;
-  ws.Mk1(1, 4) = RBP2_0_1*x2_0_4 + RBP2_1_1*x2_1_4 + RBP2_2_1*x2_2_4;
-  ws.Mk1(1, 5) += RBP2_0_1*x2_0_5 + RBP2_1_1*x2_1_5 + RBP2_2_1*x2_2_5;
-  ws.Mk1(2, 2) += RBP2_0_2*x2_0_2 + RBP2_1_2*x2_1_2 + RBP2_2_2*x2_2_2;
-  ws.Mk1(2, 3) = RBP2_0_2*x2_0_3 + RBP2_1_2*x2_1_3 + RBP2_2_2*x2_2_3;
-  ws.Mk1(2, 4) += RBP2_0_2*x2_0_4 + RBP2_1_2*x2_1_4 + RBP2_2_2*x2_2_4;
-  ws.Mk1(2, 5) = RBP2_0_2*x2_0_5 + RBP2_1_2*x2_1_5 + RBP2_2_2*x2_2_5;
-  ws.Mk1(3, 3) += RBP2_0_0*x2_3_3 + RBP2_2_0*x2_5_3;
-  ws.Mk1(3, 4) = RBP2_0_0*x2_3_4 + RBP2_2_0*x2_5_4;
-  ws.Mk1(3, 5) = RBP2_0_0*x2_3_5 + RBP2_2_0*x2_5_5;
-  ws.Mk1(4, 4) += RBP2_0_1*x2_3_4 - 0.8*RBP2_0_2*x2_0_4 + RBP2_1_1*x2_4_4 - 0.8*RBP2_1_2*x2_1_4 + RBP2_2_1*x2_5_4 - 0.8*RBP2_2_2*x2_2_4;
-  ws.Mk1(4, 5) = RBP2_0_1*x2_3_5 - 0.8*RBP2_0_2*x2_0_5 + RBP2_1_1*x2_4_5 - 0.8*RBP2_1_2*x2_1_5 + RBP2_2_1*x2_5_5 - 0.8*RBP2_2_2*x2_2_5;
-  ws.Mk1(5, 5) += 0.8*RBP2_0_1*x2_0_5 + RBP2_0_2*x2_3_5 + 0.8*RBP2_1_1*x2_1_5 + RBP2_1_2*x2_4_5 + 0.8*RBP2_2_1*x2_2_5 + RBP2_2_2*x2_5_5;
+  Mkp(0, 0) += RBP2_0_0*x2_0_0 + RBP2_2_0*x2_2_0;
+  Mkp(0, 1) = RBP2_0_0*x2_0_1 + RBP2_2_0*x2_2_1;
+  Mkp(0, 2) = RBP2_0_0*x2_0_2 + RBP2_2_0*x2_2_2;
+  Mkp(0, 3) = RBP2_0_0*x2_0_3 + RBP2_2_0*x2_2_3;
+  Mkp(0, 4) = RBP2_0_0*x2_0_4 + RBP2_2_0*x2_2_4;
+  Mkp(0, 5) = RBP2_0_0*x2_0_5 + RBP2_2_0*x2_2_5;
+  Mkp(1, 1) += RBP2_0_1*x2_0_1 + RBP2_1_1*x2_1_1 + RBP2_2_1*x2_2_1;
+  Mkp(1, 2) = RBP2_0_1*x2_0_2 + RBP2_1_1*x2_1_2 + RBP2_2_1*x2_2_2;
+  Mkp(1, 3) = RBP2_0_1*x2_0_3 + RBP2_1_1*x2_1_3 + RBP2_2_1*x2_2_3;
+  Mkp(1, 4) = RBP2_0_1*x2_0_4 + RBP2_1_1*x2_1_4 + RBP2_2_1*x2_2_4;
+  Mkp(1, 5) += RBP2_0_1*x2_0_5 + RBP2_1_1*x2_1_5 + RBP2_2_1*x2_2_5;
+  Mkp(2, 2) += RBP2_0_2*x2_0_2 + RBP2_1_2*x2_1_2 + RBP2_2_2*x2_2_2;
+  Mkp(2, 3) = RBP2_0_2*x2_0_3 + RBP2_1_2*x2_1_3 + RBP2_2_2*x2_2_3;
+  Mkp(2, 4) += RBP2_0_2*x2_0_4 + RBP2_1_2*x2_1_4 + RBP2_2_2*x2_2_4;
+  Mkp(2, 5) = RBP2_0_2*x2_0_5 + RBP2_1_2*x2_1_5 + RBP2_2_2*x2_2_5;
+  Mkp(3, 3) += RBP2_0_0*x2_3_3 + RBP2_2_0*x2_5_3;
+  Mkp(3, 4) = RBP2_0_0*x2_3_4 + RBP2_2_0*x2_5_4;
+  Mkp(3, 5) = RBP2_0_0*x2_3_5 + RBP2_2_0*x2_5_5;
+  Mkp(4, 4) += RBP2_0_1*x2_3_4 - 0.8*RBP2_0_2*x2_0_4 + RBP2_1_1*x2_4_4 - 0.8*RBP2_1_2*x2_1_4 + RBP2_2_1*x2_5_4 - 0.8*RBP2_2_2*x2_2_4;
+  Mkp(4, 5) = RBP2_0_1*x2_3_5 - 0.8*RBP2_0_2*x2_0_5 + RBP2_1_1*x2_4_5 - 0.8*RBP2_1_2*x2_1_5 + RBP2_2_1*x2_5_5 - 0.8*RBP2_2_2*x2_2_5;
+  Mkp(5, 5) += 0.8*RBP2_0_1*x2_0_5 + RBP2_0_2*x2_3_5 + 0.8*RBP2_1_1*x2_1_5 + RBP2_1_2*x2_4_5 + 0.8*RBP2_2_1*x2_2_5 + RBP2_2_2*x2_5_5;
   const T ft2_v0 = RBP2_0_0*fc2_0 + RBP2_2_0*fc2_2;
   const T ft2_v1 = RBP2_0_1*fc2_0 + RBP2_1_1*fc2_1 + RBP2_2_1*fc2_2;
   const T ft2_v2 = RBP2_0_2*fc2_0 + RBP2_1_2*fc2_1 + RBP2_2_2*fc2_2;
   const T ft2_w0 = RBP2_0_0*fc2_3 + RBP2_2_0*fc2_5;
   const T ft2_w1 = RBP2_0_1*fc2_3 + RBP2_1_1*fc2_4 + RBP2_2_1*fc2_5 - 0.8*ft2_v2;
   const T ft2_w2 = RBP2_0_2*fc2_3 + RBP2_1_2*fc2_4 + RBP2_2_2*fc2_5 + 0.8*ft2_v1;
-  ws.gen1[0] += ft2_v0;
-  ws.gen1[1] += ft2_v1;
-  ws.gen1[2] += ft2_v2;
-  ws.gen1[3] += ft2_w0;
-  ws.gen1[4] += ft2_w1;
-  ws.gen1[5] += ft2_w2;
+  genp[0] += ft2_v0;
+  genp[1] += ft2_v1;
+  genp[2] += ft2_v2;
+  genp[3] += ft2_w0;
+  genp[4] += ft2_w1;
+  genp[5] += ft2_w2;
 }
 
 // Body 2 (arm1), composite recursion: 298 operations.
 template <class T>
-void inward1(DynamicsT<T>& out) {
+void inward1(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk,
+            [[maybe_unused]] Eigen::Matrix<T, 6, 1>& gen, [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mkp,
+            [[maybe_unused]] Eigen::Matrix<T, 6, 1>& genp, [[maybe_unused]] const std::array<int, 1>& s) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
-  [[maybe_unused]] CompositeT<T>& ws = out.composite;
   const auto RBP1_0_0 = kin.R_BP[1](0, 0);
   const auto RBP1_0_1 = kin.R_BP[1](0, 1);
   const auto RBP1_1_0 = kin.R_BP[1](1, 0);
   const auto RBP1_1_1 = kin.R_BP[1](1, 1);
-  const T mc1_0_0 = ws.Mk1(0, 0);
-  const T mc1_0_1 = ws.Mk1(0, 1);
-  const T mc1_0_2 = ws.Mk1(0, 2);
-  const T mc1_0_3 = ws.Mk1(0, 3);
-  const T mc1_0_4 = ws.Mk1(0, 4);
-  const T mc1_0_5 = ws.Mk1(0, 5);
-  const T mc1_1_1 = ws.Mk1(1, 1);
-  const T mc1_1_2 = ws.Mk1(1, 2);
-  const T mc1_1_3 = ws.Mk1(1, 3);
-  const T mc1_1_4 = ws.Mk1(1, 4);
-  const T mc1_1_5 = ws.Mk1(1, 5);
-  const T mc1_2_2 = ws.Mk1(2, 2);
-  const T mc1_2_3 = ws.Mk1(2, 3);
-  const T mc1_2_4 = ws.Mk1(2, 4);
-  const T mc1_2_5 = ws.Mk1(2, 5);
-  const T mc1_3_3 = ws.Mk1(3, 3);
-  const T mc1_3_4 = ws.Mk1(3, 4);
-  const T mc1_3_5 = ws.Mk1(3, 5);
-  const T mc1_4_4 = ws.Mk1(4, 4);
-  const T mc1_4_5 = ws.Mk1(4, 5);
-  const T mc1_5_5 = ws.Mk1(5, 5);
-  const T fc1_0 = ws.gen1[0];
-  const T fc1_1 = ws.gen1[1];
-  const T fc1_2 = ws.gen1[2];
-  const T fc1_3 = ws.gen1[3];
-  const T fc1_4 = ws.gen1[4];
-  const T fc1_5 = ws.gen1[5];
+  const T mc1_0_0 = Mk(0, 0);
+  const T mc1_0_1 = Mk(0, 1);
+  const T mc1_0_2 = Mk(0, 2);
+  const T mc1_0_3 = Mk(0, 3);
+  const T mc1_0_4 = Mk(0, 4);
+  const T mc1_0_5 = Mk(0, 5);
+  const T mc1_1_1 = Mk(1, 1);
+  const T mc1_1_2 = Mk(1, 2);
+  const T mc1_1_3 = Mk(1, 3);
+  const T mc1_1_4 = Mk(1, 4);
+  const T mc1_1_5 = Mk(1, 5);
+  const T mc1_2_2 = Mk(2, 2);
+  const T mc1_2_3 = Mk(2, 3);
+  const T mc1_2_4 = Mk(2, 4);
+  const T mc1_2_5 = Mk(2, 5);
+  const T mc1_3_3 = Mk(3, 3);
+  const T mc1_3_4 = Mk(3, 4);
+  const T mc1_3_5 = Mk(3, 5);
+  const T mc1_4_4 = Mk(4, 4);
+  const T mc1_4_5 = Mk(4, 5);
+  const T mc1_5_5 = Mk(5, 5);
+  const T fc1_0 = gen[0];
+  const T fc1_1 = gen[1];
+  const T fc1_2 = gen[2];
+  const T fc1_3 = gen[3];
+  const T fc1_4 = gen[4];
+  const T fc1_5 = gen[5];
   out.B(3, 3) = mc1_5_5;
-  {  // speed 3's column up the ancestors of body 2
+  {  // the column of speed 3 up the ancestors
     const T wf[6] = {mc1_0_5, mc1_1_5, mc1_2_5, mc1_3_5, mc1_4_5, mc1_5_5};
     detail::walk_column<T>(kin, kWalkBodies, 2, 3, wf, out.B);
   }
@@ -746,46 +749,46 @@ void inward1(DynamicsT<T>& out) {
   const T x1_4_4 = RBP1_0_1*mc1_3_4 + RBP1_1_1*mc1_4_4 - 0.5*mc1_2_4;
   const T x1_4_5 = 0.5*RBP1_0_1*mc1_0_4 + 0.5*RBP1_1_1*mc1_1_4 + mc1_4_5;
   const T x1_5_5 = 0.5*RBP1_0_1*mc1_0_5 + 0.5*RBP1_1_1*mc1_1_5 + mc1_5_5;
-  ws.Mk0(0, 0) += RBP1_0_0*x1_0_0 + RBP1_1_0*x1_1_0;
-  ws.Mk0(0, 1) += RBP1_0_0*x1_0_1 + RBP1_1_0*x1_1_1;
-  ws.Mk0(0, 2) += RBP1_0_0*mc1_0_2 + RBP1_1_0*mc1_1_2;
-  ws.Mk0(0, 3) += RBP1_0_0*x1_0_3 + RBP1_1_0*x1_1_3;
-  ws.Mk0(0, 4) += RBP1_0_0*x1_0_4 + RBP1_1_0*x1_1_4;
-  ws.Mk0(0, 5) += RBP1_0_0*x1_0_5 + RBP1_1_0*x1_1_5;
-  ws.Mk0(1, 1) += RBP1_0_1*x1_0_1 + RBP1_1_1*x1_1_1;
-  ws.Mk0(1, 2) += RBP1_0_1*mc1_0_2 + RBP1_1_1*mc1_1_2;
-  ws.Mk0(1, 3) += RBP1_0_1*x1_0_3 + RBP1_1_1*x1_1_3;
-  ws.Mk0(1, 4) += RBP1_0_1*x1_0_4 + RBP1_1_1*x1_1_4;
-  ws.Mk0(1, 5) += RBP1_0_1*x1_0_5 + RBP1_1_1*x1_1_5;
-  ws.Mk0(2, 2) += mc1_2_2;
-  ws.Mk0(2, 3) += x1_2_3;
-  ws.Mk0(2, 4) += x1_2_4;
-  ws.Mk0(2, 5) += x1_2_5;
-  ws.Mk0(3, 3) += RBP1_0_0*x1_3_3 + RBP1_1_0*x1_4_3;
-  ws.Mk0(3, 4) += RBP1_0_0*x1_3_4 + RBP1_1_0*x1_4_4;
-  ws.Mk0(3, 5) += RBP1_0_0*x1_3_5 + RBP1_1_0*x1_4_5;
-  ws.Mk0(4, 4) += RBP1_0_1*x1_3_4 + RBP1_1_1*x1_4_4 - 0.5*x1_2_4;
-  ws.Mk0(4, 5) += RBP1_0_1*x1_3_5 + RBP1_1_1*x1_4_5 - 0.5*x1_2_5;
-  ws.Mk0(5, 5) += 0.5*RBP1_0_1*x1_0_5 + 0.5*RBP1_1_1*x1_1_5 + x1_5_5;
+  Mkp(0, 0) += RBP1_0_0*x1_0_0 + RBP1_1_0*x1_1_0;
+  Mkp(0, 1) += RBP1_0_0*x1_0_1 + RBP1_1_0*x1_1_1;
+  Mkp(0, 2) += RBP1_0_0*mc1_0_2 + RBP1_1_0*mc1_1_2;
+  Mkp(0, 3) += RBP1_0_0*x1_0_3 + RBP1_1_0*x1_1_3;
+  Mkp(0, 4) += RBP1_0_0*x1_0_4 + RBP1_1_0*x1_1_4;
+  Mkp(0, 5) += RBP1_0_0*x1_0_5 + RBP1_1_0*x1_1_5;
+  Mkp(1, 1) += RBP1_0_1*x1_0_1 + RBP1_1_1*x1_1_1;
+  Mkp(1, 2) += RBP1_0_1*mc1_0_2 + RBP1_1_1*mc1_1_2;
+  Mkp(1, 3) += RBP1_0_1*x1_0_3 + RBP1_1_1*x1_1_3;
+  Mkp(1, 4) += RBP1_0_1*x1_0_4 + RBP1_1_1*x1_1_4;
+  Mkp(1, 5) += RBP1_0_1*x1_0_5 + RBP1_1_1*x1_1_5;
+  Mkp(2, 2) += mc1_2_2;
+  Mkp(2, 3) += x1_2_3;
+  Mkp(2, 4) += x1_2_4;
+  Mkp(2, 5) += x1_2_5;
+  Mkp(3, 3) += RBP1_0_0*x1_3_3 + RBP1_1_0*x1_4_3;
+  Mkp(3, 4) += RBP1_0_0*x1_3_4 + RBP1_1_0*x1_4_4;
+  Mkp(3, 5) += RBP1_0_0*x1_3_5 + RBP1_1_0*x1_4_5;
+  Mkp(4, 4) += RBP1_0_1*x1_3_4 + RBP1_1_1*x1_4_4 - 0.5*x1_2_4;
+  Mkp(4, 5) += RBP1_0_1*x1_3_5 + RBP1_1_1*x1_4_5 - 0.5*x1_2_5;
+  Mkp(5, 5) += 0.5*RBP1_0_1*x1_0_5 + 0.5*RBP1_1_1*x1_1_5 + x1_5_5;
   const T ft1_v0 = RBP1_0_0*fc1_0 + RBP1_1_0*fc1_1;
   const T ft1_v1 = RBP1_0_1*fc1_0 + RBP1_1_1*fc1_1;
   const T ft1_w0 = RBP1_0_0*fc1_3 + RBP1_1_0*fc1_4;
   const T ft1_w1 = RBP1_0_1*fc1_3 + RBP1_1_1*fc1_4 - 0.5*fc1_2;
   const T ft1_w2 = fc1_5 + 0.5*ft1_v1;
-  ws.gen0[0] += ft1_v0;
-  ws.gen0[1] += ft1_v1;
-  ws.gen0[2] += fc1_2;
-  ws.gen0[3] += ft1_w0;
-  ws.gen0[4] += ft1_w1;
-  ws.gen0[5] += ft1_w2;
+  genp[0] += ft1_v0;
+  genp[1] += ft1_v1;
+  genp[2] += fc1_2;
+  genp[3] += ft1_w0;
+  genp[4] += ft1_w1;
+  genp[5] += ft1_w2;
 }
 
 // Body 1 (base), composite recursion: 276 operations.
 template <class T>
-void inward0(DynamicsT<T>& out) {
+void inward0(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk,
+            [[maybe_unused]] Eigen::Matrix<T, 6, 1>& gen, [[maybe_unused]] const std::array<int, 6>& s) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
-  [[maybe_unused]] CompositeT<T>& ws = out.composite;
   const auto S0_0_3 = kin.S[0](0, 3);
   const auto S0_0_4 = kin.S[0](0, 4);
   const auto S0_0_5 = kin.S[0](0, 5);
@@ -804,33 +807,33 @@ void inward0(DynamicsT<T>& out) {
   const auto S0_5_0 = kin.S[0](5, 0);
   const auto S0_5_1 = kin.S[0](5, 1);
   const auto S0_5_2 = kin.S[0](5, 2);
-  const T mc0_0_0 = ws.Mk0(0, 0);
-  const T mc0_0_1 = ws.Mk0(0, 1);
-  const T mc0_0_2 = ws.Mk0(0, 2);
-  const T mc0_0_3 = ws.Mk0(0, 3);
-  const T mc0_0_4 = ws.Mk0(0, 4);
-  const T mc0_0_5 = ws.Mk0(0, 5);
-  const T mc0_1_1 = ws.Mk0(1, 1);
-  const T mc0_1_2 = ws.Mk0(1, 2);
-  const T mc0_1_3 = ws.Mk0(1, 3);
-  const T mc0_1_4 = ws.Mk0(1, 4);
-  const T mc0_1_5 = ws.Mk0(1, 5);
-  const T mc0_2_2 = ws.Mk0(2, 2);
-  const T mc0_2_3 = ws.Mk0(2, 3);
-  const T mc0_2_4 = ws.Mk0(2, 4);
-  const T mc0_2_5 = ws.Mk0(2, 5);
-  const T mc0_3_3 = ws.Mk0(3, 3);
-  const T mc0_3_4 = ws.Mk0(3, 4);
-  const T mc0_3_5 = ws.Mk0(3, 5);
-  const T mc0_4_4 = ws.Mk0(4, 4);
-  const T mc0_4_5 = ws.Mk0(4, 5);
-  const T mc0_5_5 = ws.Mk0(5, 5);
-  const T fc0_0 = ws.gen0[0];
-  const T fc0_1 = ws.gen0[1];
-  const T fc0_2 = ws.gen0[2];
-  const T fc0_3 = ws.gen0[3];
-  const T fc0_4 = ws.gen0[4];
-  const T fc0_5 = ws.gen0[5];
+  const T mc0_0_0 = Mk(0, 0);
+  const T mc0_0_1 = Mk(0, 1);
+  const T mc0_0_2 = Mk(0, 2);
+  const T mc0_0_3 = Mk(0, 3);
+  const T mc0_0_4 = Mk(0, 4);
+  const T mc0_0_5 = Mk(0, 5);
+  const T mc0_1_1 = Mk(1, 1);
+  const T mc0_1_2 = Mk(1, 2);
+  const T mc0_1_3 = Mk(1, 3);
+  const T mc0_1_4 = Mk(1, 4);
+  const T mc0_1_5 = Mk(1, 5);
+  const T mc0_2_2 = Mk(2, 2);
+  const T mc0_2_3 = Mk(2, 3);
+  const T mc0_2_4 = Mk(2, 4);
+  const T mc0_2_5 = Mk(2, 5);
+  const T mc0_3_3 = Mk(3, 3);
+  const T mc0_3_4 = Mk(3, 4);
+  const T mc0_3_5 = Mk(3, 5);
+  const T mc0_4_4 = Mk(4, 4);
+  const T mc0_4_5 = Mk(4, 5);
+  const T mc0_5_5 = Mk(5, 5);
+  const T fc0_0 = gen[0];
+  const T fc0_1 = gen[1];
+  const T fc0_2 = gen[2];
+  const T fc0_3 = gen[3];
+  const T fc0_4 = gen[4];
+  const T fc0_5 = gen[5];
   const T cm0_0_3 = S0_3_0*mc0_3_3 + S0_4_0*mc0_3_4 + S0_5_0*mc0_3_5;
   const T cm0_0_4 = S0_3_0*mc0_3_4 + S0_4_0*mc0_4_4 + S0_5_0*mc0_4_5;
   const T cm0_0_5 = S0_3_0*mc0_3_5 + S0_4_0*mc0_4_5 + S0_5_0*mc0_5_5;
@@ -897,14 +900,14 @@ void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOption
   out.B.setZero();
   out.F.setZero();
   out.kinetic = out.strain = out.potential = out.power_damping = out.power_loads = 0.0;
-  evaluate_steps::outward0(mb_, q, opt, out);
-  evaluate_steps::outward1(mb_, q, opt, out);
-  evaluate_steps::outward2(mb_, q, opt, out);
-  evaluate_steps::outward3(mb_, q, opt, out);
-  evaluate_steps::inward3(out);
-  evaluate_steps::inward2(out);
-  evaluate_steps::inward1(out);
-  evaluate_steps::inward0(out);
+  evaluate_steps::outward0(mb_, q, opt, out, 0, ws.Mk0, ws.gen0);
+  evaluate_steps::outward1(mb_, q, opt, out, 1, ws.Mk1, ws.gen1);
+  evaluate_steps::outward2(mb_, q, opt, out, 2, ws.Mk2, ws.gen2);
+  evaluate_steps::outward3(mb_, q, opt, out, 3, ws.Mk3, ws.gen3);
+  evaluate_steps::inward3(out, 3, ws.Mk3, ws.gen3, ws.Mk0, ws.gen0, {{6}});
+  evaluate_steps::inward2(out, 2, ws.Mk2, ws.gen2, ws.Mk1, ws.gen1, {{4, 5}});
+  evaluate_steps::inward1(out, 1, ws.Mk1, ws.gen1, ws.Mk0, ws.gen0, {{3}});
+  evaluate_steps::inward0(out, 0, ws.Mk0, ws.gen0, {{0, 1, 2, 7, 8, 9}});
 
   out.B.template triangularView<Eigen::StrictlyLower>() = out.B.transpose();
 

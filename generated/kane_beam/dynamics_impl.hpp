@@ -33,11 +33,11 @@ namespace evaluate_steps {
 // membrane and damping forces into out. 0 operations for acc, v_B, w_B.
 template <class T>
 void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
-              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out) {
+              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
+              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
-  CompositeT<T>& ws = out.composite;
   const auto w0_2 = kin.w_WB[0][2];
   const BodyModel& bm = mb_.bodies[0];
   const BodyInvariants& inv = *bm.invariants;
@@ -58,18 +58,18 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T h_4 = i0_Js_0_0*tm0_0 - i0_Js_2_2*tm0_0;
   const T h_5 = -i0_Js_0_0*wB_0*wB_1 + i0_Js_1_1*wB_0*wB_1;
   // gen_k = -h_k - M_k acc over the non-zero entries of M_k and acc (+ gravity).
-  ws.gen0[0] = 0;
-  ws.gen0[1] = 0;
-  ws.gen0[2] = 0;
-  ws.gen0[3] = -h_3;
-  ws.gen0[4] = -h_4;
-  ws.gen0[5] = -h_5;
-  ws.Mk0(0, 0) = inv.mass;
-  ws.Mk0(1, 1) = inv.mass;
-  ws.Mk0(2, 2) = inv.mass;
-  ws.Mk0(3, 3) = J_00;
-  ws.Mk0(4, 4) = J_11;
-  ws.Mk0(5, 5) = J_22;
+  gen[0] = 0;
+  gen[1] = 0;
+  gen[2] = 0;
+  gen[3] = -h_3;
+  gen[4] = -h_4;
+  gen[5] = -h_5;
+  Mk(0, 0) = inv.mass;
+  Mk(1, 1) = inv.mass;
+  Mk(2, 2) = inv.mass;
+  Mk(3, 3) = J_00;
+  Mk(4, 4) = J_11;
+  Mk(5, 5) = J_22;
   const T nu5 = wB0_2_0;
   out.kinetic += 0.5 * (J_22*(nu5)*(nu5));
 }
@@ -78,18 +78,19 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
 // membrane and damping forces into out. 0 operations for acc, v_B, w_B.
 template <class T>
 void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
-              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out) {
+              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
+              [[maybe_unused]] Eigen::Matrix<T, 14, 14>& Mk, Eigen::Matrix<T, 14, 1>& gen,
+              const int modal_coord, [[maybe_unused]] const int modal_speed) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
-  CompositeT<T>& ws = out.composite;
   const auto w1_2 = kin.w_WB[1][2];
   const BodyModel& bm = mb_.bodies[1];
   const BodyInvariants& inv = *bm.invariants;
   const T wB1_2_0 = w1_2;
   const Vec3T w_B(0, 0, wB1_2_0);
-  const Eigen::Map<const Eigen::Matrix<T, 8, 1>> eta(q + 0);
-  const Eigen::Matrix<T, 8, 1> etad = kin.u.template segment<8>(1);
+  const Eigen::Map<const Eigen::Matrix<T, 8, 1>> eta(q + modal_coord);
+  const Eigen::Matrix<T, 8, 1> etad = kin.u.template segment<8>(modal_speed);
   // M_k(eta) and h_k over the invariants' possibly non-zero entries: 876 operations.
   const T e_0 = eta[0];
   const T e_1 = eta[1];
@@ -482,74 +483,74 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T h_12 = tm1_104*wB_2 + tm1_109*(e_0*i1_X2_48_2_0 + e_1*i1_X2_49_2_0 + i1_X1_6_0_2) + tm1_111*tm1_119 - tm1_112*tm1_119 + tm1_114*(e_2*i1_X2_50_2_1 + e_3*i1_X2_51_2_1 + e_4*i1_X2_52_2_1) + tm1_56*(ed_0*i1_cw_6_1_0 + ed_1*i1_cw_14_1_0) + tm1_57*(ed_2*i1_cw_22_0_0 + ed_3*i1_cw_30_0_0 + ed_4*i1_cw_38_0_0) + tm1_62*wB_0 + wB_0*(ed_2*i1_be_50_0_0 + ed_3*i1_be_51_0_0 + ed_4*i1_be_52_0_0);
   const T h_13 = tm1_105*wB_2 + tm1_109*(e_0*i1_X2_56_2_0 + e_1*i1_X2_57_2_0 + i1_X1_7_0_2) + tm1_111*tm1_120 - tm1_112*tm1_120 + tm1_114*(e_2*i1_X2_58_2_1 + e_3*i1_X2_59_2_1 + e_4*i1_X2_60_2_1) + tm1_56*(ed_0*i1_cw_7_1_0 + ed_1*i1_cw_15_1_0) + tm1_57*(ed_2*i1_cw_23_0_0 + ed_3*i1_cw_31_0_0 + ed_4*i1_cw_39_0_0) + tm1_63*wB_0 + wB_0*(ed_2*i1_be_58_0_0 + ed_3*i1_be_59_0_0 + ed_4*i1_be_60_0_0);
   // gen_k = -h_k - M_k acc over the non-zero entries of M_k and acc (+ gravity).
-  ws.gen1[0] = -h_0;
-  ws.gen1[1] = -h_1;
-  ws.gen1[2] = -h_2;
-  ws.gen1[3] = -h_3;
-  ws.gen1[4] = -h_4;
-  ws.gen1[5] = -h_5;
-  ws.gen1[6] = -h_6;
-  ws.gen1[7] = -h_7;
-  ws.gen1[8] = -h_8;
-  ws.gen1[9] = -h_9;
-  ws.gen1[10] = -h_10;
-  ws.gen1[11] = -h_11;
-  ws.gen1[12] = -h_12;
-  ws.gen1[13] = -h_13;
-  ws.Mk1(0, 0) = inv.mass;
-  ws.Mk1(0, 4) = c_2;
-  ws.Mk1(0, 5) = -c_1;
-  ws.Mk1(0, 6) = inv.C1(0, 0);
-  ws.Mk1(0, 7) = inv.C1(0, 1);
-  ws.Mk1(1, 1) = inv.mass;
-  ws.Mk1(1, 3) = -c_2;
-  ws.Mk1(1, 5) = c_0;
-  ws.Mk1(1, 8) = inv.C1(1, 2);
-  ws.Mk1(1, 9) = inv.C1(1, 3);
-  ws.Mk1(1, 10) = inv.C1(1, 4);
-  ws.Mk1(2, 2) = inv.mass;
-  ws.Mk1(2, 3) = c_1;
-  ws.Mk1(2, 4) = -c_0;
-  ws.Mk1(2, 11) = inv.C1(2, 5);
-  ws.Mk1(2, 12) = inv.C1(2, 6);
-  ws.Mk1(2, 13) = inv.C1(2, 7);
-  ws.Mk1(3, 3) = J_00;
-  ws.Mk1(3, 4) = J_01;
-  ws.Mk1(3, 5) = J_02;
-  ws.Mk1(3, 8) = G_0_2;
-  ws.Mk1(3, 9) = G_0_3;
-  ws.Mk1(3, 10) = G_0_4;
-  ws.Mk1(3, 11) = G_0_5;
-  ws.Mk1(3, 12) = G_0_6;
-  ws.Mk1(3, 13) = G_0_7;
-  ws.Mk1(4, 4) = J_11;
-  ws.Mk1(4, 5) = J_12;
-  ws.Mk1(4, 6) = G_1_0;
-  ws.Mk1(4, 7) = G_1_1;
-  ws.Mk1(4, 11) = G_1_5;
-  ws.Mk1(4, 12) = G_1_6;
-  ws.Mk1(4, 13) = G_1_7;
-  ws.Mk1(5, 5) = J_22;
-  ws.Mk1(5, 6) = G_2_0;
-  ws.Mk1(5, 7) = G_2_1;
-  ws.Mk1(5, 8) = G_2_2;
-  ws.Mk1(5, 9) = G_2_3;
-  ws.Mk1(5, 10) = G_2_4;
-  ws.Mk1(6, 6) = inv.Me(0, 0);
-  ws.Mk1(6, 7) = inv.Me(0, 1);
-  ws.Mk1(7, 7) = inv.Me(1, 1);
-  ws.Mk1(8, 8) = inv.Me(2, 2);
-  ws.Mk1(8, 9) = inv.Me(2, 3);
-  ws.Mk1(8, 10) = inv.Me(2, 4);
-  ws.Mk1(9, 9) = inv.Me(3, 3);
-  ws.Mk1(9, 10) = inv.Me(3, 4);
-  ws.Mk1(10, 10) = inv.Me(4, 4);
-  ws.Mk1(11, 11) = inv.Me(5, 5);
-  ws.Mk1(11, 12) = inv.Me(5, 6);
-  ws.Mk1(11, 13) = inv.Me(5, 7);
-  ws.Mk1(12, 12) = inv.Me(6, 6);
-  ws.Mk1(12, 13) = inv.Me(6, 7);
-  ws.Mk1(13, 13) = inv.Me(7, 7);
+  gen[0] = -h_0;
+  gen[1] = -h_1;
+  gen[2] = -h_2;
+  gen[3] = -h_3;
+  gen[4] = -h_4;
+  gen[5] = -h_5;
+  gen[6] = -h_6;
+  gen[7] = -h_7;
+  gen[8] = -h_8;
+  gen[9] = -h_9;
+  gen[10] = -h_10;
+  gen[11] = -h_11;
+  gen[12] = -h_12;
+  gen[13] = -h_13;
+  Mk(0, 0) = inv.mass;
+  Mk(0, 4) = c_2;
+  Mk(0, 5) = -c_1;
+  Mk(0, 6) = inv.C1(0, 0);
+  Mk(0, 7) = inv.C1(0, 1);
+  Mk(1, 1) = inv.mass;
+  Mk(1, 3) = -c_2;
+  Mk(1, 5) = c_0;
+  Mk(1, 8) = inv.C1(1, 2);
+  Mk(1, 9) = inv.C1(1, 3);
+  Mk(1, 10) = inv.C1(1, 4);
+  Mk(2, 2) = inv.mass;
+  Mk(2, 3) = c_1;
+  Mk(2, 4) = -c_0;
+  Mk(2, 11) = inv.C1(2, 5);
+  Mk(2, 12) = inv.C1(2, 6);
+  Mk(2, 13) = inv.C1(2, 7);
+  Mk(3, 3) = J_00;
+  Mk(3, 4) = J_01;
+  Mk(3, 5) = J_02;
+  Mk(3, 8) = G_0_2;
+  Mk(3, 9) = G_0_3;
+  Mk(3, 10) = G_0_4;
+  Mk(3, 11) = G_0_5;
+  Mk(3, 12) = G_0_6;
+  Mk(3, 13) = G_0_7;
+  Mk(4, 4) = J_11;
+  Mk(4, 5) = J_12;
+  Mk(4, 6) = G_1_0;
+  Mk(4, 7) = G_1_1;
+  Mk(4, 11) = G_1_5;
+  Mk(4, 12) = G_1_6;
+  Mk(4, 13) = G_1_7;
+  Mk(5, 5) = J_22;
+  Mk(5, 6) = G_2_0;
+  Mk(5, 7) = G_2_1;
+  Mk(5, 8) = G_2_2;
+  Mk(5, 9) = G_2_3;
+  Mk(5, 10) = G_2_4;
+  Mk(6, 6) = inv.Me(0, 0);
+  Mk(6, 7) = inv.Me(0, 1);
+  Mk(7, 7) = inv.Me(1, 1);
+  Mk(8, 8) = inv.Me(2, 2);
+  Mk(8, 9) = inv.Me(2, 3);
+  Mk(8, 10) = inv.Me(2, 4);
+  Mk(9, 9) = inv.Me(3, 3);
+  Mk(9, 10) = inv.Me(3, 4);
+  Mk(10, 10) = inv.Me(4, 4);
+  Mk(11, 11) = inv.Me(5, 5);
+  Mk(11, 12) = inv.Me(5, 6);
+  Mk(11, 13) = inv.Me(5, 7);
+  Mk(12, 12) = inv.Me(6, 6);
+  Mk(12, 13) = inv.Me(6, 7);
+  Mk(13, 13) = inv.Me(7, 7);
   const T nu5 = wB1_2_0;
   const T nu6 = etad[0];
   const T nu7 = etad[1];
@@ -620,50 +621,51 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
       add_membrane_forces(bm, opt.membrane, eta, g, out.strain, scratch);
     }
   }
-  out.F.template segment<8>(1) -= g;
+  out.F.template segment<8>(modal_speed) -= g;
   for (int r = 0; r < 8; ++r) {
     const T damp = md.damping[r] * etad[r];
-    out.F[1 + r] -= damp;
+    out.F[modal_speed + r] -= damp;
     out.power_damping -= damp * etad[r];
   }
 }
 
 // Body 2 (beam), composite recursion: 10 operations.
 template <class T>
-void inward1(DynamicsT<T>& out) {
+void inward1(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] Eigen::Matrix<T, 14, 14>& Mk,
+            [[maybe_unused]] Eigen::Matrix<T, 14, 1>& gen, [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mkp,
+            [[maybe_unused]] Eigen::Matrix<T, 6, 1>& genp, [[maybe_unused]] const std::array<int, 8>& s) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
-  [[maybe_unused]] CompositeT<T>& ws = out.composite;
-  const T mc1_5_5 = ws.Mk1(5, 5);
-  const T mc1_5_6 = ws.Mk1(5, 6);
-  const T mc1_5_7 = ws.Mk1(5, 7);
-  const T mc1_5_8 = ws.Mk1(5, 8);
-  const T mc1_5_9 = ws.Mk1(5, 9);
-  const T mc1_5_10 = ws.Mk1(5, 10);
-  const T mc1_6_6 = ws.Mk1(6, 6);
-  const T mc1_6_7 = ws.Mk1(6, 7);
-  const T mc1_7_7 = ws.Mk1(7, 7);
-  const T mc1_8_8 = ws.Mk1(8, 8);
-  const T mc1_8_9 = ws.Mk1(8, 9);
-  const T mc1_8_10 = ws.Mk1(8, 10);
-  const T mc1_9_9 = ws.Mk1(9, 9);
-  const T mc1_9_10 = ws.Mk1(9, 10);
-  const T mc1_10_10 = ws.Mk1(10, 10);
-  const T mc1_11_11 = ws.Mk1(11, 11);
-  const T mc1_11_12 = ws.Mk1(11, 12);
-  const T mc1_11_13 = ws.Mk1(11, 13);
-  const T mc1_12_12 = ws.Mk1(12, 12);
-  const T mc1_12_13 = ws.Mk1(12, 13);
-  const T mc1_13_13 = ws.Mk1(13, 13);
-  const T fc1_5 = ws.gen1[5];
-  const T fc1_6 = ws.gen1[6];
-  const T fc1_7 = ws.gen1[7];
-  const T fc1_8 = ws.gen1[8];
-  const T fc1_9 = ws.gen1[9];
-  const T fc1_10 = ws.gen1[10];
-  const T fc1_11 = ws.gen1[11];
-  const T fc1_12 = ws.gen1[12];
-  const T fc1_13 = ws.gen1[13];
+  const T mc1_5_5 = Mk(5, 5);
+  const T mc1_5_6 = Mk(5, 6);
+  const T mc1_5_7 = Mk(5, 7);
+  const T mc1_5_8 = Mk(5, 8);
+  const T mc1_5_9 = Mk(5, 9);
+  const T mc1_5_10 = Mk(5, 10);
+  const T mc1_6_6 = Mk(6, 6);
+  const T mc1_6_7 = Mk(6, 7);
+  const T mc1_7_7 = Mk(7, 7);
+  const T mc1_8_8 = Mk(8, 8);
+  const T mc1_8_9 = Mk(8, 9);
+  const T mc1_8_10 = Mk(8, 10);
+  const T mc1_9_9 = Mk(9, 9);
+  const T mc1_9_10 = Mk(9, 10);
+  const T mc1_10_10 = Mk(10, 10);
+  const T mc1_11_11 = Mk(11, 11);
+  const T mc1_11_12 = Mk(11, 12);
+  const T mc1_11_13 = Mk(11, 13);
+  const T mc1_12_12 = Mk(12, 12);
+  const T mc1_12_13 = Mk(12, 13);
+  const T mc1_13_13 = Mk(13, 13);
+  const T fc1_5 = gen[5];
+  const T fc1_6 = gen[6];
+  const T fc1_7 = gen[7];
+  const T fc1_8 = gen[8];
+  const T fc1_9 = gen[9];
+  const T fc1_10 = gen[10];
+  const T fc1_11 = gen[11];
+  const T fc1_12 = gen[12];
+  const T fc1_13 = gen[13];
   out.B(1, 1) = mc1_6_6;
   out.B(0, 1) = mc1_5_6;
   out.B(1, 2) = mc1_6_7;
@@ -692,18 +694,18 @@ void inward1(DynamicsT<T>& out) {
   out.F[6] += fc1_11;
   out.F[7] += fc1_12;
   out.F[8] += fc1_13;
-  ws.Mk0(5, 5) += mc1_5_5;
-  ws.gen0[5] += fc1_5;
+  Mkp(5, 5) += mc1_5_5;
+  genp[5] += fc1_5;
 }
 
 // Body 1 (hub), composite recursion: 1 operations.
 template <class T>
-void inward0(DynamicsT<T>& out) {
+void inward0(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk,
+            [[maybe_unused]] Eigen::Matrix<T, 6, 1>& gen, [[maybe_unused]] const std::array<int, 1>& s) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
-  [[maybe_unused]] CompositeT<T>& ws = out.composite;
-  const T mc0_5_5 = ws.Mk0(5, 5);
-  const T fc0_5 = ws.gen0[5];
+  const T mc0_5_5 = Mk(5, 5);
+  const T fc0_5 = gen[5];
   out.B(0, 0) = mc0_5_5;
   out.F[0] += fc0_5;
 }
@@ -718,10 +720,10 @@ void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOption
   out.B.setZero();
   out.F.setZero();
   out.kinetic = out.strain = out.potential = out.power_damping = out.power_loads = 0.0;
-  evaluate_steps::outward0(mb_, q, opt, out);
-  evaluate_steps::outward1(mb_, q, opt, out);
-  evaluate_steps::inward1(out);
-  evaluate_steps::inward0(out);
+  evaluate_steps::outward0(mb_, q, opt, out, 0, ws.Mk0, ws.gen0);
+  evaluate_steps::outward1(mb_, q, opt, out, 1, ws.Mk1, ws.gen1, 0, 1);
+  evaluate_steps::inward1(out, 1, ws.Mk1, ws.gen1, ws.Mk0, ws.gen0, {{1, 2, 3, 4, 5, 6, 7, 8}});
+  evaluate_steps::inward0(out, 0, ws.Mk0, ws.gen0, {{0}});
 
   out.B.template triangularView<Eigen::StrictlyLower>() = out.B.transpose();
 

@@ -33,11 +33,11 @@ namespace evaluate_steps {
 // membrane and damping forces into out. 0 operations for acc, v_B, w_B.
 template <class T>
 void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
-              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out) {
+              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
+              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
-  CompositeT<T>& ws = out.composite;
   const auto w0_1 = kin.w_WB[0][1];
   const BodyModel& bm = mb_.bodies[0];
   const BodyInvariants& inv = *bm.invariants;
@@ -67,20 +67,20 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T h_4 = i0_Js_0_0*tm0_3 - tm0_1*tm0_3;
   const T h_5 = -i0_Js_0_0*wB_0*wB_1 + tm0_0*wB_0*wB_1;
   // gen_k = -h_k - M_k acc over the non-zero entries of M_k and acc (+ gravity).
-  ws.gen0[0] = -h_0;
-  ws.gen0[1] = -h_1;
-  ws.gen0[2] = -h_2;
-  ws.gen0[3] = -h_3;
-  ws.gen0[4] = -h_4;
-  ws.gen0[5] = -h_5;
-  ws.Mk0(0, 0) = inv.mass;
-  ws.Mk0(1, 1) = inv.mass;
-  ws.Mk0(1, 5) = c_0;
-  ws.Mk0(2, 2) = inv.mass;
-  ws.Mk0(2, 4) = -c_0;
-  ws.Mk0(3, 3) = J_00;
-  ws.Mk0(4, 4) = J_11;
-  ws.Mk0(5, 5) = J_22;
+  gen[0] = -h_0;
+  gen[1] = -h_1;
+  gen[2] = -h_2;
+  gen[3] = -h_3;
+  gen[4] = -h_4;
+  gen[5] = -h_5;
+  Mk(0, 0) = inv.mass;
+  Mk(1, 1) = inv.mass;
+  Mk(1, 5) = c_0;
+  Mk(2, 2) = inv.mass;
+  Mk(2, 4) = -c_0;
+  Mk(3, 3) = J_00;
+  Mk(4, 4) = J_11;
+  Mk(5, 5) = J_22;
   const T nu4 = wB0_1_0;
   out.kinetic += 0.5 * (J_11*(nu4)*(nu4));
 }
@@ -89,11 +89,11 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
 // membrane and damping forces into out. 40 operations for acc, v_B, w_B.
 template <class T>
 void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
-              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out) {
+              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
+              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
-  CompositeT<T>& ws = out.composite;
   const auto R1_00 = kin.R_WB[1](0, 0);
   const auto R1_01 = kin.R_WB[1](0, 1);
   const auto R1_02 = kin.R_WB[1](0, 2);
@@ -156,20 +156,20 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T a3 = acc1_3_0;
   const T a4 = acc1_4_0;
   const T a5 = acc1_5_0;
-  ws.gen1[0] = -a0*inv.mass - h_0;
-  ws.gen1[1] = -a1*inv.mass - a5*c_0 - h_1;
-  ws.gen1[2] = -a2*inv.mass + a4*c_0 - h_2;
-  ws.gen1[3] = -J_00*a3 - h_3;
-  ws.gen1[4] = -J_11*a4 + a2*c_0 - h_4;
-  ws.gen1[5] = -J_22*a5 - a1*c_0 - h_5;
-  ws.Mk1(0, 0) = inv.mass;
-  ws.Mk1(1, 1) = inv.mass;
-  ws.Mk1(1, 5) = c_0;
-  ws.Mk1(2, 2) = inv.mass;
-  ws.Mk1(2, 4) = -c_0;
-  ws.Mk1(3, 3) = J_00;
-  ws.Mk1(4, 4) = J_11;
-  ws.Mk1(5, 5) = J_22;
+  gen[0] = -a0*inv.mass - h_0;
+  gen[1] = -a1*inv.mass - a5*c_0 - h_1;
+  gen[2] = -a2*inv.mass + a4*c_0 - h_2;
+  gen[3] = -J_00*a3 - h_3;
+  gen[4] = -J_11*a4 + a2*c_0 - h_4;
+  gen[5] = -J_22*a5 - a1*c_0 - h_5;
+  Mk(0, 0) = inv.mass;
+  Mk(1, 1) = inv.mass;
+  Mk(1, 5) = c_0;
+  Mk(2, 2) = inv.mass;
+  Mk(2, 4) = -c_0;
+  Mk(3, 3) = J_00;
+  Mk(4, 4) = J_11;
+  Mk(5, 5) = J_22;
   const T nu0 = vB1_0_0;
   const T nu1 = vB1_1_0;
   const T nu2 = vB1_2_0;
@@ -183,11 +183,12 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
 // membrane and damping forces into out. 52 operations for acc, v_B, w_B.
 template <class T>
 void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
-              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out) {
+              [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
+              [[maybe_unused]] Eigen::Matrix<T, 15, 15>& Mk, Eigen::Matrix<T, 15, 1>& gen,
+              const int modal_coord, [[maybe_unused]] const int modal_speed) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
-  CompositeT<T>& ws = out.composite;
   const auto R2_00 = kin.R_WB[2](0, 0);
   const auto R2_01 = kin.R_WB[2](0, 1);
   const auto R2_02 = kin.R_WB[2](0, 2);
@@ -223,8 +224,8 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T wB2_1_0 = R2_01*w2_0 + R2_11*w2_1 + R2_21*w2_2;
   const T wB2_2_0 = R2_02*w2_0 + R2_22*w2_2;
   const Vec3T w_B(wB2_0_0, wB2_1_0, wB2_2_0);
-  const Eigen::Map<const Eigen::Matrix<T, 9, 1>> eta(q + 0);
-  const Eigen::Matrix<T, 9, 1> etad = kin.u.template segment<9>(3);
+  const Eigen::Map<const Eigen::Matrix<T, 9, 1>> eta(q + modal_coord);
+  const Eigen::Matrix<T, 9, 1> etad = kin.u.template segment<9>(modal_speed);
   // M_k(eta) and h_k over the invariants' possibly non-zero entries: 913 operations.
   const T e_0 = eta[0];
   const T e_1 = eta[1];
@@ -645,77 +646,77 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T a3 = acc2_3_0;
   const T a4 = acc2_4_0;
   const T a5 = acc2_5_0;
-  ws.gen2[0] = -a0*inv.mass - a4*c_2 + a5*c_1 - h_0;
-  ws.gen2[1] = -a1*inv.mass + a3*c_2 - a5*c_0 - h_1;
-  ws.gen2[2] = -a2*inv.mass - a3*c_1 + a4*c_0 - h_2;
-  ws.gen2[3] = -J_00*a3 - J_01*a4 - J_02*a5 + a1*c_2 - a2*c_1 - h_3;
-  ws.gen2[4] = -J_01*a3 - J_11*a4 - J_12*a5 - a0*c_2 + a2*c_0 - h_4;
-  ws.gen2[5] = -J_02*a3 - J_12*a4 - J_22*a5 + a0*c_1 - a1*c_0 - h_5;
-  ws.gen2[6] = -G_1_0*a4 - G_2_0*a5 - a0*inv.C1(0, 0) - h_6;
-  ws.gen2[7] = -G_1_1*a4 - G_2_1*a5 - a0*inv.C1(0, 1) - h_7;
-  ws.gen2[8] = -G_0_2*a3 - h_8;
-  ws.gen2[9] = -G_0_3*a3 - G_2_3*a5 - a1*inv.C1(1, 3) - h_9;
-  ws.gen2[10] = -G_0_4*a3 - G_2_4*a5 - a1*inv.C1(1, 4) - h_10;
-  ws.gen2[11] = -G_0_5*a3 - G_2_5*a5 - a1*inv.C1(1, 5) - h_11;
-  ws.gen2[12] = -G_0_6*a3 - G_1_6*a4 - a2*inv.C1(2, 6) - h_12;
-  ws.gen2[13] = -G_0_7*a3 - G_1_7*a4 - a2*inv.C1(2, 7) - h_13;
-  ws.gen2[14] = -G_0_8*a3 - G_1_8*a4 - a2*inv.C1(2, 8) - h_14;
-  ws.Mk2(0, 0) = inv.mass;
-  ws.Mk2(0, 4) = c_2;
-  ws.Mk2(0, 5) = -c_1;
-  ws.Mk2(0, 6) = inv.C1(0, 0);
-  ws.Mk2(0, 7) = inv.C1(0, 1);
-  ws.Mk2(1, 1) = inv.mass;
-  ws.Mk2(1, 3) = -c_2;
-  ws.Mk2(1, 5) = c_0;
-  ws.Mk2(1, 9) = inv.C1(1, 3);
-  ws.Mk2(1, 10) = inv.C1(1, 4);
-  ws.Mk2(1, 11) = inv.C1(1, 5);
-  ws.Mk2(2, 2) = inv.mass;
-  ws.Mk2(2, 3) = c_1;
-  ws.Mk2(2, 4) = -c_0;
-  ws.Mk2(2, 12) = inv.C1(2, 6);
-  ws.Mk2(2, 13) = inv.C1(2, 7);
-  ws.Mk2(2, 14) = inv.C1(2, 8);
-  ws.Mk2(3, 3) = J_00;
-  ws.Mk2(3, 4) = J_01;
-  ws.Mk2(3, 5) = J_02;
-  ws.Mk2(3, 8) = G_0_2;
-  ws.Mk2(3, 9) = G_0_3;
-  ws.Mk2(3, 10) = G_0_4;
-  ws.Mk2(3, 11) = G_0_5;
-  ws.Mk2(3, 12) = G_0_6;
-  ws.Mk2(3, 13) = G_0_7;
-  ws.Mk2(3, 14) = G_0_8;
-  ws.Mk2(4, 4) = J_11;
-  ws.Mk2(4, 5) = J_12;
-  ws.Mk2(4, 6) = G_1_0;
-  ws.Mk2(4, 7) = G_1_1;
-  ws.Mk2(4, 12) = G_1_6;
-  ws.Mk2(4, 13) = G_1_7;
-  ws.Mk2(4, 14) = G_1_8;
-  ws.Mk2(5, 5) = J_22;
-  ws.Mk2(5, 6) = G_2_0;
-  ws.Mk2(5, 7) = G_2_1;
-  ws.Mk2(5, 9) = G_2_3;
-  ws.Mk2(5, 10) = G_2_4;
-  ws.Mk2(5, 11) = G_2_5;
-  ws.Mk2(6, 6) = inv.Me(0, 0);
-  ws.Mk2(6, 7) = inv.Me(0, 1);
-  ws.Mk2(7, 7) = inv.Me(1, 1);
-  ws.Mk2(8, 8) = inv.Me(2, 2);
-  ws.Mk2(9, 9) = inv.Me(3, 3);
-  ws.Mk2(9, 10) = inv.Me(3, 4);
-  ws.Mk2(9, 11) = inv.Me(3, 5);
-  ws.Mk2(10, 10) = inv.Me(4, 4);
-  ws.Mk2(10, 11) = inv.Me(4, 5);
-  ws.Mk2(11, 11) = inv.Me(5, 5);
-  ws.Mk2(12, 12) = inv.Me(6, 6);
-  ws.Mk2(12, 13) = inv.Me(6, 7);
-  ws.Mk2(12, 14) = inv.Me(6, 8);
-  ws.Mk2(13, 13) = inv.Me(7, 7);
-  ws.Mk2(13, 14) = inv.Me(7, 8);
-  ws.Mk2(14, 14) = inv.Me(8, 8);
+  gen[0] = -a0*inv.mass - a4*c_2 + a5*c_1 - h_0;
+  gen[1] = -a1*inv.mass + a3*c_2 - a5*c_0 - h_1;
+  gen[2] = -a2*inv.mass - a3*c_1 + a4*c_0 - h_2;
+  gen[3] = -J_00*a3 - J_01*a4 - J_02*a5 + a1*c_2 - a2*c_1 - h_3;
+  gen[4] = -J_01*a3 - J_11*a4 - J_12*a5 - a0*c_2 + a2*c_0 - h_4;
+  gen[5] = -J_02*a3 - J_12*a4 - J_22*a5 + a0*c_1 - a1*c_0 - h_5;
+  gen[6] = -G_1_0*a4 - G_2_0*a5 - a0*inv.C1(0, 0) - h_6;
+  gen[7] = -G_1_1*a4 - G_2_1*a5 - a0*inv.C1(0, 1) - h_7;
+  gen[8] = -G_0_2*a3 - h_8;
+  gen[9] = -G_0_3*a3 - G_2_3*a5 - a1*inv.C1(1, 3) - h_9;
+  gen[10] = -G_0_4*a3 - G_2_4*a5 - a1*inv.C1(1, 4) - h_10;
+  gen[11] = -G_0_5*a3 - G_2_5*a5 - a1*inv.C1(1, 5) - h_11;
+  gen[12] = -G_0_6*a3 - G_1_6*a4 - a2*inv.C1(2, 6) - h_12;
+  gen[13] = -G_0_7*a3 - G_1_7*a4 - a2*inv.C1(2, 7) - h_13;
+  gen[14] = -G_0_8*a3 - G_1_8*a4 - a2*inv.C1(2, 8) - h_14;
+  Mk(0, 0) = inv.mass;
+  Mk(0, 4) = c_2;
+  Mk(0, 5) = -c_1;
+  Mk(0, 6) = inv.C1(0, 0);
+  Mk(0, 7) = inv.C1(0, 1);
+  Mk(1, 1) = inv.mass;
+  Mk(1, 3) = -c_2;
+  Mk(1, 5) = c_0;
+  Mk(1, 9) = inv.C1(1, 3);
+  Mk(1, 10) = inv.C1(1, 4);
+  Mk(1, 11) = inv.C1(1, 5);
+  Mk(2, 2) = inv.mass;
+  Mk(2, 3) = c_1;
+  Mk(2, 4) = -c_0;
+  Mk(2, 12) = inv.C1(2, 6);
+  Mk(2, 13) = inv.C1(2, 7);
+  Mk(2, 14) = inv.C1(2, 8);
+  Mk(3, 3) = J_00;
+  Mk(3, 4) = J_01;
+  Mk(3, 5) = J_02;
+  Mk(3, 8) = G_0_2;
+  Mk(3, 9) = G_0_3;
+  Mk(3, 10) = G_0_4;
+  Mk(3, 11) = G_0_5;
+  Mk(3, 12) = G_0_6;
+  Mk(3, 13) = G_0_7;
+  Mk(3, 14) = G_0_8;
+  Mk(4, 4) = J_11;
+  Mk(4, 5) = J_12;
+  Mk(4, 6) = G_1_0;
+  Mk(4, 7) = G_1_1;
+  Mk(4, 12) = G_1_6;
+  Mk(4, 13) = G_1_7;
+  Mk(4, 14) = G_1_8;
+  Mk(5, 5) = J_22;
+  Mk(5, 6) = G_2_0;
+  Mk(5, 7) = G_2_1;
+  Mk(5, 9) = G_2_3;
+  Mk(5, 10) = G_2_4;
+  Mk(5, 11) = G_2_5;
+  Mk(6, 6) = inv.Me(0, 0);
+  Mk(6, 7) = inv.Me(0, 1);
+  Mk(7, 7) = inv.Me(1, 1);
+  Mk(8, 8) = inv.Me(2, 2);
+  Mk(9, 9) = inv.Me(3, 3);
+  Mk(9, 10) = inv.Me(3, 4);
+  Mk(9, 11) = inv.Me(3, 5);
+  Mk(10, 10) = inv.Me(4, 4);
+  Mk(10, 11) = inv.Me(4, 5);
+  Mk(11, 11) = inv.Me(5, 5);
+  Mk(12, 12) = inv.Me(6, 6);
+  Mk(12, 13) = inv.Me(6, 7);
+  Mk(12, 14) = inv.Me(6, 8);
+  Mk(13, 13) = inv.Me(7, 7);
+  Mk(13, 14) = inv.Me(7, 8);
+  Mk(14, 14) = inv.Me(8, 8);
   const T nu0 = vB2_0_0;
   const T nu1 = vB2_1_0;
   const T nu2 = vB2_2_0;
@@ -793,97 +794,98 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
       add_membrane_forces(bm, opt.membrane, eta, g, out.strain, scratch);
     }
   }
-  out.F.template segment<9>(3) -= g;
+  out.F.template segment<9>(modal_speed) -= g;
   for (int r = 0; r < 9; ++r) {
     const T damp = md.damping[r] * etad[r];
-    out.F[3 + r] -= damp;
+    out.F[modal_speed + r] -= damp;
     out.power_damping -= damp * etad[r];
   }
 }
 
 // Body 3 (flex), composite recursion: 195 operations.
 template <class T>
-void inward2(DynamicsT<T>& out) {
+void inward2(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] Eigen::Matrix<T, 15, 15>& Mk,
+            [[maybe_unused]] Eigen::Matrix<T, 15, 1>& gen, [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mkp,
+            [[maybe_unused]] Eigen::Matrix<T, 6, 1>& genp, [[maybe_unused]] const std::array<int, 10>& s) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
-  [[maybe_unused]] CompositeT<T>& ws = out.composite;
   const auto RBP1_0_1 = kin.R_BP[1](0, 1);
   const auto RBP1_1_1 = kin.R_BP[1](1, 1);
   const auto RBP2_0_0 = kin.R_BP[2](0, 0);
   const auto RBP2_0_1 = kin.R_BP[2](0, 1);
   const auto RBP2_1_0 = kin.R_BP[2](1, 0);
   const auto RBP2_1_1 = kin.R_BP[2](1, 1);
-  const T mc2_0_0 = ws.Mk2(0, 0);
-  const T mc2_0_4 = ws.Mk2(0, 4);
-  const T mc2_0_5 = ws.Mk2(0, 5);
-  const T mc2_0_6 = ws.Mk2(0, 6);
-  const T mc2_0_7 = ws.Mk2(0, 7);
-  const T mc2_1_1 = ws.Mk2(1, 1);
-  const T mc2_1_3 = ws.Mk2(1, 3);
-  const T mc2_1_5 = ws.Mk2(1, 5);
-  const T mc2_1_9 = ws.Mk2(1, 9);
-  const T mc2_1_10 = ws.Mk2(1, 10);
-  const T mc2_1_11 = ws.Mk2(1, 11);
-  const T mc2_2_2 = ws.Mk2(2, 2);
-  const T mc2_2_3 = ws.Mk2(2, 3);
-  const T mc2_2_4 = ws.Mk2(2, 4);
-  const T mc2_2_12 = ws.Mk2(2, 12);
-  const T mc2_2_13 = ws.Mk2(2, 13);
-  const T mc2_2_14 = ws.Mk2(2, 14);
-  const T mc2_3_3 = ws.Mk2(3, 3);
-  const T mc2_3_4 = ws.Mk2(3, 4);
-  const T mc2_3_5 = ws.Mk2(3, 5);
-  const T mc2_3_8 = ws.Mk2(3, 8);
-  const T mc2_3_9 = ws.Mk2(3, 9);
-  const T mc2_3_10 = ws.Mk2(3, 10);
-  const T mc2_3_11 = ws.Mk2(3, 11);
-  const T mc2_3_12 = ws.Mk2(3, 12);
-  const T mc2_3_13 = ws.Mk2(3, 13);
-  const T mc2_3_14 = ws.Mk2(3, 14);
-  const T mc2_4_4 = ws.Mk2(4, 4);
-  const T mc2_4_5 = ws.Mk2(4, 5);
-  const T mc2_4_6 = ws.Mk2(4, 6);
-  const T mc2_4_7 = ws.Mk2(4, 7);
-  const T mc2_4_12 = ws.Mk2(4, 12);
-  const T mc2_4_13 = ws.Mk2(4, 13);
-  const T mc2_4_14 = ws.Mk2(4, 14);
-  const T mc2_5_5 = ws.Mk2(5, 5);
-  const T mc2_5_6 = ws.Mk2(5, 6);
-  const T mc2_5_7 = ws.Mk2(5, 7);
-  const T mc2_5_9 = ws.Mk2(5, 9);
-  const T mc2_5_10 = ws.Mk2(5, 10);
-  const T mc2_5_11 = ws.Mk2(5, 11);
-  const T mc2_6_6 = ws.Mk2(6, 6);
-  const T mc2_6_7 = ws.Mk2(6, 7);
-  const T mc2_7_7 = ws.Mk2(7, 7);
-  const T mc2_8_8 = ws.Mk2(8, 8);
-  const T mc2_9_9 = ws.Mk2(9, 9);
-  const T mc2_9_10 = ws.Mk2(9, 10);
-  const T mc2_9_11 = ws.Mk2(9, 11);
-  const T mc2_10_10 = ws.Mk2(10, 10);
-  const T mc2_10_11 = ws.Mk2(10, 11);
-  const T mc2_11_11 = ws.Mk2(11, 11);
-  const T mc2_12_12 = ws.Mk2(12, 12);
-  const T mc2_12_13 = ws.Mk2(12, 13);
-  const T mc2_12_14 = ws.Mk2(12, 14);
-  const T mc2_13_13 = ws.Mk2(13, 13);
-  const T mc2_13_14 = ws.Mk2(13, 14);
-  const T mc2_14_14 = ws.Mk2(14, 14);
-  const T fc2_0 = ws.gen2[0];
-  const T fc2_1 = ws.gen2[1];
-  const T fc2_2 = ws.gen2[2];
-  const T fc2_3 = ws.gen2[3];
-  const T fc2_4 = ws.gen2[4];
-  const T fc2_5 = ws.gen2[5];
-  const T fc2_6 = ws.gen2[6];
-  const T fc2_7 = ws.gen2[7];
-  const T fc2_8 = ws.gen2[8];
-  const T fc2_9 = ws.gen2[9];
-  const T fc2_10 = ws.gen2[10];
-  const T fc2_11 = ws.gen2[11];
-  const T fc2_12 = ws.gen2[12];
-  const T fc2_13 = ws.gen2[13];
-  const T fc2_14 = ws.gen2[14];
+  const T mc2_0_0 = Mk(0, 0);
+  const T mc2_0_4 = Mk(0, 4);
+  const T mc2_0_5 = Mk(0, 5);
+  const T mc2_0_6 = Mk(0, 6);
+  const T mc2_0_7 = Mk(0, 7);
+  const T mc2_1_1 = Mk(1, 1);
+  const T mc2_1_3 = Mk(1, 3);
+  const T mc2_1_5 = Mk(1, 5);
+  const T mc2_1_9 = Mk(1, 9);
+  const T mc2_1_10 = Mk(1, 10);
+  const T mc2_1_11 = Mk(1, 11);
+  const T mc2_2_2 = Mk(2, 2);
+  const T mc2_2_3 = Mk(2, 3);
+  const T mc2_2_4 = Mk(2, 4);
+  const T mc2_2_12 = Mk(2, 12);
+  const T mc2_2_13 = Mk(2, 13);
+  const T mc2_2_14 = Mk(2, 14);
+  const T mc2_3_3 = Mk(3, 3);
+  const T mc2_3_4 = Mk(3, 4);
+  const T mc2_3_5 = Mk(3, 5);
+  const T mc2_3_8 = Mk(3, 8);
+  const T mc2_3_9 = Mk(3, 9);
+  const T mc2_3_10 = Mk(3, 10);
+  const T mc2_3_11 = Mk(3, 11);
+  const T mc2_3_12 = Mk(3, 12);
+  const T mc2_3_13 = Mk(3, 13);
+  const T mc2_3_14 = Mk(3, 14);
+  const T mc2_4_4 = Mk(4, 4);
+  const T mc2_4_5 = Mk(4, 5);
+  const T mc2_4_6 = Mk(4, 6);
+  const T mc2_4_7 = Mk(4, 7);
+  const T mc2_4_12 = Mk(4, 12);
+  const T mc2_4_13 = Mk(4, 13);
+  const T mc2_4_14 = Mk(4, 14);
+  const T mc2_5_5 = Mk(5, 5);
+  const T mc2_5_6 = Mk(5, 6);
+  const T mc2_5_7 = Mk(5, 7);
+  const T mc2_5_9 = Mk(5, 9);
+  const T mc2_5_10 = Mk(5, 10);
+  const T mc2_5_11 = Mk(5, 11);
+  const T mc2_6_6 = Mk(6, 6);
+  const T mc2_6_7 = Mk(6, 7);
+  const T mc2_7_7 = Mk(7, 7);
+  const T mc2_8_8 = Mk(8, 8);
+  const T mc2_9_9 = Mk(9, 9);
+  const T mc2_9_10 = Mk(9, 10);
+  const T mc2_9_11 = Mk(9, 11);
+  const T mc2_10_10 = Mk(10, 10);
+  const T mc2_10_11 = Mk(10, 11);
+  const T mc2_11_11 = Mk(11, 11);
+  const T mc2_12_12 = Mk(12, 12);
+  const T mc2_12_13 = Mk(12, 13);
+  const T mc2_12_14 = Mk(12, 14);
+  const T mc2_13_13 = Mk(13, 13);
+  const T mc2_13_14 = Mk(13, 14);
+  const T mc2_14_14 = Mk(14, 14);
+  const T fc2_0 = gen[0];
+  const T fc2_1 = gen[1];
+  const T fc2_2 = gen[2];
+  const T fc2_3 = gen[3];
+  const T fc2_4 = gen[4];
+  const T fc2_5 = gen[5];
+  const T fc2_6 = gen[6];
+  const T fc2_7 = gen[7];
+  const T fc2_8 = gen[8];
+  const T fc2_9 = gen[9];
+  const T fc2_10 = gen[10];
+  const T fc2_11 = gen[11];
+  const T fc2_12 = gen[12];
+  const T fc2_13 = gen[13];
+  const T fc2_14 = gen[14];
   out.B(2, 2) = mc2_5_5;
   const T cw2_0_1v1 = RBP2_0_1*mc2_0_5 + RBP2_1_1*mc2_1_5;
   const T cw2_0_1w0 = RBP2_0_0*mc2_3_5 + RBP2_1_0*mc2_4_5;
@@ -985,46 +987,47 @@ void inward2(DynamicsT<T>& out) {
   const T x2_4_4 = RBP2_0_1*mc2_3_4 + RBP2_1_1*mc2_4_4 - 8.0*mc2_2_4;
   const T x2_4_5 = 8.0*RBP2_0_1*mc2_0_4 + mc2_4_5;
   const T x2_5_5 = 8.0*RBP2_0_1*mc2_0_5 + 8.0*RBP2_1_1*mc2_1_5 + mc2_5_5;
-  ws.Mk1(2, 2) += mc2_2_2;
-  ws.Mk1(2, 3) = x2_2_3;
-  ws.Mk1(2, 4) += x2_2_4;
-  ws.Mk1(3, 3) += RBP2_0_0*x2_3_3 + RBP2_1_0*x2_4_3;
-  ws.Mk1(3, 4) = RBP2_0_0*x2_3_4 + RBP2_1_0*x2_4_4;
-  ws.Mk1(3, 5) = RBP2_0_0*x2_3_5 + RBP2_1_0*x2_4_5;
-  ws.Mk1(4, 4) += RBP2_0_1*x2_3_4 + RBP2_1_1*x2_4_4 - 8.0*x2_2_4;
-  ws.Mk1(4, 5) = RBP2_0_1*x2_3_5 + RBP2_1_1*x2_4_5;
-  ws.Mk1(5, 5) += 8.0*RBP2_0_1*x2_0_5 + 8.0*RBP2_1_1*x2_1_5 + x2_5_5;
+  Mkp(2, 2) += mc2_2_2;
+  Mkp(2, 3) = x2_2_3;
+  Mkp(2, 4) += x2_2_4;
+  Mkp(3, 3) += RBP2_0_0*x2_3_3 + RBP2_1_0*x2_4_3;
+  Mkp(3, 4) = RBP2_0_0*x2_3_4 + RBP2_1_0*x2_4_4;
+  Mkp(3, 5) = RBP2_0_0*x2_3_5 + RBP2_1_0*x2_4_5;
+  Mkp(4, 4) += RBP2_0_1*x2_3_4 + RBP2_1_1*x2_4_4 - 8.0*x2_2_4;
+  Mkp(4, 5) = RBP2_0_1*x2_3_5 + RBP2_1_1*x2_4_5;
+  Mkp(5, 5) += 8.0*RBP2_0_1*x2_0_5 + 8.0*RBP2_1_1*x2_1_5 + x2_5_5;
   const T ft2_v1 = RBP2_0_1*fc2_0 + RBP2_1_1*fc2_1;
   const T ft2_w0 = RBP2_0_0*fc2_3 + RBP2_1_0*fc2_4;
   const T ft2_w1 = RBP2_0_1*fc2_3 + RBP2_1_1*fc2_4 - 8.0*fc2_2;
   const T ft2_w2 = fc2_5 + 8.0*ft2_v1;
-  ws.gen1[2] += fc2_2;
-  ws.gen1[3] += ft2_w0;
-  ws.gen1[4] += ft2_w1;
-  ws.gen1[5] += ft2_w2;
+  genp[2] += fc2_2;
+  genp[3] += ft2_w0;
+  genp[4] += ft2_w1;
+  genp[5] += ft2_w2;
 }
 
 // Body 2 (link2), composite recursion: 31 operations.
 template <class T>
-void inward1(DynamicsT<T>& out) {
+void inward1(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk,
+            [[maybe_unused]] Eigen::Matrix<T, 6, 1>& gen, [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mkp,
+            [[maybe_unused]] Eigen::Matrix<T, 6, 1>& genp, [[maybe_unused]] const std::array<int, 1>& s) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
-  [[maybe_unused]] CompositeT<T>& ws = out.composite;
   const auto RBP1_0_1 = kin.R_BP[1](0, 1);
   const auto RBP1_1_1 = kin.R_BP[1](1, 1);
-  const T mc1_2_2 = ws.Mk1(2, 2);
-  const T mc1_2_3 = ws.Mk1(2, 3);
-  const T mc1_2_4 = ws.Mk1(2, 4);
-  const T mc1_3_3 = ws.Mk1(3, 3);
-  const T mc1_3_4 = ws.Mk1(3, 4);
-  const T mc1_3_5 = ws.Mk1(3, 5);
-  const T mc1_4_4 = ws.Mk1(4, 4);
-  const T mc1_4_5 = ws.Mk1(4, 5);
-  const T mc1_5_5 = ws.Mk1(5, 5);
-  const T fc1_2 = ws.gen1[2];
-  const T fc1_3 = ws.gen1[3];
-  const T fc1_4 = ws.gen1[4];
-  const T fc1_5 = ws.gen1[5];
+  const T mc1_2_2 = Mk(2, 2);
+  const T mc1_2_3 = Mk(2, 3);
+  const T mc1_2_4 = Mk(2, 4);
+  const T mc1_3_3 = Mk(3, 3);
+  const T mc1_3_4 = Mk(3, 4);
+  const T mc1_3_5 = Mk(3, 5);
+  const T mc1_4_4 = Mk(4, 4);
+  const T mc1_4_5 = Mk(4, 5);
+  const T mc1_5_5 = Mk(5, 5);
+  const T fc1_2 = gen[2];
+  const T fc1_3 = gen[3];
+  const T fc1_4 = gen[4];
+  const T fc1_5 = gen[5];
   out.B(1, 1) = mc1_5_5;
   const T cw1_0_0w1 = RBP1_0_1*mc1_3_5 + RBP1_1_1*mc1_4_5;
   out.B(0, 1) = cw1_0_0w1;
@@ -1032,19 +1035,19 @@ void inward1(DynamicsT<T>& out) {
   const T x1_2_4 = RBP1_0_1*mc1_2_3 + RBP1_1_1*mc1_2_4 - 8.0*mc1_2_2;
   const T x1_3_4 = RBP1_0_1*mc1_3_3 + RBP1_1_1*mc1_3_4 - 8.0*mc1_2_3;
   const T x1_4_4 = RBP1_0_1*mc1_3_4 + RBP1_1_1*mc1_4_4 - 8.0*mc1_2_4;
-  ws.Mk0(4, 4) += RBP1_0_1*x1_3_4 + RBP1_1_1*x1_4_4 - 8.0*x1_2_4;
+  Mkp(4, 4) += RBP1_0_1*x1_3_4 + RBP1_1_1*x1_4_4 - 8.0*x1_2_4;
   const T ft1_w1 = RBP1_0_1*fc1_3 + RBP1_1_1*fc1_4 - 8.0*fc1_2;
-  ws.gen0[4] += ft1_w1;
+  genp[4] += ft1_w1;
 }
 
 // Body 1 (link1), composite recursion: 1 operations.
 template <class T>
-void inward0(DynamicsT<T>& out) {
+void inward0(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk,
+            [[maybe_unused]] Eigen::Matrix<T, 6, 1>& gen, [[maybe_unused]] const std::array<int, 1>& s) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
-  [[maybe_unused]] CompositeT<T>& ws = out.composite;
-  const T mc0_4_4 = ws.Mk0(4, 4);
-  const T fc0_4 = ws.gen0[4];
+  const T mc0_4_4 = Mk(4, 4);
+  const T fc0_4 = gen[4];
   out.B(0, 0) = mc0_4_4;
   out.F[0] += fc0_4;
 }
@@ -1059,12 +1062,12 @@ void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOption
   out.B.setZero();
   out.F.setZero();
   out.kinetic = out.strain = out.potential = out.power_damping = out.power_loads = 0.0;
-  evaluate_steps::outward0(mb_, q, opt, out);
-  evaluate_steps::outward1(mb_, q, opt, out);
-  evaluate_steps::outward2(mb_, q, opt, out);
-  evaluate_steps::inward2(out);
-  evaluate_steps::inward1(out);
-  evaluate_steps::inward0(out);
+  evaluate_steps::outward0(mb_, q, opt, out, 0, ws.Mk0, ws.gen0);
+  evaluate_steps::outward1(mb_, q, opt, out, 1, ws.Mk1, ws.gen1);
+  evaluate_steps::outward2(mb_, q, opt, out, 2, ws.Mk2, ws.gen2, 0, 3);
+  evaluate_steps::inward2(out, 2, ws.Mk2, ws.gen2, ws.Mk1, ws.gen1, {{2, 3, 4, 5, 6, 7, 8, 9, 10, 11}});
+  evaluate_steps::inward1(out, 1, ws.Mk1, ws.gen1, ws.Mk0, ws.gen0, {{1}});
+  evaluate_steps::inward0(out, 0, ws.Mk0, ws.gen0, {{0}});
 
   out.B.template triangularView<Eigen::StrictlyLower>() = out.B.transpose();
 

@@ -12,6 +12,7 @@ from . import emit
 from .dynamics import DynamicsContext, dynamics_context
 from .kinematics import tree_kinematics
 from .model import ExportedModel, everything_present, from_json
+from .share import share_steps
 from .topology import Topology
 
 
@@ -144,6 +145,8 @@ def generate(model, out_dir, column_walk="auto"):
              "dynamics_dual.cpp": "dynamics_dual.cpp.j2", "registry.cpp": "registry.cpp.j2"}
     for fname, tpl in sorted(files.items()):
         text = emit.render(tpl, ctx=ctx, model=model, ident=identifier(model.name), n=len(model.bodies))
+        if fname == "dynamics_impl.hpp":
+            text, _ = share_steps(text)
         with open(os.path.join(out_dir, fname), "w", newline="\n") as f:
             f.write(text)
     return {"kinematics": ctx.ops, "dynamics": ctx.dyn.ops}

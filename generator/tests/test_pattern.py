@@ -42,7 +42,17 @@ def _header_pattern(text):
 
 
 def _written(dynamics_cpp):
-    return {(int(r), int(c)) for r, c in re.findall(r"out\.B\((\d+), (\d+)\) =", dynamics_cpp)}
+    """B's entries the inward steps write: out.B(r, c) with r, c a number or s[i], the i-th of the own
+    speeds each call of the step passes (a step may be shared by several bodies)."""
+    steps = {int(m.group(1)): m.group(2) for m in
+             re.finditer(r"^void inward(\d+)\((.*?)^}$", dynamics_cpp, re.M | re.S)}
+    out = set()
+    for m in re.finditer(r"evaluate_steps::inward(\d+)\(out, \d+,[^;]*?(?:\{\{([\d, ]*)\}\})?\);", dynamics_cpp):
+        own = [int(x) for x in m.group(2).split(",")] if m.group(2) else []
+        speed = lambda t: own[int(t[2:-1])] if t.startswith("s[") else int(t)
+        for r, c in re.findall(r"out\.B\((\d+|s\[\d+\]), (\d+|s\[\d+\])\) =", steps[int(m.group(1))]):
+            out.add((speed(r), speed(c)))
+    return out
 
 
 class Elimination(unittest.TestCase):

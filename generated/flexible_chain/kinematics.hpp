@@ -1,0 +1,159 @@
+// GENERATED FILE: do not edit. Regenerate with `python3 -m kanegen_gen generate` (generator/README.md).
+// Model: flexible_chain
+// Model content hash (SHA-256): fad2bca04aef11c59be22fd7071315d541f41033422f32b991825893989ff168
+// Generator: kanegen_gen 0.1.0, sympy 1.11.1
+// Operations (sympy.count_ops after CSE): kinematics 1508 (before CSE 16163), dynamics 17825
+//
+// Kinematics and partial velocities of every body, specialised for this model: the recursion of
+// runtime/src/engine/multibody_eval.cpp unrolled at generation time (same conventions, world
+// components). Numeric model data (connection-point shapes, profiles) is read at run time from the
+// MultibodyModel given to the constructor, which checks that it has the structure generated for.
+#pragma once
+#include <array>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "kanegen/engine/dual.hpp"
+#include "kanegen/engine/multibody.hpp"
+
+namespace kanegen::generated::flexible_chain {
+
+constexpr int kBodies = 5;
+constexpr int kNq = 35;
+constexpr int kNu = 35;
+constexpr int kNy = 35;
+constexpr int kNp = 0;
+constexpr int kMaxJointSpeeds = 1;  // at least 1
+constexpr int kMaxParentModes = 6;  // at least 1
+constexpr const char* kModelName = "flexible_chain";
+constexpr const char* kContentHash = "fad2bca04aef11c59be22fd7071315d541f41033422f32b991825893989ff168";
+
+// Per body (index k-1), as in MultibodyData. T: double, or kanegen::Dual for the exact Jacobian
+// (values and one directional derivative).
+template <class T>
+struct KinematicsT {
+  Eigen::Matrix<T, kNu, 1> u;  // extended speeds (free from y, prescribed from profiles)
+  Eigen::Matrix<T, kNp, 1> ud_p;  // prescribed accelerations
+  std::array<Eigen::Matrix<T, 3, 3>, kBodies> R_WB;
+  std::array<Eigen::Matrix<T, 3, 1>, kBodies> p_WBo, w_WB, v_WBo, a_bias, alpha_bias;
+  // The composite recursion's inputs (MultibodyData::ParentMap, body components): S, the joint's
+  // own columns in extended-speed order; R_BP, p_PoBo_P and Tm for bodies with a parent.
+  std::array<Eigen::Matrix<T, 6, kMaxJointSpeeds>, kBodies> S;
+  std::array<Eigen::Matrix<T, 3, 3>, kBodies> R_BP;
+  std::array<Eigen::Matrix<T, 3, 1>, kBodies> p_PoBo_P;
+  std::array<Eigen::Matrix<T, 6, kMaxParentModes>, kBodies> Tm;
+};
+using Kinematics = KinematicsT<double>;
+
+class GeneratedModel;
+
+// evaluate()'s workspace for the composite recursion: per body (index k-1) M_k's upper triangle and
+// its generalized forces gen_k, to which each child adds its composite. Each body's part of
+// evaluate() is a function of its own (dynamics_impl.hpp); these are what passes between them.
+template <class T>
+struct CompositeT {
+  Eigen::Matrix<T, 12, 12> Mk0;
+  Eigen::Matrix<T, 12, 1> gen0;
+  Eigen::Matrix<T, 12, 12> Mk1;
+  Eigen::Matrix<T, 12, 1> gen1;
+  Eigen::Matrix<T, 12, 12> Mk2;
+  Eigen::Matrix<T, 12, 1> gen2;
+  Eigen::Matrix<T, 12, 12> Mk3;
+  Eigen::Matrix<T, 12, 1> gen3;
+  Eigen::Matrix<T, 12, 12> Mk4;
+  Eigen::Matrix<T, 12, 1> gen4;
+};
+
+// Kane's equations over the extended speeds and the reduced system, as in MultibodyData.
+template <class T>
+struct DynamicsT {
+  explicit DynamicsT(const GeneratedModel&) {}  // fixed-size: nothing to size
+  KinematicsT<T> kin;
+  CompositeT<T> composite;
+  Eigen::Matrix<T, kNu, kNu> B;
+  Eigen::Matrix<T, kNu, 1> F;
+  Eigen::Matrix<T, kNy, kNy> b;
+  Eigen::Matrix<T, kNy, 1> f;
+  T kinetic = 0, strain = 0, potential = 0, power_damping = 0, power_loads = 0;
+};
+using Dynamics = DynamicsT<double>;
+using DualDynamics = DynamicsT<Dual>;
+
+class GeneratedModel {
+ public:
+  static constexpr int kStateNq = kNq, kStateNy = kNy;  // for code templated on the model
+  // Throws std::invalid_argument if `mb` does not have the structure this code was generated for.
+  // `mb` must outlive this object.
+  explicit GeneratedModel(const MultibodyModel& mb);
+
+  // R_WB, p_WBo, w_WB, v_WBo, bias accelerations and the composite inputs of every body at
+  // (t, q, y). Allocates nothing. Instantiated (kinematics.cpp) for T = double and T = Dual.
+  template <class T>
+  void kinematics(double t, const T* q, const T* y, KinematicsT<T>& out) const;
+
+  // Kinematics, then B, F, the reduced b, f and the energies, as kanegen::evaluate (composite
+  // method) with the same options. Allocates nothing. With T = Dual, q and y carry a direction and
+  // every result its derivative along it. Instantiated for double (dynamics.cpp) and Dual (dynamics_dual.cpp).
+  template <class T>
+  void evaluate(double t, const T* q, const T* y, const EvalOptions& opt, DynamicsT<T>& out) const;
+
+  const MultibodyModel& model() const { return mb_; }
+
+  // b's structural pattern (1: the assembly above can write the entry; symmetric). The entries it
+  // cannot write stay zero, so the solve of b y' = f factorises over this pattern only
+  // (kanegen/engine/sparse_ldlt.hpp: the elimination order and fill are worked out at compile time).
+  static constexpr std::array<std::array<bool, kNy>, kNy> kMassPattern{{
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0, 0}},
+      {{1, 1, 1, 1, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 1, 0, 0, 0, 0}},
+      {{1, 1, 1, 1, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 1, 1, 0, 0}},
+      {{1, 1, 1, 1, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 1, 1, 0, 0}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0, 1, 1}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0, 1, 1}},
+  }};
+
+  // The LDL^T of b over kMassPattern (kanegen/engine/emitted_ldlt.hpp runs it; planned by
+  // generator/kanegen_gen/ldlt.py): minimum-degree order, 579 entries of L (0 of them fill),
+  // 16249 operations to factorise and solve, as loops over the dense lower triangle. Defined in dynamics.cpp.
+  struct MassLdltKernel {
+    static constexpr int kN = kNy, kStored = 1260, kOperations = 16249;
+    static constexpr std::array<int, kNy> kOrder{30, 32, 31, 29, 34, 33, 28, 27, 26, 25, 24, 23, 22, 21, 20, 19, 18, 17, 16, 15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0};
+    static void factor(const double* b, double* out, double* inv_d);
+    static double finite_probe(const double* b);
+    static void solve(const double* a, const double* inv_d, double* x);
+  };
+
+ private:
+  const MultibodyModel& mb_;
+};
+
+}  // namespace kanegen::generated::flexible_chain
