@@ -47,7 +47,7 @@ template <class T>
 void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
               [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
               [[maybe_unused]] Eigen::Matrix<T, 12, 12>& Mk, Eigen::Matrix<T, 12, 1>& gen,
-              const int modal_coord, [[maybe_unused]] const int modal_speed) {
+              [[maybe_unused]] const int modal_coord, [[maybe_unused]] const int modal_speed) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
@@ -61,8 +61,8 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T gB0_0_0 = -9.81*R0_20;
   const T gB0_2_0 = -9.81*R0_22;
   const Vec3T w_B(0, wB0_1_0, 0);
-  const Eigen::Map<const Eigen::Matrix<T, 6, 1>> eta(q + modal_coord);
-  const Eigen::Matrix<T, 6, 1> etad = kin.u.template segment<6>(modal_speed);
+  const Eigen::Map<const Eigen::Matrix<T, 6, 1>> eta(q + 5);
+  const Eigen::Matrix<T, 6, 1> etad = kin.u.template segment<6>(5);
   // M_k(eta) and h_k over the invariants' possibly non-zero entries: 472 operations.
   const T e_0 = eta[0];
   const T e_2 = eta[2];
@@ -397,10 +397,10 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
       add_membrane_forces(bm, opt.membrane, eta, g, out.strain, scratch);
     }
   }
-  out.F.template segment<6>(modal_speed) -= g;
+  out.F.template segment<6>(5) -= g;
   for (int r = 0; r < 6; ++r) {
     const T damp = md.damping[r] * etad[r];
-    out.F[modal_speed + r] -= damp;
+    out.F[5 + r] -= damp;
     out.power_damping -= damp * etad[r];
   }
 }
@@ -411,7 +411,7 @@ template <class T>
 void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
               [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
               [[maybe_unused]] Eigen::Matrix<T, 12, 12>& Mk, Eigen::Matrix<T, 12, 1>& gen,
-              const int modal_coord, [[maybe_unused]] const int modal_speed) {
+              [[maybe_unused]] const int modal_coord, [[maybe_unused]] const int modal_speed) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
@@ -454,8 +454,8 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T gB1_1_0 = -9.81*R1_21;
   const T gB1_2_0 = -9.81*R1_22;
   const Vec3T w_B(wB1_0_0, wB1_1_0, wB1_2_0);
-  const Eigen::Map<const Eigen::Matrix<T, 6, 1>> eta(q + modal_coord);
-  const Eigen::Matrix<T, 6, 1> etad = kin.u.template segment<6>(modal_speed);
+  const Eigen::Map<const Eigen::Matrix<T, 6, 1>> eta(q + 11);
+  const Eigen::Matrix<T, 6, 1> etad = kin.u.template segment<6>(11);
   // M_k(eta) and h_k over the invariants' possibly non-zero entries: 472 operations.
   const T e_0 = eta[0];
   const T e_2 = eta[2];
@@ -801,10 +801,10 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
       add_membrane_forces(bm, opt.membrane, eta, g, out.strain, scratch);
     }
   }
-  out.F.template segment<6>(modal_speed) -= g;
+  out.F.template segment<6>(11) -= g;
   for (int r = 0; r < 6; ++r) {
     const T damp = md.damping[r] * etad[r];
-    out.F[modal_speed + r] -= damp;
+    out.F[11 + r] -= damp;
     out.power_damping -= damp * etad[r];
   }
 }
@@ -815,7 +815,7 @@ template <class T>
 void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
               [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
               [[maybe_unused]] Eigen::Matrix<T, 12, 12>& Mk, Eigen::Matrix<T, 12, 1>& gen,
-              const int modal_coord, [[maybe_unused]] const int modal_speed) {
+              [[maybe_unused]] const int modal_coord, [[maybe_unused]] const int modal_speed) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;

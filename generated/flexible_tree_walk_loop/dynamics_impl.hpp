@@ -115,7 +115,7 @@ template <class T>
 void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
               [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
               [[maybe_unused]] Eigen::Matrix<T, 12, 12>& Mk, Eigen::Matrix<T, 12, 1>& gen,
-              const int modal_coord, [[maybe_unused]] const int modal_speed) {
+              [[maybe_unused]] const int modal_coord, [[maybe_unused]] const int modal_speed) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
@@ -142,8 +142,8 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T wB1_0_0 = -0.29552020666133955*w1_2;
   const T wB1_2_0 = 0.955336489125606*w1_2;
   const Vec3T w_B(wB1_0_0, 0, wB1_2_0);
-  const Eigen::Map<const Eigen::Matrix<T, 6, 1>> eta(q + modal_coord);
-  const Eigen::Matrix<T, 6, 1> etad = kin.u.template segment<6>(modal_speed);
+  const Eigen::Map<const Eigen::Matrix<T, 6, 1>> eta(q + 2);
+  const Eigen::Matrix<T, 6, 1> etad = kin.u.template segment<6>(3);
   // M_k(eta) and h_k over the invariants' possibly non-zero entries: 472 operations.
   const T e_0 = eta[0];
   const T e_2 = eta[2];
@@ -485,10 +485,10 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
       add_membrane_forces(bm, opt.membrane, eta, g, out.strain, scratch);
     }
   }
-  out.F.template segment<6>(modal_speed) -= g;
+  out.F.template segment<6>(3) -= g;
   for (int r = 0; r < 6; ++r) {
     const T damp = md.damping[r] * etad[r];
-    out.F[modal_speed + r] -= damp;
+    out.F[3 + r] -= damp;
     out.power_damping -= damp * etad[r];
   }
 }
@@ -499,7 +499,7 @@ template <class T>
 void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
               [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
               [[maybe_unused]] Eigen::Matrix<T, 12, 12>& Mk, Eigen::Matrix<T, 12, 1>& gen,
-              const int modal_coord, [[maybe_unused]] const int modal_speed) {
+              [[maybe_unused]] const int modal_coord, [[maybe_unused]] const int modal_speed) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
@@ -542,8 +542,8 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T gB2_1_0 = -9.81*R2_21;
   const T gB2_2_0 = -9.81*R2_22;
   const Vec3T w_B(wB2_0_0, wB2_1_0, wB2_2_0);
-  const Eigen::Map<const Eigen::Matrix<T, 6, 1>> eta(q + modal_coord);
-  const Eigen::Matrix<T, 6, 1> etad = kin.u.template segment<6>(modal_speed);
+  const Eigen::Map<const Eigen::Matrix<T, 6, 1>> eta(q + 8);
+  const Eigen::Matrix<T, 6, 1> etad = kin.u.template segment<6>(9);
   // M_k(eta) and h_k over the invariants' possibly non-zero entries: 472 operations.
   const T e_0 = eta[0];
   const T e_2 = eta[2];
@@ -889,10 +889,10 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
       add_membrane_forces(bm, opt.membrane, eta, g, out.strain, scratch);
     }
   }
-  out.F.template segment<6>(modal_speed) -= g;
+  out.F.template segment<6>(9) -= g;
   for (int r = 0; r < 6; ++r) {
     const T damp = md.damping[r] * etad[r];
-    out.F[modal_speed + r] -= damp;
+    out.F[9 + r] -= damp;
     out.power_damping -= damp * etad[r];
   }
 }

@@ -185,7 +185,7 @@ template <class T>
 void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
               [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
               [[maybe_unused]] Eigen::Matrix<T, 15, 15>& Mk, Eigen::Matrix<T, 15, 1>& gen,
-              const int modal_coord, [[maybe_unused]] const int modal_speed) {
+              [[maybe_unused]] const int modal_coord, [[maybe_unused]] const int modal_speed) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
@@ -224,8 +224,8 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T wB2_1_0 = R2_01*w2_0 + R2_11*w2_1 + R2_21*w2_2;
   const T wB2_2_0 = R2_02*w2_0 + R2_22*w2_2;
   const Vec3T w_B(wB2_0_0, wB2_1_0, wB2_2_0);
-  const Eigen::Map<const Eigen::Matrix<T, 9, 1>> eta(q + modal_coord);
-  const Eigen::Matrix<T, 9, 1> etad = kin.u.template segment<9>(modal_speed);
+  const Eigen::Map<const Eigen::Matrix<T, 9, 1>> eta(q + 0);
+  const Eigen::Matrix<T, 9, 1> etad = kin.u.template segment<9>(3);
   // M_k(eta) and h_k over the invariants' possibly non-zero entries: 913 operations.
   const T e_0 = eta[0];
   const T e_1 = eta[1];
@@ -794,10 +794,10 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
       add_membrane_forces(bm, opt.membrane, eta, g, out.strain, scratch);
     }
   }
-  out.F.template segment<9>(modal_speed) -= g;
+  out.F.template segment<9>(3) -= g;
   for (int r = 0; r < 9; ++r) {
     const T damp = md.damping[r] * etad[r];
-    out.F[modal_speed + r] -= damp;
+    out.F[3 + r] -= damp;
     out.power_damping -= damp * etad[r];
   }
 }

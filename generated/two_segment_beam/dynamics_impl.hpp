@@ -35,15 +35,15 @@ template <class T>
 void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
               [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
               [[maybe_unused]] Eigen::Matrix<T, 18, 18>& Mk, Eigen::Matrix<T, 18, 1>& gen,
-              const int modal_coord, [[maybe_unused]] const int modal_speed) {
+              [[maybe_unused]] const int modal_coord, [[maybe_unused]] const int modal_speed) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
   const BodyModel& bm = mb_.bodies[0];
   const BodyInvariants& inv = *bm.invariants;
   const Vec3T w_B(0, 0, 0);
-  const Eigen::Map<const Eigen::Matrix<T, 12, 1>> eta(q + modal_coord);
-  const Eigen::Matrix<T, 12, 1> etad = kin.u.template segment<12>(modal_speed);
+  const Eigen::Map<const Eigen::Matrix<T, 12, 1>> eta(q + 0);
+  const Eigen::Matrix<T, 12, 1> etad = kin.u.template segment<12>(0);
   // M_k(eta) and h_k over the invariants' possibly non-zero entries: 1359 operations.
   const T e_0 = eta[0];
   const T e_1 = eta[1];
@@ -818,10 +818,10 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
       add_membrane_forces(bm, opt.membrane, eta, g, out.strain, scratch);
     }
   }
-  out.F.template segment<12>(modal_speed) -= g;
+  out.F.template segment<12>(0) -= g;
   for (int r = 0; r < 12; ++r) {
     const T damp = md.damping[r] * etad[r];
-    out.F[modal_speed + r] -= damp;
+    out.F[0 + r] -= damp;
     out.power_damping -= damp * etad[r];
   }
 }

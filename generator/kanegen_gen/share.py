@@ -18,11 +18,14 @@ import re
 
 # The kinematics' per-body arrays (KinematicsT) and the model's bodies: an index into them that is
 # the body's own becomes the argument k.
-_PER_BODY = re.compile(r"\b(kin\.(?:R_WB|p_WBo|w_WB|v_WBo|a_bias|alpha_bias|S|R_BP|p_PoBo_P|Tm)|mb_\.bodies)\[(\d+)\]")
+_PER_BODY_ARRAYS = r"kin\.(?:R_WB|p_WBo|w_WB|v_WBo|a_bias|alpha_bias|S|R_BP|p_PoBo_P|Tm)|mb_\.bodies"
+_PER_BODY = re.compile(r"\b(%s)\[(\d+)\]" % _PER_BODY_ARRAYS)
+_PER_BODY_K = re.compile(r"\b(%s)\[k\]" % _PER_BODY_ARRAYS)
 # A local's definition in generated code ("const T name =", "const auto name =", "const Vec3T name(").
 _LOCAL = re.compile(r"^\s*(?:const\s+)?(?:T|auto|double|Vec3T)\s+(\w+)\s*[=(]", re.M)
 _IDENT = re.compile(r"\b[A-Za-z_]\w*\b")
 _STEP = re.compile(r"^template <class T>\nvoid (outward|inward)(\d+)\(.*?^}\n", re.M | re.S)
+_OUTWARD_CALL = re.compile(r"evaluate_steps::outward(\d+)\(mb_, q, opt, out, \d+, ws\.Mk\d+, ws\.gen\d+(?:, (\d+), (\d+))?\);")
 _INWARD_CALL = re.compile(r"evaluate_steps::inward(\d+)\(out, \d+, ws\.Mk\d+, ws\.gen\d+(?:, ws\.Mk(\d+), ws\.gen\d+)?"
                           r"(?:, \{\{([\d, ]*)\}\})?\);")
 
@@ -38,16 +41,20 @@ def _through_arguments(step, k, parent):
     return step
 
 
-def _specialised(step, k, own):
+def _specialised(step, k, numbers):
     """A step only its own body runs, with the arguments that are numbers written as those numbers
-    again: indices the compiler folds, as before the steps took them as arguments (own: an inward
-    step's own speeds, None for an outward step)."""
-    step = re.sub(r"\b(kin\.(?:R_WB|p_WBo|w_WB|v_WBo|a_bias|alpha_bias|S|R_BP|p_PoBo_P|Tm)|mb_\.bodies)\[k\]",
-                  lambda m: "%s[%d]" % (m.group(1), k), step)
-    if own is None:
-        return step
-    step = step.replace("kWalkBodies, k + 1,", "kWalkBodies, %d," % (k + 1))
-    return re.sub(r"\bs\[(\d+)\]", lambda m: "%d" % own[int(m.group(1))], step)
+    again in its body (not its signature): indices the compiler folds, as before the steps took them
+    as arguments. numbers: an outward step's (modal_coord, modal_speed) or None, an inward step's own
+    speeds (a list)."""
+    head, brace, body = step.partition(") {\n")
+    body = _PER_BODY_K.sub(lambda m: "%s[%d]" % (m.group(1), k), body)
+    if isinstance(numbers, tuple):
+        body = re.sub(r"\bmodal_coord\b", "%d" % numbers[0], body)
+        body = re.sub(r"\bmodal_speed\b", "%d" % numbers[1], body)
+    elif isinstance(numbers, list):
+        body = body.replace("kWalkBodies, k + 1,", "kWalkBodies, %d," % (k + 1))
+        body = re.sub(r"\bs\[(\d+)\]", lambda m: "%d" % numbers[int(m.group(1))], body)
+    return head + brace + body
 
 
 def _canonical(step):
@@ -66,6 +73,8 @@ def share_steps(text):
     calls = {int(m.group(1)): m for m in _INWARD_CALL.finditer(text)}
     parents = {k: int(m.group(2)) if m.group(2) else None for k, m in calls.items()}
     own = {k: [int(x) for x in m.group(3).split(",")] if m.group(3) else [] for k, m in calls.items()}
+    offsets = {int(m.group(1)): (int(m.group(2)), int(m.group(3))) if m.group(2) else None
+               for m in _OUTWARD_CALL.finditer(text)}
     steps = []
     first = {}
     shared = {}
@@ -86,7 +95,7 @@ def share_steps(text):
     for m, step in steps:
         kind, k = m.group(1), int(m.group(2))
         if step.startswith("template") and (kind, k) not in called:
-            step = _specialised(step, k, own.get(k, []) if kind == "inward" else None)
+            step = _specialised(step, k, own.get(k, []) if kind == "inward" else offsets.get(k))
         pieces.append(text[pos:m.start()])
         pieces.append(step)
         pos = m.end()

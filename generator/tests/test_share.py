@@ -58,6 +58,18 @@ class ShareSteps(unittest.TestCase):
         self.assertIn("kin.R_WB[2](0, 1)", out)
         self.assertNotIn("kin.R_WB[k]", out)
 
+    def test_a_step_only_its_body_runs_gets_its_offsets_back_as_numbers(self):
+        step = ("template <class T>\nvoid outward1(const MultibodyModel& mb_, const T* q, const EvalOptions& opt, "
+                "DynamicsT<T>& out, const int k, Mat& Mk, Vec& gen, const int modal_coord, const int modal_speed) {\n"
+                "  const Map eta(q + modal_coord);\n"
+                "  out.F.template segment<2>(modal_speed) -= g;\n"
+                "}\n")
+        out, shared = share.share_steps(step + "  evaluate_steps::outward1(mb_, q, opt, out, 1, ws.Mk1, ws.gen1, 12, 17);\n")
+        self.assertEqual(shared, {})
+        self.assertIn("eta(q + 12);", out)
+        self.assertIn("segment<2>(17)", out)
+        self.assertIn("const int modal_coord, const int modal_speed) {", out)  # the signature as it was
+
     def test_another_bodys_entry_is_not_taken_for_the_own_one(self):
         # Body 2 reading body 1's rotation is not body 1 reading its own.
         text = _outward(1, "R1") + _outward(2, "R2").replace("kin.R_WB[2]", "kin.R_WB[1]") + _calls([1, 2])
