@@ -184,7 +184,7 @@ TEST_CASE("generated kinematics: flexible tree (joints on beams, prescribed tran
   SECTION("full") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kFlexibleTree, Stage::Full, 10.0); }
 }
 
-TEST_CASE("generated kinematics: chain of equal flexible links (shared steps)", "[generated]") {
+TEST_CASE("generated kinematics: chain of equal flexible links", "[generated]") {
   namespace g = kanegen::generated::flexible_chain;
   SECTION("static") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kFlexibleChain, Stage::Static, 10.0); }
   SECTION("velocity") { compare_with_engine<g::GeneratedModel, g::KinematicsT>(kFlexibleChain, Stage::Velocity, 10.0); }
