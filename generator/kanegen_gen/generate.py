@@ -132,6 +132,15 @@ def report(model):
     return "\n".join(lines) + "\n"
 
 
+def step_arguments(dyn):
+    """What templates/dynamics_impl.hpp.j2 passes each body's steps (share.share_steps' arguments):
+    parents, own speeds and modal offsets by 0-based body index."""
+    parents = {ib.k - 1: ib.parent - 1 if ib.parent else None for ib in dyn.inward}
+    own = {ib.k - 1: list(ib.own) for ib in dyn.inward}
+    offsets = {b.ki: (b.modal_coord, b.modal_speed) if b.M else None for b in dyn.bodies}
+    return parents, own, offsets
+
+
 def generate(model, out_dir, column_walk="auto"):
     """Writes the generated files of `model` (an ExportedModel, or the export JSON as a dict) into
     out_dir, the column walk in the form `column_walk` (composite.WALK_FORMS); returns {output: op
@@ -146,7 +155,7 @@ def generate(model, out_dir, column_walk="auto"):
     for fname, tpl in sorted(files.items()):
         text = emit.render(tpl, ctx=ctx, model=model, ident=identifier(model.name), n=len(model.bodies))
         if fname == "dynamics_impl.hpp":
-            text, _ = share_steps(text)
+            text, _ = share_steps(text, *step_arguments(ctx.dyn))
         with open(os.path.join(out_dir, fname), "w", newline="\n") as f:
             f.write(text)
     return {"kinematics": ctx.ops, "dynamics": ctx.dyn.ops}

@@ -25,9 +25,6 @@ _PER_BODY_K = re.compile(r"\b(%s)\[k\]" % _PER_BODY_ARRAYS)
 _LOCAL = re.compile(r"^\s*(?:const\s+)?(?:T|auto|double|Vec3T)\s+(\w+)\s*[=(]", re.M)
 _IDENT = re.compile(r"\b[A-Za-z_]\w*\b")
 _STEP = re.compile(r"^template <class T>\nvoid (outward|inward)(\d+)\(.*?^}\n", re.M | re.S)
-_OUTWARD_CALL = re.compile(r"evaluate_steps::outward(\d+)\(mb_, q, opt, out, \d+, ws\.Mk\d+, ws\.gen\d+(?:, (\d+), (\d+))?\);")
-_INWARD_CALL = re.compile(r"evaluate_steps::inward(\d+)\(out, \d+, ws\.Mk\d+, ws\.gen\d+(?:, ws\.Mk(\d+), ws\.gen\d+)?"
-                          r"(?:, \{\{([\d, ]*)\}\})?\);")
 
 
 def _through_arguments(step, k, parent):
@@ -66,15 +63,12 @@ def _canonical(step):
     return _IDENT.sub(lambda m: names.get(m.group(0), m.group(0)), step)
 
 
-def share_steps(text):
+def share_steps(text, parents, own, offsets):
     """dynamics_impl.hpp's text with every step that equals an earlier one of its kind (see above)
-    left out and its call made to the earlier one's function. Returns (text, {(kind, body index):
-    index of the body whose function it calls})."""
-    calls = {int(m.group(1)): m for m in _INWARD_CALL.finditer(text)}
-    parents = {k: int(m.group(2)) if m.group(2) else None for k, m in calls.items()}
-    own = {k: [int(x) for x in m.group(3).split(",")] if m.group(3) else [] for k, m in calls.items()}
-    offsets = {int(m.group(1)): (int(m.group(2)), int(m.group(3))) if m.group(2) else None
-               for m in _OUTWARD_CALL.finditer(text)}
+    left out and its call made to the earlier one's function. By body index (0-based), what the
+    template passed each step: `parents` the parent's index or None, `own` the own speeds (inward),
+    `offsets` (modal_coord, modal_speed) or None (outward). Returns (text, {(kind, body index): index
+    of the body whose function it calls})."""
     steps = []
     first = {}
     shared = {}

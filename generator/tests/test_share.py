@@ -40,7 +40,7 @@ def _inward_calls(pairs):
 class ShareSteps(unittest.TestCase):
     def test_equal_steps_up_to_their_locals_and_index_share(self):
         text = _outward(1, "R1") + _outward(2, "R2") + _calls([1, 2])
-        out, shared = share.share_steps(text)
+        out, shared = share.share_steps(text, {}, {}, {1: None, 2: None})
         self.assertEqual(shared, {("outward", 2): 1})
         self.assertNotIn("void outward2(", out)
         self.assertIn("evaluate_steps::outward1(mb_, q, opt, out, 2, ws.Mk2, ws.gen2);", out)
@@ -50,7 +50,7 @@ class ShareSteps(unittest.TestCase):
 
     def test_a_step_that_reads_more_keeps_its_own_function(self):
         text = _outward(1, "R1") + _outward(2, "R2", " + kin.w_WB[0](0)") + _calls([1, 2])
-        out, shared = share.share_steps(text)
+        out, shared = share.share_steps(text, {}, {}, {1: None, 2: None})
         self.assertEqual(shared, {})
         self.assertIn("void outward2(", out)
         self.assertIn("evaluate_steps::outward2(mb_, q, opt, out, 2,", out)
@@ -64,7 +64,8 @@ class ShareSteps(unittest.TestCase):
                 "  const Map eta(q + modal_coord);\n"
                 "  out.F.template segment<2>(modal_speed) -= g;\n"
                 "}\n")
-        out, shared = share.share_steps(step + "  evaluate_steps::outward1(mb_, q, opt, out, 1, ws.Mk1, ws.gen1, 12, 17);\n")
+        out, shared = share.share_steps(step + "  evaluate_steps::outward1(mb_, q, opt, out, 1, ws.Mk1, ws.gen1, 12, 17);\n",
+                                        {}, {}, {1: (12, 17)})
         self.assertEqual(shared, {})
         self.assertIn("eta(q + 12);", out)
         self.assertIn("segment<2>(17)", out)
@@ -73,12 +74,12 @@ class ShareSteps(unittest.TestCase):
     def test_another_bodys_entry_is_not_taken_for_the_own_one(self):
         # Body 2 reading body 1's rotation is not body 1 reading its own.
         text = _outward(1, "R1") + _outward(2, "R2").replace("kin.R_WB[2]", "kin.R_WB[1]") + _calls([1, 2])
-        _, shared = share.share_steps(text)
+        _, shared = share.share_steps(text, {}, {}, {1: None, 2: None})
         self.assertEqual(shared, {})
 
     def test_inward_steps_share_through_their_and_their_parents_workspace(self):
         text = _inward(3, 2, "a") + _inward(2, 1, "b") + _inward_calls([(3, 2), (2, 1)])
-        out, shared = share.share_steps(text)
+        out, shared = share.share_steps(text, {3: 2, 2: 1}, {3: [3], 2: [2]}, {})
         self.assertEqual(shared, {("inward", 2): 3})
         self.assertIn("Mkp(0, 0) += ", out)
         self.assertIn("evaluate_steps::inward3(out, 2, ws.Mk2, ws.gen2, ws.Mk1, ws.gen1, {{2}});", out)
@@ -87,7 +88,7 @@ class ShareSteps(unittest.TestCase):
     def test_an_inward_step_into_another_workspace_keeps_its_own(self):
         text = _inward(3, 2, "a") + _inward(2, 1, "b").replace("ws.Mk1(0, 0) +=", "ws.Mk0(0, 0) +=") \
             + _inward_calls([(3, 2), (2, 1)])
-        out, shared = share.share_steps(text)
+        out, shared = share.share_steps(text, {3: 2, 2: 1}, {3: [3], 2: [2]}, {})
         self.assertEqual(shared, {})
         # Its own speeds as the numbers its call passes.
         self.assertIn("out.B(2, 2) = ", out)
@@ -101,13 +102,13 @@ class SharedInTheTestChain(unittest.TestCase):
 
     def test_equal_links_share(self):
         from kanegen_gen.export import export_model
-        from kanegen_gen.generate import kinematics_context
+        from kanegen_gen.generate import kinematics_context, step_arguments
         from kanegen_gen.model import from_json
         model = from_json(export_model(FLEXIBLE_CHAIN, export_tool(), None))
         # Links 4 and 5 run link 3's outward step, link 3 link 4's inward one (the numbers are 0-based).
         ctx = kinematics_context(model, "auto")
         text = emit.render("dynamics_impl.hpp.j2", ctx=ctx, model=model, ident="flexible_chain", n=len(model.bodies))
-        _, shared = share.share_steps(text)
+        _, shared = share.share_steps(text, *step_arguments(ctx.dyn))
         self.assertEqual(shared, {("outward", 3): 2, ("outward", 4): 2, ("inward", 2): 3})
 
 
