@@ -61,6 +61,12 @@ TEST_CASE("Eigen dense LU for SUNDIALS: solves the Newton matrix, and names the 
   INFO("residual " << residual << ", scale " << scale);
   CHECK(residual <= 10.0 * n * eps * scale);
   CHECK(a == a_copy);  // the solver factors a copy: SUNDIALS keeps A for the next setup
+  // In place (x and b one vector): the same operations on the same numbers, so the same bits.
+  N_Vector inplace = N_VClone(b);
+  map(inplace) = map(b);
+  REQUIRE(SUNLinSolSolve(S, A, inplace, inplace, 0.0) == SUNLS_SUCCESS);
+  CHECK(map(inplace) == map(x));
+  N_VDestroy(inplace);
 
   // A zero column stays zero under row operations: its pivot is exactly 0.
   a.col(5).setZero();

@@ -14,9 +14,10 @@ namespace kanegen::integrate_detail {
 namespace {
 
 struct EigenDenseLu {
-  explicit EigenDenseLu(long n) : n(n), lu(n) {}
+  explicit EigenDenseLu(long n) : n(n), lu(n), work(n) {}
   long n;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;  // sized once: compute() on an n x n matrix reuses its storage
+  Eigen::VectorXd work;                     // a copy of b when x is b
   sunindextype last_flag = 0;
 };
 
@@ -51,8 +52,31 @@ int setup(SUNLinearSolver S, SUNMatrix A) {
 
 int solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, realtype) {
   EigenDenseLu& c = content(S);
-  Eigen::Map<Eigen::VectorXd> x_map(N_VGetArrayPointer(x), c.n);
-  x_map = c.lu.solve(Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(b), c.n));
+  // The substitutions by hand on the factors Eigen computed: PartialPivLU::solve() goes through Eigen's blocked
+  // triangular solver, whose set-up dominates at our sizes. Under callgrind, per solve of the manipulator's 15
+  // quasi-static states: 2,550 instructions with PartialPivLU::solve(), 1,890 with these loops (2,200 with them
+  // kept scalar: the vectorised loops' alias checks and tails nearly eat what they save at 1 to 14 iterations).
+  const long n = c.n;
+  const double* in = N_VGetArrayPointer(b);
+  double* out = N_VGetArrayPointer(x);
+  if (in == out) {  // SUNDIALS may solve in place
+    c.work = Eigen::Map<const Eigen::VectorXd>(in, n);
+    in = c.work.data();
+  }
+  const double* lu = c.lu.matrixLU().data();
+  const auto& perm = c.lu.permutationP().indices();  // (P b)[perm[i]] = b[i]
+  for (long i = 0; i < n; ++i) out[perm[i]] = in[i];
+  for (long j = 0; j < n; ++j) {  // L z = P b, L unit lower; column-oriented: the inner loops run down columns
+    const double zj = out[j];
+    const double* col = lu + j * n;
+    for (long i = j + 1; i < n; ++i) out[i] -= col[i] * zj;
+  }
+  for (long j = n - 1; j >= 0; --j) {  // U x = z
+    const double* col = lu + j * n;
+    const double xj = out[j] / col[j];
+    out[j] = xj;
+    for (long i = 0; i < j; ++i) out[i] -= col[i] * xj;
+  }
   c.last_flag = SUNLS_SUCCESS;
   return SUNLS_SUCCESS;
 }
