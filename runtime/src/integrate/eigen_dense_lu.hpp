@@ -1,9 +1,11 @@
 // The direct linear solver of CVODE's and ARKODE's Newton iterations: the LU with partial pivoting
 // of the dense Newton matrix (I - gamma J, which SUNDIALS forms in its dense SUNMatrix) by Eigen,
 // in place of SUNLinSol_Dense. Same factorisation, same pivoting; Eigen's is blocked and vectorised
-// where SUNDIALS' dense GETRF/GETRS are scalar column loops: GETRS alone was 12.5 % of the
-// instructions of an ESDIRK5 run of the space manipulator, and the run takes 8 % fewer with this one
-// (callgrind, docs/numerics.md). Private to runtime/src/integrate/.
+// where SUNDIALS' dense GETRF/GETRS are scalar column loops over an array of column pointers: GETRS
+// alone was 12.5 % of the instructions of an ESDIRK5 run of the space manipulator, and the run took
+// 8 % fewer with this one (callgrind, docs/numerics.md). The solve's two substitutions are loops over
+// Eigen's factors, not PartialPivLU::solve(), whose blocked triangular solver costs more at the
+// sizes of our systems (eigen_dense_lu.cpp says how much). Private to runtime/src/integrate/.
 #pragma once
 
 #include <sundials/sundials_context.h>
