@@ -144,6 +144,25 @@ void compare_dynamics(const std::string& path, const EvalOptions& opt, double t_
     CHECK(std::abs(out.power_damping - e.power_damping) <= kTol * std::max(1.0, e_scale));
     // The loads' power is |value| |velocity of the point|: the same arithmetic in another order.
     CHECK(std::abs(out.power_loads - e.power_loads) <= kTol * std::max(1.0, std::abs(e.power_loads) + force_scale));
+
+    // Without the kinetic energy (what the integrators' evaluations ask for), each engine gives the
+    // same bits as with it for everything else, and T = 0.
+    EvalOptions no_kinetic = opt;
+    no_kinetic.kinetic_energy = false;
+    const Dyn with_kinetic = out;
+    const Eigen::MatrixXd B_with = d.B, b_with = d.b;
+    const Eigen::VectorXd F_with = d.F, f_with = d.f;
+    const Energies e_with = d.energies;
+    evaluate(mb, d, t, q, y, no_kinetic);
+    gen.evaluate(t, q.data(), y.data(), no_kinetic, out);
+    CHECK(d.energies.kinetic == 0.0);
+    CHECK(out.kinetic == 0.0);
+    CHECK((d.B == B_with && d.F == F_with && d.b == b_with && d.f == f_with));
+    CHECK((d.energies.strain == e_with.strain && d.energies.potential == e_with.potential &&
+           d.energies.power_loads == e_with.power_loads && d.energies.power_damping == e_with.power_damping));
+    CHECK((out.B == with_kinetic.B && out.F == with_kinetic.F && out.b == with_kinetic.b && out.f == with_kinetic.f));
+    CHECK((out.strain == with_kinetic.strain && out.potential == with_kinetic.potential &&
+           out.power_loads == with_kinetic.power_loads && out.power_damping == with_kinetic.power_damping));
   }
 }
 

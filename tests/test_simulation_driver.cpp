@@ -3,11 +3,14 @@
 // options in one place.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 
+#include "kanegen/engine/evaluator.hpp"
 #include "kanegen/engine/simulation.hpp"
 #include "kanegen/model/loader.hpp"
 #include "kanegen/output/csv_observer.hpp"
@@ -171,4 +174,30 @@ TEST_CASE("driver: a scenario maps to a run's options in one place; entries left
   CHECK(o.eval.geometric_stiffening == *sc.geometric_stiffening);
   CHECK_FALSE(o.eval.geometric_stiffening);
   CHECK_THROWS_AS(scenario_options(m, "no_such_scenario"), ModelError);
+}
+
+TEST_CASE("driver: the integrators' right-hand side is rhs() without the kinetic energy, full and reduced", "[driver]") {
+  // The manipulator: prescribed joints (their power enters W'), a beam with axial modes (reduced).
+  const Model m = with_scenario(load_model(std::string(KANEGEN_SOURCE_DIR) + "/models/space_manipulator.yaml"),
+                                "spin_up_deploy");
+  const MultibodyModel mb = build_multibody(m);
+  for (const Engine engine : {Engine::Generic, Engine::Generated}) {
+    for (const bool reduced : {false, true}) {
+      const std::unique_ptr<Evaluator> ev = make_evaluator(mb, engine);
+      EvalOptions eval = scenario_options(m, "spin_up_deploy").eval;
+      eval.axial_dynamics = reduced ? AxialDynamics::QuasiStatic : AxialDynamics::Dynamic;
+      MultibodySystem sys(*ev, eval);
+      CHECK(sys.reduce_quasi_static_axial() == reduced);
+      const OdeSystem ode = sys.ode();
+      Eigen::VectorXd x = sys.initial_state();
+      for (int i = 0; i + 1 < x.size(); ++i) x[i] += 1e-3 * std::sin(1.0 + i);  // away from rest
+      Eigen::VectorXd with(sys.state_size()), without(sys.state_size());
+      INFO("engine " << (engine == Engine::Generic ? "generic" : "generated") << ", reduced " << reduced);
+      REQUIRE(ode.rhs(7.5, x, without));
+      CHECK(sys.view().energies->kinetic == 0.0);
+      REQUIRE(sys.rhs(7.5, x, with));
+      CHECK(sys.view().energies->kinetic > 0.0);
+      CHECK(with == without);  // the same bits: the kinetic energy enters no derivative
+    }
+  }
 }

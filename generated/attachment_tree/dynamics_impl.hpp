@@ -91,10 +91,12 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const Vec3T g_B(0, 0, -9.81);
   gen.template head<3>() += inv.mass * g_B;
   gen.template segment<3>(3) += c_B.cross(g_B);
-  const T nu0 = vB0_0_0;
-  const T nu1 = vB0_1_0;
-  const T nu5 = wB0_2_0;
-  out.kinetic += 0.5 * (J_22*(nu5)*(nu5) + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1));
+  if (opt.kinetic_energy) {
+    const T nu0 = vB0_0_0;
+    const T nu1 = vB0_1_0;
+    const T nu5 = wB0_2_0;
+    out.kinetic += 0.5 * (J_22*(nu5)*(nu5) + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1));
+  }
   out.potential -= gravity.dot(inv.mass * kin.p_WBo[0] + kin.R_WB[0] * c_B);
 }
 
@@ -1436,30 +1438,32 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   gen.template head<3>() += inv.mass * g_B;
   gen.template segment<3>(3) += c_B.cross(g_B);
   gen.template tail<18>().noalias() += Eigen::Map<const Eigen::Matrix<double, 3, 18>>(inv.C1.data()).transpose() * g_B;
-  const T nu0 = vB1_0_0;
-  const T nu1 = vB1_1_0;
-  const T nu2 = vB1_2_0;
-  const T nu3 = wB1_0_0;
-  const T nu5 = wB1_2_0;
-  const T nu6 = etad[0];
-  const T nu7 = etad[1];
-  const T nu8 = etad[2];
-  const T nu9 = etad[3];
-  const T nu10 = etad[4];
-  const T nu11 = etad[5];
-  const T nu12 = etad[6];
-  const T nu13 = etad[7];
-  const T nu14 = etad[8];
-  const T nu15 = etad[9];
-  const T nu16 = etad[10];
-  const T nu17 = etad[11];
-  const T nu18 = etad[12];
-  const T nu19 = etad[13];
-  const T nu20 = etad[14];
-  const T nu21 = etad[15];
-  const T nu22 = etad[16];
-  const T nu23 = etad[17];
-  out.kinetic += 0.5 * (2.0*G_0_10*nu16*nu3 + 2.0*G_0_11*nu17*nu3 + 2.0*G_0_12*nu18*nu3 + 2.0*G_0_13*nu19*nu3 + 2.0*G_0_14*nu20*nu3 + 2.0*G_0_15*nu21*nu3 + 2.0*G_0_16*nu22*nu3 + 2.0*G_0_17*nu23*nu3 + 2.0*G_0_3*nu3*nu9 + 2.0*G_0_4*nu10*nu3 + 2.0*G_0_5*nu11*nu3 + 2.0*G_0_6*nu12*nu3 + 2.0*G_0_7*nu13*nu3 + 2.0*G_0_8*nu14*nu3 + 2.0*G_0_9*nu15*nu3 + 2.0*G_2_0*nu5*nu6 + 2.0*G_2_1*nu5*nu7 + 2.0*G_2_10*nu16*nu5 + 2.0*G_2_11*nu17*nu5 + 2.0*G_2_2*nu5*nu8 + 2.0*G_2_6*nu12*nu5 + 2.0*G_2_7*nu13*nu5 + 2.0*G_2_8*nu14*nu5 + 2.0*G_2_9*nu15*nu5 + J_00*(nu3)*(nu3) + 2.0*J_02*nu3*nu5 + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_1*nu0*nu5 + 2.0*c_1*nu2*nu3 - 2.0*c_2*nu1*nu3 + 2.0*inv.C1(0, 0)*nu0*nu6 + 2.0*inv.C1(0, 1)*nu0*nu7 + 2.0*inv.C1(0, 2)*nu0*nu8 + 2.0*inv.C1(1, 10)*nu1*nu16 + 2.0*inv.C1(1, 11)*nu1*nu17 + 2.0*inv.C1(1, 6)*nu1*nu12 + 2.0*inv.C1(1, 7)*nu1*nu13 + 2.0*inv.C1(1, 8)*nu1*nu14 + 2.0*inv.C1(1, 9)*nu1*nu15 + 2.0*inv.C1(2, 12)*nu18*nu2 + 2.0*inv.C1(2, 13)*nu19*nu2 + 2.0*inv.C1(2, 14)*nu2*nu20 + 2.0*inv.C1(2, 15)*nu2*nu21 + 2.0*inv.C1(2, 16)*nu2*nu22 + 2.0*inv.C1(2, 17)*nu2*nu23 + inv.Me(0, 0)*(nu6)*(nu6) + 2.0*inv.Me(0, 2)*nu6*nu8 + inv.Me(1, 1)*(nu7)*(nu7) + 2.0*inv.Me(1, 2)*nu7*nu8 + inv.Me(10, 10)*(nu16)*(nu16) + 2.0*inv.Me(10, 11)*nu16*nu17 + inv.Me(11, 11)*(nu17)*(nu17) + inv.Me(12, 12)*(nu18)*(nu18) + 2.0*inv.Me(12, 14)*nu18*nu20 + 2.0*inv.Me(12, 15)*nu18*nu21 + 2.0*inv.Me(12, 16)*nu18*nu22 + 2.0*inv.Me(12, 17)*nu18*nu23 + inv.Me(13, 13)*(nu19)*(nu19) + 2.0*inv.Me(13, 14)*nu19*nu20 + 2.0*inv.Me(13, 15)*nu19*nu21 + 2.0*inv.Me(13, 16)*nu19*nu22 + 2.0*inv.Me(13, 17)*nu19*nu23 + inv.Me(14, 14)*(nu20)*(nu20) + 2.0*inv.Me(14, 15)*nu20*nu21 + 2.0*inv.Me(14, 16)*nu20*nu22 + 2.0*inv.Me(14, 17)*nu20*nu23 + inv.Me(15, 15)*(nu21)*(nu21) + 2.0*inv.Me(15, 17)*nu21*nu23 + inv.Me(16, 16)*(nu22)*(nu22) + 2.0*inv.Me(16, 17)*nu22*nu23 + inv.Me(17, 17)*(nu23)*(nu23) + inv.Me(2, 2)*(nu8)*(nu8) + inv.Me(3, 3)*(nu9)*(nu9) + 2.0*inv.Me(3, 4)*nu10*nu9 + 2.0*inv.Me(3, 5)*nu11*nu9 + inv.Me(4, 4)*(nu10)*(nu10) + inv.Me(5, 5)*(nu11)*(nu11) + 2.0*inv.Me(6, 10)*nu12*nu16 + 2.0*inv.Me(6, 11)*nu12*nu17 + inv.Me(6, 6)*(nu12)*(nu12) + 2.0*inv.Me(6, 8)*nu12*nu14 + 2.0*inv.Me(6, 9)*nu12*nu15 + 2.0*inv.Me(7, 10)*nu13*nu16 + 2.0*inv.Me(7, 11)*nu13*nu17 + inv.Me(7, 7)*(nu13)*(nu13) + 2.0*inv.Me(7, 8)*nu13*nu14 + 2.0*inv.Me(7, 9)*nu13*nu15 + 2.0*inv.Me(8, 10)*nu14*nu16 + 2.0*inv.Me(8, 11)*nu14*nu17 + inv.Me(8, 8)*(nu14)*(nu14) + 2.0*inv.Me(8, 9)*nu14*nu15 + 2.0*inv.Me(9, 11)*nu15*nu17 + inv.Me(9, 9)*(nu15)*(nu15) + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+  if (opt.kinetic_energy) {
+    const T nu0 = vB1_0_0;
+    const T nu1 = vB1_1_0;
+    const T nu2 = vB1_2_0;
+    const T nu3 = wB1_0_0;
+    const T nu5 = wB1_2_0;
+    const T nu6 = etad[0];
+    const T nu7 = etad[1];
+    const T nu8 = etad[2];
+    const T nu9 = etad[3];
+    const T nu10 = etad[4];
+    const T nu11 = etad[5];
+    const T nu12 = etad[6];
+    const T nu13 = etad[7];
+    const T nu14 = etad[8];
+    const T nu15 = etad[9];
+    const T nu16 = etad[10];
+    const T nu17 = etad[11];
+    const T nu18 = etad[12];
+    const T nu19 = etad[13];
+    const T nu20 = etad[14];
+    const T nu21 = etad[15];
+    const T nu22 = etad[16];
+    const T nu23 = etad[17];
+    out.kinetic += 0.5 * (2.0*G_0_10*nu16*nu3 + 2.0*G_0_11*nu17*nu3 + 2.0*G_0_12*nu18*nu3 + 2.0*G_0_13*nu19*nu3 + 2.0*G_0_14*nu20*nu3 + 2.0*G_0_15*nu21*nu3 + 2.0*G_0_16*nu22*nu3 + 2.0*G_0_17*nu23*nu3 + 2.0*G_0_3*nu3*nu9 + 2.0*G_0_4*nu10*nu3 + 2.0*G_0_5*nu11*nu3 + 2.0*G_0_6*nu12*nu3 + 2.0*G_0_7*nu13*nu3 + 2.0*G_0_8*nu14*nu3 + 2.0*G_0_9*nu15*nu3 + 2.0*G_2_0*nu5*nu6 + 2.0*G_2_1*nu5*nu7 + 2.0*G_2_10*nu16*nu5 + 2.0*G_2_11*nu17*nu5 + 2.0*G_2_2*nu5*nu8 + 2.0*G_2_6*nu12*nu5 + 2.0*G_2_7*nu13*nu5 + 2.0*G_2_8*nu14*nu5 + 2.0*G_2_9*nu15*nu5 + J_00*(nu3)*(nu3) + 2.0*J_02*nu3*nu5 + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_1*nu0*nu5 + 2.0*c_1*nu2*nu3 - 2.0*c_2*nu1*nu3 + 2.0*inv.C1(0, 0)*nu0*nu6 + 2.0*inv.C1(0, 1)*nu0*nu7 + 2.0*inv.C1(0, 2)*nu0*nu8 + 2.0*inv.C1(1, 10)*nu1*nu16 + 2.0*inv.C1(1, 11)*nu1*nu17 + 2.0*inv.C1(1, 6)*nu1*nu12 + 2.0*inv.C1(1, 7)*nu1*nu13 + 2.0*inv.C1(1, 8)*nu1*nu14 + 2.0*inv.C1(1, 9)*nu1*nu15 + 2.0*inv.C1(2, 12)*nu18*nu2 + 2.0*inv.C1(2, 13)*nu19*nu2 + 2.0*inv.C1(2, 14)*nu2*nu20 + 2.0*inv.C1(2, 15)*nu2*nu21 + 2.0*inv.C1(2, 16)*nu2*nu22 + 2.0*inv.C1(2, 17)*nu2*nu23 + inv.Me(0, 0)*(nu6)*(nu6) + 2.0*inv.Me(0, 2)*nu6*nu8 + inv.Me(1, 1)*(nu7)*(nu7) + 2.0*inv.Me(1, 2)*nu7*nu8 + inv.Me(10, 10)*(nu16)*(nu16) + 2.0*inv.Me(10, 11)*nu16*nu17 + inv.Me(11, 11)*(nu17)*(nu17) + inv.Me(12, 12)*(nu18)*(nu18) + 2.0*inv.Me(12, 14)*nu18*nu20 + 2.0*inv.Me(12, 15)*nu18*nu21 + 2.0*inv.Me(12, 16)*nu18*nu22 + 2.0*inv.Me(12, 17)*nu18*nu23 + inv.Me(13, 13)*(nu19)*(nu19) + 2.0*inv.Me(13, 14)*nu19*nu20 + 2.0*inv.Me(13, 15)*nu19*nu21 + 2.0*inv.Me(13, 16)*nu19*nu22 + 2.0*inv.Me(13, 17)*nu19*nu23 + inv.Me(14, 14)*(nu20)*(nu20) + 2.0*inv.Me(14, 15)*nu20*nu21 + 2.0*inv.Me(14, 16)*nu20*nu22 + 2.0*inv.Me(14, 17)*nu20*nu23 + inv.Me(15, 15)*(nu21)*(nu21) + 2.0*inv.Me(15, 17)*nu21*nu23 + inv.Me(16, 16)*(nu22)*(nu22) + 2.0*inv.Me(16, 17)*nu22*nu23 + inv.Me(17, 17)*(nu23)*(nu23) + inv.Me(2, 2)*(nu8)*(nu8) + inv.Me(3, 3)*(nu9)*(nu9) + 2.0*inv.Me(3, 4)*nu10*nu9 + 2.0*inv.Me(3, 5)*nu11*nu9 + inv.Me(4, 4)*(nu10)*(nu10) + inv.Me(5, 5)*(nu11)*(nu11) + 2.0*inv.Me(6, 10)*nu12*nu16 + 2.0*inv.Me(6, 11)*nu12*nu17 + inv.Me(6, 6)*(nu12)*(nu12) + 2.0*inv.Me(6, 8)*nu12*nu14 + 2.0*inv.Me(6, 9)*nu12*nu15 + 2.0*inv.Me(7, 10)*nu13*nu16 + 2.0*inv.Me(7, 11)*nu13*nu17 + inv.Me(7, 7)*(nu13)*(nu13) + 2.0*inv.Me(7, 8)*nu13*nu14 + 2.0*inv.Me(7, 9)*nu13*nu15 + 2.0*inv.Me(8, 10)*nu14*nu16 + 2.0*inv.Me(8, 11)*nu14*nu17 + inv.Me(8, 8)*(nu14)*(nu14) + 2.0*inv.Me(8, 9)*nu14*nu15 + 2.0*inv.Me(9, 11)*nu15*nu17 + inv.Me(9, 9)*(nu15)*(nu15) + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+  }
   out.potential -= gravity.dot(inv.mass * kin.p_WBo[1] + kin.R_WB[1] * c_B);
 
   // Stiffness, geometric stiffening (gradient of the membrane energy), damping: numeric model data.
@@ -2249,24 +2253,26 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   gen.template head<3>() += inv.mass * g_B;
   gen.template segment<3>(3) += c_B.cross(g_B);
   gen.template tail<11>().noalias() += Eigen::Map<const Eigen::Matrix<double, 3, 11>>(inv.C1.data()).transpose() * g_B;
-  const T nu0 = vB2_0_0;
-  const T nu1 = vB2_1_0;
-  const T nu2 = vB2_2_0;
-  const T nu3 = wB2_0_0;
-  const T nu4 = wB2_1_0;
-  const T nu5 = wB2_2_0;
-  const T nu6 = etad[0];
-  const T nu7 = etad[1];
-  const T nu8 = etad[2];
-  const T nu9 = etad[3];
-  const T nu10 = etad[4];
-  const T nu11 = etad[5];
-  const T nu12 = etad[6];
-  const T nu13 = etad[7];
-  const T nu14 = etad[8];
-  const T nu15 = etad[9];
-  const T nu16 = etad[10];
-  out.kinetic += 0.5 * (2.0*G_0_10*nu16*nu3 + 2.0*G_0_2*nu3*nu8 + 2.0*G_0_3*nu3*nu9 + 2.0*G_0_4*nu10*nu3 + 2.0*G_0_5*nu11*nu3 + 2.0*G_0_6*nu12*nu3 + 2.0*G_0_7*nu13*nu3 + 2.0*G_0_8*nu14*nu3 + 2.0*G_0_9*nu15*nu3 + 2.0*G_1_0*nu4*nu6 + 2.0*G_1_1*nu4*nu7 + 2.0*G_1_10*nu16*nu4 + 2.0*G_1_7*nu13*nu4 + 2.0*G_1_8*nu14*nu4 + 2.0*G_1_9*nu15*nu4 + 2.0*G_2_0*nu5*nu6 + 2.0*G_2_1*nu5*nu7 + 2.0*G_2_4*nu10*nu5 + 2.0*G_2_5*nu11*nu5 + 2.0*G_2_6*nu12*nu5 + J_00*(nu3)*(nu3) + 2.0*J_01*nu3*nu4 + 2.0*J_02*nu3*nu5 + J_11*(nu4)*(nu4) + 2.0*J_12*nu4*nu5 + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 - 2.0*c_1*nu0*nu5 + 2.0*c_1*nu2*nu3 + 2.0*c_2*nu0*nu4 - 2.0*c_2*nu1*nu3 + 2.0*inv.C1(0, 0)*nu0*nu6 + 2.0*inv.C1(0, 1)*nu0*nu7 + 2.0*inv.C1(1, 4)*nu1*nu10 + 2.0*inv.C1(1, 5)*nu1*nu11 + 2.0*inv.C1(1, 6)*nu1*nu12 + 2.0*inv.C1(2, 10)*nu16*nu2 + 2.0*inv.C1(2, 7)*nu13*nu2 + 2.0*inv.C1(2, 8)*nu14*nu2 + 2.0*inv.C1(2, 9)*nu15*nu2 + inv.Me(0, 0)*(nu6)*(nu6) + 2.0*inv.Me(0, 1)*nu6*nu7 + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(10, 10)*(nu16)*(nu16) + inv.Me(2, 2)*(nu8)*(nu8) + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + 2.0*inv.Me(4, 5)*nu10*nu11 + 2.0*inv.Me(4, 6)*nu10*nu12 + inv.Me(5, 5)*(nu11)*(nu11) + 2.0*inv.Me(5, 6)*nu11*nu12 + inv.Me(6, 6)*(nu12)*(nu12) + 2.0*inv.Me(7, 10)*nu13*nu16 + inv.Me(7, 7)*(nu13)*(nu13) + 2.0*inv.Me(7, 8)*nu13*nu14 + 2.0*inv.Me(7, 9)*nu13*nu15 + 2.0*inv.Me(8, 10)*nu14*nu16 + inv.Me(8, 8)*(nu14)*(nu14) + 2.0*inv.Me(8, 9)*nu14*nu15 + 2.0*inv.Me(9, 10)*nu15*nu16 + inv.Me(9, 9)*(nu15)*(nu15) + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+  if (opt.kinetic_energy) {
+    const T nu0 = vB2_0_0;
+    const T nu1 = vB2_1_0;
+    const T nu2 = vB2_2_0;
+    const T nu3 = wB2_0_0;
+    const T nu4 = wB2_1_0;
+    const T nu5 = wB2_2_0;
+    const T nu6 = etad[0];
+    const T nu7 = etad[1];
+    const T nu8 = etad[2];
+    const T nu9 = etad[3];
+    const T nu10 = etad[4];
+    const T nu11 = etad[5];
+    const T nu12 = etad[6];
+    const T nu13 = etad[7];
+    const T nu14 = etad[8];
+    const T nu15 = etad[9];
+    const T nu16 = etad[10];
+    out.kinetic += 0.5 * (2.0*G_0_10*nu16*nu3 + 2.0*G_0_2*nu3*nu8 + 2.0*G_0_3*nu3*nu9 + 2.0*G_0_4*nu10*nu3 + 2.0*G_0_5*nu11*nu3 + 2.0*G_0_6*nu12*nu3 + 2.0*G_0_7*nu13*nu3 + 2.0*G_0_8*nu14*nu3 + 2.0*G_0_9*nu15*nu3 + 2.0*G_1_0*nu4*nu6 + 2.0*G_1_1*nu4*nu7 + 2.0*G_1_10*nu16*nu4 + 2.0*G_1_7*nu13*nu4 + 2.0*G_1_8*nu14*nu4 + 2.0*G_1_9*nu15*nu4 + 2.0*G_2_0*nu5*nu6 + 2.0*G_2_1*nu5*nu7 + 2.0*G_2_4*nu10*nu5 + 2.0*G_2_5*nu11*nu5 + 2.0*G_2_6*nu12*nu5 + J_00*(nu3)*(nu3) + 2.0*J_01*nu3*nu4 + 2.0*J_02*nu3*nu5 + J_11*(nu4)*(nu4) + 2.0*J_12*nu4*nu5 + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 - 2.0*c_1*nu0*nu5 + 2.0*c_1*nu2*nu3 + 2.0*c_2*nu0*nu4 - 2.0*c_2*nu1*nu3 + 2.0*inv.C1(0, 0)*nu0*nu6 + 2.0*inv.C1(0, 1)*nu0*nu7 + 2.0*inv.C1(1, 4)*nu1*nu10 + 2.0*inv.C1(1, 5)*nu1*nu11 + 2.0*inv.C1(1, 6)*nu1*nu12 + 2.0*inv.C1(2, 10)*nu16*nu2 + 2.0*inv.C1(2, 7)*nu13*nu2 + 2.0*inv.C1(2, 8)*nu14*nu2 + 2.0*inv.C1(2, 9)*nu15*nu2 + inv.Me(0, 0)*(nu6)*(nu6) + 2.0*inv.Me(0, 1)*nu6*nu7 + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(10, 10)*(nu16)*(nu16) + inv.Me(2, 2)*(nu8)*(nu8) + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + 2.0*inv.Me(4, 5)*nu10*nu11 + 2.0*inv.Me(4, 6)*nu10*nu12 + inv.Me(5, 5)*(nu11)*(nu11) + 2.0*inv.Me(5, 6)*nu11*nu12 + inv.Me(6, 6)*(nu12)*(nu12) + 2.0*inv.Me(7, 10)*nu13*nu16 + inv.Me(7, 7)*(nu13)*(nu13) + 2.0*inv.Me(7, 8)*nu13*nu14 + 2.0*inv.Me(7, 9)*nu13*nu15 + 2.0*inv.Me(8, 10)*nu14*nu16 + inv.Me(8, 8)*(nu14)*(nu14) + 2.0*inv.Me(8, 9)*nu14*nu15 + 2.0*inv.Me(9, 10)*nu15*nu16 + inv.Me(9, 9)*(nu15)*(nu15) + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+  }
   out.potential -= gravity.dot(inv.mass * kin.p_WBo[2] + kin.R_WB[2] * c_B);
 
   // Stiffness, geometric stiffening (gradient of the membrane energy), damping: numeric model data.
@@ -2440,13 +2446,15 @@ void outward3([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const Vec3T g_B(gB3_0_0, gB3_1_0, gB3_2_0);
   gen.template head<3>() += inv.mass * g_B;
   gen.template segment<3>(3) += c_B.cross(g_B);
-  const T nu0 = vB3_0_0;
-  const T nu1 = vB3_1_0;
-  const T nu2 = vB3_2_0;
-  const T nu3 = wB3_0_0;
-  const T nu4 = wB3_1_0;
-  const T nu5 = wB3_2_0;
-  out.kinetic += 0.5 * (J_00*(nu3)*(nu3) + J_11*(nu4)*(nu4) + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+  if (opt.kinetic_energy) {
+    const T nu0 = vB3_0_0;
+    const T nu1 = vB3_1_0;
+    const T nu2 = vB3_2_0;
+    const T nu3 = wB3_0_0;
+    const T nu4 = wB3_1_0;
+    const T nu5 = wB3_2_0;
+    out.kinetic += 0.5 * (J_00*(nu3)*(nu3) + J_11*(nu4)*(nu4) + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+  }
   out.potential -= gravity.dot(inv.mass * kin.p_WBo[3] + kin.R_WB[3] * c_B);
 }
 

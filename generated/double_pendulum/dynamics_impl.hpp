@@ -88,8 +88,10 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const Vec3T g_B(gB0_0_0, 0, gB0_2_0);
   gen.template head<3>() += inv.mass * g_B;
   gen.template segment<3>(3) += c_B.cross(g_B);
-  const T nu4 = wB0_1_0;
-  out.kinetic += 0.5 * (J_11*(nu4)*(nu4));
+  if (opt.kinetic_energy) {
+    const T nu4 = wB0_1_0;
+    out.kinetic += 0.5 * (J_11*(nu4)*(nu4));
+  }
   out.potential -= gravity.dot(inv.mass * kin.p_WBo[0] + kin.R_WB[0] * c_B);
 }
 
@@ -166,10 +168,12 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const Vec3T g_B(gB1_0_0, 0, gB1_2_0);
   gen.template head<3>() += inv.mass * g_B;
   gen.template segment<3>(3) += c_B.cross(g_B);
-  const T nu0 = vB1_0_0;
-  const T nu2 = vB1_2_0;
-  const T nu4 = wB1_1_0;
-  out.kinetic += 0.5 * (J_11*(nu4)*(nu4) - 2.0*c_0*nu2*nu4 + inv.mass*(nu0)*(nu0) + inv.mass*(nu2)*(nu2));
+  if (opt.kinetic_energy) {
+    const T nu0 = vB1_0_0;
+    const T nu2 = vB1_2_0;
+    const T nu4 = wB1_1_0;
+    out.kinetic += 0.5 * (J_11*(nu4)*(nu4) - 2.0*c_0*nu2*nu4 + inv.mass*(nu0)*(nu0) + inv.mass*(nu2)*(nu2));
+  }
   out.potential -= gravity.dot(inv.mass * kin.p_WBo[1] + kin.R_WB[1] * c_B);
 }
 

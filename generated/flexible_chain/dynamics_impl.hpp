@@ -354,14 +354,16 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   gen.template head<3>() += inv.mass * g_B;
   gen.template segment<3>(3) += c_B.cross(g_B);
   gen.template tail<6>().noalias() += Eigen::Map<const Eigen::Matrix<double, 3, 6>>(inv.C1.data()).transpose() * g_B;
-  const T nu4 = wB0_1_0;
-  const T nu6 = etad[0];
-  const T nu7 = etad[1];
-  const T nu8 = etad[2];
-  const T nu9 = etad[3];
-  const T nu10 = etad[4];
-  const T nu11 = etad[5];
-  out.kinetic += 0.5 * (2.0*G_1_0*nu4*nu6 + 2.0*G_1_4*nu10*nu4 + 2.0*G_1_5*nu11*nu4 + J_11*(nu4)*(nu4) + inv.Me(0, 0)*(nu6)*(nu6) + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + 2.0*inv.Me(2, 3)*nu8*nu9 + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + 2.0*inv.Me(4, 5)*nu10*nu11 + inv.Me(5, 5)*(nu11)*(nu11));
+  if (opt.kinetic_energy) {
+    const T nu4 = wB0_1_0;
+    const T nu6 = etad[0];
+    const T nu7 = etad[1];
+    const T nu8 = etad[2];
+    const T nu9 = etad[3];
+    const T nu10 = etad[4];
+    const T nu11 = etad[5];
+    out.kinetic += 0.5 * (2.0*G_1_0*nu4*nu6 + 2.0*G_1_4*nu10*nu4 + 2.0*G_1_5*nu11*nu4 + J_11*(nu4)*(nu4) + inv.Me(0, 0)*(nu6)*(nu6) + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + 2.0*inv.Me(2, 3)*nu8*nu9 + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + 2.0*inv.Me(4, 5)*nu10*nu11 + inv.Me(5, 5)*(nu11)*(nu11));
+  }
   out.potential -= gravity.dot(inv.mass * kin.p_WBo[0] + kin.R_WB[0] * c_B);
 
   // Stiffness, geometric stiffening (gradient of the membrane energy), damping: numeric model data.
@@ -753,19 +755,21 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   gen.template head<3>() += inv.mass * g_B;
   gen.template segment<3>(3) += c_B.cross(g_B);
   gen.template tail<6>().noalias() += Eigen::Map<const Eigen::Matrix<double, 3, 6>>(inv.C1.data()).transpose() * g_B;
-  const T nu0 = vB1_0_0;
-  const T nu1 = vB1_1_0;
-  const T nu2 = vB1_2_0;
-  const T nu3 = wB1_0_0;
-  const T nu4 = wB1_1_0;
-  const T nu5 = wB1_2_0;
-  const T nu6 = etad[0];
-  const T nu7 = etad[1];
-  const T nu8 = etad[2];
-  const T nu9 = etad[3];
-  const T nu10 = etad[4];
-  const T nu11 = etad[5];
-  out.kinetic += 0.5 * (2.0*G_0_1*nu3*nu7 + 2.0*G_0_2*nu3*nu8 + 2.0*G_0_3*nu3*nu9 + 2.0*G_0_4*nu10*nu3 + 2.0*G_0_5*nu11*nu3 + 2.0*G_1_0*nu4*nu6 + 2.0*G_1_4*nu10*nu4 + 2.0*G_1_5*nu11*nu4 + 2.0*G_2_0*nu5*nu6 + 2.0*G_2_2*nu5*nu8 + 2.0*G_2_3*nu5*nu9 + J_00*(nu3)*(nu3) + 2.0*J_01*nu3*nu4 + 2.0*J_02*nu3*nu5 + J_11*(nu4)*(nu4) + 2.0*J_12*nu4*nu5 + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 - 2.0*c_1*nu0*nu5 + 2.0*c_1*nu2*nu3 + 2.0*c_2*nu0*nu4 - 2.0*c_2*nu1*nu3 + 2.0*inv.C1(0, 0)*nu0*nu6 + 2.0*inv.C1(1, 2)*nu1*nu8 + 2.0*inv.C1(1, 3)*nu1*nu9 + 2.0*inv.C1(2, 4)*nu10*nu2 + 2.0*inv.C1(2, 5)*nu11*nu2 + inv.Me(0, 0)*(nu6)*(nu6) + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + 2.0*inv.Me(2, 3)*nu8*nu9 + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + 2.0*inv.Me(4, 5)*nu10*nu11 + inv.Me(5, 5)*(nu11)*(nu11) + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+  if (opt.kinetic_energy) {
+    const T nu0 = vB1_0_0;
+    const T nu1 = vB1_1_0;
+    const T nu2 = vB1_2_0;
+    const T nu3 = wB1_0_0;
+    const T nu4 = wB1_1_0;
+    const T nu5 = wB1_2_0;
+    const T nu6 = etad[0];
+    const T nu7 = etad[1];
+    const T nu8 = etad[2];
+    const T nu9 = etad[3];
+    const T nu10 = etad[4];
+    const T nu11 = etad[5];
+    out.kinetic += 0.5 * (2.0*G_0_1*nu3*nu7 + 2.0*G_0_2*nu3*nu8 + 2.0*G_0_3*nu3*nu9 + 2.0*G_0_4*nu10*nu3 + 2.0*G_0_5*nu11*nu3 + 2.0*G_1_0*nu4*nu6 + 2.0*G_1_4*nu10*nu4 + 2.0*G_1_5*nu11*nu4 + 2.0*G_2_0*nu5*nu6 + 2.0*G_2_2*nu5*nu8 + 2.0*G_2_3*nu5*nu9 + J_00*(nu3)*(nu3) + 2.0*J_01*nu3*nu4 + 2.0*J_02*nu3*nu5 + J_11*(nu4)*(nu4) + 2.0*J_12*nu4*nu5 + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 - 2.0*c_1*nu0*nu5 + 2.0*c_1*nu2*nu3 + 2.0*c_2*nu0*nu4 - 2.0*c_2*nu1*nu3 + 2.0*inv.C1(0, 0)*nu0*nu6 + 2.0*inv.C1(1, 2)*nu1*nu8 + 2.0*inv.C1(1, 3)*nu1*nu9 + 2.0*inv.C1(2, 4)*nu10*nu2 + 2.0*inv.C1(2, 5)*nu11*nu2 + inv.Me(0, 0)*(nu6)*(nu6) + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + 2.0*inv.Me(2, 3)*nu8*nu9 + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + 2.0*inv.Me(4, 5)*nu10*nu11 + inv.Me(5, 5)*(nu11)*(nu11) + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+  }
   out.potential -= gravity.dot(inv.mass * kin.p_WBo[1] + kin.R_WB[1] * c_B);
 
   // Stiffness, geometric stiffening (gradient of the membrane energy), damping: numeric model data.
@@ -1158,19 +1162,21 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   gen.template head<3>() += inv.mass * g_B;
   gen.template segment<3>(3) += c_B.cross(g_B);
   gen.template tail<6>().noalias() += Eigen::Map<const Eigen::Matrix<double, 3, 6>>(inv.C1.data()).transpose() * g_B;
-  const T nu0 = vB2_0_0;
-  const T nu1 = vB2_1_0;
-  const T nu2 = vB2_2_0;
-  const T nu3 = wB2_0_0;
-  const T nu4 = wB2_1_0;
-  const T nu5 = wB2_2_0;
-  const T nu6 = etad[0];
-  const T nu7 = etad[1];
-  const T nu8 = etad[2];
-  const T nu9 = etad[3];
-  const T nu10 = etad[4];
-  const T nu11 = etad[5];
-  out.kinetic += 0.5 * (2.0*G_0_1*nu3*nu7 + 2.0*G_0_2*nu3*nu8 + 2.0*G_0_3*nu3*nu9 + 2.0*G_0_4*nu10*nu3 + 2.0*G_0_5*nu11*nu3 + 2.0*G_1_0*nu4*nu6 + 2.0*G_1_4*nu10*nu4 + 2.0*G_1_5*nu11*nu4 + 2.0*G_2_0*nu5*nu6 + 2.0*G_2_2*nu5*nu8 + 2.0*G_2_3*nu5*nu9 + J_00*(nu3)*(nu3) + 2.0*J_01*nu3*nu4 + 2.0*J_02*nu3*nu5 + J_11*(nu4)*(nu4) + 2.0*J_12*nu4*nu5 + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 - 2.0*c_1*nu0*nu5 + 2.0*c_1*nu2*nu3 + 2.0*c_2*nu0*nu4 - 2.0*c_2*nu1*nu3 + 2.0*inv.C1(0, 0)*nu0*nu6 + 2.0*inv.C1(1, 2)*nu1*nu8 + 2.0*inv.C1(1, 3)*nu1*nu9 + 2.0*inv.C1(2, 4)*nu10*nu2 + 2.0*inv.C1(2, 5)*nu11*nu2 + inv.Me(0, 0)*(nu6)*(nu6) + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + 2.0*inv.Me(2, 3)*nu8*nu9 + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + 2.0*inv.Me(4, 5)*nu10*nu11 + inv.Me(5, 5)*(nu11)*(nu11) + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+  if (opt.kinetic_energy) {
+    const T nu0 = vB2_0_0;
+    const T nu1 = vB2_1_0;
+    const T nu2 = vB2_2_0;
+    const T nu3 = wB2_0_0;
+    const T nu4 = wB2_1_0;
+    const T nu5 = wB2_2_0;
+    const T nu6 = etad[0];
+    const T nu7 = etad[1];
+    const T nu8 = etad[2];
+    const T nu9 = etad[3];
+    const T nu10 = etad[4];
+    const T nu11 = etad[5];
+    out.kinetic += 0.5 * (2.0*G_0_1*nu3*nu7 + 2.0*G_0_2*nu3*nu8 + 2.0*G_0_3*nu3*nu9 + 2.0*G_0_4*nu10*nu3 + 2.0*G_0_5*nu11*nu3 + 2.0*G_1_0*nu4*nu6 + 2.0*G_1_4*nu10*nu4 + 2.0*G_1_5*nu11*nu4 + 2.0*G_2_0*nu5*nu6 + 2.0*G_2_2*nu5*nu8 + 2.0*G_2_3*nu5*nu9 + J_00*(nu3)*(nu3) + 2.0*J_01*nu3*nu4 + 2.0*J_02*nu3*nu5 + J_11*(nu4)*(nu4) + 2.0*J_12*nu4*nu5 + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 - 2.0*c_1*nu0*nu5 + 2.0*c_1*nu2*nu3 + 2.0*c_2*nu0*nu4 - 2.0*c_2*nu1*nu3 + 2.0*inv.C1(0, 0)*nu0*nu6 + 2.0*inv.C1(1, 2)*nu1*nu8 + 2.0*inv.C1(1, 3)*nu1*nu9 + 2.0*inv.C1(2, 4)*nu10*nu2 + 2.0*inv.C1(2, 5)*nu11*nu2 + inv.Me(0, 0)*(nu6)*(nu6) + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + 2.0*inv.Me(2, 3)*nu8*nu9 + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + 2.0*inv.Me(4, 5)*nu10*nu11 + inv.Me(5, 5)*(nu11)*(nu11) + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+  }
   out.potential -= gravity.dot(inv.mass * kin.p_WBo[k] + kin.R_WB[k] * c_B);
 
   // Stiffness, geometric stiffening (gradient of the membrane energy), damping: numeric model data.

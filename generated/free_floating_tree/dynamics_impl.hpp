@@ -125,13 +125,15 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   Mk(4, 4) = J_11;
   Mk(4, 5) = J_12;
   Mk(5, 5) = J_22;
-  const T nu0 = vB0_0_0;
-  const T nu1 = vB0_1_0;
-  const T nu2 = vB0_2_0;
-  const T nu3 = wB0_0_0;
-  const T nu4 = wB0_1_0;
-  const T nu5 = wB0_2_0;
-  out.kinetic += 0.5 * (J_00*(nu3)*(nu3) + 2.0*J_01*nu3*nu4 + 2.0*J_02*nu3*nu5 + J_11*(nu4)*(nu4) + 2.0*J_12*nu4*nu5 + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 - 2.0*c_1*nu0*nu5 + 2.0*c_1*nu2*nu3 + 2.0*c_2*nu0*nu4 - 2.0*c_2*nu1*nu3 + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+  if (opt.kinetic_energy) {
+    const T nu0 = vB0_0_0;
+    const T nu1 = vB0_1_0;
+    const T nu2 = vB0_2_0;
+    const T nu3 = wB0_0_0;
+    const T nu4 = wB0_1_0;
+    const T nu5 = wB0_2_0;
+    out.kinetic += 0.5 * (J_00*(nu3)*(nu3) + 2.0*J_01*nu3*nu4 + 2.0*J_02*nu3*nu5 + J_11*(nu4)*(nu4) + 2.0*J_12*nu4*nu5 + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 - 2.0*c_1*nu0*nu5 + 2.0*c_1*nu2*nu3 + 2.0*c_2*nu0*nu4 - 2.0*c_2*nu1*nu3 + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+  }
 }
 
 // Body 2 (arm1) on the way out: M_k and gen_k into the workspace, its energies, stiffness,
@@ -223,13 +225,15 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   Mk(3, 3) = J_00;
   Mk(4, 4) = J_11;
   Mk(5, 5) = J_22;
-  const T nu0 = vB1_0_0;
-  const T nu1 = vB1_1_0;
-  const T nu2 = vB1_2_0;
-  const T nu3 = wB1_0_0;
-  const T nu4 = wB1_1_0;
-  const T nu5 = wB1_2_0;
-  out.kinetic += 0.5 * (J_00*(nu3)*(nu3) + J_11*(nu4)*(nu4) + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+  if (opt.kinetic_energy) {
+    const T nu0 = vB1_0_0;
+    const T nu1 = vB1_1_0;
+    const T nu2 = vB1_2_0;
+    const T nu3 = wB1_0_0;
+    const T nu4 = wB1_1_0;
+    const T nu5 = wB1_2_0;
+    out.kinetic += 0.5 * (J_00*(nu3)*(nu3) + J_11*(nu4)*(nu4) + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+  }
 }
 
 // Body 3 (arm2) on the way out: M_k and gen_k into the workspace, its energies, stiffness,
@@ -335,13 +339,15 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   Mk(3, 4) = J_01;
   Mk(4, 4) = J_11;
   Mk(5, 5) = J_22;
-  const T nu0 = vB2_0_0;
-  const T nu1 = vB2_1_0;
-  const T nu2 = vB2_2_0;
-  const T nu3 = wB2_0_0;
-  const T nu4 = wB2_1_0;
-  const T nu5 = wB2_2_0;
-  out.kinetic += 0.5 * (J_00*(nu3)*(nu3) + 2.0*J_01*nu3*nu4 + J_11*(nu4)*(nu4) + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 - 2.0*c_1*nu0*nu5 + 2.0*c_1*nu2*nu3 + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+  if (opt.kinetic_energy) {
+    const T nu0 = vB2_0_0;
+    const T nu1 = vB2_1_0;
+    const T nu2 = vB2_2_0;
+    const T nu3 = wB2_0_0;
+    const T nu4 = wB2_1_0;
+    const T nu5 = wB2_2_0;
+    out.kinetic += 0.5 * (J_00*(nu3)*(nu3) + 2.0*J_01*nu3*nu4 + J_11*(nu4)*(nu4) + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 - 2.0*c_1*nu0*nu5 + 2.0*c_1*nu2*nu3 + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+  }
 }
 
 // Body 4 (arm3) on the way out: M_k and gen_k into the workspace, its energies, stiffness,
@@ -447,13 +453,15 @@ void outward3([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   Mk(3, 5) = J_02;
   Mk(4, 4) = J_11;
   Mk(5, 5) = J_22;
-  const T nu0 = vB3_0_0;
-  const T nu1 = vB3_1_0;
-  const T nu2 = vB3_2_0;
-  const T nu3 = wB3_0_0;
-  const T nu4 = wB3_1_0;
-  const T nu5 = wB3_2_0;
-  out.kinetic += 0.5 * (J_00*(nu3)*(nu3) + 2.0*J_02*nu3*nu5 + J_11*(nu4)*(nu4) + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 + 2.0*c_2*nu0*nu4 - 2.0*c_2*nu1*nu3 + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+  if (opt.kinetic_energy) {
+    const T nu0 = vB3_0_0;
+    const T nu1 = vB3_1_0;
+    const T nu2 = vB3_2_0;
+    const T nu3 = wB3_0_0;
+    const T nu4 = wB3_1_0;
+    const T nu5 = wB3_2_0;
+    out.kinetic += 0.5 * (J_00*(nu3)*(nu3) + 2.0*J_02*nu3*nu5 + J_11*(nu4)*(nu4) + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 + 2.0*c_2*nu0*nu4 - 2.0*c_2*nu1*nu3 + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+  }
 }
 
 // Body 4 (arm3), composite recursion: 423 operations.

@@ -70,8 +70,10 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   Mk(3, 3) = J_00;
   Mk(4, 4) = J_11;
   Mk(5, 5) = J_22;
-  const T nu5 = wB0_2_0;
-  out.kinetic += 0.5 * (J_22*(nu5)*(nu5));
+  if (opt.kinetic_energy) {
+    const T nu5 = wB0_2_0;
+    out.kinetic += 0.5 * (J_22*(nu5)*(nu5));
+  }
 }
 
 // Body 2 (beam) on the way out: M_k and gen_k into the workspace, its energies, stiffness,
@@ -551,16 +553,18 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   Mk(12, 12) = inv.Me(6, 6);
   Mk(12, 13) = inv.Me(6, 7);
   Mk(13, 13) = inv.Me(7, 7);
-  const T nu5 = wB1_2_0;
-  const T nu6 = etad[0];
-  const T nu7 = etad[1];
-  const T nu8 = etad[2];
-  const T nu9 = etad[3];
-  const T nu10 = etad[4];
-  const T nu11 = etad[5];
-  const T nu12 = etad[6];
-  const T nu13 = etad[7];
-  out.kinetic += 0.5 * (2.0*G_2_0*nu5*nu6 + 2.0*G_2_1*nu5*nu7 + 2.0*G_2_2*nu5*nu8 + 2.0*G_2_3*nu5*nu9 + 2.0*G_2_4*nu10*nu5 + J_22*(nu5)*(nu5) + inv.Me(0, 0)*(nu6)*(nu6) + 2.0*inv.Me(0, 1)*nu6*nu7 + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + 2.0*inv.Me(2, 3)*nu8*nu9 + 2.0*inv.Me(2, 4)*nu10*nu8 + inv.Me(3, 3)*(nu9)*(nu9) + 2.0*inv.Me(3, 4)*nu10*nu9 + inv.Me(4, 4)*(nu10)*(nu10) + inv.Me(5, 5)*(nu11)*(nu11) + 2.0*inv.Me(5, 6)*nu11*nu12 + 2.0*inv.Me(5, 7)*nu11*nu13 + inv.Me(6, 6)*(nu12)*(nu12) + 2.0*inv.Me(6, 7)*nu12*nu13 + inv.Me(7, 7)*(nu13)*(nu13));
+  if (opt.kinetic_energy) {
+    const T nu5 = wB1_2_0;
+    const T nu6 = etad[0];
+    const T nu7 = etad[1];
+    const T nu8 = etad[2];
+    const T nu9 = etad[3];
+    const T nu10 = etad[4];
+    const T nu11 = etad[5];
+    const T nu12 = etad[6];
+    const T nu13 = etad[7];
+    out.kinetic += 0.5 * (2.0*G_2_0*nu5*nu6 + 2.0*G_2_1*nu5*nu7 + 2.0*G_2_2*nu5*nu8 + 2.0*G_2_3*nu5*nu9 + 2.0*G_2_4*nu10*nu5 + J_22*(nu5)*(nu5) + inv.Me(0, 0)*(nu6)*(nu6) + 2.0*inv.Me(0, 1)*nu6*nu7 + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + 2.0*inv.Me(2, 3)*nu8*nu9 + 2.0*inv.Me(2, 4)*nu10*nu8 + inv.Me(3, 3)*(nu9)*(nu9) + 2.0*inv.Me(3, 4)*nu10*nu9 + inv.Me(4, 4)*(nu10)*(nu10) + inv.Me(5, 5)*(nu11)*(nu11) + 2.0*inv.Me(5, 6)*nu11*nu12 + 2.0*inv.Me(5, 7)*nu11*nu13 + inv.Me(6, 6)*(nu12)*(nu12) + 2.0*inv.Me(6, 7)*nu12*nu13 + inv.Me(7, 7)*(nu13)*(nu13));
+  }
 
   // Stiffness, geometric stiffening (gradient of the membrane energy), damping: numeric model data.
   const BeamModalData& md = *bm.modal;

@@ -81,8 +81,10 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   Mk(3, 3) = J_00;
   Mk(4, 4) = J_11;
   Mk(5, 5) = J_22;
-  const T nu4 = wB0_1_0;
-  out.kinetic += 0.5 * (J_11*(nu4)*(nu4));
+  if (opt.kinetic_energy) {
+    const T nu4 = wB0_1_0;
+    out.kinetic += 0.5 * (J_11*(nu4)*(nu4));
+  }
 }
 
 // Body 2 (link2) on the way out: M_k and gen_k into the workspace, its energies, stiffness,
@@ -170,13 +172,15 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   Mk(3, 3) = J_00;
   Mk(4, 4) = J_11;
   Mk(5, 5) = J_22;
-  const T nu0 = vB1_0_0;
-  const T nu1 = vB1_1_0;
-  const T nu2 = vB1_2_0;
-  const T nu3 = wB1_0_0;
-  const T nu4 = wB1_1_0;
-  const T nu5 = wB1_2_0;
-  out.kinetic += 0.5 * (J_00*(nu3)*(nu3) + J_11*(nu4)*(nu4) + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+  if (opt.kinetic_energy) {
+    const T nu0 = vB1_0_0;
+    const T nu1 = vB1_1_0;
+    const T nu2 = vB1_2_0;
+    const T nu3 = wB1_0_0;
+    const T nu4 = wB1_1_0;
+    const T nu5 = wB1_2_0;
+    out.kinetic += 0.5 * (J_00*(nu3)*(nu3) + J_11*(nu4)*(nu4) + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+  }
 }
 
 // Body 3 (flex) on the way out: M_k and gen_k into the workspace, its energies, stiffness,
@@ -717,22 +721,24 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   Mk(13, 13) = inv.Me(7, 7);
   Mk(13, 14) = inv.Me(7, 8);
   Mk(14, 14) = inv.Me(8, 8);
-  const T nu0 = vB2_0_0;
-  const T nu1 = vB2_1_0;
-  const T nu2 = vB2_2_0;
-  const T nu3 = wB2_0_0;
-  const T nu4 = wB2_1_0;
-  const T nu5 = wB2_2_0;
-  const T nu6 = etad[0];
-  const T nu7 = etad[1];
-  const T nu8 = etad[2];
-  const T nu9 = etad[3];
-  const T nu10 = etad[4];
-  const T nu11 = etad[5];
-  const T nu12 = etad[6];
-  const T nu13 = etad[7];
-  const T nu14 = etad[8];
-  out.kinetic += 0.5 * (2.0*G_0_2*nu3*nu8 + 2.0*G_0_3*nu3*nu9 + 2.0*G_0_4*nu10*nu3 + 2.0*G_0_5*nu11*nu3 + 2.0*G_0_6*nu12*nu3 + 2.0*G_0_7*nu13*nu3 + 2.0*G_0_8*nu14*nu3 + 2.0*G_1_0*nu4*nu6 + 2.0*G_1_1*nu4*nu7 + 2.0*G_1_6*nu12*nu4 + 2.0*G_1_7*nu13*nu4 + 2.0*G_1_8*nu14*nu4 + 2.0*G_2_0*nu5*nu6 + 2.0*G_2_1*nu5*nu7 + 2.0*G_2_3*nu5*nu9 + 2.0*G_2_4*nu10*nu5 + 2.0*G_2_5*nu11*nu5 + J_00*(nu3)*(nu3) + 2.0*J_01*nu3*nu4 + 2.0*J_02*nu3*nu5 + J_11*(nu4)*(nu4) + 2.0*J_12*nu4*nu5 + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 - 2.0*c_1*nu0*nu5 + 2.0*c_1*nu2*nu3 + 2.0*c_2*nu0*nu4 - 2.0*c_2*nu1*nu3 + 2.0*inv.C1(0, 0)*nu0*nu6 + 2.0*inv.C1(0, 1)*nu0*nu7 + 2.0*inv.C1(1, 3)*nu1*nu9 + 2.0*inv.C1(1, 4)*nu1*nu10 + 2.0*inv.C1(1, 5)*nu1*nu11 + 2.0*inv.C1(2, 6)*nu12*nu2 + 2.0*inv.C1(2, 7)*nu13*nu2 + 2.0*inv.C1(2, 8)*nu14*nu2 + inv.Me(0, 0)*(nu6)*(nu6) + 2.0*inv.Me(0, 1)*nu6*nu7 + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + inv.Me(3, 3)*(nu9)*(nu9) + 2.0*inv.Me(3, 4)*nu10*nu9 + 2.0*inv.Me(3, 5)*nu11*nu9 + inv.Me(4, 4)*(nu10)*(nu10) + 2.0*inv.Me(4, 5)*nu10*nu11 + inv.Me(5, 5)*(nu11)*(nu11) + inv.Me(6, 6)*(nu12)*(nu12) + 2.0*inv.Me(6, 7)*nu12*nu13 + 2.0*inv.Me(6, 8)*nu12*nu14 + inv.Me(7, 7)*(nu13)*(nu13) + 2.0*inv.Me(7, 8)*nu13*nu14 + inv.Me(8, 8)*(nu14)*(nu14) + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+  if (opt.kinetic_energy) {
+    const T nu0 = vB2_0_0;
+    const T nu1 = vB2_1_0;
+    const T nu2 = vB2_2_0;
+    const T nu3 = wB2_0_0;
+    const T nu4 = wB2_1_0;
+    const T nu5 = wB2_2_0;
+    const T nu6 = etad[0];
+    const T nu7 = etad[1];
+    const T nu8 = etad[2];
+    const T nu9 = etad[3];
+    const T nu10 = etad[4];
+    const T nu11 = etad[5];
+    const T nu12 = etad[6];
+    const T nu13 = etad[7];
+    const T nu14 = etad[8];
+    out.kinetic += 0.5 * (2.0*G_0_2*nu3*nu8 + 2.0*G_0_3*nu3*nu9 + 2.0*G_0_4*nu10*nu3 + 2.0*G_0_5*nu11*nu3 + 2.0*G_0_6*nu12*nu3 + 2.0*G_0_7*nu13*nu3 + 2.0*G_0_8*nu14*nu3 + 2.0*G_1_0*nu4*nu6 + 2.0*G_1_1*nu4*nu7 + 2.0*G_1_6*nu12*nu4 + 2.0*G_1_7*nu13*nu4 + 2.0*G_1_8*nu14*nu4 + 2.0*G_2_0*nu5*nu6 + 2.0*G_2_1*nu5*nu7 + 2.0*G_2_3*nu5*nu9 + 2.0*G_2_4*nu10*nu5 + 2.0*G_2_5*nu11*nu5 + J_00*(nu3)*(nu3) + 2.0*J_01*nu3*nu4 + 2.0*J_02*nu3*nu5 + J_11*(nu4)*(nu4) + 2.0*J_12*nu4*nu5 + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 - 2.0*c_1*nu0*nu5 + 2.0*c_1*nu2*nu3 + 2.0*c_2*nu0*nu4 - 2.0*c_2*nu1*nu3 + 2.0*inv.C1(0, 0)*nu0*nu6 + 2.0*inv.C1(0, 1)*nu0*nu7 + 2.0*inv.C1(1, 3)*nu1*nu9 + 2.0*inv.C1(1, 4)*nu1*nu10 + 2.0*inv.C1(1, 5)*nu1*nu11 + 2.0*inv.C1(2, 6)*nu12*nu2 + 2.0*inv.C1(2, 7)*nu13*nu2 + 2.0*inv.C1(2, 8)*nu14*nu2 + inv.Me(0, 0)*(nu6)*(nu6) + 2.0*inv.Me(0, 1)*nu6*nu7 + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + inv.Me(3, 3)*(nu9)*(nu9) + 2.0*inv.Me(3, 4)*nu10*nu9 + 2.0*inv.Me(3, 5)*nu11*nu9 + inv.Me(4, 4)*(nu10)*(nu10) + 2.0*inv.Me(4, 5)*nu10*nu11 + inv.Me(5, 5)*(nu11)*(nu11) + inv.Me(6, 6)*(nu12)*(nu12) + 2.0*inv.Me(6, 7)*nu12*nu13 + 2.0*inv.Me(6, 8)*nu12*nu14 + inv.Me(7, 7)*(nu13)*(nu13) + 2.0*inv.Me(7, 8)*nu13*nu14 + inv.Me(8, 8)*(nu14)*(nu14) + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+  }
 
   // Stiffness, geometric stiffening (gradient of the membrane energy), damping: numeric model data.
   const BeamModalData& md = *bm.modal;

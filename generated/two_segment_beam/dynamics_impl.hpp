@@ -733,19 +733,21 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   Mk(16, 16) = inv.Me(10, 10);
   Mk(16, 17) = inv.Me(10, 11);
   Mk(17, 17) = inv.Me(11, 11);
-  const T nu6 = etad[0];
-  const T nu7 = etad[1];
-  const T nu8 = etad[2];
-  const T nu9 = etad[3];
-  const T nu10 = etad[4];
-  const T nu11 = etad[5];
-  const T nu12 = etad[6];
-  const T nu13 = etad[7];
-  const T nu14 = etad[8];
-  const T nu15 = etad[9];
-  const T nu16 = etad[10];
-  const T nu17 = etad[11];
-  out.kinetic += 0.5 * (inv.Me(0, 0)*(nu6)*(nu6) + 2.0*inv.Me(0, 1)*nu6*nu7 + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(10, 10)*(nu16)*(nu16) + 2.0*inv.Me(10, 11)*nu16*nu17 + inv.Me(11, 11)*(nu17)*(nu17) + inv.Me(2, 2)*(nu8)*(nu8) + 2.0*inv.Me(2, 3)*nu8*nu9 + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + 2.0*inv.Me(4, 5)*nu10*nu11 + 2.0*inv.Me(4, 6)*nu10*nu12 + 2.0*inv.Me(4, 7)*nu10*nu13 + inv.Me(5, 5)*(nu11)*(nu11) + 2.0*inv.Me(5, 6)*nu11*nu12 + 2.0*inv.Me(5, 7)*nu11*nu13 + inv.Me(6, 6)*(nu12)*(nu12) + 2.0*inv.Me(6, 7)*nu12*nu13 + inv.Me(7, 7)*(nu13)*(nu13) + 2.0*inv.Me(8, 10)*nu14*nu16 + 2.0*inv.Me(8, 11)*nu14*nu17 + inv.Me(8, 8)*(nu14)*(nu14) + 2.0*inv.Me(8, 9)*nu14*nu15 + 2.0*inv.Me(9, 10)*nu15*nu16 + 2.0*inv.Me(9, 11)*nu15*nu17 + inv.Me(9, 9)*(nu15)*(nu15));
+  if (opt.kinetic_energy) {
+    const T nu6 = etad[0];
+    const T nu7 = etad[1];
+    const T nu8 = etad[2];
+    const T nu9 = etad[3];
+    const T nu10 = etad[4];
+    const T nu11 = etad[5];
+    const T nu12 = etad[6];
+    const T nu13 = etad[7];
+    const T nu14 = etad[8];
+    const T nu15 = etad[9];
+    const T nu16 = etad[10];
+    const T nu17 = etad[11];
+    out.kinetic += 0.5 * (inv.Me(0, 0)*(nu6)*(nu6) + 2.0*inv.Me(0, 1)*nu6*nu7 + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(10, 10)*(nu16)*(nu16) + 2.0*inv.Me(10, 11)*nu16*nu17 + inv.Me(11, 11)*(nu17)*(nu17) + inv.Me(2, 2)*(nu8)*(nu8) + 2.0*inv.Me(2, 3)*nu8*nu9 + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + 2.0*inv.Me(4, 5)*nu10*nu11 + 2.0*inv.Me(4, 6)*nu10*nu12 + 2.0*inv.Me(4, 7)*nu10*nu13 + inv.Me(5, 5)*(nu11)*(nu11) + 2.0*inv.Me(5, 6)*nu11*nu12 + 2.0*inv.Me(5, 7)*nu11*nu13 + inv.Me(6, 6)*(nu12)*(nu12) + 2.0*inv.Me(6, 7)*nu12*nu13 + inv.Me(7, 7)*(nu13)*(nu13) + 2.0*inv.Me(8, 10)*nu14*nu16 + 2.0*inv.Me(8, 11)*nu14*nu17 + inv.Me(8, 8)*(nu14)*(nu14) + 2.0*inv.Me(8, 9)*nu14*nu15 + 2.0*inv.Me(9, 10)*nu15*nu16 + 2.0*inv.Me(9, 11)*nu15*nu17 + inv.Me(9, 9)*(nu15)*(nu15));
+  }
 
   // Stiffness, geometric stiffening (gradient of the membrane energy), damping: numeric model data.
   const BeamModalData& md = *bm.modal;

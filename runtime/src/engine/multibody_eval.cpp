@@ -207,7 +207,8 @@ void rotate(const MultibodyModel& model, MultibodyData& d, const BodyModel& bm, 
 }
 
 // Kane's sums over the body's mass points (paper eqs. 46-48), element by element.
-void kane_sums_by_element(const MultibodyModel& model, MultibodyData& d, const BodyModel& bm, int ki, const VecRef& q) {
+void kane_sums_by_element(const MultibodyModel& model, MultibodyData& d, const BodyModel& bm, int ki, const VecRef& q,
+                          bool kinetic_energy) {
   const Mat3& R = d.R_WB[ki];
   const Vec3& w = d.w_WB[ki];
   const Vec3& alpha_b = d.alpha_bias[ki];
@@ -245,7 +246,7 @@ void kane_sums_by_element(const MultibodyModel& model, MultibodyData& d, const B
     d.B.noalias() += d.Wp.transpose() * d.JWp;
     d.F.noalias() += d.Vp.transpose() * force;
     d.F.noalias() -= d.Wp.transpose() * tau;
-    d.energies.kinetic += 0.5 * pt.mass * v_p.squaredNorm() + 0.5 * Omega.dot(J_W * Omega);
+    if (kinetic_energy) d.energies.kinetic += 0.5 * pt.mass * v_p.squaredNorm() + 0.5 * Omega.dot(J_W * Omega);
     d.energies.potential -= pt.mass * model.gravity.dot(d.p_WBo[ki] + x_W);
   }
 }
@@ -279,7 +280,7 @@ void body_inertia_forces(const MultibodyModel& model, MultibodyData& d, const Bo
 // Kane's sums per body through the invariants: P maps u to (v, omega, eta') in body components,
 // B += P^T M_k P, F += P^T gen.
 void kane_sums_by_invariants(const MultibodyModel& model, MultibodyData& d, const BodyModel& bm, int ki,
-                             const VecRef& q) {
+                             const VecRef& q, bool kinetic_energy) {
   const int M = bm.n_modes;
   const Mat3 Rt = d.R_WB[ki].transpose();
   Eigen::MatrixXd& P = d.body_P[ki];
@@ -292,6 +293,7 @@ void kane_sums_by_invariants(const MultibodyModel& model, MultibodyData& d, cons
   d.body_PtM[ki].noalias() = P.transpose() * bt.M;
   d.B.noalias() += d.body_PtM[ki] * P;
   d.F.noalias() += P.transpose() * gen;
+  if (!kinetic_energy) return;
   d.body_nu[ki].noalias() = P * d.u;
   d.body_acc[ki].noalias() = bt.M * d.body_nu[ki];  // reused as scratch: M nu
   d.energies.kinetic += 0.5 * d.body_nu[ki].dot(d.body_acc[ki]);
@@ -301,7 +303,7 @@ void kane_sums_by_invariants(const MultibodyModel& model, MultibodyData& d, cons
 // body components (their layout: MultibodyData::ParentMap), M_k and gen as the start of the
 // body's composite, the kinetic energy from the body's velocities.
 void composite_body_terms(const MultibodyModel& model, MultibodyData& d, const BodyModel& bm, int ki,
-                          const JointFrame& j, const VecRef& q) {
+                          const JointFrame& j, const VecRef& q, bool kinetic_energy) {
   const Mat3 Rt = d.R_WB[ki].transpose();
   Eigen::Matrix<double, 6, Eigen::Dynamic>& S = d.joint_S[ki];
   for (int c = 0; c < S.cols(); ++c) {
@@ -325,6 +327,7 @@ void composite_body_terms(const MultibodyModel& model, MultibodyData& d, const B
   body_inertia_forces(model, d, bm, ki, q);
   d.composite_M[ki] = d.body_terms[ki].M;
   d.composite_F[ki] = d.body_force[ki];
+  if (!kinetic_energy) return;
   Eigen::VectorXd& nu = d.body_nu[ki];
   nu.head<3>() = Rt * d.v_WBo[ki];
   nu.segment<3>(3) = Rt * d.w_WB[ki];
@@ -432,11 +435,11 @@ void evaluate(const MultibodyModel& model, MultibodyData& d, double t, const Eig
     translate(model, d, bm, ki, j, t, q, !composite);
     rotate(model, d, bm, ki, j, t, q, !composite);
     if (opt.method == KaneMethod::ElementSums)
-      kane_sums_by_element(model, d, bm, ki, q);
+      kane_sums_by_element(model, d, bm, ki, q, opt.kinetic_energy);
     else if (opt.method == KaneMethod::Invariants)
-      kane_sums_by_invariants(model, d, bm, ki, q);
+      kane_sums_by_invariants(model, d, bm, ki, q, opt.kinetic_energy);
     else
-      composite_body_terms(model, d, bm, ki, j, q);
+      composite_body_terms(model, d, bm, ki, j, q, opt.kinetic_energy);
     if (bm.n_modes > 0) structural_forces(model, d, bm, q, opt);
   }
   applied_loads(model, d, t, q, composite);

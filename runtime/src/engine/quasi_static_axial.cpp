@@ -142,13 +142,16 @@ void QuasiStaticAxial::reaction(const EvaluationView& v) {
 }
 
 bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd> x_full,
-                             Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure, Refresh refresh) {
+                             Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure, Refresh refresh,
+                             bool kinetic_energy) {
   const int nq = model_.nq, ny = model_.ny, na = axial_count();
   set_membrane_guess(x_full);
   for (int i = 0; i < na; ++i) guess_[i] = x_full[axial_[i].coord];
   // free_ = y' with the axial accelerations zero and lambda_ its reaction, at the current x_full.
+  EvalOptions opt = opt_;
+  opt.kinetic_energy = kinetic_energy;
   const auto evaluate = [&]() {
-    ev.evaluate(t, x_full.head(nq), x_full.segment(nq, ny), opt_);
+    ev.evaluate(t, x_full.head(nq), x_full.segment(nq, ny), opt);
     if (!ev.solve_holding(axial_speeds_, free_, failure)) return false;
     shift_.setZero();
     reaction(ev.view());
@@ -213,18 +216,22 @@ Eigen::Ref<const Eigen::VectorXd> MultibodySystem::full_state(const Eigen::Ref<c
   return x_full_;
 }
 
-bool MultibodySystem::rhs_reduced(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot) {
+bool MultibodySystem::derivative_reduced(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
+                                         Eigen::Ref<Eigen::VectorXd> xdot, const EvalOptions& opt) {
   const int nq = model_.nq, ny = model_.ny;
   if (stop_.stop_requested()) {
     failure_ = "stop requested";
     return false;
   }
-  if (!detail::all_finite(x.data(), x.size())) {
-    failure_ = "non-finite state";
+  // As in rhs(): a non-finite x fails the solve or the test of x' below, and is then named as the cause;
+  // every integrator tests the state itself, so testing it first here was a second test of each call's x.
+  const auto state_failure = [&] {
+    if (!detail::all_finite(x.data(), x.size())) failure_ = "non-finite state";
     return false;
-  }
+  };
   qs_->expand(x, x_full_);
-  if (!qs_->solve(ev_, t, x_full_, ydot_, failure_)) return false;
+  if (!qs_->solve(ev_, t, x_full_, ydot_, failure_, QuasiStaticAxial::Refresh::Linearised, opt.kinetic_energy))
+    return state_failure();
   const EvaluationView& v = ev_.view();
   reduced_energies_ = *v.energies;
   reduced_energies_.strain += qs_->stretch_energy();
@@ -235,7 +242,7 @@ bool MultibodySystem::rhs_reduced(double t, const Eigen::Ref<const Eigen::Vector
   qs_->reduce(xdot_full_, xdot);
   if (!detail::all_finite(xdot.data(), xdot.size())) {
     failure_ = "non-finite derivative";
-    return false;
+    return state_failure();
   }
   return true;
 }

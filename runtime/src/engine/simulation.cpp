@@ -17,8 +17,9 @@
 namespace kanegen {
 
 MultibodySystem::MultibodySystem(Evaluator& ev, EvalOptions opt, StopToken stop)
-    : model_(ev.model()), ev_(ev), opt_(opt), stop_(std::move(stop)),
+    : model_(ev.model()), ev_(ev), opt_(opt), opt_integration_(opt), stop_(std::move(stop)),
       ydot_(Eigen::VectorXd::Zero(model_.ny)), lambda_(Eigen::VectorXd::Zero(model_.np)) {
+  opt_integration_.kinetic_energy = false;
   for (const BodyModel& bm : model_.bodies) {
     if (bm.quaternion) quaternion_bodies_.push_back(&bm);
     for (const JointAngle& ang : bm.angles)
@@ -75,7 +76,12 @@ Eigen::VectorXd MultibodySystem::initial_state() const {
 }
 
 bool MultibodySystem::rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot) {
-  if (qs_) return rhs_reduced(t, x, xdot);
+  return derivative(t, x, xdot, opt_);
+}
+
+bool MultibodySystem::derivative(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
+                                 const EvalOptions& opt) {
+  if (qs_) return derivative_reduced(t, x, xdot, opt);
   const int nq = model_.nq, ny = model_.ny;
   if (stop_.stop_requested()) {
     failure_ = "stop requested";
@@ -91,7 +97,7 @@ bool MultibodySystem::rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, 
   };
   if (ny == 0 && !detail::all_finite(x.data(), x.size())) return state_failure();
   const auto q = x.head(nq);
-  ev_.evaluate(t, q, x.segment(nq, ny), opt_);
+  ev_.evaluate(t, q, x.segment(nq, ny), opt);
   if (ny > 0 && !ev_.solve(ydot_, failure_)) return state_failure();
   const EvaluationView& v = ev_.view();
   power_prescribed_ = model_.np > 0 ? prescribed_forces(model_, v, ydot_, lambda_) : 0.0;
@@ -115,7 +121,7 @@ OdeSystem MultibodySystem::ode() {
   OdeSystem sys;
   sys.size = state_size();
   sys.rhs = [this](double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xd) {
-    return rhs(t, x, xd);
+    return derivative(t, x, xd, opt_integration_);
   };
   sys.last_failure = [this]() { return failure_; };
   if (ev_.exact_derivative() && !qs_) {  // the exact Jacobian is of the full state

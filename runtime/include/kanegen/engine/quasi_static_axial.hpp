@@ -74,9 +74,9 @@ class QuasiStaticAxial {
 
   // Fills the axial coordinates and speeds of x_full (expanded) with their equilibrium and rate and
   // y' (size ny, axial entries zero) into ydot. False, with `failure`, if an evaluation cannot be
-  // solved. Allocates nothing.
+  // solved. Allocates nothing. kinetic_energy: EvalOptions::kinetic_energy of the evaluations.
   bool solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd> x_full, Eigen::Ref<Eigen::VectorXd> ydot,
-             std::string& failure, Refresh refresh = Refresh::Linearised);
+             std::string& failure, Refresh refresh = Refresh::Linearised, bool kinetic_energy = true);
 
   int axial_count() const { return static_cast<int>(axial_.size()); }
   // The strain energy of the stretch that the last solve() found and `ev`'s evaluation does not have:

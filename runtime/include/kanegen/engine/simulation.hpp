@@ -46,6 +46,8 @@ class MultibodySystem {
   // quasi-static axial coordinates and speeds filled in (what outputs and monitors read).
   Eigen::Ref<const Eigen::VectorXd> full_state(const Eigen::Ref<const Eigen::VectorXd>& x) const;
   // x' = F(t, x); false (with failure()) if b is not positive definite or the state is not finite.
+  // The evaluation has all the energies; ode()'s right-hand side, the same x', leaves out the kinetic
+  // energy (EvalOptions::kinetic_energy).
   bool rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot);
   const std::string& failure() const { return failure_; }
   const MultibodyModel& model() const { return model_; }
@@ -74,12 +76,17 @@ class MultibodySystem {
 
  private:
   void rates_of_coordinates(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> qdot) const;
-  // rhs() of the reduced state (defined in quasi_static_axial.cpp).
-  bool rhs_reduced(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot);
+  // rhs() evaluated with `opt` (opt_ or opt_integration_).
+  bool derivative(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
+                  const EvalOptions& opt);
+  // derivative() of the reduced state (defined in quasi_static_axial.cpp).
+  bool derivative_reduced(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
+                          const EvalOptions& opt);
 
   const MultibodyModel& model_;
   Evaluator& ev_;
   EvalOptions opt_;
+  EvalOptions opt_integration_;  // opt_ without the kinetic energy: ode()'s evaluations
   StopToken stop_;
   Eigen::VectorXd ydot_, lambda_;
   // coordinate_rates() flattened once: q'[coord] = u[speed] for angles, translations and modes, and
