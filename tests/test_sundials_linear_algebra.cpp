@@ -82,6 +82,73 @@ TEST_CASE("Eigen dense LU for SUNDIALS: solves the Newton matrix, and names the 
   SUNMatDestroy(A);
 }
 
+TEST_CASE("Eigen dense LU for SUNDIALS: the Newton matrix of a second-order system by block elimination",
+          "[integrate][sundials]") {
+  // I - gamma J for x = (q, y, w) with q' = y (k = 7), y' = f(q, y, w), w' = g: stiff and mixed in scale,
+  // the first k rows [I, -gamma I (up to rounding, as a difference quotient gives it), 0].
+  Context c;
+  const long k = 7, n = 2 * k + 3;
+  SUNMatrix A = SUNDenseMatrix(n, n, c.ctx);
+  N_Vector x = N_VNew_Serial(n, c.ctx), x_whole = N_VNew_Serial(n, c.ctx), b = N_VNew_Serial(n, c.ctx);
+  SUNLinearSolver blocked = make_eigen_dense_lu(c.ctx, n, k), whole = make_eigen_dense_lu(c.ctx, n);
+  REQUIRE(SUNLinSolInitialize(blocked) == SUNLS_SUCCESS);
+  REQUIRE(SUNLinSolInitialize(whole) == SUNLS_SUCCESS);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::Map<Eigen::MatrixXd> a(SM_DATA_D(A), n, n);
+  const double gamma = 2e-3;
+  a.setZero();
+  for (long i = 0; i < k; ++i) {
+    a(i, i) = 1.0;
+    a(i, k + i) = -gamma * (1.0 + 1e-9 * u(rng));
+  }
+  for (long i = k; i < n; ++i)
+    for (long j = 0; j < n; ++j) a(i, j) = (i == j ? 1.0 : 0.0) - gamma * (j < k ? 1e6 : 30.0) * u(rng);
+  const Eigen::MatrixXd a_copy = a;
+  for (long i = 0; i < n; ++i) map(b)[i] = u(rng);
+
+  const auto residual_ok = [&](N_Vector sol) {
+    const double residual = (a_copy * map(sol) - map(b)).norm();
+    const double scale = a_copy.norm() * map(sol).norm();
+    INFO("residual " << residual << ", scale " << scale);
+    return residual <= 10.0 * n * eps * scale;
+  };
+  REQUIRE(SUNLinSolSetup(whole, A) == SUNLS_SUCCESS);
+  REQUIRE(SUNLinSolSolve(whole, A, x_whole, b, 0.0) == SUNLS_SUCCESS);
+  SECTION("with the structure: the same solution to rounding, in place too") {
+    REQUIRE(SUNLinSolSetup(blocked, A) == SUNLS_SUCCESS);
+    CHECK(a == a_copy);
+    REQUIRE(SUNLinSolSolve(blocked, A, x, b, 0.0) == SUNLS_SUCCESS);
+    CHECK(residual_ok(x));
+    CHECK((map(x) - map(x_whole)).norm() <= 100.0 * n * eps * map(x_whole).norm() * a_copy.norm());
+    CHECK(map(x) != map(x_whole));  // another elimination, other rounding: the block path ran
+    N_Vector inplace = N_VClone(b);
+    map(inplace) = map(b);
+    REQUIRE(SUNLinSolSolve(blocked, A, inplace, inplace, 0.0) == SUNLS_SUCCESS);
+    CHECK(map(inplace) == map(x));
+    N_VDestroy(inplace);
+  }
+  SECTION("without it (a coordinate's rate that is not a copy): the whole LU, the same bits as without the hint") {
+    a(2, 0) = -gamma * 0.5;
+    REQUIRE(SUNLinSolSetup(blocked, A) == SUNLS_SUCCESS);
+    REQUIRE(SUNLinSolSetup(whole, A) == SUNLS_SUCCESS);
+    REQUIRE(SUNLinSolSolve(blocked, A, x, b, 0.0) == SUNLS_SUCCESS);
+    REQUIRE(SUNLinSolSolve(whole, A, x_whole, b, 0.0) == SUNLS_SUCCESS);
+    CHECK(map(x) == map(x_whole));
+  }
+  SECTION("a singular Schur complement names the column of the Newton matrix") {
+    for (long i = k; i < n; ++i) a(i, n - 1) = 0.0;  // w enters no equation: S's last column is zero
+    CHECK(SUNLinSolSetup(blocked, A) == SUNLS_LUFACT_FAIL);
+    CHECK(SUNLinSolLastFlag(blocked) == n);
+  }
+  SUNLinSolFree(blocked);
+  SUNLinSolFree(whole);
+  N_VDestroy(x);
+  N_VDestroy(x_whole);
+  N_VDestroy(b);
+  SUNMatDestroy(A);
+}
+
 TEST_CASE("Eigen vector operations for SUNDIALS: equal to plain loops, through a clone, with aliasing",
           "[integrate][sundials]") {
   Context c;

@@ -53,6 +53,25 @@ void MultibodySystem::rates_of_coordinates(const Eigen::Ref<const Eigen::VectorX
 
 MultibodySystem::~MultibodySystem() = default;
 
+int MultibodySystem::second_order_states() const {
+  if (!quaternion_bodies_.empty() || static_cast<int>(rate_copies_.size()) != model_.nq) return 0;
+  std::vector<int> y_of_u(model_.speeds.size(), -1), y_of_q(model_.nq, -1);
+  for (int i = 0; i < model_.ny; ++i) y_of_u[model_.free_speeds[i]] = i;
+  for (const auto& [coord, speed] : rate_copies_) y_of_q[coord] = y_of_u[speed];
+  if (qs_) {
+    const std::vector<int>& kq = qs_->kept_coordinates();
+    const std::vector<int>& ky = qs_->kept_speeds();
+    if (kq.size() > ky.size()) return 0;
+    for (size_t i = 0; i < kq.size(); ++i)
+      if (y_of_q[kq[i]] != ky[i]) return 0;
+    return static_cast<int>(kq.size());
+  }
+  if (model_.nq > model_.ny) return 0;
+  for (int i = 0; i < model_.nq; ++i)
+    if (y_of_q[i] != i) return 0;
+  return model_.nq;
+}
+
 void MultibodySystem::rates_of_coordinates_tangent(const Eigen::Ref<const Eigen::VectorXd>& q,
                                                    const Eigen::Ref<const Eigen::VectorXd>& dq,
                                                    const Eigen::Ref<const Eigen::VectorXd>& du,
@@ -124,6 +143,7 @@ OdeSystem MultibodySystem::ode() {
     return derivative(t, x, xd, opt_integration_);
   };
   sys.last_failure = [this]() { return failure_; };
+  sys.second_order = second_order_states();
   if (ev_.exact_derivative() && !qs_) {  // the exact Jacobian is of the full state
     if (!jacobian_) jacobian_ = std::make_unique<StateJacobian>(*this);
     sys.jacobian = [this](double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::MatrixXd> J) {

@@ -18,6 +18,16 @@ namespace kanegen::integrate_detail {
 // integrator retries with a smaller step) when a pivot is exactly zero or not finite, and
 // SUNLinSolLastFlag then gives its 1-based column, as SUNLinSol_Dense does. nullptr if allocation
 // fails. Free with SUNLinSolFree.
-SUNLinearSolver make_eigen_dense_lu(SUNContext context, long n);
+//
+// second_order = k (OdeSystem::second_order): the first k states are coordinates whose rates are the
+// next k states, so the first k rows of the Newton matrix A = I - gamma J are e_i + D_i e_{k+i}
+// (D_i = -gamma, or its difference quotient). Where a setup finds exactly that (checked entry by
+// entry; otherwise A is factored whole), it eliminates those rows: dq = r_q - D dy, and the n - k
+// others solve S dz = r_z - A_zq r_q with S = A_zz - A_zq D on its first k columns, the Newton
+// matrix of a second-order system (M - gamma C - gamma^2 K in structural terms). The identity
+// block is its own pivot, so no pivoting is lost; the solve does about half the work of the whole
+// LU's (the manipulator's 15 quasi-static states: 7 eliminated, 8 left). The flag of a zero pivot
+// of S names A's column.
+SUNLinearSolver make_eigen_dense_lu(SUNContext context, long n, long second_order = 0);
 
 }  // namespace kanegen::integrate_detail

@@ -101,7 +101,7 @@ bool SundialsSession::create(Run& run, const SundialsCallbackData& data, const E
   use_eigen_vector_ops(y);
   use_eigen_vector_ops(y_out);
   Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(y), n) = x;
-  solver = make_eigen_dense_lu(context, n);
+  solver = make_eigen_dense_lu(context, n, run.sys.second_order);
   if (!solver) setup_failed(run, data, "allocating the dense LU solver");
   return solver != nullptr;
 }

@@ -79,6 +79,9 @@ class QuasiStaticAxial {
              std::string& failure, Refresh refresh = Refresh::Linearised, bool kinetic_energy = true);
 
   int axial_count() const { return static_cast<int>(axial_.size()); }
+  // The full indices of the reduced state's coordinates (in q) and speeds (in y), in its order.
+  const std::vector<int>& kept_coordinates() const { return kept_q_; }
+  const std::vector<int>& kept_speeds() const { return kept_y_; }
   // The strain energy of the stretch that the last solve() found and `ev`'s evaluation does not have:
   // sum k_r delta_r^2 / 2 over the corrections delta_r from the membrane guess (Linearised), 0 (Evaluated).
   double stretch_energy() const { return stretch_energy_; }

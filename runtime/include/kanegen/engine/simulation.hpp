@@ -76,6 +76,9 @@ class MultibodySystem {
 
  private:
   void rates_of_coordinates(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> qdot) const;
+  // OdeSystem::second_order of the state: its number of coordinates if each is the integral of the
+  // speed of the same index (no Euler parameters), else 0.
+  int second_order_states() const;
   // rhs() evaluated with `opt` (opt_ or opt_integration_).
   bool derivative(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
                   const EvalOptions& opt);

@@ -20,6 +20,11 @@ struct OdeSystem {
   std::function<bool(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::MatrixXd> J)> jacobian;
   // Optional: a short reason for the last `false` from rhs/jacobian, quoted in the diagnosis.
   std::function<std::string()> last_failure;
+  // Optional: k > 0 if the first k states are coordinates whose rates are the next k states, entry by entry
+  // (x'_i = x_{k+i}, i < k). The implicit methods' linear solver then eliminates those rows of the Newton
+  // matrix instead of factoring it whole; it checks the structure on every matrix and falls back to the whole
+  // LU where it does not hold, so a wrong k costs time, never accuracy.
+  int second_order = 0;
 };
 
 struct IntegratorOptions {
