@@ -189,6 +189,8 @@ TEST_CASE("driver: the integrators' right-hand side is rhs() without the kinetic
       MultibodySystem sys(*ev, eval);
       CHECK(sys.reduce_quasi_static_axial() == reduced);
       const OdeSystem ode = sys.ode();
+      // q' = y entry by entry: the 9 modal coordinates, 7 without the 2 axial ones.
+      CHECK(ode.second_order == (reduced ? 7 : 9));
       Eigen::VectorXd x = sys.initial_state();
       for (int i = 0; i + 1 < x.size(); ++i) x[i] += 1e-3 * std::sin(1.0 + i);  // away from rest
       Eigen::VectorXd with(sys.state_size()), without(sys.state_size());
@@ -200,4 +202,17 @@ TEST_CASE("driver: the integrators' right-hand side is rhs() without the kinetic
       CHECK(with == without);  // the same bits: the kinetic energy enters no derivative
     }
   }
+}
+
+TEST_CASE("driver: a state with Euler parameters is not second order for the linear solver", "[driver]") {
+  const Model m = load_model(std::string(KANEGEN_SOURCE_DIR) + "/tests/data/models/generated/free_floating_tree.yaml");
+  const MultibodyModel mb = build_multibody(m);
+  GenericEvaluator ev(mb);
+  MultibodySystem sys(ev, scenario_options(m).eval);
+  CHECK(sys.ode().second_order == 0);
+  const MultibodyModel pendulum = build_multibody(load_model(kPendulum));
+  GenericEvaluator ev2(pendulum);
+  MultibodySystem sys2(ev2, {});
+  CHECK(sys2.ode().second_order == pendulum.nq);
+  CHECK(pendulum.nq == 2);
 }
