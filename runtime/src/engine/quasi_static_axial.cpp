@@ -76,6 +76,15 @@ QuasiStaticAxial::QuasiStaticAxial(const MultibodyModel& model, const std::vecto
     if (!drop_q[i]) kept_q_.push_back(i);
   for (int i = 0; i < model.ny; ++i)
     if (!drop_y[i]) kept_y_.push_back(i);
+  std::vector<int> full_of_reduced(kept_q_);
+  for (int i : kept_y_) full_of_reduced.push_back(model.nq + i);
+  full_of_reduced.push_back(model.nq + model.ny);  // W
+  for (int r = 0; r < static_cast<int>(full_of_reduced.size()); ++r) {
+    if (!runs_.empty() && runs_.back().full + runs_.back().length == full_of_reduced[r])
+      ++runs_.back().length;
+    else
+      runs_.push_back(Run{full_of_reduced[r], r, 1});
+  }
   const int na = axial_count();
   for (const AxialMode& a : axial_) axial_speeds_.push_back(a.speed);
   lambda_ = Eigen::VectorXd::Zero(na);
@@ -89,19 +98,14 @@ QuasiStaticAxial::QuasiStaticAxial(const MultibodyModel& model, const std::vecto
 
 void QuasiStaticAxial::reduce(const Eigen::Ref<const Eigen::VectorXd>& x_full,
                               Eigen::Ref<Eigen::VectorXd> x_reduced) const {
-  const int nq = model_.nq, nqr = static_cast<int>(kept_q_.size());
-  for (int i = 0; i < nqr; ++i) x_reduced[i] = x_full[kept_q_[i]];
-  for (size_t i = 0; i < kept_y_.size(); ++i) x_reduced[nqr + static_cast<int>(i)] = x_full[nq + kept_y_[i]];
-  x_reduced[x_reduced.size() - 1] = x_full[full_size() - 1];
+  for (const Run& r : runs_) std::copy_n(x_full.data() + r.full, r.length, x_reduced.data() + r.reduced);
 }
 
 void QuasiStaticAxial::expand(const Eigen::Ref<const Eigen::VectorXd>& x_reduced,
                               Eigen::Ref<Eigen::VectorXd> x_full) const {
-  const int nq = model_.nq, nqr = static_cast<int>(kept_q_.size());
-  for (int i = 0; i < nqr; ++i) x_full[kept_q_[i]] = x_reduced[i];
-  for (size_t i = 0; i < kept_y_.size(); ++i) x_full[nq + kept_y_[i]] = x_reduced[nqr + static_cast<int>(i)];
+  const int nq = model_.nq;
+  for (const Run& r : runs_) std::copy_n(x_reduced.data() + r.reduced, r.length, x_full.data() + r.full);
   for (const AxialMode& a : axial_) x_full[a.coord] = x_full[nq + a.speed] = 0.0;
-  x_full[full_size() - 1] = x_reduced[x_reduced.size() - 1];
 }
 
 // The membrane part of the equilibrium and its rate: eta_a = -eta^T G_a eta / (2 k_a) (the

@@ -109,6 +109,13 @@ class QuasiStaticAxial {
   std::vector<AxialMode> axial_;
   std::vector<int> axial_speeds_;     // axial_'s speeds, held by Evaluator::solve_holding()
   std::vector<int> kept_q_, kept_y_;  // full indices of the reduced state's q and y entries
+  // The same as runs of consecutive entries of [q; y; W], full -> reduced (the axial modes are one block
+  // per beam, so a few runs): reduce() and expand() copy them whole, where the copies entry by entry
+  // through the index lists cost 150 to 180 instructions per call for the manipulator's 15 states.
+  struct Run {
+    int full, reduced, length;
+  };
+  std::vector<Run> runs_;
   bool rates_from_membrane_ = false;  // stiffening on: the foreshortening rate
   // Workspace.
   Eigen::VectorXd lambda_;  // na: the reaction on the axial rows
