@@ -25,9 +25,9 @@ namespace kanegen::integrate_detail {
 // entry; otherwise A is factored whole), it eliminates those rows: dq = r_q - D dy, and the n - k
 // others solve S dz = r_z - A_zq r_q with S = A_zz - A_zq D on its first k columns, the Newton
 // matrix of a second-order system (M - gamma C - gamma^2 K in structural terms). The identity
-// block is its own pivot, so no pivoting is lost; the solve does about half the work of the whole
-// LU's (the manipulator's 15 quasi-static states: 7 eliminated, 8 left). The flag of a zero pivot
-// of S names A's column.
+// block is its own pivot, so no pivoting is lost. The manipulator's 15 quasi-static states (7
+// eliminated, 8 left): 1,290 instructions per solve against the whole LU's 1,887 (callgrind). The
+// flag of a zero pivot of S names A's column.
 SUNLinearSolver make_eigen_dense_lu(SUNContext context, long n, long second_order = 0);
 
 }  // namespace kanegen::integrate_detail
