@@ -14,8 +14,9 @@ namespace kanegen::integrate_detail {
 namespace {
 
 struct EigenDenseLu {
-  EigenDenseLu(long n, long k)
-      : n(n), k(k), lu(n), schur_lu(n - k), schur(n - k, n - k), P(n - k, k), D(k), rhs_z(n - k), work(n) {}
+  // The Schur complement's storage only with a hint (m = n - k, else 0).
+  EigenDenseLu(long n, long k, long m)
+      : n(n), k(k), lu(n), schur_lu(m), schur(m, m), P(m, k), D(k), rhs_z(m), work(n) {}
   long n;
   long k;  // the hint: the first k rows of the Newton matrix are [I, D, 0] (make_eigen_dense_lu)
   bool blocked = false;  // the last setup found that structure and factored the Schur complement
@@ -143,7 +144,7 @@ sunindextype last_flag(SUNLinearSolver S) { return content(S).last_flag; }
 
 int space(SUNLinearSolver S, long* lenrw, long* leniw) {
   const EigenDenseLu& c = content(S);
-  const long n = c.n, k = c.k, m = n - k;
+  const long n = c.n, k = c.k, m = k > 0 ? n - k : 0;
   *lenrw = n * n + 2 * m * m + m * k + k + m + n;  // both factorisations, S, P, D, and the two vectors
   *leniw = 2 * (n + m);                            // their permutations and transpositions
   return SUNLS_SUCCESS;
@@ -163,7 +164,8 @@ SUNLinearSolver make_eigen_dense_lu(SUNContext context, long n, long second_orde
   SUNLinearSolver S = SUNLinSolNewEmpty(context);
   if (!S) return nullptr;
   try {
-    S->content = new EigenDenseLu(n, second_order > 0 && 2 * second_order <= n ? second_order : 0);
+    const long k = second_order > 0 && 2 * second_order <= n ? second_order : 0;
+    S->content = new EigenDenseLu(n, k, k > 0 ? n - k : 0);
   } catch (const std::bad_alloc&) {
     SUNLinSolFreeEmpty(S);
     return nullptr;

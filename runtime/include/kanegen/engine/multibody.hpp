@@ -202,8 +202,8 @@ struct EvalOptions {
   KaneMethod method = KaneMethod::Composite;
   // Off: Energies::kinetic is left at 0. Integration needs only the powers (the work W' from the
   // loads, dampers and prescribed motion), outputs need the energy; MultibodySystem evaluates with it
-  // only for rhs() and output rows, not for the integrator's own calls (ode()). Its cost was 3 % of
-  // the manipulator's whole simulation (generated engine).
+  // only for rhs() and output rows, not for the integrator's own calls (ode()). Its cost was 2.5 % of
+  // the manipulator's whole simulation (generated engine, arkode-esdirk5).
   bool kinetic_energy = true;
   // Set: every beam that keeps axial modes, as given; unset: each beam's `axial_dynamics` in the
   // model file. The engines always evaluate the full model; only the simulation driver reads this
