@@ -89,7 +89,7 @@ int setup(SUNLinearSolver S, SUNMatrix A) {
   return SUNLS_SUCCESS;
 }
 
-// out = A^-1 out for the factors of A = P^-1 L U, m x m; `in` is out's right-hand side, not out.
+// out = A^-1 in from the factors of A = P^-1 L U; in and out must not overlap.
 // The substitutions by hand on the factors Eigen computed: PartialPivLU::solve() goes through Eigen's blocked
 // triangular solver, whose set-up dominates at our sizes. Under callgrind, per solve of the manipulator's 15
 // quasi-static states: 2,550 instructions with PartialPivLU::solve(), 1,890 with these loops (2,200 with them
