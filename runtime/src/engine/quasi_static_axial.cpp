@@ -223,16 +223,9 @@ Eigen::Ref<const Eigen::VectorXd> MultibodySystem::full_state(const Eigen::Ref<c
 bool MultibodySystem::derivative_reduced(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
                                          Eigen::Ref<Eigen::VectorXd> xdot, const EvalOptions& opt) {
   const int nq = model_.nq, ny = model_.ny;
-  if (stop_.stop_requested()) {
-    failure_ = "stop requested";
-    return false;
-  }
-  // As in rhs(): a non-finite x fails the solve or the test of x' below, and is then named as the cause;
-  // every integrator tests the state itself, so testing it first here was a second test of each call's x.
-  const auto state_failure = [&] {
-    if (!detail::all_finite(x.data(), x.size())) failure_ = "non-finite state";
-    return false;
-  };
+  // As in derivative(): a non-finite x fails the solve or the test of x' below, and is then named as the
+  // cause; every integrator tests the state itself, so testing it first here was a second test of each x.
+  const auto state_failure = [&] { return fail_naming_state(x); };
   qs_->expand(x, x_full_);
   if (!qs_->solve(ev_, t, x_full_, ydot_, failure_, QuasiStaticAxial::Refresh::Linearised, opt.kinetic_energy))
     return state_failure();

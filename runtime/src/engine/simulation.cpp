@@ -53,6 +53,11 @@ void MultibodySystem::rates_of_coordinates(const Eigen::Ref<const Eigen::VectorX
 
 MultibodySystem::~MultibodySystem() = default;
 
+bool MultibodySystem::fail_naming_state(const Eigen::Ref<const Eigen::VectorXd>& x) {
+  if (!detail::all_finite(x.data(), x.size())) failure_ = "non-finite state";
+  return false;
+}
+
 int MultibodySystem::second_order_states() const {
   if (!quaternion_bodies_.empty() || static_cast<int>(rate_copies_.size()) != model_.nq) return 0;
   std::vector<int> y_of_u(model_.speeds.size(), -1), y_of_q(model_.nq, -1);
@@ -100,20 +105,17 @@ bool MultibodySystem::rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, 
 
 bool MultibodySystem::derivative(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
                                  const EvalOptions& opt) {
-  if (qs_) return derivative_reduced(t, x, xdot, opt);
-  const int nq = model_.nq, ny = model_.ny;
   if (stop_.stop_requested()) {
     failure_ = "stop requested";
     return false;
   }
+  if (qs_) return derivative_reduced(t, x, xdot, opt);
+  const int nq = model_.nq, ny = model_.ny;
   // A non-finite q or y reaches b, f or u and so fails the solve or the test below, where it is then
   // named as the cause (W enters no derivative; a coordinate that moves only massless bodies would not,
   // and every integrator tests the state itself). Only without free speeds is there no solve to fail.
   // Testing x up front on every call cost a fifth of rhs's own time on the double pendulum.
-  const auto state_failure = [&] {
-    if (!detail::all_finite(x.data(), x.size())) failure_ = "non-finite state";
-    return false;
-  };
+  const auto state_failure = [&] { return fail_naming_state(x); };
   if (ny == 0 && !detail::all_finite(x.data(), x.size())) return state_failure();
   const auto q = x.head(nq);
   ev_.evaluate(t, q, x.segment(nq, ny), opt);

@@ -82,7 +82,10 @@ class MultibodySystem {
   // rhs() evaluated with `opt` (opt_ or opt_integration_).
   bool derivative(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
                   const EvalOptions& opt);
-  // derivative() of the reduced state (defined in quasi_static_axial.cpp).
+  // False, with failure() "non-finite state" if x is not finite (else the failure already set): the
+  // diagnosis of a failed evaluation, which a non-finite x causes without being tested up front.
+  bool fail_naming_state(const Eigen::Ref<const Eigen::VectorXd>& x);
+  // derivative() of the reduced state, after its stop test (defined in quasi_static_axial.cpp).
   bool derivative_reduced(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
                           const EvalOptions& opt);
 
