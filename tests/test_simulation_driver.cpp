@@ -204,6 +204,24 @@ TEST_CASE("driver: the integrators' right-hand side is rhs() without the kinetic
   }
 }
 
+TEST_CASE("driver: a run without the condition monitor has the same rows and reports no condition estimate",
+          "[driver]") {
+  const Model m = load_model(kPendulum);
+  const MultibodyModel mb = build_multibody(m);
+  GenericEvaluator ev(mb);
+  RunRecorder monitored, unmonitored;
+  SimulationOptions opt = short_run();
+  const SimulationSummary with = simulate(ev, opt, {&monitored});
+  opt.monitor_condition = false;
+  const SimulationSummary without = simulate(ev, opt, {&unmonitored});
+  REQUIRE(with.completed());
+  REQUIRE(without.completed());
+  CHECK(with.max_condition > 1.0);  // the pendulum's b is not a multiple of the identity
+  CHECK(without.max_condition == 0.0);
+  CHECK(monitored.data() == unmonitored.data());  // the estimate only reads the factorisation
+  CHECK(with.energy_error == without.energy_error);
+}
+
 TEST_CASE("driver: a state with Euler parameters is not second order for the linear solver", "[driver]") {
   const Model m = load_model(std::string(KANEGEN_SOURCE_DIR) + "/tests/data/models/generated/free_floating_tree.yaml");
   const MultibodyModel mb = build_multibody(m);

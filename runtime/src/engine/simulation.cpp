@@ -236,6 +236,7 @@ class RunMonitor {
  public:
   RunMonitor(const MultibodyModel& model, const SimulationOptions& opt, SimulationSummary& sum)
       : model_(model), opt_(opt), sum_(sum), row_(output_columns(model).size()) {
+    if (!opt.monitor_condition) sum.max_condition = 0.0;
     for (const BodyModel& bm : model.bodies)
       beams_.push_back(bm.modal ? Beam{bm.modal->length, bm.modal->shape_at(bm.modal->length)} : Beam{});
   }
@@ -248,7 +249,8 @@ class RunMonitor {
     if (sum_.outputs++ == 0) E0_ = E;
     sum_.energy_error = std::max(sum_.energy_error, std::abs(E - E0_));
     sum_.energy_scale = std::max({sum_.energy_scale, std::abs(e.kinetic), std::abs(e.strain + e.potential), std::abs(W)});
-    if (model_.ny > 0) sum_.max_condition = std::max(sum_.max_condition, sys.condition_estimate());
+    if (opt_.monitor_condition && model_.ny > 0)
+      sum_.max_condition = std::max(sum_.max_condition, sys.condition_estimate());
     for (const BodyModel& bm : model_.bodies)
       if (bm.quaternion)
         sum_.quaternion_drift = std::max(sum_.quaternion_drift, std::abs(x.segment<4>(bm.quat_coord).norm() - 1.0));

@@ -59,6 +59,7 @@ RunRecord run(const MultibodyModel& model, const StudyOptions& opt, const RunSet
   so.output_dt = opt.output_dt;
   so.eval = opt.eval;
   so.deflection_limit = opt.deflection_limit;
+  so.monitor_condition = false;  // the study reports no condition estimate
   so.integrator.method = setup.method;
   so.integrator.jacobian = setup.jacobian;
   so.integrator.max_steps = opt.max_steps;

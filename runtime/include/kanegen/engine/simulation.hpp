@@ -117,6 +117,10 @@ struct SimulationOptions {
   IntegratorOptions integrator;
   EvalOptions eval;
   double deflection_limit = 0.1;  // largest |u| / beam length before the small-deformation assumption fails
+  // The estimate of cond(b) at every output time (SimulationSummary::max_condition). It only reports, it never
+  // stops a run (a singular b fails the solve itself), so a caller that does not read it can leave it out: the
+  // study does, which saves 1,500 instructions per output row, 2.8 % of the manipulator's spin-up.
+  bool monitor_condition = true;
 };
 
 // The one mapping from a model file's scenario (its end time, output interval, integrator,
@@ -142,7 +146,7 @@ struct SimulationSummary {
   double energy_error = 0;        // max |T + U - W - E0| over the output times, J
   double energy_scale = 0;        // max of |T|, |U|, |W| seen, J (for a relative figure)
   double quaternion_drift = 0;    // max | |q| - 1 |
-  double max_condition = 1;       // largest condition estimate of b seen at output times
+  double max_condition = 1;       // largest condition estimate of b seen at output times; 0 if not monitored
   double max_relative_deflection = 0;
   long outputs = 0;               // output times observed (t0 included)
   std::string stop_reason;        // set when a monitor, an observer or a stop request ended the run
