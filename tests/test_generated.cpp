@@ -125,8 +125,22 @@ void compare_dynamics(const std::string& path, const EvalOptions& opt, double t_
     Eigen::VectorXd y(mb.ny);
     for (int i = 0; i < mb.ny; ++i) y[i] = 2.0 * U(rng);
     const double t = T(rng);
+    // The workspace last held another state under other options: evaluate() must leave nothing of it in B,
+    // whose unwritten entries are cleared only once, by DynamicsT's constructor.
+    EvalOptions before = opt;
+    before.geometric_stiffening = trial % 2 == 0 ? !opt.geometric_stiffening : opt.geometric_stiffening;
+    before.membrane = trial % 3 == 0 ? MembraneEnergy::Cubic : MembraneEnergy::Condensed;
+    before.kinetic_energy = trial % 5 != 0;
+    const Eigen::VectorXd q_before = test::random_coordinates(mb, rng);
+    const Eigen::VectorXd y_before = Eigen::VectorXd::NullaryExpr(mb.ny, [&] { return 2.0 * U(rng); });
+    gen.evaluate(T(rng), q_before.data(), y_before.data(), before, out);
     evaluate(mb, d, t, q, y, opt);
     gen.evaluate(t, q.data(), y.data(), opt, out);
+    {
+      Dyn fresh(gen);
+      gen.evaluate(t, q.data(), y.data(), opt, fresh);
+      CHECK(fresh.B == out.B);  // the same bits
+    }
     INFO("model " << m.name << ", trial " << trial << ", t = " << t << ", stiffening " << opt.geometric_stiffening);
     check_close(out.kin.ud_p, d.ud_p, "ud_p");
     const double sB = d.B.norm(), sF = d.F.norm();

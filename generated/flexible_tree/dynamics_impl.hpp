@@ -1834,8 +1834,7 @@ void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOption
   kinematics(t, q, y, out.kin);
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
   [[maybe_unused]] CompositeT<T>& ws = out.composite;
-  out.B.setZero();
-  out.F.setZero();
+  out.F.setZero();  // accumulated; B is assigned (DynamicsT's constructor)
   out.kinetic = out.strain = out.potential = out.power_damping = out.power_loads = 0.0;
   evaluate_steps::outward0(mb_, q, opt, out, 0, ws.Mk0, ws.gen0);
   evaluate_steps::outward1(mb_, q, opt, out, 1, ws.Mk1, ws.gen1, 2, 3);

@@ -298,8 +298,9 @@ def reduction(model):
 
 def mass_pattern(model, inward):
     """b's structural pattern (ny x ny, symmetric, row-major): the entries of B that the composite
-    recursion writes, at the free speeds' positions in y. Everything else in b stays the zero of
-    out.B.setZero(), so a factorisation may eliminate over this pattern alone."""
+    recursion writes, at the free speeds' positions in y. Everything else in b stays zero (DynamicsT's
+    constructor clears B, and the assembly only assigns the entries it writes), so a factorisation may
+    eliminate over this pattern alone."""
     pos = {s.index: s.index_in_set for s in model.speeds if not s.prescribed}
     pattern = [[False] * model.ny for _ in range(model.ny)]
     entries = [(st[1], st[2]) for ib in inward for st in ib.statements if st[0] == "B"]
