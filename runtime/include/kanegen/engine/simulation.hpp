@@ -119,7 +119,7 @@ struct SimulationOptions {
   double deflection_limit = 0.1;  // largest |u| / beam length before the small-deformation assumption fails
   // The estimate of cond(b) at every output time (SimulationSummary::max_condition). It only reports, it never
   // stops a run (a singular b fails the solve itself), so a caller that does not read it can leave it out: the
-  // study does, which saves 1,500 instructions per output row, 2.8 % of the manipulator's spin-up.
+  // study does, which saves 1,550 instructions per output row, 2.8 % of the manipulator's spin-up.
   bool monitor_condition = true;
 };
 
