@@ -225,10 +225,9 @@ bool MultibodySystem::derivative_reduced(double t, const Eigen::Ref<const Eigen:
   const int nq = model_.nq, ny = model_.ny;
   // As in derivative(): a non-finite x fails the solve or the test of x' below, and is then named as the
   // cause; every integrator tests the state itself, so testing it first here was a second test of each x.
-  const auto state_failure = [&] { return fail_naming_state(x); };
   qs_->expand(x, x_full_);
   if (!qs_->solve(ev_, t, x_full_, ydot_, failure_, QuasiStaticAxial::Refresh::Linearised, opt.kinetic_energy))
-    return state_failure();
+    return fail_naming_state(x);
   const EvaluationView& v = ev_.view();
   reduced_energies_ = *v.energies;
   reduced_energies_.strain += qs_->stretch_energy();
@@ -239,7 +238,7 @@ bool MultibodySystem::derivative_reduced(double t, const Eigen::Ref<const Eigen:
   qs_->reduce(xdot_full_, xdot);
   if (!detail::all_finite(xdot.data(), xdot.size())) {
     failure_ = "non-finite derivative";
-    return state_failure();
+    return fail_naming_state(x);
   }
   return true;
 }

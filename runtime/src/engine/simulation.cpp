@@ -115,11 +115,10 @@ bool MultibodySystem::derivative(double t, const Eigen::Ref<const Eigen::VectorX
   // named as the cause (W enters no derivative; a coordinate that moves only massless bodies would not,
   // and every integrator tests the state itself). Only without free speeds is there no solve to fail.
   // Testing x up front on every call cost a fifth of rhs's own time on the double pendulum.
-  const auto state_failure = [&] { return fail_naming_state(x); };
-  if (ny == 0 && !detail::all_finite(x.data(), x.size())) return state_failure();
+  if (ny == 0 && !detail::all_finite(x.data(), x.size())) return fail_naming_state(x);
   const auto q = x.head(nq);
   ev_.evaluate(t, q, x.segment(nq, ny), opt);
-  if (ny > 0 && !ev_.solve(ydot_, failure_)) return state_failure();
+  if (ny > 0 && !ev_.solve(ydot_, failure_)) return fail_naming_state(x);
   const EvaluationView& v = ev_.view();
   power_prescribed_ = model_.np > 0 ? prescribed_forces(model_, v, ydot_, lambda_) : 0.0;
   rates_of_coordinates(q, xdot.head(nq));
@@ -133,7 +132,7 @@ bool MultibodySystem::derivative(double t, const Eigen::Ref<const Eigen::VectorX
   for (const BodyModel* bm : quaternion_bodies_) finite = finite && detail::all_finite(xdot.data() + bm->quat_coord, 4);
   if (!finite) {
     failure_ = "non-finite derivative";
-    return state_failure();
+    return fail_naming_state(x);
   }
   return true;
 }
