@@ -120,6 +120,7 @@ void compare_dynamics(const std::string& path, const EvalOptions& opt, double t_
   Dyn out(gen);
   std::mt19937 rng(4242);
   std::uniform_real_distribution<double> U(-1, 1), T(0, t_max);
+  Eigen::MatrixXd b_first;
   for (int trial = 0; trial < 50; ++trial) {
     const Eigen::VectorXd q = test::random_coordinates(mb, rng);
     Eigen::VectorXd y(mb.ny);
@@ -142,6 +143,12 @@ void compare_dynamics(const std::string& path, const EvalOptions& opt, double t_
       CHECK(fresh.B == out.B);  // the same bits
     }
     INFO("model " << m.name << ", trial " << trial << ", t = " << t << ", stiffening " << opt.geometric_stiffening);
+    // The generator's claim that b is the same everywhere (the evaluator then factorises it once): the same
+    // bits at every state, time and option, here and in the workspace used under other options before.
+    if constexpr (Generated::kConstantMass) {
+      if (trial == 0) b_first = out.b;
+      CHECK(Eigen::MatrixXd(out.b) == b_first);
+    }
     check_close(out.kin.ud_p, d.ud_p, "ud_p");
     const double sB = d.B.norm(), sF = d.F.norm();
     INFO("|B| = " << sB << ", |F| = " << sF);
@@ -373,6 +380,53 @@ TEST_CASE("generated code with attachment modes equals the generic engine", "[ge
   compare_dynamics<g::GeneratedModel, g::Dynamics>(kAttachmentTree, with, 10.0);
   compare_dynamics<g::GeneratedModel, g::Dynamics>(kAttachmentTree, without, 10.0);
   compare_dynamics<g::GeneratedModel, g::Dynamics>(kAttachmentTree, full, 10.0);
+}
+
+// Where the generator finds b free of the state, the time and the options: beams on prescribed joints (their
+// modal mass), not where a free joint's motion reaches a composite.
+static_assert(kanegen::generated::kane_beam::GeneratedModel::kConstantMass);
+static_assert(kanegen::generated::space_manipulator::GeneratedModel::kConstantMass);
+static_assert(kanegen::generated::two_segment_beam::GeneratedModel::kConstantMass);
+static_assert(!kanegen::generated::double_pendulum::GeneratedModel::kConstantMass);
+static_assert(!kanegen::generated::flexible_tree::GeneratedModel::kConstantMass);
+static_assert(!kanegen::generated::free_floating_tree::GeneratedModel::kConstantMass);
+
+// With a constant b the evaluator keeps the factorisation a checked solve made, for the same kind of solve
+// (plain, or with the same speeds held). Every solve must give the bits of a fresh evaluator's, which
+// factorises, through changes of kind and of the held speeds.
+TEST_CASE("a constant b is factorised once: every solve gives a fresh evaluator's bits", "[generated]") {
+  for (const std::string& path : {kManipulator, kKaneBeam}) {
+    const Model m = load_model(path);
+    const MultibodyModel mb = build_multibody(m);
+    const GeneratedEntry* entry = GeneratedRegistry::instance().find_by_hash(m.content_hash);
+    REQUIRE(entry != nullptr);
+    const std::unique_ptr<Evaluator> used = entry->make(mb);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> U(-1, 1);
+    // Plain solves and two sets of held speeds, in a changing order.
+    const std::vector<std::vector<int>> held_sets{{}, {0}, {0, 1}, {0}, {}, {0, 1}, {0, 1}, {}};
+    for (int trial = 0; trial < 24; ++trial) {
+      const Eigen::VectorXd q = test::random_coordinates(mb, rng);
+      const Eigen::VectorXd y = Eigen::VectorXd::NullaryExpr(mb.ny, [&] { return 2.0 * U(rng); });
+      const double t = 10.0 * (1.0 + U(rng));
+      const std::vector<int>& held = held_sets[static_cast<size_t>(trial) % held_sets.size()];
+      INFO(m.name << ", trial " << trial << ", " << held.size() << " held");
+      const std::unique_ptr<Evaluator> fresh = entry->make(mb);
+      Eigen::VectorXd y_used(mb.ny), y_fresh(mb.ny);
+      std::string failure;
+      for (Evaluator* ev : {used.get(), fresh.get()}) {
+        ev->evaluate(t, q, y, EvalOptions{});
+        Eigen::VectorXd& out = ev == used.get() ? y_used : y_fresh;
+        REQUIRE((held.empty() ? ev->solve(out, failure) : ev->solve_holding(held, out, failure)));
+      }
+      CHECK(y_used == y_fresh);
+      CHECK(used->condition_estimate() == fresh->condition_estimate());
+      Eigen::VectorXd again_used(mb.ny), again_fresh(mb.ny);
+      used->solve_again(y, again_used);
+      fresh->solve_again(y, again_fresh);
+      CHECK(again_used == again_fresh);
+    }
+  }
 }
 
 TEST_CASE("generated code through the registry: an evaluator whose view is the generated workspace", "[generated]") {

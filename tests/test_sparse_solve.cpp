@@ -6,6 +6,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -262,6 +263,30 @@ TEST_CASE("condition estimate on the factorisation: a lower bound of cond_1(b), 
     check_condition_estimates<5, Patterns::kDense>(decades);
     check_condition_estimates<4, Patterns::kDiagonal>(decades, true);
   }
+}
+
+// The finiteness test of every solve and every integrator callback (kanegen/numeric/finite.hpp): a
+// bit trick on the exponent, so each kind of non-finite value at each position, and the finite values
+// next to them (the largest, the smallest subnormal, -0), against std::isfinite.
+TEST_CASE("all_finite: every position, every non-finite value and the extreme finite ones", "[sparse]") {
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<double> values{inf, -inf, std::numeric_limits<double>::quiet_NaN(),
+                                   -std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::signaling_NaN(),
+                                   std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
+                                   std::numeric_limits<double>::denorm_min(), -0.0, 0.0, 1.0};
+  for (int n : {1, 2, 3, 15, 16, 17}) {
+    std::vector<double> x(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) x[static_cast<size_t>(i)] = 0.25 * i - 1.0;
+    CHECK(detail::all_finite(x.data(), n));
+    for (int k = 0; k < n; ++k)
+      for (double v : values) {
+        std::vector<double> w = x;
+        w[static_cast<size_t>(k)] = v;
+        INFO("n = " << n << ", entry " << k << " = " << v);
+        CHECK(detail::all_finite(w.data(), n) == std::isfinite(v));
+      }
+  }
+  CHECK(detail::all_finite(nullptr, 0));
 }
 
 TEST_CASE("sparse LDL^T: the diagnoses of the dense solve", "[sparse]") {

@@ -113,6 +113,10 @@ class GeneratedModel {
       {{0, 0, 0, 0, 0, 1, 1, 1}},
   }};
 
+  // Whether b is the same at every state, time and option: its entries are the inertia invariants'
+  // alone (generator/kanegen_gen/dynamics.py, constant_mass()). GeneratedEvaluator factorises it once.
+  static constexpr bool kConstantMass = true;
+
   // The LDL^T of b over kMassPattern (kanegen/engine/emitted_ldlt.hpp runs it; planned by
   // generator/kanegen_gen/ldlt.py): minimum-degree order, 7 entries of L (0 of them fill),
   // 69 operations to factorise and solve, straight-line. Defined in dynamics.cpp.

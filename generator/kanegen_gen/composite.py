@@ -106,8 +106,12 @@ class _Emitter:
             self.body.statements.append(("acc", target, assign, expr))
 
 
-def _mk(ki, i, j):
+def mk_name(ki, i, j):
+    """The name of body ki's workspace entry Mk(i, j) in the statements."""
     return str(emit.ref("ws.Mk%d" % ki, (i, j)))
+
+
+_mk = mk_name
 
 
 def _gen(ki, i):

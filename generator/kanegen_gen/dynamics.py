@@ -311,6 +311,64 @@ def mass_pattern(model, inward):
     return pattern
 
 
+def _constant_names(bodies):
+    """The inertia terms (c_i, J_ij, G_i_r of dynamics.inertia_terms) of each body that are built from
+    its invariants alone: those of a rigid body, where there are no modal coordinates."""
+    varying = ("e_", "ed_", "wB_")
+    out = set()
+    for bd in bodies:
+        for name, expr in bd.inertia.defs:
+            if not any(str(x).startswith(varying) for x in sp.sympify(expr).free_symbols):
+                out.add((bd.k, name))
+    return out
+
+
+def constant_mass(model, bodies, inward):
+    """Whether b depends on nothing that changes in a run (the state, the time, the options): every entry
+    of B between two free speeds that the composite recursion writes is built from the bodies' inertia
+    invariants and numbers alone, through the workspace entries it reads. So it is where the free speeds
+    are the modal speeds of beams whose composite no child's motion reaches: a beam on prescribed joints
+    (the Kane beam, the manipulator's flexible link), whose block is the modal mass, the identity of
+    mass-normalised modes. The evaluator then factorises b once (GeneratedEvaluator). Conservative: any
+    kinematics result (a joint's rotation, a profile's angle) or column-walk loop counts as varying."""
+    constant_terms = _constant_names(bodies)
+
+    def term_constant(k, sym):
+        name = str(sym)
+        return name.startswith(("inv.", "md.")) or (k, name) in constant_terms
+
+    # The workspace entries ws.Mk<ki>(i, j): the body's own M_k on the way out, then what its children add.
+    mk = {}
+    for bd in bodies:
+        for i, j, v in bd.mk:
+            mk[composite.mk_name(bd.k - 1, i, j)] = all(term_constant(bd.k, x) for x in sp.sympify(v).free_symbols)
+    locals_ = set()  # the inward pass's locals that are constant
+
+    def constant(expr):
+        for x in sp.sympify(expr).free_symbols:
+            name = str(x)
+            if not (name in locals_ or mk.get(name, False) or name.startswith(("inv.", "md."))):
+                return False
+        return True
+
+    free = {s.index for s in model.speeds if not s.prescribed}
+    for ib in inward:  # leaves first: a child's accumulations come before its parent reads them
+        for st in ib.statements:
+            kind = st[0]
+            if kind == "local":
+                if constant(st[2]):
+                    locals_.add(st[1])
+            elif kind == "acc":
+                mk[st[1]] = (st[2] or mk.get(st[1], False)) and constant(st[3])
+            elif kind == "B":
+                if st[1] in free and st[2] in free and not constant(st[3]):
+                    return False
+            elif kind == "walk":
+                if st[2] in free and any(r in free for r in st[3]):
+                    return False
+    return True
+
+
 @dataclass
 class WalkBody:
     """A body as the column walk's loop reads it (kanegen/engine/column_walk.hpp's WalkBody)."""
@@ -342,6 +400,7 @@ class DynamicsContext:
     loads: List[LoadTerms]
     reduction: Reduction
     mass_pattern: List[List[bool]]  # b's structural non-zeros, row-major
+    constant_mass: bool  # b is the same at every state, time and option (constant_mass())
     walk_bodies: Optional[List[WalkBody]]  # the column walk's table, None when it is unrolled
     ldlt: ldlt.Kernel  # b's LDL^T over that pattern
     uses_opt: bool
@@ -372,7 +431,8 @@ def dynamics_context(model, topo, outs, syms, column_walk="auto"):
     pattern = mass_pattern(model, inward)
     return DynamicsContext(bodies=bodies, inward=inward, ldlt=ldlt.kernel(pattern), gravity=None if model.gravity_zero else list(model.gravity),
                            loads=loads, reduction=reduction(model),
-                           mass_pattern=pattern, walk_bodies=walk_bodies(topo, outs) if looped else None, uses_opt=any(bd.has_membrane for bd in bodies),
+                           mass_pattern=pattern, constant_mass=constant_mass(model, bodies, inward),
+                           walk_bodies=walk_bodies(topo, outs) if looped else None, uses_opt=any(bd.has_membrane for bd in bodies),
                            uses_cmath=emit.needs_cmath([e for bd in bodies for _, e in bd.temps + bd.assigned
                                                         + bd.inertia.temps + bd.inertia.assigned]
                                                        + [st[-1] for ib in inward for st in ib.statements]),

@@ -4,6 +4,7 @@
 // generated fixed-size workspace (Dynamics), so nothing is copied per call. One definition for every
 // generated model.
 #include <array>
+#include <cstring>
 #include <memory>
 #include <optional>
 #include <string>
@@ -52,13 +53,27 @@ class GeneratedEvaluator final : public Evaluator {
     factored_b_ = &work_->b;
     articulated_factored_ = articulated_.has_value();
     if (articulated_factored_) return detail::cholesky_solve(*articulated_, work_->b, work_->f, ydot, failure);
-    return detail::cholesky_solve(llt_, work_->b, work_->f, ydot, failure);
+    if constexpr (GeneratedModel::kConstantMass) {
+      if (factored_ == Factored::Plain && same_b_factored())
+        return detail::solve_factored(llt_, work_->b, work_->f, ydot, failure);
+    }
+    const bool ok = detail::cholesky_solve(llt_, work_->b, work_->f, ydot, failure);
+    remember_factored(ok ? Factored::Plain : Factored::None, {});
+    return ok;
   }
   bool solve_holding(const std::vector<int>& held, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override {
-    detail::hold_speeds(work_->b, work_->f, held, held_->b, held_->f);
     factored_b_ = &held_->b;
     articulated_factored_ = false;
-    return detail::cholesky_solve(llt_, held_->b, held_->f, ydot, failure);
+    if constexpr (GeneratedModel::kConstantMass) {
+      if (factored_ == Factored::Held && held == held_speeds_ && same_b_factored()) {
+        detail::hold_forces(work_->f, held, held_->f);
+        return detail::solve_factored(llt_, held_->b, held_->f, ydot, failure);
+      }
+    }
+    detail::hold_speeds(work_->b, work_->f, held, held_->b, held_->f);
+    const bool ok = detail::cholesky_solve(llt_, held_->b, held_->f, ydot, failure);
+    remember_factored(ok ? Factored::Held : Factored::None, held);
+    return ok;
   }
   double condition_estimate() const override {
     if (articulated_factored_) return condition_.estimate(*articulated_, *factored_b_);
@@ -118,6 +133,27 @@ class GeneratedEvaluator final : public Evaluator {
   detail::EmittedLdlt<typename GeneratedModel::MassLdltKernel> llt_;
   std::optional<detail::ArticulatedSolve> articulated_;
   bool articulated_factored_ = false;  // which factorisation the last solve made
+  // With kConstantMass, b (or b with held_speeds_ held) is the same at every evaluation, so the factorisation
+  // that a solve made and checked serves every later solve of the same kind, to the bit: the held b's copy,
+  // its factorisation and the pivots' test were 390 of the manipulator's 12,100 instructions per quasi-static
+  // right-hand side, and more of its time (the pivots' divisions; docs/numerics.md). b is compared with the
+  // one factorised, bit for bit, so the generator's analysis is a hint: were it wrong, b is factorised again.
+  enum class Factored { None, Plain, Held };
+  Factored factored_ = Factored::None;
+  std::vector<int> held_speeds_;
+  std::unique_ptr<decltype(Dynamics::b)> b_factored_;  // kConstantMass: the b of llt_
+  bool same_b_factored() const {
+    return std::memcmp(work_->b.data(), b_factored_->data(), sizeof(double) * kNy * kNy) == 0;
+  }
+  void remember_factored(Factored kind, const std::vector<int>& held) {
+    if constexpr (GeneratedModel::kConstantMass) {
+      factored_ = kind;
+      if (kind == Factored::None) return;
+      if (!b_factored_) b_factored_ = std::make_unique<decltype(Dynamics::b)>();
+      *b_factored_ = work_->b;
+      held_speeds_ = held;  // allocates only for a longer list than before
+    }
+  }
   mutable detail::ConditionEstimator condition_{kNy};  // workspace of the const condition_estimate()
 };
 

@@ -14,21 +14,9 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
-namespace kanegen::detail {
+#include "kanegen/numeric/finite.hpp"
 
-// Whether n doubles are all finite, by their exponent bits (all ones: infinity or NaN). Integer
-// tests of every entry that the compiler vectorises, without a branch per entry: Eigen's
-// allFinite() branches per entry and its sum() has a set-up cost that dominates small vectors.
-inline bool all_finite(const double* p, Eigen::Index n) {
-  constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL;
-  std::uint64_t bad = 0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    std::uint64_t bits;
-    std::memcpy(&bits, p + i, sizeof bits);
-    bad |= static_cast<std::uint64_t>((bits & kExponent) == kExponent);
-  }
-  return bad == 0;
-}
+namespace kanegen::detail {
 
 // Whether the n pivots d_j of an LDL^T are positive (false for a NaN): b positive definite.
 inline bool pivots_positive(const double* d, int n) {
@@ -161,6 +149,15 @@ template <class Factor, class BMatrix, class FVector>
   return true;
 }
 
+// Solves for ydot on the factorisation of b that an earlier cholesky_solve() made and checked: the
+// second half of cholesky_solve(), for a b known to be the same (GeneratedModel::kConstantMass).
+template <class Factor, class BMatrix, class FVector, class YVector>
+bool solve_factored(const Factor& fac, const BMatrix& b, const FVector& f, YVector& ydot, std::string& failure) {
+  if (factor_solve(fac, f, ydot)) return true;
+  if (!out_of_range(fac, b, f, failure)) failure = "non-finite derivative: y' overflowed from finite b and f";
+  return false;
+}
+
 // Factorises b and solves for ydot. False, with `failure` set (the only allocation), if b or f is
 // not finite, b is not positive definite, b is singular to working precision, or ydot is not finite.
 //
@@ -186,26 +183,29 @@ bool cholesky_solve(Factor& fac, const BMatrix& b, const FVector& f, YVector& yd
     if (!out_of_range(fac, b, f, failure)) failure = singular_text(pivots.hi / pivots.lo);
     return false;
   }
-  if (factor_solve(fac, f, ydot)) return true;
-  if (!out_of_range(fac, b, f, failure)) failure = "non-finite derivative: y' overflowed from finite b and f";
-  return false;
+  return solve_factored(fac, b, f, ydot, failure);
 }
 
 // b and f with the rows and columns of the speeds `held` cleared to b's diagonal and f zero there, into
 // hb and hf (sized as b and f): the system whose solution has the held accelerations zero and the
 // others those of b_oo y'_o = f_o (Evaluator::solve_holding()). Keeping the diagonal leaves the
-// pivots and the condition estimate in b's own scale.
+// pivots and the condition estimate in b's own scale. hold_forces() is f's half alone.
+template <class FVector, class HVector>
+void hold_forces(const FVector& f, const std::vector<int>& held, HVector& hf) {
+  hf = f;
+  for (const int i : held) hf[i] = 0.0;
+}
+
 template <class BMatrix, class FVector, class HMatrix, class HVector>
 void hold_speeds(const BMatrix& b, const FVector& f, const std::vector<int>& held, HMatrix& hb, HVector& hf) {
   hb = b;
-  hf = f;
   for (const int i : held) {
     const double d = b(i, i);
     hb.row(i).setZero();
     hb.col(i).setZero();
     hb(i, i) = d;
-    hf[i] = 0.0;
   }
+  hold_forces(f, held, hf);
 }
 
 // Estimate of cond_1(b) = |b|_1 |b^-1|_1 on the factorisation of the last solve: |b^-1|_1 by Hager's
