@@ -135,9 +135,9 @@ class GeneratedEvaluator final : public Evaluator {
   bool articulated_factored_ = false;  // which factorisation the last solve made
   // With kConstantMass, b (or b with held_speeds_ held) is the same at every evaluation, so the factorisation
   // that a solve made and checked serves every later solve of the same kind, to the bit: the held b's copy,
-  // its factorisation and the pivots' test were 390 of the manipulator's 12,100 instructions per quasi-static
-  // right-hand side, and more of its time (the pivots' divisions; docs/numerics.md). b is compared with the
-  // one factorised, bit for bit, so the generator's analysis is a hint: were it wrong, b is factorised again.
+  // its factorisation and the pivots' test were 330 of the manipulator's 12,500 instructions per quasi-static
+  // right-hand side (callgrind; docs/numerics.md). b is compared with the one factorised, bit for bit (130 of
+  // them back), so the generator's analysis is a hint: were it wrong, b would be factorised again.
   enum class Factored { None, Plain, Held };
   Factored factored_ = Factored::None;
   std::vector<int> held_speeds_;
