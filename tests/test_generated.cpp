@@ -429,6 +429,43 @@ TEST_CASE("a constant b is factorised once: every solve gives a fresh evaluator'
   }
 }
 
+// The claim is a hint: the evaluator compares b with the one it factorised, bit for bit. A model that claims a
+// constant b and changes it with time (the Kane beam's code, b(0, 0) moved) must still be solved as a fresh
+// evaluator solves it.
+namespace {
+struct KaneBeamClaimingAConstantB : kanegen::generated::kane_beam::GeneratedModel {
+  using Base = kanegen::generated::kane_beam::GeneratedModel;
+  using Base::Base;
+  static_assert(Base::kConstantMass);
+  template <class T>
+  void evaluate(double t, const T* q, const T* y, const EvalOptions& opt, kanegen::generated::kane_beam::DynamicsT<T>& out) const {
+    Base::evaluate(t, q, y, opt, out);
+    out.b(0, 0) += 0.1 * t;
+  }
+};
+}  // namespace
+
+TEST_CASE("a b that changes despite the claim is factorised again", "[generated]") {
+  namespace g = kanegen::generated::kane_beam;
+  const MultibodyModel mb = build_multibody(load_model(kKaneBeam));
+  using Lying = GeneratedEvaluator<KaneBeamClaimingAConstantB, g::Dynamics>;
+  Lying used(mb);
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(mb.nq), y = Eigen::VectorXd::Constant(mb.ny, 0.1);
+  std::string failure;
+  for (const std::vector<int>& held : {std::vector<int>{}, std::vector<int>{0}}) {
+    for (const double t : {0.0, 1.0, 2.0, 2.0, 3.0}) {
+      INFO("t = " << t << ", " << held.size() << " held");
+      Lying fresh(mb);
+      Eigen::VectorXd y_used(mb.ny), y_fresh(mb.ny);
+      used.evaluate(t, q, y, EvalOptions{});
+      fresh.evaluate(t, q, y, EvalOptions{});
+      REQUIRE((held.empty() ? used.solve(y_used, failure) : used.solve_holding(held, y_used, failure)));
+      REQUIRE((held.empty() ? fresh.solve(y_fresh, failure) : fresh.solve_holding(held, y_fresh, failure)));
+      CHECK(y_used == y_fresh);
+    }
+  }
+}
+
 TEST_CASE("generated code through the registry: an evaluator whose view is the generated workspace", "[generated]") {
   const Model m = load_model(kFlexibleTree);
   const MultibodyModel mb = build_multibody(m);
