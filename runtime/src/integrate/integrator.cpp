@@ -22,7 +22,8 @@ std::string fmt(double v) {
 
 int first_non_finite(const double* x, int n) {
   // Every state and derivative a callback is handed comes here: test them all without a branch per
-  // entry (89 -> 25 instructions for 15 entries), and look for the first bad one only when there is one.
+  // entry (114 -> 81 instructions a call for the manipulator's 15, callgrind), and look for the first
+  // bad one only when there is one.
   if (detail::all_finite(x, n)) return -1;
   for (int i = 0; i < n; ++i)
     if (!std::isfinite(x[i])) return i;

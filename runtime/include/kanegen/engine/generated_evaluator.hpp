@@ -42,6 +42,10 @@ class GeneratedEvaluator final : public Evaluator {
     set_view(EvaluationView(mb, w.kin.u.data(), w.kin.ud_p.data(), w.B.data(), w.F.data(), w.b.data(), w.f.data(),
                             w.kin.R_WB.data(), w.kin.p_WBo.data(), &energies_));
     articulated_ = detail::generated_articulated_solve(mb, w.kin, GeneratedModel::MassLdltKernel::kOperations, how);
+    if constexpr (GeneratedModel::kConstantMass) {  // sized here, so that no solve allocates
+      b_factored_ = std::make_unique<decltype(Dynamics::b)>();
+      held_speeds_.reserve(kNy);
+    }
   }
   void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& y,
                 const EvalOptions& opt) override {
@@ -149,9 +153,8 @@ class GeneratedEvaluator final : public Evaluator {
     if constexpr (GeneratedModel::kConstantMass) {
       factored_ = kind;
       if (kind == Factored::None) return;
-      if (!b_factored_) b_factored_ = std::make_unique<decltype(Dynamics::b)>();
       *b_factored_ = work_->b;
-      held_speeds_ = held;  // allocates only for a longer list than before
+      held_speeds_ = held;  // within the reserved kNy: a list of held speeds has no repeats
     }
   }
   mutable detail::ConditionEstimator condition_{kNy};  // workspace of the const condition_estimate()

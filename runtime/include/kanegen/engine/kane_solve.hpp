@@ -6,8 +6,6 @@
 // or the dense SmallCholesky), the checks are the same.
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <string>
 #include <vector>
 
