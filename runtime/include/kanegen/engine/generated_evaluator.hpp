@@ -147,7 +147,8 @@ class GeneratedEvaluator final : public Evaluator {
   std::vector<int> held_speeds_;
   std::unique_ptr<decltype(Dynamics::b)> b_factored_;  // kConstantMass: the b of llt_
   bool same_b_factored() const {
-    return std::memcmp(work_->b.data(), b_factored_->data(), sizeof(double) * kNy * kNy) == 0;
+    if constexpr (kNy == 0) return true;  // no data to compare (memcmp of null pointers is undefined)
+    else return std::memcmp(work_->b.data(), b_factored_->data(), sizeof(double) * kNy * kNy) == 0;
   }
   void remember_factored(Factored kind, const std::vector<int>& held) {
     if constexpr (GeneratedModel::kConstantMass) {
