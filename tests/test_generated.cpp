@@ -447,7 +447,8 @@ struct KaneBeamClaimingAConstantB : kanegen::generated::kane_beam::GeneratedMode
 
 TEST_CASE("a b that changes despite the claim is factorised again", "[generated]") {
   namespace g = kanegen::generated::kane_beam;
-  const MultibodyModel mb = build_multibody(load_model(kKaneBeam));
+  const Model m = load_model(kKaneBeam);  // mb points into it (the profiles)
+  const MultibodyModel mb = build_multibody(m);
   using Lying = GeneratedEvaluator<KaneBeamClaimingAConstantB, g::Dynamics>;
   Lying used(mb);
   const Eigen::VectorXd q = Eigen::VectorXd::Zero(mb.nq), y = Eigen::VectorXd::Constant(mb.ny, 0.1);
