@@ -111,8 +111,6 @@ def mk_name(ki, i, j):
     return str(emit.ref("ws.Mk%d" % ki, (i, j)))
 
 
-_mk = mk_name
-
 
 def _gen(ki, i):
     return str(emit.ref("ws.gen%d" % ki, [i]))
@@ -200,7 +198,7 @@ def _inward_pass(topo, outs, bodies, loop, limit):
     walk_ops = 0
     # Per body, the workspace entries written so far: M_k's pattern and all of gen_k (the body's own
     # terms, on the way out), then what its children add.
-    written = {bd.k: {_mk(bd.k - 1, i, j) for i, j, _ in bd.mk} | {_gen(bd.k - 1, i) for i in range(6 + bd.M)}
+    written = {bd.k: {mk_name(bd.k - 1, i, j) for i, j, _ in bd.mk} | {_gen(bd.k - 1, i) for i in range(6 + bd.M)}
                for bd in bodies}
     cols = {o.k: own_columns(topo, o) for o in outs}
     out = []
@@ -213,8 +211,8 @@ def _inward_pass(topo, outs, bodies, loop, limit):
         mc = {}
         for i in range(NB):
             for j in range(i, NB):
-                if _mk(ki, i, j) in written[k]:
-                    mc[(i, j)] = mc[(j, i)] = em.copy("mc%d_%d_%d" % (ki, i, j), sp.Symbol(_mk(ki, i, j), real=True))
+                if mk_name(ki, i, j) in written[k]:
+                    mc[(i, j)] = mc[(j, i)] = em.copy("mc%d_%d_%d" % (ki, i, j), sp.Symbol(mk_name(ki, i, j), real=True))
         Mc = sp.Matrix(NB, NB, lambda i, j: mc.get((i, j), 0))
         fc = [em.copy("fc%d_%d" % (ki, i), sp.Symbol(_gen(ki, i), real=True)) for i in range(NB)]
         own = cols[k]
@@ -254,17 +252,17 @@ def _inward_pass(topo, outs, bodies, loop, limit):
             add = T.T * X
             for i in range(6):
                 for j in range(i, 6):
-                    em.accumulate(_mk(pi, i, j), written[p], add[i, j])
+                    em.accumulate(mk_name(pi, i, j), written[p], add[i, j])
             if Mp:
                 Y = I6 * pm.Tm
                 Y = sp.Matrix(6, Mp, lambda i, r: em.local("y%d_%d_%d" % (ki, i, r), Y[i, r]))
                 top, low = T.T * Y, pm.Tm.T * Y
                 for i in range(6):
                     for r in range(Mp):
-                        em.accumulate(_mk(pi, i, 6 + r), written[p], top[i, r])
+                        em.accumulate(mk_name(pi, i, 6 + r), written[p], top[i, r])
                 for r in range(Mp):
                     for s_ in range(r, Mp):
-                        em.accumulate(_mk(pi, 6 + r, 6 + s_), written[p], low[r, s_])
+                        em.accumulate(mk_name(pi, 6 + r, 6 + s_), written[p], low[r, s_])
             ft = _to_parent(em, pm, fc[0:6], "ft%d_" % ki)
             for i in range(6):
                 em.accumulate(_gen(pi, i), written[p], ft[i])

@@ -311,6 +311,11 @@ def mass_pattern(model, inward):
     return pattern
 
 
+def _invariant(name):
+    """A model constant the generated code reads: the bodies' inertia invariants and modal data."""
+    return name.startswith(("inv.", "md."))
+
+
 def _constant_names(bodies):
     """The inertia terms (c_i, J_ij, G_i_r of dynamics.inertia_terms) of each body that are built from
     its invariants alone: those of a rigid body, where there are no modal coordinates."""
@@ -335,7 +340,7 @@ def constant_mass(model, bodies, inward):
 
     def term_constant(k, sym):
         name = str(sym)
-        return name.startswith(("inv.", "md.")) or (k, name) in constant_terms
+        return _invariant(name) or (k, name) in constant_terms
 
     # The workspace entries ws.Mk<ki>(i, j): the body's own M_k on the way out, then what its children add.
     mk = {}
@@ -347,7 +352,7 @@ def constant_mass(model, bodies, inward):
     def constant(expr):
         for x in sp.sympify(expr).free_symbols:
             name = str(x)
-            if not (name in locals_ or mk.get(name, False) or name.startswith(("inv.", "md."))):
+            if not (name in locals_ or mk.get(name, False) or _invariant(name)):
                 return False
         return True
 
