@@ -354,3 +354,99 @@ TEST_CASE("quasi-static axial: command line override, warning on stderr, bad com
   CHECK(none.status == 2);
   CHECK_THAT(none.out, Catch::Contains("no beam of"));
 }
+
+namespace {
+
+// An engine's evaluator without its membrane products (Evaluator::membrane_products() false): the
+// quasi-static axial guess then runs its own loops over G_a's non-zeros.
+class WithoutMembraneProducts final : public Evaluator {
+ public:
+  explicit WithoutMembraneProducts(std::unique_ptr<Evaluator> inner)
+      : Evaluator(inner->model()), inner_(std::move(inner)) {
+    set_view(inner_->view());
+  }
+  void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& y,
+                const EvalOptions& opt) override {
+    inner_->evaluate(t, q, y, opt);
+  }
+  bool solve(Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override { return inner_->solve(ydot, failure); }
+  double condition_estimate() const override { return inner_->condition_estimate(); }
+  Engine engine() const override { return inner_->engine(); }
+  void solve_again(const Eigen::Ref<const Eigen::VectorXd>& rhs, Eigen::Ref<Eigen::VectorXd> x) const override {
+    inner_->solve_again(rhs, x);
+  }
+  bool solve_holding(const std::vector<int>& held, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override {
+    return inner_->solve_holding(held, ydot, failure);
+  }
+
+ private:
+  std::unique_ptr<Evaluator> inner_;
+};
+
+}  // namespace
+
+TEST_CASE("quasi-static axial: the generated membrane products give the guess the loops give", "[quasi_static]") {
+  // GeneratedModel::membrane_products() unrolls eta^T G_a eta, eta'^T G_a eta and G_a eta over G_a's
+  // pattern in the order of QuasiStaticAxial's own loops, so the corrected state and y' must be the
+  // same bits with and without it. Against Eigen's dense products of G_a the sums differ in order
+  // only: bound 8 n eps times the sums of the terms' magnitudes.
+  struct Case {
+    const char* file;
+    const char* scenario;
+    size_t axial;
+  };
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (const Case& c : {Case{"models/kane_beam.yaml", "spin_up_6", 2},
+                        Case{"models/space_manipulator.yaml", "spin_up_deploy", 2},
+                        Case{"models/stiff/kane_beam_axial.yaml", "spin_up_6", 10},
+                        Case{"models/stiff/space_manipulator_axial.yaml", "spin_up_deploy", 12}}) {
+    INFO(c.file);
+    const Model m = with_scenario(load_model(std::string(KANEGEN_SOURCE_DIR) + "/" + c.file), c.scenario);
+    const MultibodyModel mb = build_multibody(m);
+    EvalOptions opt = scenario_options(m, c.scenario).eval;
+    opt.axial_dynamics = AxialDynamics::QuasiStatic;
+    const std::vector<int> bodies = quasi_static_axial_bodies(mb, opt);
+    REQUIRE(bodies.size() == 1);
+    const BodyModel& bm = mb.bodies[bodies[0] - 1];
+    REQUIRE(bm.modal->G_axial.size() == c.axial);
+    const std::unique_ptr<Evaluator> generated = make_evaluator(mb, Engine::Generated);
+    WithoutMembraneProducts loops(make_evaluator(mb, Engine::Generated));
+    CHECK_FALSE(make_evaluator(mb, Engine::Generic)->membrane_products(bodies[0], nullptr, nullptr, nullptr, nullptr,
+                                                                       nullptr));
+    CHECK_FALSE(generated->membrane_products(1, nullptr, nullptr, nullptr, nullptr, nullptr));  // the rigid hub
+    QuasiStaticAxial qs_generated(mb, bodies, opt), qs_loops(mb, bodies, opt);
+    const int n = mb.nq + mb.ny + 1, M = bm.n_modes, na = static_cast<int>(c.axial);
+    Eigen::VectorXd x(n), xr(qs_generated.reduced_size()), x_generated(n), x_loops(n), yd_generated(mb.ny),
+        yd_loops(mb.ny), eta_G_eta(na), etad_G_eta(na), G_eta = Eigen::VectorXd::Zero(na * M);
+    std::string failure;
+    for (int sample = 0; sample < 8; ++sample) {
+      for (int i = 0; i < n; ++i) x[i] = (i < mb.nq ? 2e-2 : 0.3) * std::sin(1.3 * i + 0.7 * sample + 0.1);
+      const double t = 0.9 * sample;
+      qs_generated.reduce(x, xr);
+      qs_generated.expand(xr, x_generated);
+      qs_loops.expand(xr, x_loops);
+      REQUIRE(qs_generated.solve(*generated, t, x_generated, yd_generated, failure));
+      REQUIRE(qs_loops.solve(loops, t, x_loops, yd_loops, failure));
+      CHECK(x_generated == x_loops);
+      CHECK(yd_generated == yd_loops);
+      CHECK(qs_generated.stretch_energy() == qs_loops.stretch_energy());
+      // The products themselves, on the state with the axial coordinates zero.
+      Eigen::VectorXd eta = x.segment(bm.modal_coord, M), etad(M);
+      for (int r = 0; r < M; ++r) etad[r] = x[mb.nq + mb.speeds[bm.modal_speed + r].index_in_set];
+      REQUIRE(generated->membrane_products(bodies[0], eta.data(), etad.data(), eta_G_eta.data(), etad_G_eta.data(),
+                                           G_eta.data()));
+      for (int j = 0; j < na; ++j) {
+        const Eigen::MatrixXd& G = bm.modal->G_axial[static_cast<size_t>(j)];
+        const Eigen::VectorXd Ge = G * eta, magnitude = G.cwiseAbs() * eta.cwiseAbs();
+        const double bound = 8.0 * M * eps;
+        for (int r = 0; r < M; ++r) {
+          if (G.row(r).cwiseAbs().maxCoeff() == 0.0) continue;  // rows outside G_a's pattern: not written
+          CHECK(std::abs(G_eta[r * na + j] - Ge[r]) <= bound * magnitude[r]);
+        }
+        CHECK(std::abs(eta_G_eta[j] - eta.dot(Ge)) <= 2 * bound * eta.cwiseAbs().dot(magnitude));
+        CHECK(std::abs(etad_G_eta[j] - etad.dot(Ge)) <= 2 * bound * etad.cwiseAbs().dot(magnitude));
+        CHECK(std::abs(eta_G_eta[j]) > 0);
+      }
+    }
+  }
+}

@@ -144,6 +144,12 @@ class GeneratedModel {
   // alone (generator/kanegen_gen/dynamics.py, constant_mass()). GeneratedEvaluator factorises it once.
   static constexpr bool kConstantMass = false;
 
+  // The membrane guess's products of quasi-static axial coordinates (Evaluator::membrane_products()):
+  // for beam `body`'s j-th axial mode, eta^T G_j eta, eta'^T G_j eta and G_j eta on G_j's rows, unrolled
+  // over G_j's pattern (bodies 2, 3). Defined in dynamics.cpp.
+  bool membrane_products(int body, const double* eta, const double* etad, double* eta_G_eta, double* etad_G_eta,
+                         double* G_eta) const;
+
   // The LDL^T of b over kMassPattern (kanegen/engine/emitted_ldlt.hpp runs it; planned by
   // generator/kanegen_gen/ldlt.py): minimum-degree order, 465 entries of L (0 of them fill),
   // 12307 operations to factorise and solve, as loops over the dense lower triangle. Defined in dynamics.cpp.

@@ -11,6 +11,49 @@ namespace kanegen::generated::flexible_tree {
 
 template void GeneratedModel::evaluate<double>(double, const double*, const double*, const EvalOptions&, DynamicsT<double>&) const;
 
+// Each sum in the order of the runtime's loop over G_j's non-zeros (ascending rows, then columns).
+bool GeneratedModel::membrane_products(int body, const double* eta, const double* etad, double* eta_G_eta,
+                                       double* etad_G_eta, double* G_eta) const {
+  switch (body) {
+    case 2: {
+      const BeamModalData& md = *mb_.bodies[1].modal;
+      {  // axial mode 0
+        const Eigen::MatrixXd& Ga = md.G_axial[0];
+        const double ge2 = Ga(2, 2)*eta[2] + Ga(2, 3)*eta[3];
+        const double ge3 = Ga(3, 2)*eta[2] + Ga(3, 3)*eta[3];
+        const double ge4 = Ga(4, 4)*eta[4] + Ga(4, 5)*eta[5];
+        const double ge5 = Ga(5, 4)*eta[4] + Ga(5, 5)*eta[5];
+        eta_G_eta[0] = ge2*eta[2] + ge3*eta[3] + ge4*eta[4] + ge5*eta[5];
+        etad_G_eta[0] = ge2*etad[2] + ge3*etad[3] + ge4*etad[4] + ge5*etad[5];
+        G_eta[2] = ge2;
+        G_eta[3] = ge3;
+        G_eta[4] = ge4;
+        G_eta[5] = ge5;
+      }
+      return true;
+    }
+    case 3: {
+      const BeamModalData& md = *mb_.bodies[2].modal;
+      {  // axial mode 0
+        const Eigen::MatrixXd& Ga = md.G_axial[0];
+        const double ge2 = Ga(2, 2)*eta[2] + Ga(2, 3)*eta[3];
+        const double ge3 = Ga(3, 2)*eta[2] + Ga(3, 3)*eta[3];
+        const double ge4 = Ga(4, 4)*eta[4] + Ga(4, 5)*eta[5];
+        const double ge5 = Ga(5, 4)*eta[4] + Ga(5, 5)*eta[5];
+        eta_G_eta[0] = ge2*eta[2] + ge3*eta[3] + ge4*eta[4] + ge5*eta[5];
+        etad_G_eta[0] = ge2*etad[2] + ge3*etad[3] + ge4*etad[4] + ge5*etad[5];
+        G_eta[2] = ge2;
+        G_eta[3] = ge3;
+        G_eta[4] = ge4;
+        G_eta[5] = ge5;
+      }
+      return true;
+    }
+    default:
+      return false;
+  }
+}
+
 // b's LDL^T as straight-line code over its pattern (generator/kanegen_gen/ldlt.py): every stored
 // entry a local, the results stored once at the end.
 void GeneratedModel::MassLdltKernel::factor(const double* b, double* out, double* inv_d) {

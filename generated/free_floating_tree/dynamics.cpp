@@ -11,6 +11,11 @@ namespace kanegen::generated::free_floating_tree {
 
 template void GeneratedModel::evaluate<double>(double, const double*, const double*, const EvalOptions&, DynamicsT<double>&) const;
 
+bool GeneratedModel::membrane_products(int, const double*, const double*, double*, double*,
+                                       double*) const {
+  return false;
+}
+
 // b's LDL^T as straight-line code over its pattern (generator/kanegen_gen/ldlt.py): every stored
 // entry a local, the results stored once at the end.
 void GeneratedModel::MassLdltKernel::factor(const double* b, double* out, double* inv_d) {

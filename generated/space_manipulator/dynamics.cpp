@@ -11,6 +11,53 @@ namespace kanegen::generated::space_manipulator {
 
 template void GeneratedModel::evaluate<double>(double, const double*, const double*, const EvalOptions&, DynamicsT<double>&) const;
 
+// Each sum in the order of the runtime's loop over G_j's non-zeros (ascending rows, then columns).
+bool GeneratedModel::membrane_products(int body, const double* eta, const double* etad, double* eta_G_eta,
+                                       double* etad_G_eta, double* G_eta) const {
+  switch (body) {
+    case 3: {
+      const BeamModalData& md = *mb_.bodies[2].modal;
+      {  // axial mode 0
+        const Eigen::MatrixXd& Ga = md.G_axial[0];
+        const double ge3 = Ga(3, 3)*eta[3] + Ga(3, 4)*eta[4] + Ga(3, 5)*eta[5];
+        const double ge4 = Ga(4, 3)*eta[3] + Ga(4, 4)*eta[4] + Ga(4, 5)*eta[5];
+        const double ge5 = Ga(5, 3)*eta[3] + Ga(5, 4)*eta[4] + Ga(5, 5)*eta[5];
+        const double ge6 = Ga(6, 6)*eta[6] + Ga(6, 7)*eta[7] + Ga(6, 8)*eta[8];
+        const double ge7 = Ga(7, 6)*eta[6] + Ga(7, 7)*eta[7] + Ga(7, 8)*eta[8];
+        const double ge8 = Ga(8, 6)*eta[6] + Ga(8, 7)*eta[7] + Ga(8, 8)*eta[8];
+        eta_G_eta[0] = ge3*eta[3] + ge4*eta[4] + ge5*eta[5] + ge6*eta[6] + ge7*eta[7] + ge8*eta[8];
+        etad_G_eta[0] = ge3*etad[3] + ge4*etad[4] + ge5*etad[5] + ge6*etad[6] + ge7*etad[7] + ge8*etad[8];
+        G_eta[6] = ge3;
+        G_eta[8] = ge4;
+        G_eta[10] = ge5;
+        G_eta[12] = ge6;
+        G_eta[14] = ge7;
+        G_eta[16] = ge8;
+      }
+      {  // axial mode 1
+        const Eigen::MatrixXd& Ga = md.G_axial[1];
+        const double ge3 = Ga(3, 3)*eta[3] + Ga(3, 4)*eta[4] + Ga(3, 5)*eta[5];
+        const double ge4 = Ga(4, 3)*eta[3] + Ga(4, 4)*eta[4] + Ga(4, 5)*eta[5];
+        const double ge5 = Ga(5, 3)*eta[3] + Ga(5, 4)*eta[4] + Ga(5, 5)*eta[5];
+        const double ge6 = Ga(6, 6)*eta[6] + Ga(6, 7)*eta[7] + Ga(6, 8)*eta[8];
+        const double ge7 = Ga(7, 6)*eta[6] + Ga(7, 7)*eta[7] + Ga(7, 8)*eta[8];
+        const double ge8 = Ga(8, 6)*eta[6] + Ga(8, 7)*eta[7] + Ga(8, 8)*eta[8];
+        eta_G_eta[1] = ge3*eta[3] + ge4*eta[4] + ge5*eta[5] + ge6*eta[6] + ge7*eta[7] + ge8*eta[8];
+        etad_G_eta[1] = ge3*etad[3] + ge4*etad[4] + ge5*etad[5] + ge6*etad[6] + ge7*etad[7] + ge8*etad[8];
+        G_eta[7] = ge3;
+        G_eta[9] = ge4;
+        G_eta[11] = ge5;
+        G_eta[13] = ge6;
+        G_eta[15] = ge7;
+        G_eta[17] = ge8;
+      }
+      return true;
+    }
+    default:
+      return false;
+  }
+}
+
 // b's LDL^T as straight-line code over its pattern (generator/kanegen_gen/ldlt.py): every stored
 // entry a local, the results stored once at the end.
 void GeneratedModel::MassLdltKernel::factor(const double* b, double* out, double* inv_d) {

@@ -398,6 +398,34 @@ def walk_bodies(topo, outs):
 
 
 @dataclass
+class MembraneProducts:
+    """One beam's products for the membrane guess of quasi-static axial coordinates
+    (GeneratedModel::membrane_products, runtime/src/engine/quasi_static_axial.cpp): for its j-th axial
+    mode, the rows i of G_j eta that can be non-zero, each with its columns s, ascending as the runtime's
+    loop over G_j's non-zeros sums them, so that both give the same bits."""
+    k: int
+    M: int
+    modes: List[List[Tuple[int, List[int]]]]  # modes[j]: (row i, columns s) of G_j's pattern
+
+
+def membrane_products(topo, bodies):
+    """The beams whose geometric stiffening is generated (BodyDynamics.has_membrane) and their G_j
+    patterns, row by row."""
+    out = []
+    for bd in bodies:
+        if not bd.has_membrane:
+            continue
+        b = topo.body(bd.k)
+        M = b.n_modes
+        modes = []
+        for pat in b.G_axial_patterns:
+            rows = [(i, [s for s in range(M) if pat[i + M * s] == "1"]) for i in range(M)]
+            modes.append([(i, cols) for i, cols in rows if cols])
+        out.append(MembraneProducts(k=bd.k, M=M, modes=modes))
+    return out
+
+
+@dataclass
 class DynamicsContext:
     bodies: List[BodyDynamics]
     inward: List[composite.InwardBody]  # from the last body to the first
@@ -406,6 +434,7 @@ class DynamicsContext:
     reduction: Reduction
     mass_pattern: List[List[bool]]  # b's structural non-zeros, row-major
     constant_mass: bool  # b is the same at every state, time and option (constant_mass())
+    membrane_products: List[MembraneProducts]
     walk_bodies: Optional[List[WalkBody]]  # the column walk's table, None when it is unrolled
     ldlt: ldlt.Kernel  # b's LDL^T over that pattern
     uses_opt: bool
@@ -437,6 +466,7 @@ def dynamics_context(model, topo, outs, syms, column_walk="auto"):
     return DynamicsContext(bodies=bodies, inward=inward, ldlt=ldlt.kernel(pattern), gravity=None if model.gravity_zero else list(model.gravity),
                            loads=loads, reduction=reduction(model),
                            mass_pattern=pattern, constant_mass=constant_mass(model, bodies, inward),
+                           membrane_products=membrane_products(topo, bodies),
                            walk_bodies=walk_bodies(topo, outs) if looped else None, uses_opt=any(bd.has_membrane for bd in bodies),
                            uses_cmath=emit.needs_cmath([e for bd in bodies for _, e in bd.temps + bd.assigned
                                                         + bd.inertia.temps + bd.inertia.assigned]

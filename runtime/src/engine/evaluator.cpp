@@ -82,6 +82,8 @@ bool Evaluator::solve_holding(const std::vector<int>&, Eigen::Ref<Eigen::VectorX
   throw std::logic_error("solve_holding: not implemented by this evaluator");
 }
 
+bool Evaluator::membrane_products(int, const double*, const double*, double*, double*, double*) const { return false; }
+
 double GenericEvaluator::condition_estimate() const {
   if (articulated_factored_) return condition_.estimate(*articulated_, *factored_b_);
   return condition_.estimate(ldlt_, *factored_b_);

@@ -45,6 +45,30 @@ QuasiStaticAxial::QuasiStaticAxial(const MultibodyModel& model, const std::vecto
   for (int k : bodies) {
     const BodyModel& bm = model.bodies[k - 1];
     const int a0 = bm.modal->family_offset[static_cast<int>(ModeFamily::Axial)];
+    MembraneBody mbody;
+    mbody.body = k;
+    mbody.first = static_cast<int>(axial_.size());
+    mbody.count = stiffening ? std::min(axial_modes_of(bm), static_cast<int>(bm.modal->G_axial.size())) : 0;
+    mbody.modes = bm.n_modes;
+    mbody.coord0 = bm.modal_coord;
+    for (int c = 0; c < bm.n_modes; ++c) mbody.speeds.push_back(model.speeds[bm.modal_speed + c].index_in_set);
+    bool consecutive = true;
+    for (int c = 1; c < bm.n_modes; ++c) consecutive = consecutive && mbody.speeds[c] == mbody.speeds[0] + c;
+    mbody.speed0 = consecutive && bm.n_modes > 0 ? mbody.speeds[0] : -1;
+    mbody.etad.assign(static_cast<size_t>(bm.n_modes), 0.0);
+    mbody.eta_G_eta.assign(static_cast<size_t>(mbody.count), 0.0);
+    mbody.etad_G_eta.assign(static_cast<size_t>(mbody.count), 0.0);
+    mbody.G_eta.assign(static_cast<size_t>(mbody.count * bm.n_modes), 0.0);
+    mbody.row0 = bm.n_modes;
+    int row_end = 0;
+    for (int j = 0; j < mbody.count; ++j)
+      for (int c = 0; c < bm.n_modes; ++c)
+        if (bm.modal->G_axial[static_cast<size_t>(j)].row(c).cwiseAbs().maxCoeff() > 0.0) {
+          mbody.row0 = std::min(mbody.row0, c);
+          row_end = std::max(row_end, c + 1);
+        }
+    mbody.rows = std::max(0, row_end - mbody.row0);
+    if (mbody.count > 0) membrane_bodies_.push_back(std::move(mbody));
     for (int j = 0; j < axial_modes_of(bm); ++j) {
       AxialMode a;
       a.body = k;
@@ -93,7 +117,7 @@ QuasiStaticAxial::QuasiStaticAxial(const MultibodyModel& model, const std::vecto
   free_ = Eigen::VectorXd::Zero(model.ny);
   correction_force_ = Eigen::VectorXd::Zero(model.ny);
   correction_ = Eigen::VectorXd::Zero(model.ny);
-  membrane_slope_ = Eigen::MatrixXd::Zero(model.ny, na);
+  delta_ = Eigen::VectorXd::Zero(na);
 }
 
 void QuasiStaticAxial::reduce(const Eigen::Ref<const Eigen::VectorXd>& x_full,
@@ -112,26 +136,61 @@ void QuasiStaticAxial::expand(const Eigen::Ref<const Eigen::VectorXd>& x_reduced
 // foreshortening; what is left is the stretch, 1e-3 of it on the Kane beam) and
 // u_a = -eta^T G_a eta' / k_a. G_a is non-zero only in the bending blocks, so the axial entries of eta
 // (being solved for) do not enter. Without stiffening there is no foreshortening in the model: zero.
-// On the way, column a of membrane_slope_ gets -G_a eta on the body's modal rows: the condensed
+// On the way, G_a eta is kept for membrane_correction_force(): the condensed
 // membrane energy sum_r N_r^2 / (2 k_r), N_r = k_r eta_r + eta^T G_r eta / 2, has the force
 // -(N_r / k_r)(k_r e_r + G_r eta) there, so with G_r free of axial entries its slope in eta_r is
 // exactly -(k_r e_r + G_r eta) (the k_r e_r part, on the axial row, is the shift in reaction()).
-void QuasiStaticAxial::set_membrane_guess(Eigen::Ref<Eigen::VectorXd> x_full) {
+void QuasiStaticAxial::set_membrane_guess(const Evaluator& ev, Eigen::Ref<Eigen::VectorXd> x_full) {
   const int nq = model_.nq;
   for (const AxialMode& a : axial_) x_full[a.coord] = x_full[nq + a.speed] = 0.0;
   if (!rates_from_membrane_) return;
-  for (size_t i = 0; i < axial_.size(); ++i) {
-    const AxialMode& a = axial_[i];
-    double q = 0.0, qdot_half = 0.0;
-    for (const MembraneRow& row : a.G_rows) {
-      double Ge_c = 0.0;
-      for (const auto& [coord, g] : row.entries) Ge_c += g * x_full[coord];
-      q += Ge_c * x_full[row.coord];
-      qdot_half += Ge_c * x_full[nq + row.speed];
-      membrane_slope_(row.speed, static_cast<int>(i)) = -Ge_c;
+  // The axial modes without a MembraneBody have no G_a: their guess is the zero above.
+  for (MembraneBody& m : membrane_bodies_) {
+    const double* etad = m.etad.data();
+    if (m.speed0 >= 0) {
+      etad = x_full.data() + nq + m.speed0;
+    } else {
+      for (int c = 0; c < m.modes; ++c) m.etad[static_cast<size_t>(c)] = x_full[nq + m.speeds[static_cast<size_t>(c)]];
     }
-    x_full[a.coord] = -0.5 * q / a.k;
-    x_full[nq + a.speed] = -qdot_half / a.k;
+    if (ev.membrane_products(m.body, x_full.data() + m.coord0, etad, m.eta_G_eta.data(), m.etad_G_eta.data(),
+                             m.G_eta.data())) {
+      for (int j = 0; j < m.count; ++j) {
+        const AxialMode& a = axial_[static_cast<size_t>(m.first + j)];
+        x_full[a.coord] = -0.5 * m.eta_G_eta[static_cast<size_t>(j)] / a.k;
+        x_full[nq + a.speed] = -m.etad_G_eta[static_cast<size_t>(j)] / a.k;
+      }
+      continue;
+    }
+    for (int i = m.first; i < m.first + m.count; ++i) {
+      const AxialMode& a = axial_[static_cast<size_t>(i)];
+      double* G_eta = m.G_eta.data() + (i - m.first);
+      double q = 0.0, qdot_half = 0.0;
+      for (const MembraneRow& row : a.G_rows) {
+        double Ge_c = 0.0;
+        for (const auto& [coord, g] : row.entries) Ge_c += g * x_full[coord];
+        q += Ge_c * x_full[row.coord];
+        qdot_half += Ge_c * x_full[nq + row.speed];
+        G_eta[(row.coord - m.coord0) * m.count] = Ge_c;
+      }
+      x_full[a.coord] = -0.5 * q / a.k;
+      x_full[nq + a.speed] = -qdot_half / a.k;
+    }
+  }
+}
+
+// Over the rows [row0, row0 + rows) of the modes, where the G_a are non-zero: correction_force_ is zero on the
+// others (set so in the constructor, written nowhere else). Rows within that range where G_a is zero have
+// the zero G_eta was sized with. Each row's sum runs over the modes in order, as a sum of the modes'
+// force vectors would.
+void QuasiStaticAxial::membrane_correction_force(const Eigen::VectorXd& delta) {
+  for (const MembraneBody& m : membrane_bodies_) {
+    const double* d = delta.data() + m.first;
+    for (int r = m.row0; r < m.row0 + m.rows; ++r) {
+      const double* G_eta = m.G_eta.data() + static_cast<size_t>(r * m.count);
+      double force = 0.0;
+      for (int j = 0; j < m.count; ++j) force -= d[j] * G_eta[j];
+      correction_force_[m.speeds[static_cast<size_t>(r)]] = force;
+    }
   }
 }
 
@@ -149,7 +208,7 @@ bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd
                              Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure, Refresh refresh,
                              bool kinetic_energy) {
   const int nq = model_.nq, ny = model_.ny, na = axial_count();
-  set_membrane_guess(x_full);
+  set_membrane_guess(ev, x_full);
   for (int i = 0; i < na; ++i) guess_[i] = x_full[axial_[i].coord];
   // free_ = y' with the axial accelerations zero and lambda_ its reaction, at the current x_full.
   EvalOptions opt = opt_;
@@ -165,16 +224,15 @@ bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd
   for (int it = 0; it < corrections_; ++it) {
     // r = -lambda has slope -K_aa in eta_a up to the centrifugal softening (~Omega^2/omega_a^2): from
     // the membrane guess, one correction leaves 1e-5 of the stretch it corrects (Kane beam, 6 rad/s).
-    // Linearised, a correction delta moves f by delta (membrane_slope_ - k_a e_a): the axial part only
+    // Linearised, a correction delta moves f by delta (-G_a eta - k_a e_a): the axial part only
     // shifts the reaction, the bending part moves y'_o by b_oo^-1 of it, one solve on the same
     // factorisation for all the axial modes together.
-    if (refresh == Refresh::Linearised && rates_from_membrane_) correction_force_.setZero();
     for (int i = 0; i < na; ++i) {
       const double delta = -lambda_[i] / axial_[i].k;
       x_full[axial_[i].coord] += delta;
       if (refresh == Refresh::Linearised) {
         shift_[i] += delta;
-        if (rates_from_membrane_) correction_force_ += delta * membrane_slope_.col(i);
+        delta_[i] = delta;
       }
     }
     if (refresh == Refresh::Evaluated) {
@@ -182,6 +240,7 @@ bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd
       continue;
     }
     if (rates_from_membrane_) {
+      membrane_correction_force(delta_);
       ev.solve_again(correction_force_, correction_);
       free_ += correction_;
     }

@@ -100,6 +100,15 @@ class Evaluator {
   // nothing. Both engines have it; the default throws std::logic_error.
   virtual bool solve_holding(const std::vector<int>& held, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure);
 
+  // The membrane guess's products of quasi-static axial coordinates (quasi_static_axial.hpp) for beam
+  // `body` (1..N), where the engine has them unrolled. For its j-th of n axial modes: eta^T G_j eta into
+  // eta_G_eta[j], eta'^T G_j eta into etad_G_eta[j], and (G_j eta)_i into G_eta[i n + j] on the rows i
+  // where G_j can be non-zero (the other entries are left as they are). eta, etad: the body's modal
+  // coordinates and speeds. Each sum runs over ascending indices, as a loop over G_j's non-zeros forms
+  // it. False (the default), with nothing written: not provided.
+  virtual bool membrane_products(int body, const double* eta, const double* etad, double* eta_G_eta,
+                                 double* etad_G_eta, double* G_eta) const;
+
   const EvaluationView& view() const { return *view_; }  // set by every evaluator's constructor
   const MultibodyModel& model() const { return model_; }
 

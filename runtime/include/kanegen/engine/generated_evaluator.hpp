@@ -108,6 +108,10 @@ class GeneratedEvaluator final : public Evaluator {
     if (articulated_factored_) articulated_->solve(rhs.data(), x.data());
     else if (kNy > 0) detail::factor_solve(llt_, rhs, x);
   }
+  bool membrane_products(int body, const double* eta, const double* etad, double* eta_G_eta, double* etad_G_eta,
+                         double* G_eta) const override {
+    return generated_.membrane_products(body, eta, etad, eta_G_eta, etad_G_eta, G_eta);
+  }
   // Whether solve() runs the articulated-body recursion (a tree of rigid bodies on which it costs
   // fewer operations than the LDL^T of b); solve_holding() always factorises the held b.
   bool articulated() const { return articulated_.has_value(); }

@@ -100,13 +100,29 @@ class QuasiStaticAxial {
     double k = 0;       // modal stiffness
     std::vector<MembraneRow> G_rows;  // stiffening on
   };
-  void set_membrane_guess(Eigen::Ref<Eigen::VectorXd> x_full);
+  // One beam's axial modes with G_a, axial_[first, first + count), for Evaluator::membrane_products():
+  // the generated engine's products unrolled over the pattern cost the manipulator 150 instructions per
+  // call where the loops over G_rows cost 600 (kane_beam_axial: 2,120).
+  struct MembraneBody {
+    int body = 0, first = 0, count = 0, modes = 0;
+    int coord0 = 0;                 // eta_0's index in q
+    std::vector<int> speeds;        // the modes' speeds (indices in y)
+    int speed0 = -1;                // eta'_0's index in y where they are consecutive, else -1
+    std::vector<double> etad;       // workspace (modes): eta' where they are not
+    std::vector<double> eta_G_eta, etad_G_eta, G_eta;  // workspace: count, count, modes x count (row-major)
+    int row0 = 0, rows = 0;         // the modes' rows where some G_a is non-zero lie in [row0, row0 + rows)
+  };
+  void set_membrane_guess(const Evaluator& ev, Eigen::Ref<Eigen::VectorXd> x_full);
+  // correction_force_ = sum_a delta_a (d f / d eta_a of the membrane force, less k_a e_a) = -sum_a delta_a G_a eta
+  // on the bending rows, with G_a eta of the last set_membrane_guess().
+  void membrane_correction_force(const Eigen::VectorXd& delta);
   void reaction(const EvaluationView& v);
 
   const MultibodyModel& model_;
   EvalOptions opt_;
   int corrections_;
   std::vector<AxialMode> axial_;
+  std::vector<MembraneBody> membrane_bodies_;  // stiffening on
   std::vector<int> axial_speeds_;     // axial_'s speeds, held by Evaluator::solve_holding()
   std::vector<int> kept_q_, kept_y_;  // full indices of the reduced state's q and y entries
   // The same as runs of consecutive entries of [q; y; W], full -> reduced (the axial modes are one block
@@ -121,9 +137,9 @@ class QuasiStaticAxial {
   Eigen::VectorXd lambda_;  // na: the reaction on the axial rows
   Eigen::VectorXd shift_;   // na: the linearised corrections since the evaluation
   Eigen::VectorXd guess_;   // na: eta_a of the membrane guess
+  Eigen::VectorXd delta_;   // na: the last correction of eta_a
   double stretch_energy_ = 0;
   Eigen::VectorXd free_;              // ny: y' with the axial accelerations zero, moved by the corrections
-  Eigen::MatrixXd membrane_slope_;    // ny x na: d f / d eta_a of the membrane force, less k_a e_a
   Eigen::VectorXd correction_force_;  // ny: the corrections' move of f on the bending rows
   Eigen::VectorXd correction_;        // ny: b_oo^-1 of it
 };
