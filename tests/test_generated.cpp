@@ -166,6 +166,20 @@ void compare_dynamics(const std::string& path, const EvalOptions& opt, double t_
     // The loads' power is |value| |velocity of the point|: the same arithmetic in another order.
     CHECK(std::abs(out.power_loads - e.power_loads) <= kTol * std::max(1.0, std::abs(e.power_loads) + force_scale));
 
+    // The prescribed speeds' forces: the generated sums over B's written entries against the runtime's over
+    // whole rows, on the same evaluation: the same bits (the zeros left out add nothing).
+    if (mb.np > 0) {
+      Energies energies;
+      const EvaluationView v(mb, out.kin.u.data(), out.kin.ud_p.data(), out.B.data(), out.F.data(), out.b.data(),
+                             out.f.data(), out.kin.R_WB.data(), out.kin.p_WBo.data(), &energies);
+      Eigen::VectorXd ydot(mb.ny), lambda(mb.np), lambda_generated(mb.np);
+      for (int i = 0; i < mb.ny; ++i) ydot[i] = 3.0 * std::sin(1.0 + i + 0.37 * trial);
+      const double power = prescribed_forces(mb, v, ydot, lambda);
+      CHECK(Generated::prescribed_forces(out, ydot.data(), lambda_generated.data()) == power);
+      CHECK(lambda_generated == lambda);
+      CHECK(lambda.norm() > 0);
+    }
+
     // Without the kinetic energy (what the integrators' evaluations ask for), each engine gives the
     // same bits as with it for everything else, and T = 0.
     EvalOptions no_kinetic = opt;

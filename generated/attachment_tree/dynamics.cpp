@@ -12,6 +12,16 @@ namespace kanegen::generated::attachment_tree {
 
 template void GeneratedModel::evaluate<double>(double, const double*, const double*, const EvalOptions&, DynamicsT<double>&) const;
 
+double GeneratedModel::prescribed_forces(const DynamicsT<double>& d, const double* ydot, double* lambda) {
+  double power = 0.0;
+  {
+    const double l = -d.F[2] + d.B(0, 2)*ydot[0] + d.B(1, 2)*ydot[1] + d.B(3, 2)*ydot[2] + d.B(4, 2)*ydot[3] + d.B(5, 2)*ydot[4] + d.B(6, 2)*ydot[5] + d.B(7, 2)*ydot[6] + d.B(8, 2)*ydot[7] + d.B(9, 2)*ydot[8] + d.B(10, 2)*ydot[9] + d.B(11, 2)*ydot[10] + d.B(12, 2)*ydot[11] + d.B(13, 2)*ydot[12] + d.B(14, 2)*ydot[13] + d.B(15, 2)*ydot[14] + d.B(16, 2)*ydot[15] + d.B(17, 2)*ydot[16] + d.B(18, 2)*ydot[17] + d.B(19, 2)*ydot[18] + d.B(20, 2)*ydot[19] + d.B(21, 2)*ydot[20] + d.B(22, 2)*ydot[21] + d.B(23, 2)*ydot[22] + d.B(24, 2)*ydot[23] + d.B(25, 2)*ydot[24] + d.B(26, 2)*ydot[25] + d.B(27, 2)*ydot[26] + d.B(28, 2)*ydot[27] + d.B(29, 2)*ydot[28] + d.B(30, 2)*ydot[29] + d.B(31, 2)*ydot[30] + d.B(2, 2)*d.kin.ud_p[0];
+    lambda[0] = l;
+    power += l * d.kin.u[2];
+  }
+  return power;
+}
+
 // Each sum in the order of the runtime's loop over G_j's non-zeros (ascending rows, then columns).
 bool GeneratedModel::membrane_products(int body, const double* eta, const double* etad, double* eta_G_eta,
                                        double* etad_G_eta, double* G_eta) const {

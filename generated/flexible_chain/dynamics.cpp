@@ -12,6 +12,11 @@ namespace kanegen::generated::flexible_chain {
 
 template void GeneratedModel::evaluate<double>(double, const double*, const double*, const EvalOptions&, DynamicsT<double>&) const;
 
+double GeneratedModel::prescribed_forces(const DynamicsT<double>&, const double*, double*) {
+  double power = 0.0;
+  return power;
+}
+
 // Each sum in the order of the runtime's loop over G_j's non-zeros (ascending rows, then columns).
 bool GeneratedModel::membrane_products(int body, const double* eta, const double* etad, double* eta_G_eta,
                                        double* etad_G_eta, double* G_eta) const {

@@ -11,6 +11,16 @@ namespace kanegen::generated::flexible_tree_walk_loop {
 
 template void GeneratedModel::evaluate<double>(double, const double*, const double*, const EvalOptions&, DynamicsT<double>&) const;
 
+double GeneratedModel::prescribed_forces(const DynamicsT<double>& d, const double* ydot, double* lambda) {
+  double power = 0.0;
+  {
+    const double l = -d.F[2] + d.B(0, 2)*ydot[0] + d.B(1, 2)*ydot[1] + d.B(3, 2)*ydot[2] + d.B(4, 2)*ydot[3] + d.B(5, 2)*ydot[4] + d.B(6, 2)*ydot[5] + d.B(7, 2)*ydot[6] + d.B(8, 2)*ydot[7] + d.B(9, 2)*ydot[8] + d.B(10, 2)*ydot[9] + d.B(11, 2)*ydot[10] + d.B(12, 2)*ydot[11] + d.B(13, 2)*ydot[12] + d.B(14, 2)*ydot[13] + d.B(2, 2)*d.kin.ud_p[0];
+    lambda[0] = l;
+    power += l * d.kin.u[2];
+  }
+  return power;
+}
+
 // Each sum in the order of the runtime's loop over G_j's non-zeros (ascending rows, then columns).
 bool GeneratedModel::membrane_products(int body, const double* eta, const double* etad, double* eta_G_eta,
                                        double* etad_G_eta, double* G_eta) const {

@@ -133,6 +133,11 @@ class GeneratedModel {
   bool membrane_products(int body, const double* eta, const double* etad, double* eta_G_eta, double* etad_G_eta,
                          double* G_eta) const;
 
+  // kanegen::prescribed_forces() (evaluator.hpp) on an evaluation `d` and its y': lambda_p = B_py y' +
+  // B_pp u'_p - F_p into lambda (np = 1) and its power, over the entries of B the recursion
+  // writes, each sum in the runtime's order. Defined in dynamics.cpp.
+  static double prescribed_forces(const DynamicsT<double>& d, const double* ydot, double* lambda);
+
   // The LDL^T of b over kMassPattern (kanegen/engine/emitted_ldlt.hpp runs it; planned by
   // generator/kanegen_gen/ldlt.py): minimum-degree order, 91 entries of L (0 of them fill),
   // 1393 operations to factorise and solve, straight-line. Defined in dynamics.cpp.

@@ -11,6 +11,11 @@ namespace kanegen::generated::free_floating_tree_walk_loop {
 
 template void GeneratedModel::evaluate<double>(double, const double*, const double*, const EvalOptions&, DynamicsT<double>&) const;
 
+double GeneratedModel::prescribed_forces(const DynamicsT<double>&, const double*, double*) {
+  double power = 0.0;
+  return power;
+}
+
 bool GeneratedModel::membrane_products(int, const double*, const double*, double*, double*,
                                        double*) const {
   return false;

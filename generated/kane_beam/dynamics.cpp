@@ -11,6 +11,16 @@ namespace kanegen::generated::kane_beam {
 
 template void GeneratedModel::evaluate<double>(double, const double*, const double*, const EvalOptions&, DynamicsT<double>&) const;
 
+double GeneratedModel::prescribed_forces(const DynamicsT<double>& d, const double* ydot, double* lambda) {
+  double power = 0.0;
+  {
+    const double l = -d.F[0] + d.B(1, 0)*ydot[0] + d.B(2, 0)*ydot[1] + d.B(3, 0)*ydot[2] + d.B(4, 0)*ydot[3] + d.B(5, 0)*ydot[4] + d.B(0, 0)*d.kin.ud_p[0];
+    lambda[0] = l;
+    power += l * d.kin.u[0];
+  }
+  return power;
+}
+
 // Each sum in the order of the runtime's loop over G_j's non-zeros (ascending rows, then columns).
 bool GeneratedModel::membrane_products(int body, const double* eta, const double* etad, double* eta_G_eta,
                                        double* etad_G_eta, double* G_eta) const {

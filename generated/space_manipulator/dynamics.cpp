@@ -11,6 +11,26 @@ namespace kanegen::generated::space_manipulator {
 
 template void GeneratedModel::evaluate<double>(double, const double*, const double*, const EvalOptions&, DynamicsT<double>&) const;
 
+double GeneratedModel::prescribed_forces(const DynamicsT<double>& d, const double* ydot, double* lambda) {
+  double power = 0.0;
+  {
+    const double l = -d.F[0] + d.B(3, 0)*ydot[0] + d.B(4, 0)*ydot[1] + d.B(5, 0)*ydot[2] + d.B(6, 0)*ydot[3] + d.B(7, 0)*ydot[4] + d.B(8, 0)*ydot[5] + d.B(9, 0)*ydot[6] + d.B(10, 0)*ydot[7] + d.B(11, 0)*ydot[8] + d.B(0, 0)*d.kin.ud_p[0] + d.B(1, 0)*d.kin.ud_p[1] + d.B(2, 0)*d.kin.ud_p[2];
+    lambda[0] = l;
+    power += l * d.kin.u[0];
+  }
+  {
+    const double l = -d.F[1] + d.B(3, 1)*ydot[0] + d.B(4, 1)*ydot[1] + d.B(6, 1)*ydot[3] + d.B(7, 1)*ydot[4] + d.B(8, 1)*ydot[5] + d.B(0, 1)*d.kin.ud_p[0] + d.B(1, 1)*d.kin.ud_p[1] + d.B(2, 1)*d.kin.ud_p[2];
+    lambda[1] = l;
+    power += l * d.kin.u[1];
+  }
+  {
+    const double l = -d.F[2] + d.B(3, 2)*ydot[0] + d.B(4, 2)*ydot[1] + d.B(6, 2)*ydot[3] + d.B(7, 2)*ydot[4] + d.B(8, 2)*ydot[5] + d.B(0, 2)*d.kin.ud_p[0] + d.B(1, 2)*d.kin.ud_p[1] + d.B(2, 2)*d.kin.ud_p[2];
+    lambda[2] = l;
+    power += l * d.kin.u[2];
+  }
+  return power;
+}
+
 // Each sum in the order of the runtime's loop over G_j's non-zeros (ascending rows, then columns).
 bool GeneratedModel::membrane_products(int body, const double* eta, const double* etad, double* eta_G_eta,
                                        double* etad_G_eta, double* G_eta) const {

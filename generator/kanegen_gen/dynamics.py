@@ -311,6 +311,30 @@ def mass_pattern(model, inward):
     return pattern
 
 
+@dataclass
+class PrescribedRow:
+    """One prescribed speed's row of lambda_p = B_py y' + B_pp u'_p - F_p (kanegen::prescribed_forces()):
+    the entries of B's row that the composite recursion writes, as (position in y or u'_p, speed)."""
+    speed: int  # the prescribed speed's index in u
+    free: List[Tuple[int, int]]
+    prescribed: List[Tuple[int, int]]
+
+
+def prescribed_rows(model, inward):
+    """The prescribed speeds' rows of B over the entries the recursion writes (B is symmetric; both
+    triangles are filled before the reduction), in the order of the runtime's sums: the free speeds by
+    their position in y, then the prescribed ones by theirs in u'_p."""
+    written = set()
+    entries = [(st[1], st[2]) for ib in inward for st in ib.statements if st[0] == "B"]
+    entries += [(r, st[2]) for ib in inward for st in ib.statements if st[0] == "walk" for r in st[3]]
+    for r, c in entries:
+        written |= {(r, c), (c, r)}
+    by_position = lambda prescribed: sorted((s.index_in_set, s.index) for s in model.speeds if s.prescribed == prescribed)
+    free, presc = by_position(False), by_position(True)
+    return [PrescribedRow(speed=e, free=[(j, c) for j, c in free if (e, c) in written],
+                          prescribed=[(j, c) for j, c in presc if (e, c) in written]) for _, e in presc]
+
+
 def _invariant(name):
     """A model constant the generated code reads: the bodies' inertia invariants and modal data."""
     return name.startswith(("inv.", "md."))
@@ -435,6 +459,7 @@ class DynamicsContext:
     mass_pattern: List[List[bool]]  # b's structural non-zeros, row-major
     constant_mass: bool  # b is the same at every state, time and option (constant_mass())
     membrane_products: List[MembraneProducts]
+    prescribed_rows: List[PrescribedRow]
     walk_bodies: Optional[List[WalkBody]]  # the column walk's table, None when it is unrolled
     ldlt: ldlt.Kernel  # b's LDL^T over that pattern
     uses_opt: bool
@@ -467,6 +492,7 @@ def dynamics_context(model, topo, outs, syms, column_walk="auto"):
                            loads=loads, reduction=reduction(model),
                            mass_pattern=pattern, constant_mass=constant_mass(model, bodies, inward),
                            membrane_products=membrane_products(topo, bodies),
+                           prescribed_rows=prescribed_rows(model, inward),
                            walk_bodies=walk_bodies(topo, outs) if looped else None, uses_opt=any(bd.has_membrane for bd in bodies),
                            uses_cmath=emit.needs_cmath([e for bd in bodies for _, e in bd.temps + bd.assigned
                                                         + bd.inertia.temps + bd.inertia.assigned]

@@ -82,6 +82,10 @@ bool Evaluator::solve_holding(const std::vector<int>&, Eigen::Ref<Eigen::VectorX
   throw std::logic_error("solve_holding: not implemented by this evaluator");
 }
 
+double Evaluator::prescribed_forces(const Eigen::Ref<const Eigen::VectorXd>& ydot, Eigen::Ref<Eigen::VectorXd> lambda) const {
+  return kanegen::prescribed_forces(model(), view(), ydot, lambda);
+}
+
 bool Evaluator::membrane_products(int, const double*, const double*, double*, double*, double*) const { return false; }
 
 double GenericEvaluator::condition_estimate() const {

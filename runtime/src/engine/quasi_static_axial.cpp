@@ -290,7 +290,7 @@ bool MultibodySystem::derivative_reduced(double t, const Eigen::Ref<const Eigen:
   const EvaluationView& v = ev_.view();
   reduced_energies_ = *v.energies;
   reduced_energies_.strain += qs_->stretch_energy();
-  power_prescribed_ = prescribed_forces(model_, v, ydot_, lambda_);
+  power_prescribed_ = ev_.prescribed_forces(ydot_, lambda_);
   rates_of_coordinates(x_full_.head(nq), xdot_full_.head(nq));
   xdot_full_.segment(nq, ny) = ydot_;
   xdot_full_[nq + ny] = power_prescribed_ + v.energies->power_loads + v.energies->power_damping;

@@ -120,7 +120,7 @@ bool MultibodySystem::derivative(double t, const Eigen::Ref<const Eigen::VectorX
   ev_.evaluate(t, q, x.segment(nq, ny), opt);
   if (ny > 0 && !ev_.solve(ydot_, failure_)) return fail_naming_state(x);
   const EvaluationView& v = ev_.view();
-  power_prescribed_ = model_.np > 0 ? prescribed_forces(model_, v, ydot_, lambda_) : 0.0;
+  power_prescribed_ = model_.np > 0 ? ev_.prescribed_forces(ydot_, lambda_) : 0.0;
   rates_of_coordinates(q, xdot.head(nq));
   xdot.segment(nq, ny) = ydot_;
   const double power = power_prescribed_ + v.energies->power_loads + v.energies->power_damping;

@@ -108,6 +108,9 @@ class GeneratedEvaluator final : public Evaluator {
     if (articulated_factored_) articulated_->solve(rhs.data(), x.data());
     else if (kNy > 0) detail::factor_solve(llt_, rhs, x);
   }
+  double prescribed_forces(const Eigen::Ref<const Eigen::VectorXd>& ydot, Eigen::Ref<Eigen::VectorXd> lambda) const override {
+    return GeneratedModel::prescribed_forces(*work_, ydot.data(), lambda.data());
+  }
   bool membrane_products(int body, const double* eta, const double* etad, double* eta_G_eta, double* etad_G_eta,
                          double* G_eta) const override {
     return generated_.membrane_products(body, eta, etad, eta_G_eta, etad_G_eta, G_eta);
