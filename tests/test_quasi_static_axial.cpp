@@ -179,57 +179,76 @@ TEST_CASE("quasi-static axial: both engines solve b y' = f with the axial speeds
   // the view untouched, the same y' from both engines, and solve_again() on the held system (what the
   // linearised correction solves with). Residual bound 100 n eps (|b||y'| + |f|), the backward error
   // of a Cholesky solve with room; the engines' agreement 1e-12 relative, as the other engine checks.
-  const Model m = with_scenario(load_model(kKaneBeam), "spin_up_6");
-  const MultibodyModel mb = build_multibody(m);
-  EvalOptions opt = scenario_options(m, "spin_up_6").eval;
-  opt.axial_dynamics = AxialDynamics::QuasiStatic;
-  std::vector<int> held;
-  for (int k : quasi_static_axial_bodies(mb, opt)) {
-    const BodyModel& bm = mb.bodies[k - 1];
-    const int a0 = bm.modal->family_offset[static_cast<int>(ModeFamily::Axial)];
-    for (int j = 0; j < bm.modal->family_count[static_cast<int>(ModeFamily::Axial)]; ++j)
-      held.push_back(mb.speeds[bm.modal_speed + a0 + j].index_in_set);
-  }
-  REQUIRE(held.size() == 2);
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(mb.nq), y = Eigen::VectorXd::Zero(mb.ny);
-  for (int i = 0; i < mb.nq; ++i) q[i] = 1e-3 * std::sin(1.0 + i);
-  for (int i = 0; i < mb.ny; ++i) y[i] = 0.1 * std::cos(2.0 + i);
-  std::vector<Eigen::VectorXd> ydots;
-  for (Engine engine : {Engine::Generic, Engine::Generated}) {
-    const std::unique_ptr<Evaluator> ev = make_evaluator(mb, engine);
-    ev->evaluate(0.7, q, y, opt);
-    const Eigen::MatrixXd b = ev->view().b;
-    const Eigen::VectorXd f = ev->view().f;
-    Eigen::VectorXd ydot(mb.ny);
-    std::string failure;
-    REQUIRE(ev->solve_holding(held, ydot, failure));
-    CHECK(ev->view().b == b);
-    CHECK(ev->view().f == f);
-    Eigen::VectorXd residual = b * ydot - f;
-    for (int i : held) {
-      CHECK(ydot[i] == 0.0);
-      residual[i] = 0.0;  // the held rows carry the reaction
+  // The generated engine solves with every axial speed held on its own kernel (GeneratedModel::
+  // HeldLdltKernel, b's pattern with those rows and columns cleared), and with some of them held on b's.
+  struct Case {
+    const char* file;
+    const char* scenario;
+    size_t axial;
+  };
+  for (const Case& c : {Case{"models/kane_beam.yaml", "spin_up_6", 2},
+                        Case{"models/space_manipulator.yaml", "spin_up_deploy", 2},
+                        Case{"models/stiff/kane_beam_axial.yaml", "spin_up_6", 10},
+                        Case{"models/stiff/space_manipulator_axial.yaml", "spin_up_deploy", 12}}) {
+    const Model m = with_scenario(load_model(std::string(KANEGEN_SOURCE_DIR) + "/" + c.file), c.scenario);
+    const MultibodyModel mb = build_multibody(m);
+    EvalOptions opt = scenario_options(m, c.scenario).eval;
+    opt.axial_dynamics = AxialDynamics::QuasiStatic;
+    std::vector<int> all_axial;
+    for (int k : quasi_static_axial_bodies(mb, opt)) {
+      const BodyModel& bm = mb.bodies[k - 1];
+      const int a0 = bm.modal->family_offset[static_cast<int>(ModeFamily::Axial)];
+      for (int j = 0; j < bm.modal->family_count[static_cast<int>(ModeFamily::Axial)]; ++j)
+        all_axial.push_back(mb.speeds[bm.modal_speed + a0 + j].index_in_set);
     }
-    const double eps = std::numeric_limits<double>::epsilon();
-    const double bound = 100.0 * mb.ny * eps * (b.norm() * ydot.norm() + f.norm());
-    INFO(to_string(engine) << ": residual " << residual.norm() << ", bound " << bound);
-    CHECK(residual.norm() <= bound);
-    CHECK(ydot.norm() > 0);
-    // solve_again() on the held system: a right-hand side on the other rows gives b_oo^-1 of it.
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(mb.ny), x(mb.ny);
-    for (int i = 0; i < mb.ny; ++i)
-      if (std::find(held.begin(), held.end(), i) == held.end()) rhs[i] = 1.0 + i;
-    ev->solve_again(rhs, x);
-    Eigen::VectorXd r2 = b * x - rhs;
-    for (int i : held) {
-      CHECK(x[i] == 0.0);
-      r2[i] = 0.0;
+    REQUIRE(all_axial.size() == c.axial);
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(mb.nq), y = Eigen::VectorXd::Zero(mb.ny);
+    for (int i = 0; i < mb.nq; ++i) q[i] = 1e-3 * std::sin(1.0 + i);
+    for (int i = 0; i < mb.ny; ++i) y[i] = 0.1 * std::cos(2.0 + i);
+    for (const std::vector<int>& held : {all_axial, std::vector<int>(all_axial.begin() + 1, all_axial.end())}) {
+      INFO(c.file << ", " << held.size() << " of " << all_axial.size() << " axial speeds held");
+      std::vector<Eigen::VectorXd> ydots, agains;
+      Eigen::VectorXd rhs = Eigen::VectorXd::Zero(mb.ny);
+      for (int i = 0; i < mb.ny; ++i)
+        if (std::find(held.begin(), held.end(), i) == held.end()) rhs[i] = 1.0 + i;
+      for (Engine engine : {Engine::Generic, Engine::Generated}) {
+        const std::unique_ptr<Evaluator> ev = make_evaluator(mb, engine);
+        ev->evaluate(0.7, q, y, opt);
+        const Eigen::MatrixXd b = ev->view().b;
+        const Eigen::VectorXd f = ev->view().f;
+        Eigen::VectorXd ydot(mb.ny);
+        std::string failure;
+        REQUIRE(ev->solve_holding(held, ydot, failure));
+        CHECK(ev->view().b == b);
+        CHECK(ev->view().f == f);
+        Eigen::VectorXd residual = b * ydot - f;
+        for (int i : held) {
+          CHECK(ydot[i] == 0.0);
+          residual[i] = 0.0;  // the held rows carry the reaction
+        }
+        const double eps = std::numeric_limits<double>::epsilon();
+        const double bound = 100.0 * mb.ny * eps * (b.norm() * ydot.norm() + f.norm());
+        INFO(to_string(engine) << ": residual " << residual.norm() << ", bound " << bound);
+        CHECK(residual.norm() <= bound);
+        CHECK(ydot.norm() > 0);
+        // solve_again() on the held system: a right-hand side on the other rows gives b_oo^-1 of it.
+        Eigen::VectorXd x(mb.ny);
+        ev->solve_again(rhs, x);
+        Eigen::VectorXd r2 = b * x - rhs;
+        for (int i : held) {
+          CHECK(x[i] == 0.0);
+          r2[i] = 0.0;
+        }
+        CHECK(r2.norm() <= 100.0 * mb.ny * eps * (b.norm() * x.norm() + rhs.norm()));
+        CHECK(std::isfinite(ev->condition_estimate()));
+        CHECK(ev->condition_estimate() >= 1.0);
+        ydots.push_back(ydot);
+        agains.push_back(x);
+      }
+      CHECK((ydots[0] - ydots[1]).norm() <= 1e-12 * ydots[0].norm());
+      CHECK((agains[0] - agains[1]).norm() <= 1e-12 * agains[0].norm());
     }
-    CHECK(r2.norm() <= 100.0 * mb.ny * eps * (b.norm() * x.norm() + rhs.norm()));
-    CHECK(std::isfinite(ev->condition_estimate()));
-    ydots.push_back(ydot);
   }
-  CHECK((ydots[0] - ydots[1]).norm() <= 1e-12 * ydots[0].norm());
 }
 
 TEST_CASE("quasi-static axial: at rest the axial coordinates are zero, and no axial frequency is left",

@@ -176,4 +176,16 @@ void GeneratedModel::MassLdltKernel::solve(const double* a, const double* inv_d,
   detail::dense_ldlt_solve<kNy>(a, inv_d, x);
 }
 
+// The held b's LDL^T (kHeldSpeeds) as loops over the whole lower triangle in elimination order (above the straight-line
+// limit of generator/kanegen_gen/ldlt.py): kanegen/engine/emitted_ldlt.hpp's dense kernel.
+void GeneratedModel::HeldLdltKernel::factor(const double* b, double* out, double* inv_d) {
+  detail::dense_ldlt_factor<kNy>(b, kOrder.data(), out, inv_d);
+}
+
+double GeneratedModel::HeldLdltKernel::finite_probe(const double* b) { return detail::dense_finite_probe<kNy>(b); }
+
+void GeneratedModel::HeldLdltKernel::solve(const double* a, const double* inv_d, double* x) {
+  detail::dense_ldlt_solve<kNy>(a, inv_d, x);
+}
+
 }  // namespace kanegen::generated::attachment_tree

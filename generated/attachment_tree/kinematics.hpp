@@ -166,6 +166,21 @@ class GeneratedModel {
     static void solve(const double* a, const double* inv_d, double* x);
   };
 
+  // The speeds that quasi-static axial coordinates hold when every beam's are quasi-static (its axial
+  // modes, beam by beam: QuasiStaticAxial's order), and the LDL^T of b with them held (Evaluator::
+  // solve_holding()), planned on kMassPattern with their rows and columns cleared to the diagonal: the
+  // held speeds are eliminated alone, and no operation multiplies a cleared entry.
+  static constexpr int kHeldCount = 5;
+  static constexpr std::array<int, kHeldCount> kHeldSpeeds{2, 3, 4, 20, 21};
+  // 325 entries of L (0 of them fill), 7537 operations, dense. Defined in dynamics.cpp.
+  struct HeldLdltKernel {
+    static constexpr int kN = kNy, kStored = 992, kOperations = 7537;
+    static constexpr std::array<int, kNy> kOrder{21, 20, 4, 3, 2, 30, 29, 28, 27, 26, 25, 24, 23, 22, 19, 18, 17, 16, 15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 1, 0};
+    static void factor(const double* b, double* out, double* inv_d);
+    static double finite_probe(const double* b);
+    static void solve(const double* a, const double* inv_d, double* x);
+  };
+
  private:
   const MultibodyModel& mb_;
 };

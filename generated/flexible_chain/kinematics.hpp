@@ -172,6 +172,21 @@ class GeneratedModel {
     static void solve(const double* a, const double* inv_d, double* x);
   };
 
+  // The speeds that quasi-static axial coordinates hold when every beam's are quasi-static (its axial
+  // modes, beam by beam: QuasiStaticAxial's order), and the LDL^T of b with them held (Evaluator::
+  // solve_holding()), planned on kMassPattern with their rows and columns cleared to the diagonal: the
+  // held speeds are eliminated alone, and no operation multiplies a cleared entry.
+  static constexpr int kHeldCount = 5;
+  static constexpr std::array<int, kHeldCount> kHeldSpeeds{5, 11, 17, 23, 29};
+  // 424 entries of L (0 of them fill), 10592 operations, dense. Defined in dynamics.cpp.
+  struct HeldLdltKernel {
+    static constexpr int kN = kNy, kStored = 1260, kOperations = 10592;
+    static constexpr std::array<int, kNy> kOrder{29, 23, 17, 11, 5, 30, 32, 31, 34, 33, 28, 27, 26, 25, 24, 22, 21, 20, 19, 18, 16, 15, 14, 13, 12, 10, 9, 8, 7, 6, 4, 3, 2, 1, 0};
+    static void factor(const double* b, double* out, double* inv_d);
+    static double finite_probe(const double* b);
+    static void solve(const double* a, const double* inv_d, double* x);
+  };
+
  private:
   const MultibodyModel& mb_;
 };

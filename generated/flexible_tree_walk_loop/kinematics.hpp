@@ -149,6 +149,21 @@ class GeneratedModel {
     static void solve(const double* a, const double* inv_d, double* x);
   };
 
+  // The speeds that quasi-static axial coordinates hold when every beam's are quasi-static (its axial
+  // modes, beam by beam: QuasiStaticAxial's order), and the LDL^T of b with them held (Evaluator::
+  // solve_holding()), planned on kMassPattern with their rows and columns cleared to the diagonal: the
+  // held speeds are eliminated alone, and no operation multiplies a cleared entry.
+  static constexpr int kHeldCount = 2;
+  static constexpr std::array<int, kHeldCount> kHeldSpeeds{2, 8};
+  // 66 entries of L (0 of them fill), 930 operations, straight-line. Defined in dynamics.cpp.
+  struct HeldLdltKernel {
+    static constexpr int kN = kNy, kStored = 80, kOperations = 930;
+    static constexpr std::array<int, kNy> kOrder{8, 2, 13, 12, 11, 10, 9, 7, 6, 5, 4, 3, 1, 0};
+    static void factor(const double* b, double* out, double* inv_d);
+    static double finite_probe(const double* b);
+    static void solve(const double* a, const double* inv_d, double* x);
+  };
+
  private:
   const MultibodyModel& mb_;
 };

@@ -145,6 +145,14 @@ class GeneratedModel {
     static void solve(const double* a, const double* inv_d, double* x);
   };
 
+  // The speeds that quasi-static axial coordinates hold when every beam's are quasi-static (its axial
+  // modes, beam by beam: QuasiStaticAxial's order), and the LDL^T of b with them held (Evaluator::
+  // solve_holding()), planned on kMassPattern with their rows and columns cleared to the diagonal: the
+  // held speeds are eliminated alone, and no operation multiplies a cleared entry.
+  static constexpr int kHeldCount = 0;
+  static constexpr std::array<int, kHeldCount> kHeldSpeeds{};
+  using HeldLdltKernel = MassLdltKernel;  // nothing to hold
+
  private:
   const MultibodyModel& mb_;
 };

@@ -335,6 +335,23 @@ def prescribed_rows(model, inward):
                           prescribed=[(j, c) for j, c in presc if (e, c) in written]) for _, e in presc]
 
 
+def held_speeds(model, topo, bodies):
+    """The speeds (positions in y) that QuasiStaticAxial holds when every beam's axial coordinates are
+    quasi-static: each beam's axial modes, beam by beam in body order, modes in order (its axial_speeds_)."""
+    out = []
+    for bd in sorted(bodies, key=lambda bd: bd.k):
+        b = topo.body(bd.k)
+        out += [model.speeds[b.modal_speed + r].index_in_set for r in b.axial_modes]
+    return out
+
+
+def held_pattern(pattern, held):
+    """b's pattern with the held speeds' rows and columns cleared to the diagonal (detail::hold_speeds())."""
+    held = set(held)
+    n = len(pattern)
+    return [[pattern[i][j] and (i == j or (i not in held and j not in held)) for j in range(n)] for i in range(n)]
+
+
 def _invariant(name):
     """A model constant the generated code reads: the bodies' inertia invariants and modal data."""
     return name.startswith(("inv.", "md."))
@@ -460,6 +477,8 @@ class DynamicsContext:
     constant_mass: bool  # b is the same at every state, time and option (constant_mass())
     membrane_products: List[MembraneProducts]
     prescribed_rows: List[PrescribedRow]
+    held_speeds: List[int]  # held_speeds()
+    held_ldlt: Optional[ldlt.Kernel]  # the LDL^T of b with them held, None without any
     walk_bodies: Optional[List[WalkBody]]  # the column walk's table, None when it is unrolled
     ldlt: ldlt.Kernel  # b's LDL^T over that pattern
     uses_opt: bool
@@ -488,11 +507,13 @@ def dynamics_context(model, topo, outs, syms, column_walk="auto"):
         loads.append(LoadTerms(index=i, k=l.body, body=b.name, force=l.kind == "force", world=l.frame == "world",
                                profile=l.has_profile, M=b.n_modes, modal_coord=b.modal_coord, modal_speed=b.modal_speed))
     pattern = mass_pattern(model, inward)
+    held = held_speeds(model, topo, bodies)
     return DynamicsContext(bodies=bodies, inward=inward, ldlt=ldlt.kernel(pattern), gravity=None if model.gravity_zero else list(model.gravity),
                            loads=loads, reduction=reduction(model),
                            mass_pattern=pattern, constant_mass=constant_mass(model, bodies, inward),
                            membrane_products=membrane_products(topo, bodies),
-                           prescribed_rows=prescribed_rows(model, inward),
+                           prescribed_rows=prescribed_rows(model, inward), held_speeds=held,
+                           held_ldlt=ldlt.kernel(held_pattern(pattern, held)) if held else None,
                            walk_bodies=walk_bodies(topo, outs) if looped else None, uses_opt=any(bd.has_membrane for bd in bodies),
                            uses_cmath=emit.needs_cmath([e for bd in bodies for _, e in bd.temps + bd.assigned
                                                         + bd.inertia.temps + bd.inertia.assigned]

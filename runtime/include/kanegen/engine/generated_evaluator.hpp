@@ -3,6 +3,7 @@
 // generated GeneratedModel::evaluate behind the Evaluator interface. Its view maps straight onto the
 // generated fixed-size workspace (Dynamics), so nothing is copied per call. One definition for every
 // generated model.
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <memory>
@@ -55,6 +56,7 @@ class GeneratedEvaluator final : public Evaluator {
   }
   bool solve(Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override {
     factored_b_ = &work_->b;
+    held_factored_ = false;
     articulated_factored_ = articulated_.has_value();
     if (articulated_factored_) return detail::cholesky_solve(*articulated_, work_->b, work_->f, ydot, failure);
     if constexpr (GeneratedModel::kConstantMass) {
@@ -68,19 +70,23 @@ class GeneratedEvaluator final : public Evaluator {
   bool solve_holding(const std::vector<int>& held, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override {
     factored_b_ = &held_->b;
     articulated_factored_ = false;
+    held_factored_ = holds_kernel_speeds(held);
     if constexpr (GeneratedModel::kConstantMass) {
       if (factored_ == Factored::Held && held == held_speeds_ && same_b_factored()) {
         detail::hold_forces(work_->f, held, held_->f);
-        return detail::solve_factored(llt_, held_->b, held_->f, ydot, failure);
+        return held_factored_ ? detail::solve_factored(held_llt_, held_->b, held_->f, ydot, failure)
+                              : detail::solve_factored(llt_, held_->b, held_->f, ydot, failure);
       }
     }
     detail::hold_speeds(work_->b, work_->f, held, held_->b, held_->f);
-    const bool ok = detail::cholesky_solve(llt_, held_->b, held_->f, ydot, failure);
+    const bool ok = held_factored_ ? detail::cholesky_solve(held_llt_, held_->b, held_->f, ydot, failure)
+                                   : detail::cholesky_solve(llt_, held_->b, held_->f, ydot, failure);
     remember_factored(ok ? Factored::Held : Factored::None, held);
     return ok;
   }
   double condition_estimate() const override {
     if (articulated_factored_) return condition_.estimate(*articulated_, *factored_b_);
+    if (held_factored_) return condition_.estimate(held_llt_, *factored_b_);
     return condition_.estimate(llt_, *factored_b_);
   }
   Engine engine() const override { return Engine::Generated; }
@@ -106,6 +112,7 @@ class GeneratedEvaluator final : public Evaluator {
   }
   void solve_again(const Eigen::Ref<const Eigen::VectorXd>& rhs, Eigen::Ref<Eigen::VectorXd> x) const override {
     if (articulated_factored_) articulated_->solve(rhs.data(), x.data());
+    else if (held_factored_) detail::factor_solve(held_llt_, rhs, x);
     else if (kNy > 0) detail::factor_solve(llt_, rhs, x);
   }
   double prescribed_forces(const Eigen::Ref<const Eigen::VectorXd>& ydot, Eigen::Ref<Eigen::VectorXd> lambda) const override {
@@ -142,6 +149,19 @@ class GeneratedEvaluator final : public Evaluator {
   Energies energies_;
   // Over b's structural pattern, which the generator emits with the assembly that writes b.
   detail::EmittedLdlt<typename GeneratedModel::MassLdltKernel> llt_;
+  // The held b's when the held speeds are GeneratedModel::kHeldSpeeds (every beam's axial coordinates
+  // quasi-static), over its pattern with their rows and columns cleared: kane_beam_axial's 16 x 16 b
+  // with 10 of its speeds held solves as its 6 x 6 b_oo does.
+  detail::EmittedLdlt<typename GeneratedModel::HeldLdltKernel> held_llt_;
+  bool held_factored_ = false;  // the last solve factorised held_llt_
+  static bool holds_kernel_speeds(const std::vector<int>& held) {
+    if constexpr (GeneratedModel::kHeldCount == 0) {
+      return false;
+    } else {
+      return held.size() == GeneratedModel::kHeldSpeeds.size() &&
+             std::equal(held.begin(), held.end(), GeneratedModel::kHeldSpeeds.begin());
+    }
+  }
   std::optional<detail::ArticulatedSolve> articulated_;
   bool articulated_factored_ = false;  // which factorisation the last solve made
   // With kConstantMass, b (or b with held_speeds_ held) is the same at every evaluation, so the factorisation
