@@ -469,3 +469,84 @@ TEST_CASE("quasi-static axial: the generated membrane products give the guess th
     }
   }
 }
+
+namespace {
+
+// The generated engine's evaluator claiming that b has no entry off its diagonal: a false structure.
+class ClaimingADiagonalB final : public Evaluator {
+ public:
+  explicit ClaimingADiagonalB(std::unique_ptr<Evaluator> inner) : Evaluator(inner->model()), inner_(std::move(inner)) {
+    set_view(inner_->view());
+  }
+  void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& y,
+                const EvalOptions& opt) override {
+    inner_->evaluate(t, q, y, opt);
+  }
+  bool solve(Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override { return inner_->solve(ydot, failure); }
+  double condition_estimate() const override { return inner_->condition_estimate(); }
+  Engine engine() const override { return inner_->engine(); }
+  void solve_again(const Eigen::Ref<const Eigen::VectorXd>& rhs, Eigen::Ref<Eigen::VectorXd> x) const override {
+    inner_->solve_again(rhs, x);
+  }
+  bool solve_holding(const std::vector<int>& held, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override {
+    return inner_->solve_holding(held, ydot, failure);
+  }
+  bool mass_entry_possible(int i, int j) const override { return i == j; }
+
+ private:
+  std::unique_ptr<Evaluator> inner_;
+};
+
+}  // namespace
+
+TEST_CASE("quasi-static axial: the reaction leaves out only b's structural zeros", "[quasi_static]") {
+  // Given the evaluator whose structure it may use, QuasiStaticAxial leaves b_ao y'_o out of the reaction
+  // where b's pattern has no entry between an axial speed and a speed not held: the same bits as the whole
+  // column's sum of zeros. The flexible tree's axial modes do couple its joints; there a false claim of a
+  // diagonal b must change the result (the check can fail), and the true pattern must not.
+  struct Case {
+    const char* file;
+    const char* scenario;
+    bool couples;
+  };
+  for (const Case& c : {Case{"models/kane_beam.yaml", "spin_up_6", false},
+                        Case{"models/space_manipulator.yaml", "spin_up_deploy", false},
+                        Case{"tests/data/models/generated/flexible_tree.yaml", "", true}}) {
+    INFO(c.file);
+    Model m = load_model(std::string(KANEGEN_SOURCE_DIR) + "/" + c.file);
+    EvalOptions opt;
+    if (*c.scenario) {
+      m = with_scenario(m, c.scenario);
+      opt = scenario_options(m, c.scenario).eval;
+    }
+    const MultibodyModel mb = build_multibody(m);
+    opt.axial_dynamics = AxialDynamics::QuasiStatic;
+    const std::vector<int> bodies = quasi_static_axial_bodies(mb, opt);
+    REQUIRE_FALSE(bodies.empty());
+    const std::unique_ptr<Evaluator> generated = make_evaluator(mb, Engine::Generated);
+    ClaimingADiagonalB diagonal(make_evaluator(mb, Engine::Generated));
+    QuasiStaticAxial whole(mb, bodies, opt), structural(mb, bodies, opt, QuasiStaticAxial::kDefaultCorrections,
+                                                            generated.get()),
+        claimed(mb, bodies, opt, QuasiStaticAxial::kDefaultCorrections, &diagonal);
+    const int n = mb.nq + mb.ny + 1;
+    Eigen::VectorXd x(n), xr(whole.reduced_size()), x_whole(n), x_structural(n), x_claimed(n), yd_whole(mb.ny),
+        yd_structural(mb.ny), yd_claimed(mb.ny);
+    std::string failure;
+    int differ = 0;
+    for (int sample = 0; sample < 6; ++sample) {
+      for (int i = 0; i < n; ++i) x[i] = (i < mb.nq ? 2e-2 : 0.3) * std::sin(1.7 * i + 0.9 * sample + 0.2);
+      const double t = 0.8 * sample;
+      whole.reduce(x, xr);
+      whole.expand(xr, x_whole);
+      whole.expand(xr, x_structural);
+      whole.expand(xr, x_claimed);
+      REQUIRE(whole.solve(*generated, t, x_whole, yd_whole, failure));
+      REQUIRE(structural.solve(*generated, t, x_structural, yd_structural, failure));
+      REQUIRE(claimed.solve(diagonal, t, x_claimed, yd_claimed, failure));
+      CHECK(x_structural == x_whole);
+      CHECK(yd_structural == yd_whole);
+      if (!(x_claimed == x_whole && yd_claimed == yd_whole)) ++differ;
+    }
+    CHECK((differ > 0) == c.couples);
+  }
+}

@@ -82,6 +82,8 @@ bool Evaluator::solve_holding(const std::vector<int>&, Eigen::Ref<Eigen::VectorX
   throw std::logic_error("solve_holding: not implemented by this evaluator");
 }
 
+bool Evaluator::mass_entry_possible(int, int) const { return true; }
+
 double Evaluator::prescribed_forces(const Eigen::Ref<const Eigen::VectorXd>& ydot, Eigen::Ref<Eigen::VectorXd> lambda) const {
   return kanegen::prescribed_forces(model(), view(), ydot, lambda);
 }

@@ -32,8 +32,8 @@ std::vector<int> quasi_static_axial_bodies(const MultibodyModel& model, const Ev
 }
 
 QuasiStaticAxial::QuasiStaticAxial(const MultibodyModel& model, const std::vector<int>& bodies, const EvalOptions& opt,
-                                   int corrections)
-    : model_(model), opt_(opt), corrections_(std::max(0, corrections)) {
+                                   int corrections, const Evaluator* structure)
+    : model_(model), opt_(opt), corrections_(std::max(0, corrections)), structure_(structure) {
   if (bodies.empty()) throw std::invalid_argument("quasi-static axial coordinates: no beam with axial modes given");
   const bool stiffening = opt.geometric_stiffening && model.geometric_stiffening;
   if (stiffening && opt.membrane != MembraneEnergy::Condensed)
@@ -118,6 +118,15 @@ QuasiStaticAxial::QuasiStaticAxial(const MultibodyModel& model, const std::vecto
   correction_force_ = Eigen::VectorXd::Zero(model.ny);
   correction_ = Eigen::VectorXd::Zero(model.ny);
   delta_ = Eigen::VectorXd::Zero(na);
+  couples_.assign(static_cast<size_t>(na), 1);
+  if (structure_)
+    for (size_t i = 0; i < axial_.size(); ++i) {
+      couples_[i] = 0;
+      for (int o = 0; o < model.ny; ++o)
+        if (std::find(axial_speeds_.begin(), axial_speeds_.end(), o) == axial_speeds_.end() &&
+            structure_->mass_entry_possible(o, axial_[i].speed))
+          couples_[i] = 1;
+    }
 }
 
 void QuasiStaticAxial::reduce(const Eigen::Ref<const Eigen::VectorXd>& x_full,
@@ -197,10 +206,11 @@ void QuasiStaticAxial::membrane_correction_force(const Eigen::VectorXd& delta) {
 // lambda_ = b_ao y'_o - f_a + k_a shift_a: the reaction on the axial rows that keeps their
 // accelerations zero, for y'_o = free_ (whose axial entries are zero) and f moved by the linearised
 // corrections shift_ from the evaluation. b is symmetric: the rows are read as its columns.
-void QuasiStaticAxial::reaction(const EvaluationView& v) {
+void QuasiStaticAxial::reaction(const EvaluationView& v, bool structural) {
   for (int i = 0; i < axial_count(); ++i) {
     const AxialMode& a = axial_[static_cast<size_t>(i)];
-    lambda_[i] = v.b.col(a.speed).dot(free_) - v.f[a.speed] + a.k * shift_[i];
+    const double coupling = structural && !couples_[static_cast<size_t>(i)] ? 0.0 : v.b.col(a.speed).dot(free_);
+    lambda_[i] = coupling - v.f[a.speed] + a.k * shift_[i];
   }
 }
 
@@ -208,6 +218,7 @@ bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd
                              Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure, Refresh refresh,
                              bool kinetic_energy) {
   const int nq = model_.nq, ny = model_.ny, na = axial_count();
+  const bool structural = &ev == structure_;
   set_membrane_guess(ev, x_full);
   for (int i = 0; i < na; ++i) guess_[i] = x_full[axial_[i].coord];
   // free_ = y' with the axial accelerations zero and lambda_ its reaction, at the current x_full.
@@ -217,7 +228,7 @@ bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd
     ev.evaluate(t, x_full.head(nq), x_full.segment(nq, ny), opt);
     if (!ev.solve_holding(axial_speeds_, free_, failure)) return false;
     shift_.setZero();
-    reaction(ev.view());
+    reaction(ev.view(), structural);
     return true;
   };
   if (!evaluate()) return false;
@@ -244,7 +255,7 @@ bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd
       ev.solve_again(correction_force_, correction_);
       free_ += correction_;
     }
-    if (it + 1 < corrections_) reaction(ev.view());
+    if (it + 1 < corrections_) reaction(ev.view(), structural);
   }
   ydot = free_;
   // The membrane guess has no stretch (N_r = 0), so the strain energy of a stretch delta_r is k_r delta_r^2 / 2
@@ -264,7 +275,7 @@ bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd
 bool MultibodySystem::reduce_quasi_static_axial() {
   const std::vector<int> bodies = quasi_static_axial_bodies(model_, opt_);
   if (bodies.empty()) return false;
-  qs_ = std::make_unique<QuasiStaticAxial>(model_, bodies, opt_);
+  qs_ = std::make_unique<QuasiStaticAxial>(model_, bodies, opt_, QuasiStaticAxial::kDefaultCorrections, &ev_);
   reduced_size_ = qs_->reduced_size();
   x_full_ = Eigen::VectorXd::Zero(qs_->full_size());
   xdot_full_ = Eigen::VectorXd::Zero(qs_->full_size());

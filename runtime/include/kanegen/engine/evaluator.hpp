@@ -109,6 +109,10 @@ class Evaluator {
   virtual bool membrane_products(int body, const double* eta, const double* etad, double* eta_G_eta,
                                  double* etad_G_eta, double* G_eta) const;
 
+  // Whether an evaluation can make b(i, j) non-zero; false: it is zero at every state (the generated
+  // engine has b's structural pattern). The default: true.
+  virtual bool mass_entry_possible(int i, int j) const;
+
   // kanegen::prescribed_forces() (below) on the last evaluation: lambda_p (size np) and its power. The
   // generated engine sums over B's written entries alone, in the same order.
   virtual double prescribed_forces(const Eigen::Ref<const Eigen::VectorXd>& ydot, Eigen::Ref<Eigen::VectorXd> lambda) const;

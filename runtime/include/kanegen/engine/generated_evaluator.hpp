@@ -115,6 +115,10 @@ class GeneratedEvaluator final : public Evaluator {
     else if (held_factored_) detail::factor_solve(held_llt_, rhs, x);
     else if (kNy > 0) detail::factor_solve(llt_, rhs, x);
   }
+  bool mass_entry_possible(int i, int j) const override {
+    if constexpr (kNy == 0) return false;
+    else return GeneratedModel::kMassPattern[static_cast<size_t>(i)][static_cast<size_t>(j)];
+  }
   double prescribed_forces(const Eigen::Ref<const Eigen::VectorXd>& ydot, Eigen::Ref<Eigen::VectorXd> lambda) const override {
     return GeneratedModel::prescribed_forces(*work_, ydot.data(), lambda.data());
   }

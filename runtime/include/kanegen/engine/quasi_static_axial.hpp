@@ -55,9 +55,11 @@ class QuasiStaticAxial {
   static constexpr int kDefaultCorrections = 1;
 
   // Set-up (allocates). Throws std::invalid_argument if `bodies` is empty or stiffening is on with a
-  // membrane energy other than the condensed one.
+  // membrane energy other than the condensed one. `structure`, if given (it must outlive this object):
+  // the evaluator whose b's structural zeros (Evaluator::mass_entry_possible()) solve() may skip when
+  // it is the one solve() is given; solve() with any other evaluator sums whole columns of b.
   QuasiStaticAxial(const MultibodyModel& model, const std::vector<int>& bodies, const EvalOptions& opt,
-                   int corrections = kDefaultCorrections);
+                   int corrections = kDefaultCorrections, const Evaluator* structure = nullptr);
 
   int full_size() const { return model_.nq + model_.ny + 1; }
   int reduced_size() const { return full_size() - 2 * static_cast<int>(axial_.size()); }
@@ -116,7 +118,8 @@ class QuasiStaticAxial {
   // correction_force_ = sum_a delta_a (d f / d eta_a of the membrane force, less k_a e_a) = -sum_a delta_a G_a eta
   // on the bending rows, with G_a eta of the last set_membrane_guess().
   void membrane_correction_force(const Eigen::VectorXd& delta);
-  void reaction(const EvaluationView& v);
+  // With `structural`, b_ao y'_o is left out where couples_ says it is a sum of zeros.
+  void reaction(const EvaluationView& v, bool structural);
 
   const MultibodyModel& model_;
   EvalOptions opt_;
@@ -135,6 +138,11 @@ class QuasiStaticAxial {
   bool rates_from_membrane_ = false;  // stiffening on: the foreshortening rate
   // Workspace.
   Eigen::VectorXd lambda_;  // na: the reaction on the axial rows
+  // Whether b's column of each axial speed can couple a speed that is not held, by the structural
+  // zeros of structure_'s b (free_ is zero at the held ones). Where none can, b_ao y'_o is a sum of
+  // zeros: the manipulator's and the Kane beam's modal mass does not couple the mode families.
+  const Evaluator* structure_ = nullptr;
+  std::vector<char> couples_;  // na
   Eigen::VectorXd shift_;   // na: the linearised corrections since the evaluation
   Eigen::VectorXd guess_;   // na: eta_a of the membrane guess
   Eigen::VectorXd delta_;   // na: the last correction of eta_a
