@@ -177,9 +177,39 @@ class GeneratedEvaluator final : public Evaluator {
   Factored factored_ = Factored::None;
   std::vector<int> held_speeds_;
   std::unique_ptr<decltype(Dynamics::b)> b_factored_;  // kConstantMass: the b of llt_
+  // The entries of b that a factorisation reads: kMassPattern's lower triangle (the held kernel reads a
+  // part of it; the entries off the pattern are zero at every evaluation). Comparing these alone, bit for
+  // bit, in a loop is cheaper than memcmp of the whole b where they are few: the manipulator's 16 of 81
+  // (callgrind: the run 148.1 -> 147.2 M instructions), the Kane beam's 15 of 64; memcmp's vector
+  // compares win for the all-axial variants' 67 of 256 and 91 of 361 (73.6 against 72.7 M, 300.0
+  // against 297.2 M).
+  static constexpr int kLowerPatternLoopLimit = 32;
+  static constexpr int lower_pattern_size() {
+    int n = 0;
+    for (int j = 0; j < kNy; ++j)
+      for (int i = j; i < kNy; ++i) n += GeneratedModel::kMassPattern[static_cast<size_t>(i)][static_cast<size_t>(j)] ? 1 : 0;
+    return n;
+  }
+  static constexpr std::array<int, lower_pattern_size()> kLowerPattern = [] {
+    std::array<int, lower_pattern_size()> at{};
+    size_t k = 0;
+    for (int j = 0; j < kNy; ++j)
+      for (int i = j; i < kNy; ++i)
+        if (GeneratedModel::kMassPattern[static_cast<size_t>(i)][static_cast<size_t>(j)]) at[k++] = i + kNy * j;
+    return at;
+  }();
   bool same_b_factored() const {
-    if constexpr (kNy == 0) return true;  // no data to compare (memcmp of null pointers is undefined)
-    else return std::memcmp(work_->b.data(), b_factored_->data(), sizeof(double) * kNy * kNy) == 0;
+    const double* now = work_->b.data();
+    const double* then = b_factored_->data();
+    if constexpr (kNy == 0) {
+      return true;  // no data to compare (memcmp of null pointers is undefined)
+    } else if constexpr (lower_pattern_size() <= kLowerPatternLoopLimit) {
+      for (const int i : kLowerPattern)
+        if (std::memcmp(now + i, then + i, sizeof(double)) != 0) return false;
+      return true;
+    } else {
+      return std::memcmp(now, then, sizeof(double) * kNy * kNy) == 0;
+    }
   }
   void remember_factored(Factored kind, const std::vector<int>& held) {
     if constexpr (GeneratedModel::kConstantMass) {
