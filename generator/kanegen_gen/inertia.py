@@ -88,11 +88,19 @@ def body_inertia_terms(inv, eta, etad, w):
     C1etad = inv["C1"] * sp.Matrix(etad) if M else sp.zeros(3, 1)
     X = sp.Matrix(inv["X0"])
     Y = sp.zeros(3, 3)
+    # Zq[r] = sum_s eta_s X2[r M + s]: X's quadratic part is sum_r eta_r Zq[r], and h's modal rows read the
+    # same sums (Z below), so they are formed once for both.
+    Zq = []
+    for r in range(M):
+        z = sp.zeros(3, 3)
+        for s in range(M):
+            z += eta[s] * inv["X2_%d" % (r * M + s)]
+        Zq.append(z)
     for r in range(M):
         X += eta[r] * (inv["X1_%d" % r] + inv["X1_%d" % r].T)
+        X += eta[r] * Zq[r]
         Yr = sp.Matrix(inv["X1_%d" % r])
         for s in range(M):
-            X += (eta[r] * eta[s]) * inv["X2_%d" % (r * M + s)]
             Yr += eta[s] * inv["X2_%d" % (s * M + r)]
         Y += etad[r] * Yr
     J = X.trace() * sp.eye(3) - X + inv["Js"]
@@ -108,11 +116,10 @@ def body_inertia_terms(inv, eta, etad, w):
         w2 = wv.dot(wv)
         for r in range(M):
             hw -= etad[r] * (inv["A_%d" % r] * wv)
-            Z = inv["X1_%d" % r].T
+            Z = inv["X1_%d" % r].T + Zq[r]
             cor = sp.zeros(3, 1)
             slab = sp.zeros(3, 1)
             for s in range(M):
-                Z += eta[s] * inv["X2_%d" % (r * M + s)]
                 cor += etad[s] * inv["cw_%d" % (s * M + r)]
                 slab += etad[s] * inv["be_%d" % (r * M + s)]
             h[6 + r] = (wv.T * Z * wv)[0] - w2 * Z.trace() + 2 * wv.dot(cor) + (wv.T * inv["A_%d" % r] * wv)[0] + slab.dot(wv)
