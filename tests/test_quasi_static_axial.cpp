@@ -376,12 +376,11 @@ TEST_CASE("quasi-static axial: command line override, warning on stderr, bad com
 
 namespace {
 
-// An engine's evaluator without its membrane products (Evaluator::membrane_products() false): the
-// quasi-static axial guess then runs its own loops over G_a's non-zeros.
-class WithoutMembraneProducts final : public Evaluator {
+// An engine's evaluator behind the interface's defaults: what it does not forward (its membrane products,
+// Evaluator::membrane_products() false) the quasi-static axial guess forms with its own loops.
+class Forwarding : public Evaluator {
  public:
-  explicit WithoutMembraneProducts(std::unique_ptr<Evaluator> inner)
-      : Evaluator(inner->model()), inner_(std::move(inner)) {
+  explicit Forwarding(std::unique_ptr<Evaluator> inner) : Evaluator(inner->model()), inner_(std::move(inner)) {
     set_view(inner_->view());
   }
   void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& y,
@@ -401,6 +400,7 @@ class WithoutMembraneProducts final : public Evaluator {
  private:
   std::unique_ptr<Evaluator> inner_;
 };
+using WithoutMembraneProducts = Forwarding;
 
 }  // namespace
 
@@ -473,28 +473,10 @@ TEST_CASE("quasi-static axial: the generated membrane products give the guess th
 namespace {
 
 // The generated engine's evaluator claiming that b has no entry off its diagonal: a false structure.
-class ClaimingADiagonalB final : public Evaluator {
+class ClaimingADiagonalB final : public Forwarding {
  public:
-  explicit ClaimingADiagonalB(std::unique_ptr<Evaluator> inner) : Evaluator(inner->model()), inner_(std::move(inner)) {
-    set_view(inner_->view());
-  }
-  void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& y,
-                const EvalOptions& opt) override {
-    inner_->evaluate(t, q, y, opt);
-  }
-  bool solve(Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override { return inner_->solve(ydot, failure); }
-  double condition_estimate() const override { return inner_->condition_estimate(); }
-  Engine engine() const override { return inner_->engine(); }
-  void solve_again(const Eigen::Ref<const Eigen::VectorXd>& rhs, Eigen::Ref<Eigen::VectorXd> x) const override {
-    inner_->solve_again(rhs, x);
-  }
-  bool solve_holding(const std::vector<int>& held, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override {
-    return inner_->solve_holding(held, ydot, failure);
-  }
+  using Forwarding::Forwarding;
   bool mass_entry_possible(int i, int j) const override { return i == j; }
-
- private:
-  std::unique_ptr<Evaluator> inner_;
 };
 
 }  // namespace
