@@ -15,6 +15,7 @@
 #include "attachment_tree/kinematics.hpp"
 #include "double_pendulum/kinematics.hpp"
 #include "engine_test_models.hpp"
+#include "same_order_sums.hpp"
 #include "flexible_chain/kinematics.hpp"
 #include "flexible_tree/kinematics.hpp"
 #include "flexible_tree_walk_loop/kinematics.hpp"
@@ -167,7 +168,7 @@ void compare_dynamics(const std::string& path, const EvalOptions& opt, double t_
     CHECK(std::abs(out.power_loads - e.power_loads) <= kTol * std::max(1.0, std::abs(e.power_loads) + force_scale));
 
     // The prescribed speeds' forces: the generated sums over B's written entries against the runtime's over
-    // whole rows, on the same evaluation: the same bits (the zeros left out add nothing).
+    // whole rows, on the same evaluation: the same bits (the zeros left out add nothing; same_order_sums.hpp).
     if (mb.np > 0) {
       Energies energies;
       const EvaluationView v(mb, out.kin.u.data(), out.kin.ud_p.data(), out.B.data(), out.F.data(), out.b.data(),
@@ -175,8 +176,8 @@ void compare_dynamics(const std::string& path, const EvalOptions& opt, double t_
       Eigen::VectorXd ydot(mb.ny), lambda(mb.np), lambda_generated(mb.np);
       for (int i = 0; i < mb.ny; ++i) ydot[i] = 3.0 * std::sin(1.0 + i + 0.37 * trial);
       const double power = prescribed_forces(mb, v, ydot, lambda);
-      CHECK(Generated::prescribed_forces(out, ydot.data(), lambda_generated.data()) == power);
-      CHECK(lambda_generated == lambda);
+      CHECK(test::same_order_sums(Generated::prescribed_forces(out, ydot.data(), lambda_generated.data()), power));
+      CHECK(test::same_order_sums(lambda_generated, lambda));
       CHECK(lambda.norm() > 0);
     }
 

@@ -17,6 +17,7 @@
 #include "kanegen/model/errors.hpp"
 #include "kanegen/model/loader.hpp"
 #include "run_helpers.hpp"
+#include "same_order_sums.hpp"
 
 using namespace kanegen;
 
@@ -407,8 +408,9 @@ using WithoutMembraneProducts = Forwarding;
 TEST_CASE("quasi-static axial: the generated membrane products give the guess the loops give", "[quasi_static]") {
   // GeneratedModel::membrane_products() unrolls eta^T G_a eta, eta'^T G_a eta and G_a eta over G_a's
   // pattern in the order of QuasiStaticAxial's own loops, so the corrected state and y' must be the
-  // same bits with and without it. Against Eigen's dense products of G_a the sums differ in order
-  // only: bound 8 n eps times the sums of the terms' magnitudes.
+  // same bits with and without it (same_order_sums.hpp: to 1e-13 in a build that may fuse
+  // multiply-adds). Against Eigen's dense products of G_a the sums differ in order only: bound 8 n eps
+  // times the sums of the terms' magnitudes.
   struct Case {
     const char* file;
     const char* scenario;
@@ -446,9 +448,9 @@ TEST_CASE("quasi-static axial: the generated membrane products give the guess th
       qs_loops.expand(xr, x_loops);
       REQUIRE(qs_generated.solve(*generated, t, x_generated, yd_generated, failure));
       REQUIRE(qs_loops.solve(loops, t, x_loops, yd_loops, failure));
-      CHECK(x_generated == x_loops);
-      CHECK(yd_generated == yd_loops);
-      CHECK(qs_generated.stretch_energy() == qs_loops.stretch_energy());
+      CHECK(kanegen::test::same_order_sums(x_generated, x_loops));
+      CHECK(kanegen::test::same_order_sums(yd_generated, yd_loops));
+      CHECK(kanegen::test::same_order_sums(qs_generated.stretch_energy(), qs_loops.stretch_energy()));
       // The products themselves, on the state with the axial coordinates zero.
       Eigen::VectorXd eta = x.segment(bm.modal_coord, M), etad(M);
       for (int r = 0; r < M; ++r) etad[r] = x[mb.nq + mb.speeds[bm.modal_speed + r].index_in_set];

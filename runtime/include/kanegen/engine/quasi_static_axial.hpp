@@ -103,8 +103,8 @@ class QuasiStaticAxial {
     std::vector<MembraneRow> G_rows;  // stiffening on
   };
   // One beam's axial modes with G_a, axial_[first, first + count), for Evaluator::membrane_products():
-  // the generated engine's products unrolled over the pattern cost the manipulator 150 instructions per
-  // call where the loops over G_rows cost 600 (kane_beam_axial: 2,120).
+  // the generated engine's products unrolled over the pattern cost the manipulator 215 instructions per
+  // call (callgrind), where the whole guess by the loops over G_rows cost 606 (kane_beam_axial: 2,120).
   struct MembraneBody {
     int body = 0, first = 0, count = 0, modes = 0;
     int coord0 = 0;                 // eta_0's index in q
