@@ -12,7 +12,9 @@ target_compile_definitions(kanegen_tests PRIVATE
   KANEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   KANEGEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   KANEGEN_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output"
-  KANEGEN_CLI="$<TARGET_FILE:kanegen>")
+  KANEGEN_CLI="$<TARGET_FILE:kanegen>"
+  # models/stiff/ have generated code outside the sanitizer build only (runtime/CMakeLists.txt).
+  KANEGEN_STIFF_GENERATED=$<NOT:$<BOOL:${KANEGEN_SANITIZE}>>)
 add_dependencies(kanegen_tests kanegen)
 # Generated code compiled into the tests, and the generator's own tests (generator/generated.cmake).
 include(${PROJECT_SOURCE_DIR}/generator/generated.cmake)

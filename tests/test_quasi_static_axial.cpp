@@ -54,6 +54,14 @@ TipRun run_kane(AxialDynamics axial, Engine engine, double t_end, double rtol) {
   return r;
 }
 
+// The bundled models' cases, and the all-axial variants' where their generated code is linked (not in the
+// sanitizer build: KANEGEN_STIFF_GENERATED).
+template <class Case>
+std::vector<Case> with_stiff_variants(std::vector<Case> cases, const std::vector<Case>& stiff) {
+  if (KANEGEN_STIFF_GENERATED) cases.insert(cases.end(), stiff.begin(), stiff.end());
+  return cases;
+}
+
 // max over the output times up to t_max of |u_a - u_b| (the study's error measure).
 double max_tip_difference(const TipRun& a, const TipRun& b, double t_max) {
   REQUIRE(a.t.size() == b.t.size());
@@ -187,10 +195,10 @@ TEST_CASE("quasi-static axial: both engines solve b y' = f with the axial speeds
     const char* scenario;
     size_t axial;
   };
-  for (const Case& c : {Case{"models/kane_beam.yaml", "spin_up_6", 2},
-                        Case{"models/space_manipulator.yaml", "spin_up_deploy", 2},
-                        Case{"models/stiff/kane_beam_axial.yaml", "spin_up_6", 10},
-                        Case{"models/stiff/space_manipulator_axial.yaml", "spin_up_deploy", 12}}) {
+  for (const Case& c : with_stiff_variants<Case>({{"models/kane_beam.yaml", "spin_up_6", 2},
+                                                  {"models/space_manipulator.yaml", "spin_up_deploy", 2}},
+                                                 {{"models/stiff/kane_beam_axial.yaml", "spin_up_6", 10},
+                                                  {"models/stiff/space_manipulator_axial.yaml", "spin_up_deploy", 12}})) {
     const Model m = with_scenario(load_model(std::string(KANEGEN_SOURCE_DIR) + "/" + c.file), c.scenario);
     const MultibodyModel mb = build_multibody(m);
     EvalOptions opt = scenario_options(m, c.scenario).eval;
@@ -417,10 +425,10 @@ TEST_CASE("quasi-static axial: the generated membrane products give the guess th
     size_t axial;
   };
   const double eps = std::numeric_limits<double>::epsilon();
-  for (const Case& c : {Case{"models/kane_beam.yaml", "spin_up_6", 2},
-                        Case{"models/space_manipulator.yaml", "spin_up_deploy", 2},
-                        Case{"models/stiff/kane_beam_axial.yaml", "spin_up_6", 10},
-                        Case{"models/stiff/space_manipulator_axial.yaml", "spin_up_deploy", 12}}) {
+  for (const Case& c : with_stiff_variants<Case>({{"models/kane_beam.yaml", "spin_up_6", 2},
+                                                  {"models/space_manipulator.yaml", "spin_up_deploy", 2}},
+                                                 {{"models/stiff/kane_beam_axial.yaml", "spin_up_6", 10},
+                                                  {"models/stiff/space_manipulator_axial.yaml", "spin_up_deploy", 12}})) {
     INFO(c.file);
     const Model m = with_scenario(load_model(std::string(KANEGEN_SOURCE_DIR) + "/" + c.file), c.scenario);
     const MultibodyModel mb = build_multibody(m);
