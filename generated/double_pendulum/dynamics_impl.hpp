@@ -2,7 +2,7 @@
 // Model: double_pendulum
 // Model content hash (SHA-256): 939673d6fce1e2d09117d64f92e59cddd914e2ab4e516b67e42ec8a723055430
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 27 (before CSE 40), dynamics 125
+// Operations (sympy.count_ops after CSE): kinematics 27 (before CSE 40), dynamics 69
 //
 // Kane's equations by the composite-body recursion (runtime/src/engine/composite_assembly.cpp).
 // On the way out, per body: acc_k, v_B, w_B, g_B unrolled; M_k(eta), h_k over the inertia
@@ -46,45 +46,21 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T gB0_0_0 = -9.81*R0_20;
   const T gB0_2_0 = -9.81*R0_22;
   const Vec3T w_B(0, wB0_1_0, 0);
-  // M_k(eta) and h_k over the invariants' possibly non-zero entries: 25 operations.
-  const T wB_0 = w_B[0];
-  const T wB_1 = w_B[1];
-  const T wB_2 = w_B[2];
-  const auto i0_Js_0_0 = inv.J_slab(0, 0);
+  // M_k(eta) and h_k over the invariants' possibly non-zero entries: 1 operations.
   const auto i0_Js_1_1 = inv.J_slab(1, 1);
-  const auto i0_Js_2_2 = inv.J_slab(2, 2);
   const auto i0_X0_0_0 = inv.X0(0, 0);
   const auto i0_c0_0_0 = inv.c0[0];
-  const T tm0_0 = i0_Js_1_1 + i0_X0_0_0;
-  const T tm0_1 = i0_Js_2_2 + i0_X0_0_0;
-  const T tm0_2 = i0_c0_0_0*wB_0;
-  const T tm0_3 = wB_0*wB_2;
   const T c_0 = i0_c0_0_0;
-  const T J_00 = i0_Js_0_0;
-  const T J_11 = tm0_0;
-  const T J_22 = tm0_1;
-  const T h_0 = -i0_c0_0_0*(wB_1)*(wB_1) - i0_c0_0_0*(wB_2)*(wB_2);
-  const T h_1 = tm0_2*wB_1;
-  const T h_2 = tm0_2*wB_2;
-  const T h_3 = -tm0_0*wB_1*wB_2 + tm0_1*wB_1*wB_2;
-  const T h_4 = i0_Js_0_0*tm0_3 - tm0_1*tm0_3;
-  const T h_5 = -i0_Js_0_0*wB_0*wB_1 + tm0_0*wB_0*wB_1;
+  const T J_11 = i0_Js_1_1 + i0_X0_0_0;
   const Vec3T c_B(c_0, 0, 0);
   // gen_k = -h_k - M_k acc over the non-zero entries of M_k and acc (+ gravity).
-  gen[0] = -h_0;
-  gen[1] = -h_1;
-  gen[2] = -h_2;
-  gen[3] = -h_3;
-  gen[4] = -h_4;
-  gen[5] = -h_5;
-  Mk(0, 0) = inv.mass;
-  Mk(1, 1) = inv.mass;
-  Mk(1, 5) = c_0;
-  Mk(2, 2) = inv.mass;
-  Mk(2, 4) = -c_0;
-  Mk(3, 3) = J_00;
+  gen[0] = 0;
+  gen[1] = 0;
+  gen[2] = 0;
+  gen[3] = 0;
+  gen[4] = 0;
+  gen[5] = 0;
   Mk(4, 4) = J_11;
-  Mk(5, 5) = J_22;
   const Vec3T g_B(gB0_0_0, 0, gB0_2_0);
   gen.template head<3>() += inv.mass * g_B;
   gen.template segment<3>(3) += c_B.cross(g_B);
@@ -124,47 +100,28 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T gB1_0_0 = -9.81*R1_20;
   const T gB1_2_0 = -9.81*R1_22;
   const Vec3T w_B(0, wB1_1_0, 0);
-  // M_k(eta) and h_k over the invariants' possibly non-zero entries: 25 operations.
-  const T wB_0 = w_B[0];
+  // M_k(eta) and h_k over the invariants' possibly non-zero entries: 4 operations.
   const T wB_1 = w_B[1];
-  const T wB_2 = w_B[2];
-  const auto i1_Js_0_0 = inv.J_slab(0, 0);
   const auto i1_Js_1_1 = inv.J_slab(1, 1);
-  const auto i1_Js_2_2 = inv.J_slab(2, 2);
   const auto i1_X0_0_0 = inv.X0(0, 0);
   const auto i1_c0_0_0 = inv.c0[0];
-  const T tm1_0 = i1_Js_1_1 + i1_X0_0_0;
-  const T tm1_1 = i1_Js_2_2 + i1_X0_0_0;
-  const T tm1_2 = i1_c0_0_0*wB_0;
-  const T tm1_3 = wB_0*wB_2;
   const T c_0 = i1_c0_0_0;
-  const T J_00 = i1_Js_0_0;
-  const T J_11 = tm1_0;
-  const T J_22 = tm1_1;
-  const T h_0 = -i1_c0_0_0*(wB_1)*(wB_1) - i1_c0_0_0*(wB_2)*(wB_2);
-  const T h_1 = tm1_2*wB_1;
-  const T h_2 = tm1_2*wB_2;
-  const T h_3 = -tm1_0*wB_1*wB_2 + tm1_1*wB_1*wB_2;
-  const T h_4 = i1_Js_0_0*tm1_3 - tm1_1*tm1_3;
-  const T h_5 = -i1_Js_0_0*wB_0*wB_1 + tm1_0*wB_0*wB_1;
+  const T J_11 = i1_Js_1_1 + i1_X0_0_0;
+  const T h_0 = -i1_c0_0_0*(wB_1)*(wB_1);
   const Vec3T c_B(c_0, 0, 0);
   // gen_k = -h_k - M_k acc over the non-zero entries of M_k and acc (+ gravity).
   const T a0 = acc1_0_0;
   const T a2 = acc1_2_0;
   gen[0] = -a0*inv.mass - h_0;
-  gen[1] = -h_1;
-  gen[2] = -a2*inv.mass - h_2;
-  gen[3] = -h_3;
-  gen[4] = a2*c_0 - h_4;
-  gen[5] = -h_5;
+  gen[1] = 0;
+  gen[2] = -a2*inv.mass;
+  gen[3] = 0;
+  gen[4] = a2*c_0;
+  gen[5] = 0;
   Mk(0, 0) = inv.mass;
-  Mk(1, 1) = inv.mass;
-  Mk(1, 5) = c_0;
   Mk(2, 2) = inv.mass;
   Mk(2, 4) = -c_0;
-  Mk(3, 3) = J_00;
   Mk(4, 4) = J_11;
-  Mk(5, 5) = J_22;
   const Vec3T g_B(gB1_0_0, 0, gB1_2_0);
   gen.template head<3>() += inv.mass * g_B;
   gen.template segment<3>(3) += c_B.cross(g_B);

@@ -2,7 +2,7 @@
 // Model: double_pendulum
 // Model content hash (SHA-256): 939673d6fce1e2d09117d64f92e59cddd914e2ab4e516b67e42ec8a723055430
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 27 (before CSE 40), dynamics 125
+// Operations (sympy.count_ops after CSE): kinematics 27 (before CSE 40), dynamics 69
 #include "double_pendulum/kinematics.hpp"
 
 #include <cmath>

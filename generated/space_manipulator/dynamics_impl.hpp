@@ -2,7 +2,7 @@
 // Model: space_manipulator
 // Model content hash (SHA-256): 2b1b0102d19b054fe57209066b386e14f2c62da25f58afd9661d88124fd39995
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 100 (before CSE 169), dynamics 1743
+// Operations (sympy.count_ops after CSE): kinematics 100 (before CSE 169), dynamics 1694
 //
 // Kane's equations by the composite-body recursion (runtime/src/engine/composite_assembly.cpp).
 // On the way out, per body: acc_k, v_B, w_B, g_B unrolled; M_k(eta), h_k over the inertia
@@ -43,44 +43,18 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const BodyInvariants& inv = *bm.invariants;
   const T wB0_1_0 = w0_1;
   const Vec3T w_B(0, wB0_1_0, 0);
-  // M_k(eta) and h_k over the invariants' possibly non-zero entries: 25 operations.
-  const T wB_0 = w_B[0];
-  const T wB_1 = w_B[1];
-  const T wB_2 = w_B[2];
-  const auto i0_Js_0_0 = inv.J_slab(0, 0);
+  // M_k(eta) and h_k over the invariants' possibly non-zero entries: 1 operations.
   const auto i0_Js_1_1 = inv.J_slab(1, 1);
-  const auto i0_Js_2_2 = inv.J_slab(2, 2);
   const auto i0_X0_0_0 = inv.X0(0, 0);
-  const auto i0_c0_0_0 = inv.c0[0];
-  const T tm0_0 = i0_Js_1_1 + i0_X0_0_0;
-  const T tm0_1 = i0_Js_2_2 + i0_X0_0_0;
-  const T tm0_2 = i0_c0_0_0*wB_0;
-  const T tm0_3 = wB_0*wB_2;
-  const T c_0 = i0_c0_0_0;
-  const T J_00 = i0_Js_0_0;
-  const T J_11 = tm0_0;
-  const T J_22 = tm0_1;
-  const T h_0 = -i0_c0_0_0*(wB_1)*(wB_1) - i0_c0_0_0*(wB_2)*(wB_2);
-  const T h_1 = tm0_2*wB_1;
-  const T h_2 = tm0_2*wB_2;
-  const T h_3 = -tm0_0*wB_1*wB_2 + tm0_1*wB_1*wB_2;
-  const T h_4 = i0_Js_0_0*tm0_3 - tm0_1*tm0_3;
-  const T h_5 = -i0_Js_0_0*wB_0*wB_1 + tm0_0*wB_0*wB_1;
+  const T J_11 = i0_Js_1_1 + i0_X0_0_0;
   // gen_k = -h_k - M_k acc over the non-zero entries of M_k and acc (+ gravity).
-  gen[0] = -h_0;
-  gen[1] = -h_1;
-  gen[2] = -h_2;
-  gen[3] = -h_3;
-  gen[4] = -h_4;
-  gen[5] = -h_5;
-  Mk(0, 0) = inv.mass;
-  Mk(1, 1) = inv.mass;
-  Mk(1, 5) = c_0;
-  Mk(2, 2) = inv.mass;
-  Mk(2, 4) = -c_0;
-  Mk(3, 3) = J_00;
+  gen[0] = 0;
+  gen[1] = 0;
+  gen[2] = 0;
+  gen[3] = 0;
+  gen[4] = 0;
+  gen[5] = 0;
   Mk(4, 4) = J_11;
-  Mk(5, 5) = J_22;
   if (opt.kinetic_energy) {
     const T nu4 = wB0_1_0;
     out.kinetic += 0.5 * (J_11*(nu4)*(nu4));
@@ -88,7 +62,7 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
 }
 
 // Body 2 (link2) on the way out: M_k and gen_k into the workspace, its energies, stiffness,
-// membrane and damping forces into out. 40 operations for acc, v_B, w_B.
+// membrane and damping forces into out. 37 operations for acc, v_B, w_B.
 template <class T>
 void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
               [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
@@ -115,7 +89,6 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const auto w1_2 = kin.w_WB[1][2];
   const BodyModel& bm = mb_.bodies[1];
   const BodyInvariants& inv = *bm.invariants;
-  const T acc1_0_0 = R1_00*a1_0 + R1_20*a1_2;
   const T acc1_1_0 = R1_01*a1_0 + R1_21*a1_2;
   const T acc1_2_0 = R1_02*a1_0 + R1_22*a1_2;
   const T acc1_3_0 = R1_00*al1_0 + R1_20*al1_2;
@@ -128,7 +101,7 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T wB1_1_0 = R1_01*w1_0 + R1_11*w1_1 + R1_21*w1_2;
   const T wB1_2_0 = R1_02*w1_0 + R1_22*w1_2;
   const Vec3T w_B(wB1_0_0, wB1_1_0, wB1_2_0);
-  // M_k(eta) and h_k over the invariants' possibly non-zero entries: 25 operations.
+  // M_k(eta) and h_k over the invariants' possibly non-zero entries: 17 operations.
   const T wB_0 = w_B[0];
   const T wB_1 = w_B[1];
   const T wB_2 = w_B[2];
@@ -139,34 +112,27 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const auto i1_c0_0_0 = inv.c0[0];
   const T tm1_0 = i1_Js_1_1 + i1_X0_0_0;
   const T tm1_1 = i1_Js_2_2 + i1_X0_0_0;
-  const T tm1_2 = i1_c0_0_0*wB_0;
-  const T tm1_3 = wB_0*wB_2;
+  const T tm1_2 = wB_0*wB_2;
   const T c_0 = i1_c0_0_0;
   const T J_00 = i1_Js_0_0;
   const T J_11 = tm1_0;
   const T J_22 = tm1_1;
-  const T h_0 = -i1_c0_0_0*(wB_1)*(wB_1) - i1_c0_0_0*(wB_2)*(wB_2);
-  const T h_1 = tm1_2*wB_1;
-  const T h_2 = tm1_2*wB_2;
+  const T h_2 = i1_c0_0_0*tm1_2;
   const T h_3 = -tm1_0*wB_1*wB_2 + tm1_1*wB_1*wB_2;
-  const T h_4 = i1_Js_0_0*tm1_3 - tm1_1*tm1_3;
+  const T h_4 = i1_Js_0_0*tm1_2 - tm1_1*tm1_2;
   const T h_5 = -i1_Js_0_0*wB_0*wB_1 + tm1_0*wB_0*wB_1;
   // gen_k = -h_k - M_k acc over the non-zero entries of M_k and acc (+ gravity).
-  const T a0 = acc1_0_0;
   const T a1 = acc1_1_0;
   const T a2 = acc1_2_0;
   const T a3 = acc1_3_0;
   const T a4 = acc1_4_0;
   const T a5 = acc1_5_0;
-  gen[0] = -a0*inv.mass - h_0;
-  gen[1] = -a1*inv.mass - a5*c_0 - h_1;
+  gen[0] = 0;
+  gen[1] = 0;
   gen[2] = -a2*inv.mass + a4*c_0 - h_2;
   gen[3] = -J_00*a3 - h_3;
   gen[4] = -J_11*a4 + a2*c_0 - h_4;
   gen[5] = -J_22*a5 - a1*c_0 - h_5;
-  Mk(0, 0) = inv.mass;
-  Mk(1, 1) = inv.mass;
-  Mk(1, 5) = c_0;
   Mk(2, 2) = inv.mass;
   Mk(2, 4) = -c_0;
   Mk(3, 3) = J_00;

@@ -112,8 +112,19 @@ def mk_name(ki, i, j):
 
 
 
-def _gen(ki, i):
+def gen_name(ki, i):
+    """The name of body ki's workspace entry gen[i] in the statements."""
     return str(emit.ref("ws.gen%d" % ki, [i]))
+
+
+def workspace_reads(inward):
+    """The workspace entries (mk_name, gen_name) that the statements left after pruning read: what each
+    body's own step must write."""
+    out = set()
+    for ib in inward:
+        for st in ib.statements:
+            out |= {str(x) for x in st[-1].free_symbols if str(x).startswith(("ws.Mk", "ws.gen"))}
+    return out
 
 
 def _rigid_part(pm):
@@ -198,7 +209,7 @@ def _inward_pass(topo, outs, bodies, loop, limit):
     walk_ops = 0
     # Per body, the workspace entries written so far: M_k's pattern and all of gen_k (the body's own
     # terms, on the way out), then what its children add.
-    written = {bd.k: {mk_name(bd.k - 1, i, j) for i, j, _ in bd.mk} | {_gen(bd.k - 1, i) for i in range(6 + bd.M)}
+    written = {bd.k: {mk_name(bd.k - 1, i, j) for i, j, _ in bd.mk} | {gen_name(bd.k - 1, i) for i in range(6 + bd.M)}
                for bd in bodies}
     cols = {o.k: own_columns(topo, o) for o in outs}
     out = []
@@ -214,7 +225,7 @@ def _inward_pass(topo, outs, bodies, loop, limit):
                 if mk_name(ki, i, j) in written[k]:
                     mc[(i, j)] = mc[(j, i)] = em.copy("mc%d_%d_%d" % (ki, i, j), sp.Symbol(mk_name(ki, i, j), real=True))
         Mc = sp.Matrix(NB, NB, lambda i, j: mc.get((i, j), 0))
-        fc = [em.copy("fc%d_%d" % (ki, i), sp.Symbol(_gen(ki, i), real=True)) for i in range(NB)]
+        fc = [em.copy("fc%d_%d" % (ki, i), sp.Symbol(gen_name(ki, i), real=True)) for i in range(NB)]
         own = cols[k]
         for c, (sc, s) in enumerate(own):
             col = Mc * sp.Matrix(s)
@@ -265,9 +276,9 @@ def _inward_pass(topo, outs, bodies, loop, limit):
                         em.accumulate(mk_name(pi, 6 + r, 6 + s_), written[p], low[r, s_])
             ft = _to_parent(em, pm, fc[0:6], "ft%d_" % ki)
             for i in range(6):
-                em.accumulate(_gen(pi, i), written[p], ft[i])
+                em.accumulate(gen_name(pi, i), written[p], ft[i])
             for r in range(Mp):
-                em.accumulate(_gen(pi, 6 + r), written[p], _sum([pm.Tm[i, r] * fc[i] for i in range(6)]))
+                em.accumulate(gen_name(pi, 6 + r), written[p], _sum([pm.Tm[i, r] * fc[i] for i in range(6)]))
         out.append(ib)
     _prune(out)
     return out

@@ -81,13 +81,16 @@ def _sum(terms):
     return sp.Add(*terms) if terms else sp.Integer(0)
 
 
-def inertia_terms(b):
-    """M_k(eta) and h_k of body b unrolled over its invariants' possibly non-zero entries."""
+def inertia_terms(b, w_B=None):
+    """M_k(eta) and h_k of body b unrolled over its invariants' possibly non-zero entries. w_B: the body's
+    angular velocity in its own components as the kinematics gives it (None: all unknown); an entry that
+    is the number 0 there (a body turning about one joint axis) is 0 in h_k, whose terms in it are left out."""
     M, ki = b.n_modes, b.index
     inv = inertia.Invariants(M, b.invariant_pattern, b.invariant_layout, "i%d" % ki)
     eta = [sp.Symbol("e_%d" % r, real=True) for r in range(M)]
     etad = [sp.Symbol("ed_%d" % r, real=True) for r in range(M)]
-    w = [sp.Symbol("wB_%d" % i, real=True) for i in range(3)]
+    w = [sp.Symbol("wB_%d" % i, real=True) if w_B is None or w_B[i] != 0 else sp.Integer(0)
+         for i in range(3)]
     c, J, G, h = inertia.body_inertia_terms(inv, eta, etad, w)
     defs = [("c_%d" % i, c[i]) for i in range(3) if c[i] != 0]
     defs += [("J_%d%d" % (i, j), J[i, j]) for i in range(3) for j in range(i, 3) if J[i, j] != 0]
@@ -213,14 +216,24 @@ def _statement_ops(sums, stiff, membrane):
     return n
 
 
-def body_dynamics(model, topo, o):
-    """The Kane assembly of body o.k (kinematics output o) as structured data."""
+def body_dynamics(model, topo, o, live=None):
+    """The Kane assembly of body o.k (kinematics output o) as structured data. live: the workspace
+    entries (composite.mk_name, composite.gen_name) that the composite recursion reads, or None for all;
+    M_k's other entries are not formed, and gen_k's are zero."""
     b = topo.body(o.k)
     M = b.n_modes
     terms, defs = body_frame_terms(topo, o, model.gravity)
-    temps, assigned, _, after, _ = emit.cse_block(defs, "d%d" % b.index)
-    it = inertia_terms(b)
+    it = inertia_terms(b, [terms.w_B[i] for i in range(3)])
     sums = body_sums(terms, it, 6 + M)
+    if live is not None:
+        ki = o.k - 1
+        sums.mk = [(i, j, e) for i, j, e in sums.mk if composite.mk_name(ki, i, j) in live]
+        sums.gen = [(i, e if composite.gen_name(ki, i) in live else sp.Integer(0)) for i, e in sums.gen]
+        used = _names([e for _, e in sums.gen])
+        sums.acc = [(n, e) for n, e in sums.acc if n in used]
+        frame = _names([e for _, e in sums.acc + sums.nu] + list(terms.w_B) + list(terms.g_B or []))
+        defs = [(n, e) for n, e in defs if n in frame]
+    temps, assigned, _, after, _ = emit.cse_block(defs, "d%d" % b.index)
     g_B = terms.g_B
     consumed = _names([e for _, e in sums.gen] + [e for _, _, e in sums.mk] + [sums.kinetic])
     if g_B is not None:
@@ -491,6 +504,10 @@ def dynamics_context(model, topo, outs, syms, column_walk="auto"):
     composite.WALK_FORMS), the applied loads, the reduction to b y' = f and b's LDL^T."""
     bodies = [body_dynamics(model, topo, o) for o in outs]
     inward = composite.inward_pass(topo, outs, bodies, column_walk)
+    # Again with what the recursion reads: on a body whose joints leave DOFs locked, the entries of M_k and
+    # gen_k that reach no free or prescribed speed (the Kane beam's out-of-plane moments, J_00 and J_11).
+    live = composite.workspace_reads(inward)
+    bodies = [body_dynamics(model, topo, o, live) for o in outs]
     looped = any(st[0] == "walk" for ib in inward for st in ib.statements)
     def reads_of(exprs):
         return sorted(((n, syms.accessors[n]) for n in _names(exprs) if n in syms.accessors),

@@ -2,6 +2,7 @@ import os
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 FLEXIBLE_TREE = os.path.join(ROOT, "tests", "data", "models", "generated", "flexible_tree.yaml")
+FREE_FLOATING_TREE = os.path.join(ROOT, "tests", "data", "models", "generated", "free_floating_tree.yaml")
 FLEXIBLE_CHAIN = os.path.join(ROOT, "tests", "data", "models", "generated", "flexible_chain.yaml")
 DOUBLE_PENDULUM = os.path.join(ROOT, "models", "double_pendulum.yaml")
 KANE_BEAM = os.path.join(ROOT, "models", "kane_beam.yaml")
