@@ -3,6 +3,7 @@
 // as Drake does: positions and rotations, then velocities and partial velocities, then the bias
 // accelerations, so a failure says which level of the recursion is wrong.
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <random>
@@ -272,6 +273,25 @@ TEST_CASE("generated code refuses a model of another structure", "[generated]") 
   const MultibodyModel mb = build_multibody(beam);
   CHECK_THROWS_AS(kanegen::generated::double_pendulum::GeneratedModel(mb), std::invalid_argument);
   CHECK_NOTHROW(kanegen::generated::kane_beam::GeneratedModel(mb));
+}
+
+TEST_CASE("generated code refuses second moments that are not exactly symmetric", "[generated]") {
+  // The generated h_k forms sum_s eta_s X2_sr as (sum_s eta_s X2_rs)^T, which holds to the bit only where X2_sr is
+  // X2_rs^T to the bit (compute_invariants() forms one as the other's transpose).
+  MultibodyModel mb = build_multibody(load_model(kKaneBeam));
+  const BodyInvariants& inv = *mb.bodies[1].invariants;
+  REQUIRE(inv.M == 8);
+  CHECK(second_moments_symmetric(inv));
+  int off_diagonal = 0;  // the check has entries to compare: X2_rs with r != s that are not zero
+  for (int r = 0; r < inv.M; ++r)
+    for (int s = 0; s < r; ++s) off_diagonal += (inv.X2[r * inv.M + s].array() != 0.0).count();
+  CHECK(off_diagonal > 0);
+  BodyInvariants nudged = inv;
+  // X2_10 (axial modes 1 and 0): non-zero in the pattern, nudged by one unit in the last place.
+  nudged.X2[1 * inv.M + 0](0, 0) = std::nextafter(inv.X2[1 * inv.M + 0](0, 0), 1e300);
+  CHECK_FALSE(second_moments_symmetric(nudged));
+  mb.bodies[1].invariants = std::make_shared<BodyInvariants>(nudged);
+  CHECK_THROWS_WITH(kanegen::generated::kane_beam::GeneratedModel(mb), Catch::Contains("X2_sr not exactly X2_rs^T"));
 }
 
 TEST_CASE("the invariant layout says where each named block's entries are in the pattern", "[generated]") {

@@ -2,7 +2,7 @@
 // Model: attachment_tree
 // Model content hash (SHA-256): 644b2975a5079c3c1051fbeaef022244a3d130468c5f60706bc905c6dd5abaa9
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 1059 (before CSE 20741), dynamics 13177
+// Operations (sympy.count_ops after CSE): kinematics 1059 (before CSE 20741), dynamics 12838
 #include "attachment_tree/kinematics.hpp"
 
 #include <cmath>
@@ -132,6 +132,8 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[3].invariants && invariant_pattern_within(*mb.bodies[3].invariants,
           "100100000000100010001"),
           "body 4 (tip): inertia invariants non-zero where the generated code leaves them out");
+  require(second_moments_symmetric(*mb.bodies[1].invariants),
+          "body 2 (beam1): inertia invariants X2_sr not exactly X2_rs^T, which the generated code assumes");
   require(mb.bodies[1].modal && pattern_within(zero_pattern(mb.bodies[1].modal->K),
           "100000000000000000111000000000000000111000000000000000000110000000000000000110000000000000000111"
           "000000000000000000111111000000000000111111000000000000111111000000000000111111000000000000111111"
@@ -157,6 +159,8 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
           "000000000000111111000000000000000000111111000000000000111111000000000000111111000000000000111111"
           "000000000000111111000000000000111111"),
           "body 2 (beam1): axial G matrix 2 non-zero where the generated code leaves it out");
+  require(second_moments_symmetric(*mb.bodies[2].invariants),
+          "body 3 (beam2): inertia invariants X2_sr not exactly X2_rs^T, which the generated code assumes");
   require(mb.bodies[2].modal && pattern_within(zero_pattern(mb.bodies[2].modal->K),
           "100000000001100000000000110000000001100000000000111000000001100000000011100000000000111100000001"
           "1110000000111100000001111"),

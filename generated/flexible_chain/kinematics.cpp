@@ -2,7 +2,7 @@
 // Model: flexible_chain
 // Model content hash (SHA-256): fad2bca04aef11c59be22fd7071315d541f41033422f32b991825893989ff168
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 1508 (before CSE 16163), dynamics 17334
+// Operations (sympy.count_ops after CSE): kinematics 1508 (before CSE 16163), dynamics 17194
 #include "flexible_chain/kinematics.hpp"
 
 #include <cmath>
@@ -84,6 +84,8 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
           "000000000000000010010001001000010000000100100000010000000100100000001100100000000000001100100000"
           "000"),
           "body 5 (beam5): inertia invariants non-zero where the generated code leaves them out");
+  require(second_moments_symmetric(*mb.bodies[0].invariants),
+          "body 1 (beam1): inertia invariants X2_sr not exactly X2_rs^T, which the generated code assumes");
   require(mb.bodies[0].modal && pattern_within(zero_pattern(mb.bodies[0].modal->K),
           "100000010000001100001100000011000011"),
           "body 1 (beam1): modal stiffness non-zero where the generated code leaves it out");
@@ -91,6 +93,8 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(pattern_within(zero_pattern(mb.bodies[0].modal->G_axial[0]),
           "000000000000001100001100000011000011"),
           "body 1 (beam1): axial G matrix 0 non-zero where the generated code leaves it out");
+  require(second_moments_symmetric(*mb.bodies[1].invariants),
+          "body 2 (beam2): inertia invariants X2_sr not exactly X2_rs^T, which the generated code assumes");
   require(mb.bodies[1].modal && pattern_within(zero_pattern(mb.bodies[1].modal->K),
           "100000010000001100001100000011000011"),
           "body 2 (beam2): modal stiffness non-zero where the generated code leaves it out");
@@ -98,6 +102,8 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(pattern_within(zero_pattern(mb.bodies[1].modal->G_axial[0]),
           "000000000000001100001100000011000011"),
           "body 2 (beam2): axial G matrix 0 non-zero where the generated code leaves it out");
+  require(second_moments_symmetric(*mb.bodies[2].invariants),
+          "body 3 (beam3): inertia invariants X2_sr not exactly X2_rs^T, which the generated code assumes");
   require(mb.bodies[2].modal && pattern_within(zero_pattern(mb.bodies[2].modal->K),
           "100000010000001100001100000011000011"),
           "body 3 (beam3): modal stiffness non-zero where the generated code leaves it out");
@@ -105,6 +111,8 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(pattern_within(zero_pattern(mb.bodies[2].modal->G_axial[0]),
           "000000000000001100001100000011000011"),
           "body 3 (beam3): axial G matrix 0 non-zero where the generated code leaves it out");
+  require(second_moments_symmetric(*mb.bodies[3].invariants),
+          "body 4 (beam4): inertia invariants X2_sr not exactly X2_rs^T, which the generated code assumes");
   require(mb.bodies[3].modal && pattern_within(zero_pattern(mb.bodies[3].modal->K),
           "100000010000001100001100000011000011"),
           "body 4 (beam4): modal stiffness non-zero where the generated code leaves it out");
@@ -112,6 +120,8 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(pattern_within(zero_pattern(mb.bodies[3].modal->G_axial[0]),
           "000000000000001100001100000011000011"),
           "body 4 (beam4): axial G matrix 0 non-zero where the generated code leaves it out");
+  require(second_moments_symmetric(*mb.bodies[4].invariants),
+          "body 5 (beam5): inertia invariants X2_sr not exactly X2_rs^T, which the generated code assumes");
   require(mb.bodies[4].modal && pattern_within(zero_pattern(mb.bodies[4].modal->K),
           "100000010000001100001100000011000011"),
           "body 5 (beam5): modal stiffness non-zero where the generated code leaves it out");

@@ -2,7 +2,7 @@
 // Model: flexible_tree
 // Model content hash (SHA-256): 4b0f729ebdd3045178d3cc5b905257c357d868315a72161172c604e277a21523
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 724 (before CSE 6286), dynamics 4702
+// Operations (sympy.count_ops after CSE): kinematics 724 (before CSE 6286), dynamics 4653
 #include "flexible_tree/kinematics.hpp"
 
 #include <cmath>
@@ -54,6 +54,8 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[3].invariants && invariant_pattern_within(*mb.bodies[3].invariants,
           "100100000000100010001"),
           "body 4 (tip): inertia invariants non-zero where the generated code leaves them out");
+  require(second_moments_symmetric(*mb.bodies[1].invariants),
+          "body 2 (beam1): inertia invariants X2_sr not exactly X2_rs^T, which the generated code assumes");
   require(mb.bodies[1].modal && pattern_within(zero_pattern(mb.bodies[1].modal->K),
           "100000010000001100001100000011000011"),
           "body 2 (beam1): modal stiffness non-zero where the generated code leaves it out");
@@ -61,6 +63,8 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(pattern_within(zero_pattern(mb.bodies[1].modal->G_axial[0]),
           "000000000000001100001100000011000011"),
           "body 2 (beam1): axial G matrix 0 non-zero where the generated code leaves it out");
+  require(second_moments_symmetric(*mb.bodies[2].invariants),
+          "body 3 (beam2): inertia invariants X2_sr not exactly X2_rs^T, which the generated code assumes");
   require(mb.bodies[2].modal && pattern_within(zero_pattern(mb.bodies[2].modal->K),
           "100000010000001100001100000011000011"),
           "body 3 (beam2): modal stiffness non-zero where the generated code leaves it out");

@@ -2,7 +2,7 @@
 // Model: kane_beam
 // Model content hash (SHA-256): ca83ad7f541b13a7e43b2843afda21dcdf9ce3f6f08f50e2d122fbb507168c7b
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 3 (before CSE 5), dynamics 423
+// Operations (sympy.count_ops after CSE): kinematics 3 (before CSE 5), dynamics 405
 //
 // Kane's equations by the composite-body recursion (runtime/src/engine/composite_assembly.cpp).
 // On the way out, per body: acc_k, v_B, w_B, g_B unrolled; M_k(eta), h_k over the inertia
@@ -77,7 +77,7 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const Vec3T w_B(0, 0, wB1_2_0);
   const Eigen::Map<const Eigen::Matrix<T, 8, 1>> eta(q + 0);
   const Eigen::Matrix<T, 8, 1> etad = kin.u.template segment<8>(1);
-  // M_k(eta) and h_k over the invariants' possibly non-zero entries: 158 operations.
+  // M_k(eta) and h_k over the invariants' possibly non-zero entries: 140 operations.
   const T e_0 = eta[0];
   const T e_1 = eta[1];
   const T e_2 = eta[2];
@@ -151,30 +151,27 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const auto i1_cw_33_2_0 = inv.w[33][2];
   const auto i1_cw_3_2_0 = inv.w[3][2];
   const auto i1_cw_4_2_0 = inv.w[4][2];
-  const T tm1_0 = e_0*i1_X2_0_0_0;
-  const T tm1_1 = e_1*i1_X2_1_0_0 + tm1_0;
-  const T tm1_2 = e_1*i1_X2_9_0_0;
-  const T tm1_3 = e_0*i1_X2_8_0_0 + tm1_2;
-  const T tm1_4 = e_2*i1_X2_18_1_1;
-  const T tm1_5 = e_3*i1_X2_19_1_1 + e_4*i1_X2_20_1_1 + tm1_4;
-  const T tm1_6 = e_3*i1_X2_27_1_1;
-  const T tm1_7 = e_2*i1_X2_26_1_1 + e_4*i1_X2_28_1_1 + tm1_6;
-  const T tm1_8 = e_4*i1_X2_36_1_1;
-  const T tm1_9 = e_2*i1_X2_34_1_1 + e_3*i1_X2_35_1_1 + tm1_8;
-  const T tm1_10 = ed_5*(e_5*i1_X2_45_2_2 + e_6*i1_X2_53_2_2 + e_7*i1_X2_61_2_2) + ed_6*(e_5*i1_X2_46_2_2 + e_6*i1_X2_54_2_2 + e_7*i1_X2_62_2_2) + ed_7*(e_5*i1_X2_47_2_2 + e_6*i1_X2_55_2_2 + e_7*i1_X2_63_2_2);
-  const T tm1_11 = (wB_2)*(wB_2);
-  const T J_22 = 2.0*e_0*i1_X1_0_0_0 + e_0*tm1_1 + 2.0*e_1*i1_X1_1_0_0 + e_1*tm1_3 + e_2*tm1_5 + e_3*tm1_7 + e_4*tm1_9 + i1_Js_2_2 + i1_X0_0_0;
+  const T tm1_0 = e_0*i1_X2_0_0_0 + e_1*i1_X2_1_0_0;
+  const T tm1_1 = e_0*i1_X2_8_0_0 + e_1*i1_X2_9_0_0;
+  const T tm1_2 = e_2*i1_X2_18_1_1 + e_3*i1_X2_19_1_1 + e_4*i1_X2_20_1_1;
+  const T tm1_3 = e_2*i1_X2_26_1_1 + e_3*i1_X2_27_1_1 + e_4*i1_X2_28_1_1;
+  const T tm1_4 = e_2*i1_X2_34_1_1 + e_3*i1_X2_35_1_1 + e_4*i1_X2_36_1_1;
+  const T tm1_5 = ed_5*(e_5*i1_X2_45_2_2 + e_6*i1_X2_46_2_2 + e_7*i1_X2_47_2_2) + ed_6*(e_5*i1_X2_53_2_2 + e_6*i1_X2_54_2_2 + e_7*i1_X2_55_2_2) + ed_7*(e_5*i1_X2_61_2_2 + e_6*i1_X2_62_2_2 + e_7*i1_X2_63_2_2);
+  const T tm1_6 = i1_X1_0_0_0 + tm1_0;
+  const T tm1_7 = i1_X1_1_0_0 + tm1_1;
+  const T tm1_8 = (wB_2)*(wB_2);
+  const T J_22 = 2.0*e_0*i1_X1_0_0_0 + e_0*tm1_0 + 2.0*e_1*i1_X1_1_0_0 + e_1*tm1_1 + e_2*tm1_2 + e_3*tm1_3 + e_4*tm1_4 + i1_Js_2_2 + i1_X0_0_0;
   const T G_2_0 = e_2*i1_G1_2_2_0 + e_3*i1_G1_3_2_0 + e_4*i1_G1_4_2_0;
   const T G_2_1 = e_2*i1_G1_2_2_1 + e_3*i1_G1_3_2_1 + e_4*i1_G1_4_2_1;
   const T G_2_2 = e_0*i1_G1_0_2_2 + e_1*i1_G1_1_2_2 + i1_G0_2_2 + i1_Jpsi_2_2;
   const T G_2_3 = e_0*i1_G1_0_2_3 + e_1*i1_G1_1_2_3 + i1_G0_2_3 + i1_Jpsi_2_3;
   const T G_2_4 = e_0*i1_G1_0_2_4 + e_1*i1_G1_1_2_4 + i1_G0_2_4 + i1_Jpsi_2_4;
-  const T h_5 = -2.0*tm1_10*wB_2 + 2.0*wB_2*(ed_0*(e_1*i1_X2_8_0_0 + i1_X1_0_0_0 + tm1_0) + ed_1*(e_0*i1_X2_1_0_0 + i1_X1_1_0_0 + tm1_2) + ed_2*(e_3*i1_X2_26_1_1 + e_4*i1_X2_34_1_1 + tm1_4) + ed_3*(e_2*i1_X2_19_1_1 + e_4*i1_X2_35_1_1 + tm1_6) + ed_4*(e_2*i1_X2_20_1_1 + e_3*i1_X2_28_1_1 + tm1_8) + tm1_10);
-  const T h_6 = -tm1_11*(i1_X1_0_0_0 + tm1_1) + 2.0*wB_2*(ed_2*i1_cw_16_2_0 + ed_3*i1_cw_24_2_0 + ed_4*i1_cw_32_2_0);
-  const T h_7 = -tm1_11*(i1_X1_1_0_0 + tm1_3) + 2.0*wB_2*(ed_2*i1_cw_17_2_0 + ed_3*i1_cw_25_2_0 + ed_4*i1_cw_33_2_0);
-  const T h_8 = -tm1_11*tm1_5 + 2.0*wB_2*(ed_0*i1_cw_2_2_0 + ed_1*i1_cw_10_2_0);
-  const T h_9 = -tm1_11*tm1_7 + 2.0*wB_2*(ed_0*i1_cw_3_2_0 + ed_1*i1_cw_11_2_0);
-  const T h_10 = -tm1_11*tm1_9 + 2.0*wB_2*(ed_0*i1_cw_4_2_0 + ed_1*i1_cw_12_2_0);
+  const T h_5 = -2.0*tm1_5*wB_2 + 2.0*wB_2*(ed_0*tm1_6 + ed_1*tm1_7 + ed_2*tm1_2 + ed_3*tm1_3 + ed_4*tm1_4 + tm1_5);
+  const T h_6 = -tm1_6*tm1_8 + 2.0*wB_2*(ed_2*i1_cw_16_2_0 + ed_3*i1_cw_24_2_0 + ed_4*i1_cw_32_2_0);
+  const T h_7 = -tm1_7*tm1_8 + 2.0*wB_2*(ed_2*i1_cw_17_2_0 + ed_3*i1_cw_25_2_0 + ed_4*i1_cw_33_2_0);
+  const T h_8 = -tm1_2*tm1_8 + 2.0*wB_2*(ed_0*i1_cw_2_2_0 + ed_1*i1_cw_10_2_0);
+  const T h_9 = -tm1_3*tm1_8 + 2.0*wB_2*(ed_0*i1_cw_3_2_0 + ed_1*i1_cw_11_2_0);
+  const T h_10 = -tm1_4*tm1_8 + 2.0*wB_2*(ed_0*i1_cw_4_2_0 + ed_1*i1_cw_12_2_0);
   // gen_k = -h_k - M_k acc over the non-zero entries of M_k and acc (+ gravity).
   gen[0] = 0;
   gen[1] = 0;

@@ -2,7 +2,7 @@
 // Model: kane_beam
 // Model content hash (SHA-256): ca83ad7f541b13a7e43b2843afda21dcdf9ce3f6f08f50e2d122fbb507168c7b
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 3 (before CSE 5), dynamics 423
+// Operations (sympy.count_ops after CSE): kinematics 3 (before CSE 5), dynamics 405
 #include "kane_beam/kinematics.hpp"
 
 #include <cmath>
@@ -45,6 +45,8 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
           "000010010010000000000000000010010010000000010010010000000000000000010010010000000000000000010010"
           "0100000000000"),
           "body 2 (beam): inertia invariants non-zero where the generated code leaves them out");
+  require(second_moments_symmetric(*mb.bodies[1].invariants),
+          "body 2 (beam): inertia invariants X2_sr not exactly X2_rs^T, which the generated code assumes");
   require(mb.bodies[1].modal && pattern_within(zero_pattern(mb.bodies[1].modal->K),
           "1100000011000000001110000011100000111000000001110000011100000111"),
           "body 2 (beam): modal stiffness non-zero where the generated code leaves it out");

@@ -2,7 +2,7 @@
 // Model: space_manipulator
 // Model content hash (SHA-256): 2b1b0102d19b054fe57209066b386e14f2c62da25f58afd9661d88124fd39995
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 100 (before CSE 169), dynamics 1694
+// Operations (sympy.count_ops after CSE): kinematics 100 (before CSE 169), dynamics 1590
 #include "space_manipulator/kinematics.hpp"
 
 #include <cmath>
@@ -51,6 +51,8 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
           "001001001000000010000000000100100100000000010000000000100100100000000010000000000100100100000000"
           "001100100100000000000000000001100100100000000000000000001100100100000000000"),
           "body 3 (flex): inertia invariants non-zero where the generated code leaves them out");
+  require(second_moments_symmetric(*mb.bodies[2].invariants),
+          "body 3 (flex): inertia invariants X2_sr not exactly X2_rs^T, which the generated code assumes");
   require(mb.bodies[2].modal && pattern_within(zero_pattern(mb.bodies[2].modal->K),
           "110000000110000000001000000000111000000111000000111000000000111000000111000000111"),
           "body 3 (flex): modal stiffness non-zero where the generated code leaves it out");

@@ -58,6 +58,8 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
           "000001001100100100100000000000000000000001001100100100100000000000000000000001001100100100100000"
           "000000000"),
           "body 1 (beam): inertia invariants non-zero where the generated code leaves them out");
+  require(second_moments_symmetric(*mb.bodies[0].invariants),
+          "body 1 (beam): inertia invariants X2_sr not exactly X2_rs^T, which the generated code assumes");
   require(mb.bodies[0].modal && pattern_within(zero_pattern(mb.bodies[0].modal->K),
           "110000000000110000000000001100000000001100000000000011110000000011110000000011110000000011110000"
           "000000001111000000001111000000001111000000001111"),

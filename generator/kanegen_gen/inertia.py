@@ -89,7 +89,8 @@ def body_inertia_terms(inv, eta, etad, w):
     X = sp.Matrix(inv["X0"])
     Y = sp.zeros(3, 3)
     # Zq[r] = sum_s eta_s X2[r M + s]: X's quadratic part is sum_r eta_r Zq[r], and h's modal rows read the
-    # same sums (Z below), so they are formed once for both.
+    # same sums (Z below), so they are formed once for both. Y's sum_s eta_s X2[s M + r] is Zq[r]^T: the runtime
+    # forms X2_sr as X2_rs^T to the bit, which the generated constructor checks (second_moments_symmetric()).
     Zq = []
     for r in range(M):
         z = sp.zeros(3, 3)
@@ -99,10 +100,7 @@ def body_inertia_terms(inv, eta, etad, w):
     for r in range(M):
         X += eta[r] * (inv["X1_%d" % r] + inv["X1_%d" % r].T)
         X += eta[r] * Zq[r]
-        Yr = sp.Matrix(inv["X1_%d" % r])
-        for s in range(M):
-            Yr += eta[s] * inv["X2_%d" % (s * M + r)]
-        Y += etad[r] * Yr
+        Y += etad[r] * (sp.Matrix(inv["X1_%d" % r]) + Zq[r].T)
     J = X.trace() * sp.eye(3) - X + inv["Js"]
     wv = sp.Matrix(w)
     h = [0] * (6 + M)

@@ -50,13 +50,26 @@ BodyInvariants compute_invariants(const std::vector<MassPoint>& points, const st
       inv.A[r] += skew(psr) * Q[ip];
       for (int s = 0; s < M; ++s) {
         const Vec3 phs = p.phi.col(s), pss = p.psi.col(s);
-        inv.X2[r * M + s] += m * phr * phs.transpose();
+        if (s >= r) inv.X2[r * M + s] += m * phr * phs.transpose();
         inv.w[s * M + r] += m * phs.cross(phr);
         inv.beta[r * M + s] += Q[ip] * pss.cross(psr);
       }
     }
   }
+  // X2_sr = X2_rs^T by definition; formed as a transpose it is so to the bit, which the generated code relies on
+  // (it forms Y's sum_s eta_s X2_sr as the transpose of X's sum_s eta_s X2_rs: second_moments_symmetric()).
+  for (int r = 0; r < M; ++r)
+    for (int s = 0; s < r; ++s) inv.X2[r * M + s] = inv.X2[s * M + r].transpose();
   return inv;
+}
+
+bool second_moments_symmetric(const BodyInvariants& inv) {
+  const int M = inv.M;
+  if (static_cast<int>(inv.X2.size()) != M * M) return false;
+  for (int r = 0; r < M; ++r)
+    for (int s = 0; s < r; ++s)
+      if (inv.X2[r * M + s] != inv.X2[s * M + r].transpose()) return false;
+  return true;
 }
 
 BodyInertiaTerms::BodyInertiaTerms(int n_modes)

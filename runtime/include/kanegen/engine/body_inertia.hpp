@@ -78,4 +78,8 @@ std::string invariant_pattern(const BodyInvariants& inv);
 // that generated code, which leaves out the entries marked '0', may be used with these invariants.
 bool invariant_pattern_within(const BodyInvariants& inv, const char* pattern);
 
+// True if X2_sr = X2_rs^T exactly, entry for entry (compute_invariants() forms one as the other's transpose): the
+// check that generated code, which forms sum_s eta_s X2_sr as the transpose of sum_s eta_s X2_rs, may be used.
+bool second_moments_symmetric(const BodyInvariants& inv);
+
 }  // namespace kanegen
