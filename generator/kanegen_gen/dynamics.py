@@ -5,6 +5,7 @@ non-zero entries of K and G_axial. Then B and F by the composite recursion (comp
 statement is (target, sympy expression); the template writes the C++."""
 
 from dataclasses import dataclass, field
+from types import SimpleNamespace
 from typing import Dict, List, Optional, Tuple
 
 import sympy as sp
@@ -214,6 +215,15 @@ def _statement_ops(sums, stiff, membrane):
         n += sum(emit.ops(e) for _, e in m.ge) + emit.ops(m.qa) + emit.ops(m.N_over_k) + emit.ops(m.strain) + 1
         n += 1 + 2 + 2 * len(m.ge)  # the reciprocal, g[r] += q / 2, g[i] += (N / k) ge_i
     return n
+
+
+def _mk_pattern(topo, o):
+    """What the composite recursion needs of body o.k before its own step is formed: its number, modes and
+    M_k's non-zero entries (i, j, expression) with i <= j."""
+    b = topo.body(o.k)
+    terms, _ = body_frame_terms(topo, o, [0, 0, 0])
+    sums = body_sums(terms, inertia_terms(b, [terms.w_B[i] for i in range(3)]), 6 + b.n_modes)
+    return SimpleNamespace(k=o.k, M=b.n_modes, mk=sums.mk)
 
 
 def body_dynamics(model, topo, o, live=None):
@@ -502,10 +512,9 @@ class DynamicsContext:
 def dynamics_context(model, topo, outs, syms, column_walk="auto"):
     """Per body its own terms, the composite recursion (its column walk in the form `column_walk`,
     composite.WALK_FORMS), the applied loads, the reduction to b y' = f and b's LDL^T."""
-    bodies = [body_dynamics(model, topo, o) for o in outs]
-    inward = composite.inward_pass(topo, outs, bodies, column_walk)
-    # Again with what the recursion reads: on a body whose joints leave DOFs locked, the entries of M_k and
-    # gen_k that reach no free or prescribed speed (the Kane beam's out-of-plane moments, J_00 and J_11).
+    inward = composite.inward_pass(topo, outs, [_mk_pattern(topo, o) for o in outs], column_walk)
+    # The bodies' own steps with what the recursion reads: on a body whose joints leave DOFs locked, the entries
+    # of M_k and gen_k that reach no free or prescribed speed (the Kane beam's out-of-plane moments, J_00, J_11).
     live = composite.workspace_reads(inward)
     bodies = [body_dynamics(model, topo, o, live) for o in outs]
     looped = any(st[0] == "walk" for ib in inward for st in ib.statements)
