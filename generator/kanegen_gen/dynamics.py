@@ -217,32 +217,34 @@ def _statement_ops(sums, stiff, membrane):
     return n
 
 
+def _own_terms(topo, o, gravity):
+    """Body o.k's frame terms (and their definitions), its inertia terms and its sums, before any pruning."""
+    b = topo.body(o.k)
+    terms, defs = body_frame_terms(topo, o, gravity)
+    it = inertia_terms(b, [terms.w_B[i] for i in range(3)])
+    return b, terms, defs, it, body_sums(terms, it, 6 + b.n_modes)
+
+
 def _mk_pattern(topo, o):
     """What the composite recursion needs of body o.k before its own step is formed: its number, modes and
-    M_k's non-zero entries (i, j, expression) with i <= j."""
-    b = topo.body(o.k)
-    terms, _ = body_frame_terms(topo, o, [0, 0, 0])
-    sums = body_sums(terms, inertia_terms(b, [terms.w_B[i] for i in range(3)]), 6 + b.n_modes)
+    M_k's non-zero entries (i, j, expression) with i <= j (gravity does not enter M_k)."""
+    b, _, _, _, sums = _own_terms(topo, o, [0, 0, 0])
     return SimpleNamespace(k=o.k, M=b.n_modes, mk=sums.mk)
 
 
-def body_dynamics(model, topo, o, live=None):
+def body_dynamics(model, topo, o, live):
     """The Kane assembly of body o.k (kinematics output o) as structured data. live: the workspace
-    entries (composite.mk_name, composite.gen_name) that the composite recursion reads, or None for all;
-    M_k's other entries are not formed, and gen_k's are zero."""
-    b = topo.body(o.k)
+    entries (composite.mk_name, composite.gen_name) that the composite recursion reads; M_k's other
+    entries are not formed, and gen_k's are zero."""
+    b, terms, defs, it, sums = _own_terms(topo, o, model.gravity)
     M = b.n_modes
-    terms, defs = body_frame_terms(topo, o, model.gravity)
-    it = inertia_terms(b, [terms.w_B[i] for i in range(3)])
-    sums = body_sums(terms, it, 6 + M)
-    if live is not None:
-        ki = o.k - 1
-        sums.mk = [(i, j, e) for i, j, e in sums.mk if composite.mk_name(ki, i, j) in live]
-        sums.gen = [(i, e if composite.gen_name(ki, i) in live else sp.Integer(0)) for i, e in sums.gen]
-        used = _names([e for _, e in sums.gen])
-        sums.acc = [(n, e) for n, e in sums.acc if n in used]
-        frame = _names([e for _, e in sums.acc + sums.nu] + list(terms.w_B) + list(terms.g_B or []))
-        defs = [(n, e) for n, e in defs if n in frame]
+    ki = o.k - 1
+    sums.mk = [(i, j, e) for i, j, e in sums.mk if composite.mk_name(ki, i, j) in live]
+    sums.gen = [(i, e if composite.gen_name(ki, i) in live else sp.Integer(0)) for i, e in sums.gen]
+    used = _names([e for _, e in sums.gen])
+    sums.acc = [(n, e) for n, e in sums.acc if n in used]
+    frame = _names([e for _, e in sums.acc + sums.nu] + list(terms.w_B) + list(terms.g_B or []))
+    defs = [(n, e) for n, e in defs if n in frame]
     temps, assigned, _, after, _ = emit.cse_block(defs, "d%d" % b.index)
     g_B = terms.g_B
     consumed = _names([e for _, e in sums.gen] + [e for _, _, e in sums.mk] + [sums.kinetic])
