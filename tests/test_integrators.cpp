@@ -186,11 +186,12 @@ TEST_CASE("harmonic oscillator: rk4 global error matches its leading term and ha
 TEST_CASE("harmonic oscillator: rk4-dense takes no split steps and its interpolated outputs keep order 4",
           "[integrate]") {
   // Outputs every 0.05 s with steps that do not divide it: rk4 would split every step an output falls in.
-  // At a grid point the error is rk4's, e_grid(t) = t w^5 h^4 / 120 (test above). Between grid points the cubic
-  // Hermite interpolant adds (i) its error on the exact solution, s^2 (1 - s)^2 h^4 |x^(4)| / 24 <= h^4 w^4 / 384
-  // per component of (x, v/w), so sqrt(2) h^4 w^4 / 384 in the 2-norm, and (ii) the end points' errors carried
-  // through its weights: those of the states sum to 1 (both in [0, 1]), those of the derivatives are at most
-  // 4/27 h each and multiply errors of size w e_grid, so (ii) <= e_grid (1 + 8/27 w h).
+  // At a grid point the error is rk4's, e_grid(t) = t w^5 h^4 / 120 (test above). Between grid points RK4's
+  // continuous extension x0 + h sum_i b_i(s) k_i is, on x' = i w x (the complex form of (x, v/w), whose modulus
+  // is the 2-norm here), R_s(z) x0 with z = i w h and R_s(z) = e^{s z} + e_s z^4 + O(z^5),
+  // e_s = -s^2 (1 - s)(3 - s) / 24, |e_s| <= 0.0146 on [0, 1]. So it adds (i) 0.0146 (w h)^4 on the exact
+  // solution, and (ii) the error of x0 carried by R_s, |R_s(z)|^2 = 1 - s^2 (1 - s)(3 - s) (w h)^4 / 12 + O((w h)^6)
+  // <= 1 + (w h)^4 for the steps below: (ii) <= e_grid (1 + (w h)^4).
   const double w = 2 * kPi, t_end = 5;
   std::vector<double> errors;
   for (double h : {0.0137, 0.00685}) {
@@ -201,9 +202,9 @@ TEST_CASE("harmonic oscillator: rk4-dense takes no split steps and its interpola
     CHECK(run.observed == 101);
     const long grid_steps = static_cast<long>(std::ceil(t_end / h));  // the last one shortened to end at t_end
     CHECK(run.result.stats.steps == grid_steps);
-    CHECK(run.result.stats.rhs_evals == 4 * grid_steps + 1);  // the end's derivative is the next step's stage 1
+    CHECK(run.result.stats.rhs_evals == 4 * grid_steps);  // the outputs need no evaluation of their own
     const double e_grid = t_end * std::pow(w, 5) * std::pow(h, 4) / 120;
-    const double bound = e_grid * (1 + 8.0 / 27 * w * h) + std::sqrt(2.0) * std::pow(w * h, 4) / 384;
+    const double bound = e_grid * (1 + std::pow(w * h, 4)) + 0.0146 * std::pow(w * h, 4);
     CAPTURE(h, run.max_error, e_grid, bound);
     CHECK(run.max_error <= bound);
     CHECK(run.max_error >= 0.9 * e_grid);  // the last output is a grid point carrying the full error

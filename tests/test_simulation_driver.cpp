@@ -74,8 +74,8 @@ TEST_CASE("driver: a program's own SIGINT handler survives two runs; a stop in t
 
 namespace {
 
-// An evaluator that requests a stop at its n-th evaluation, as another thread or a signal handler
-// may at any moment: inside an integration step, not at an output time.
+// An evaluator that counts its evaluations and requests a stop at its n-th (none for n = 0), as another
+// thread or a signal handler may at any moment: inside an integration step, not at an output time.
 class StopAtEvaluation final : public Evaluator {
  public:
   StopAtEvaluation(const MultibodyModel& mb, long n, const StopSource& stop)
@@ -111,6 +111,47 @@ TEST_CASE("driver: a stop requested inside a step ends the run at the next evalu
   CHECK(s.result.status == IntegrationStatus::StoppedByObserver);
   CHECK(s.diagnosis().find("stopped on request at t = ") != std::string::npos);
   CHECK(s.result.t_reached < 1.0);
+}
+
+TEST_CASE("driver: rhs() at the state of its last evaluation returns it without evaluating again", "[driver]") {
+  const MultibodyModel mb = build_multibody(load_model(kPendulum));
+  StopSource never;
+  StopAtEvaluation ev(mb, 0, never);
+  MultibodySystem sys(ev, EvalOptions{});
+  const OdeSystem ode = sys.ode();
+  Eigen::VectorXd x = sys.initial_state(), x2 = x, first(x.size()), again(x.size());
+  x2[0] += 0.1;
+  REQUIRE(sys.rhs(0.5, x, first));
+  const double kinetic = sys.view().energies->kinetic;
+  CHECK(ev.count() == 1);
+  REQUIRE(sys.rhs(0.5, x, again));  // the output row's evaluation again
+  REQUIRE(ode.rhs(0.5, x, again));  // the next step's first stage: it needs less than the row had
+  CHECK(ev.count() == 1);
+  CHECK(again == first);
+  CHECK(sys.view().energies->kinetic == kinetic);
+  REQUIRE(ode.rhs(0.5, x2, again));  // another state, without the kinetic energy
+  REQUIRE(sys.rhs(0.5, x2, again));  // so an output row there evaluates
+  CHECK(ev.count() == 3);
+  REQUIRE(sys.rhs(0.5 + 1e-12, x2, again));  // another time
+  CHECK(ev.count() == 4);
+  sys.forget_evaluation();
+  REQUIRE(sys.rhs(0.5 + 1e-12, x2, again));
+  CHECK(ev.count() == 5);
+
+  SECTION("rk4-dense with steps of four output intervals: the row at a step's end is the next step's stage 1") {
+    SimulationOptions opt = short_run();
+    opt.integrator.method = "rk4-dense";
+    opt.integrator.fixed_step = 4 * opt.output_dt;
+    StopAtEvaluation counted(mb, 0, never);
+    RunRecorder rows;
+    const SimulationSummary s = simulate(counted, opt, {&rows});
+    REQUIRE(s.completed());
+    CHECK(s.result.stats.steps == 3);  // 0.4, 0.8, and 1.0 shortened
+    CHECK(rows.rows() == 11);
+    // 4 stages a step, one per row, less the first stage of each step: it is the row at the step's start.
+    CHECK(s.result.stats.rhs_evals == 4 * 3);
+    CHECK(counted.count() == 4 * 3 + 11 - 3);
+  }
 }
 
 TEST_CASE("driver: observers see every output row; an observer can stop the run with its reason", "[driver]") {

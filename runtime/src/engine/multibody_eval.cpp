@@ -449,8 +449,13 @@ void evaluate(const MultibodyModel& model, MultibodyData& d, double t, const Eig
 
 Vec3 beam_deflection(const MultibodyModel& model, int body, const ShapeAt& shape, const Eigen::Ref<const Eigen::VectorXd>& q) {
   const BodyModel& bm = model.bodies[body - 1];
-  if (bm.n_modes == 0) return Vec3::Zero();
-  return shape.phi * q.segment(bm.modal_coord, bm.n_modes);
+  // A loop over the modes rather than Eigen's product of a dynamic 3 x M by M: an output row reads it
+  // twice (the small-deformation monitor and a deflection sensor), and the general product's set-up was
+  // most of its cost.
+  Vec3 u = Vec3::Zero();
+  const double* eta = q.data() + bm.modal_coord;
+  for (int r = 0; r < bm.n_modes; ++r) u += shape.phi.col(r) * eta[r];
+  return u;
 }
 
 }  // namespace kanegen

@@ -277,6 +277,9 @@ bool MultibodySystem::reduce_quasi_static_axial() {
   if (bodies.empty()) return false;
   qs_ = std::make_unique<QuasiStaticAxial>(model_, bodies, opt_, QuasiStaticAxial::kDefaultCorrections, &ev_);
   reduced_size_ = qs_->reduced_size();
+  remembered_.valid = false;
+  remembered_.x.resize(reduced_size_);
+  remembered_.xdot.resize(reduced_size_);
   x_full_ = Eigen::VectorXd::Zero(qs_->full_size());
   xdot_full_ = Eigen::VectorXd::Zero(qs_->full_size());
   jacobian_.reset();

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 #include <utility>
 
@@ -20,6 +21,8 @@ MultibodySystem::MultibodySystem(Evaluator& ev, EvalOptions opt, StopToken stop)
     : model_(ev.model()), ev_(ev), opt_(opt), opt_integration_(opt), stop_(std::move(stop)),
       ydot_(Eigen::VectorXd::Zero(model_.ny)), lambda_(Eigen::VectorXd::Zero(model_.np)) {
   opt_integration_.kinetic_energy = false;
+  remembered_.x.resize(state_size());
+  remembered_.xdot.resize(state_size());
   for (const BodyModel& bm : model_.bodies) {
     if (bm.quaternion) quaternion_bodies_.push_back(&bm);
     for (const JointAngle& ang : bm.angles)
@@ -109,7 +112,24 @@ bool MultibodySystem::derivative(double t, const Eigen::Ref<const Eigen::VectorX
     failure_ = "stop requested";
     return false;
   }
-  if (qs_) return derivative_reduced(t, x, xdot, opt);
+  if (remembered_.valid && t == remembered_.t &&
+      std::memcmp(x.data(), remembered_.x.data(), sizeof(double) * static_cast<std::size_t>(x.size())) == 0) {
+    xdot = remembered_.xdot;
+    return true;
+  }
+  remembered_.valid = false;
+  if (!(qs_ ? derivative_reduced(t, x, xdot, opt) : derivative_full(t, x, xdot, opt))) return false;
+  if (opt.kinetic_energy) {
+    remembered_.t = t;
+    remembered_.x = x;
+    remembered_.xdot = xdot;
+    remembered_.valid = true;
+  }
+  return true;
+}
+
+bool MultibodySystem::derivative_full(double t, const Eigen::Ref<const Eigen::VectorXd>& x,
+                                      Eigen::Ref<Eigen::VectorXd> xdot, const EvalOptions& opt) {
   const int nq = model_.nq, ny = model_.ny;
   // A non-finite q or y reaches b, f or u and so fails the solve or the test below, where it is then
   // named as the cause (W enters no derivative; a coordinate that moves only massless bodies would not,

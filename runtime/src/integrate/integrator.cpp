@@ -70,7 +70,7 @@ std::string integrator_descriptions() {
          "cash-karp54: Cash-Karp 5(4), adaptive, steps land on output times (Boost.Odeint)\n"
          "rkf78: Runge-Kutta-Fehlberg 7(8), adaptive, steps land on output times (Boost.Odeint)\n"
          "rk4: classical Runge-Kutta 4, fixed step (fixed_step), steps split at output times (Boost.Odeint)\n"
-         "rk4-dense: classical Runge-Kutta 4, fixed step, outputs by cubic Hermite interpolation (no split steps)\n"
+         "rk4-dense: classical Runge-Kutta 4, fixed step, outputs by its continuous extension of order 3 (no split steps)\n"
          "cvode-bdf: SUNDIALS CVODE, BDF orders 1-5, Newton with dense direct solver, for stiff systems\n"
          "cvode-adams: SUNDIALS CVODE, Adams-Moulton orders 1-12, Newton with dense direct solver\n"
          "arkode-esdirk3: SUNDIALS ARKODE, L-stable ESDIRK 3(2), 5 stages (ESDIRK325L2SA), Newton, dense solver\n"

@@ -203,54 +203,73 @@ void run_rk4(Run& run, const Eigen::VectorXd& x0) {
   }
 }
 
-// Cubic Hermite interpolation at t_out in [t0, t1] through both ends' states and derivatives. Its error,
-// at most h^4/384 max|x''''| (h = t1 - t0), is of the order of an RK4 step's, so outputs keep the fourth order.
-void hermite(double t_out, double t0, const State& x0, const State& f0, double t1, const State& x1, const State& f1,
-             State& out) {
-  const double h = t1 - t0;
-  const double s = (t_out - t0) / h;
+// Odeint's RK4 calls the system for its stages 2 to 4 in order; this one keeps their derivatives for the
+// dense output.
+struct StageRecorder {
+  RhsEvaluator* evaluator;
+  State* stages;  // k2, k3, k4
+  int* next;
+  void operator()(const State& x, State& dxdt, double t) const {
+    evaluator->eval(x.data(), dxdt.data(), t);
+    stages[(*next)++] = dxdt;
+  }
+};
+
+// RK4's continuous extension (Hairer, Norsett & Wanner, Solving ODEs I, sec. II.6): x(t0 + s h) =
+// x0 + h (b1(s) k1 + b2(s) (k2 + k3) + b4(s) k4), from the step's own stages, so an output row needs no
+// evaluation at the step's end before it. Of order 3 (an error of O(h^4), as a cubic Hermite interpolant's),
+// it keeps the outputs at the order of an RK4 step's local error; at s = 1 it is the step.
+void rk4_continuous(double s, double h, const State& x0, const State& k1, const State* k234, State& out) {
   const double s2 = s * s, s3 = s2 * s;
-  const double c_x0 = 2 * s3 - 3 * s2 + 1, c_f0 = h * (s3 - 2 * s2 + s), c_x1 = 3 * s2 - 2 * s3, c_f1 = h * (s3 - s2);
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = c_x0 * x0[i] + c_f0 * f0[i] + c_x1 * x1[i] + c_f1 * f1[i];
+  const double b1 = h * (s - 1.5 * s2 + 2.0 / 3.0 * s3), b23 = h * (s2 - 2.0 / 3.0 * s3),
+               b4 = h * (2.0 / 3.0 * s3 - 0.5 * s2);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = x0[i] + b1 * k1[i] + b23 * (k234[0][i] + k234[1][i]) + b4 * k234[2][i];
 }
 
 // rk4-dense: RK4 on the grid t0 + m h with no split steps (only the last is shortened to end at t_end); outputs
-// inside a step are interpolated. The derivative at a step's end is the next step's first stage, so the
-// interpolation costs no evaluation: with outputs denser than the step, a third to a quarter of rk4's steps.
+// inside a step are interpolated with the step's stages, and a step whose end is an output time ends exactly
+// there. Every output is observed before the next step's first stage is evaluated, so a right-hand side that
+// remembers its last evaluation (MultibodySystem) serves an output row at a step's end and that stage with one.
+// With outputs denser than the step, a third to a quarter of rk4's steps.
 void run_rk4_dense(Run& run, const Eigen::VectorXd& x0) {
   const int n = run.sys.size;
   IntegrationStats& stats = run.result.stats;
   RhsEvaluator evaluator(run.sys, stats);
-  const SystemRef system{&evaluator};
+  State stages[3] = {State(n), State(n), State(n)};
+  int next_stage = 0;
+  const StageRecorder system{&evaluator, stages, &next_stage};
   odeint::runge_kutta4<State> stepper;
-  State x(x0.data(), x0.data() + n), dxdt(n), x_new(n), dxdt_new(n), x_out(n);
+  State x(x0.data(), x0.data() + n), dxdt(n), x_new(n), x_out(n);
   const std::vector<double>& outputs = run.output_times;
   const double h = run.opt.fixed_step;
   const double snap = 1e-9 * h;  // an output this close to a step's end is that end (as in rk4)
   double t = run.t0;
   long m = 0;
   try {
-    system(x, dxdt, t);
     std::size_t k = run.first_output;
     while (k < outputs.size()) {
       if (stats.steps >= run.opt.max_steps) return run.fail(t, max_steps_text(run.opt.max_steps, t));
+      evaluator.eval(x.data(), dxdt.data(), t);
       double t_new = run.t0 + static_cast<double>(++m) * h;
       if (t_new > run.t_end - snap) t_new = run.t_end;
+      std::size_t k_end = k;
+      while (k_end < outputs.size() && outputs[k_end] <= t_new + snap) ++k_end;
+      if (k_end > k && outputs[k_end - 1] >= t_new - snap) t_new = outputs[k_end - 1];
+      next_stage = 0;
       stepper.do_step(system, x, dxdt, t, x_new, t_new - t);
       ++stats.steps;
       const int bad = first_non_finite(x_new.data(), n);
       if (bad >= 0) return run.fail(t, non_finite_text("state", "x", x_new.data(), bad, t_new));
-      system(x_new, dxdt_new, t_new);
-      for (; k < outputs.size() && outputs[k] <= t_new + snap; ++k) {
+      for (; k < k_end; ++k) {
         const double* x_k = x_new.data();
-        if (outputs[k] < t_new - snap) {
-          hermite(outputs[k], t, x, dxdt, t_new, x_new, dxdt_new, x_out);
+        if (outputs[k] < t_new) {
+          rk4_continuous((outputs[k] - t) / (t_new - t), t_new - t, x, dxdt, stages, x_out);
           x_k = x_out.data();
         }
         if (!run.emit(outputs[k], x_k, n)) return;
       }
       x.swap(x_new);
-      dxdt.swap(dxdt_new);
       t = t_new;
     }
     run.result.status = IntegrationStatus::Completed;

@@ -193,13 +193,25 @@ std::vector<RunSetup> default_plan(const MultibodyModel& model, const StudyOptio
   const double h_limit = f.highest > 0 ? 2.785 / f.highest : opt.output_dt;
   // The full plan steps by sqrt(2)-ish rather than 2: rk4's error goes as h^4, so a factor of 2
   // moves it 16 times and the fastest step within a tolerance could be missed by up to 2x in cost.
-  const std::vector<double> factors =
-      quick ? std::vector<double>{1.2, 0.8, 0.4, 0.2, 0.1} : std::vector<double>{1.2, 0.8, 0.6, 0.4, 0.3, 0.2, 0.1};
+  // 0.95: geometric stiffening raises the highest frequency of a spinning model above the one at rest, so the
+  // limit may fall between 0.95 and 1.2, where a run's failure shows it.
+  const std::vector<double> factors = quick ? std::vector<double>{1.2, 0.8, 0.4, 0.2, 0.1}
+                                            : std::vector<double>{1.2, 0.95, 0.8, 0.6, 0.4, 0.3, 0.2, 0.1};
+  const auto add = [&](const char* method, double h) {
+    if (opt.t_end / h > static_cast<double>(opt.max_steps)) return;
+    for (const RunSetup& s : plan)
+      if (s.method == method && std::abs(s.tolerance - h) <= 1e-12 * h) return;
+    plan.push_back({method, h});
+  };
   for (const char* method : quick ? std::vector<const char*>{"rk4"} : std::vector<const char*>{"rk4", "rk4-dense"})
     for (double factor : factors) {
       const double h = factor * h_limit;
-      if (opt.t_end / h > static_cast<double>(opt.max_steps)) continue;
-      plan.push_back({method, h});
+      add(method, h);
+      // rk4-dense also at the largest step below h that puts every output time, or every k-th step's end, on
+      // a step's end: the output row there is the next step's first stage (one evaluation for both).
+      if (std::string(method) == "rk4-dense" && opt.output_dt > 0)
+        add(method, h >= opt.output_dt ? opt.output_dt * std::floor(h / opt.output_dt + 1e-9)
+                                       : opt.output_dt / std::ceil(opt.output_dt / h - 1e-9));
     }
   return plan;
 }

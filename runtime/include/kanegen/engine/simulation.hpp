@@ -48,7 +48,13 @@ class MultibodySystem {
   // x' = F(t, x); false (with failure()) if b is not positive definite or the state is not finite.
   // The evaluation has all the energies; ode()'s right-hand side, the same x', leaves out the kinetic
   // energy (EvalOptions::kinetic_energy).
+  // Called again at the same t and the same bits of x as the last rhs() call, with no evaluation through
+  // this system in between, rhs() and ode()'s right-hand side return its x' and leave the evaluation
+  // (view(), lambda()) as it is: an output row at a step's end and the next step's first stage cost one
+  // evaluation between them. A caller that evaluates through evaluator() in between calls
+  // forget_evaluation() first.
   bool rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot);
+  void forget_evaluation() { remembered_.valid = false; }
   const std::string& failure() const { return failure_; }
   const MultibodyModel& model() const { return model_; }
   // The evaluation of the last rhs() call. Reduced, it is the evaluator's at the membrane guess of the
@@ -79,12 +85,15 @@ class MultibodySystem {
   // OdeSystem::second_order of the state: its number of coordinates if each is the integral of the
   // speed of the same index (no Euler parameters), else 0.
   int second_order_states() const;
-  // rhs() evaluated with `opt` (opt_ or opt_integration_).
+  // rhs() evaluated with `opt` (opt_ or opt_integration_), or the remembered x' (rhs()).
   bool derivative(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
                   const EvalOptions& opt);
   // False, with failure() "non-finite state" if x is not finite (else the failure already set): the
   // diagnosis of a failed evaluation, which a non-finite x causes without being tested up front.
   bool fail_naming_state(const Eigen::Ref<const Eigen::VectorXd>& x);
+  // derivative() of the full state, after its stop test.
+  bool derivative_full(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
+                       const EvalOptions& opt);
   // derivative() of the reduced state, after its stop test (defined in quasi_static_axial.cpp).
   bool derivative_reduced(double t, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> xdot,
                           const EvalOptions& opt);
@@ -107,6 +116,12 @@ class MultibodySystem {
   Eigen::VectorXd x_full_, xdot_full_;        // reduced: the full state and its rate at the last rhs()
   Energies reduced_energies_;                 // reduced: the evaluator's, with the stretch's strain energy
   std::optional<EvaluationView> reduced_view_;  // reduced: the evaluator's view onto reduced_energies_
+  // The last evaluation with all the energies, while it is the evaluator's last (rhs()); sized with the state.
+  struct Remembered {
+    bool valid = false;
+    double t = 0;
+    Eigen::VectorXd x, xdot;
+  } remembered_;
 };
 
 // What a run does, apart from which engine evaluates and who observes. The defaults here are the
