@@ -152,6 +152,16 @@ TEST_CASE("driver: rhs() at the state of its last evaluation returns it without 
     CHECK(s.result.stats.rhs_evals == 4 * 3);
     CHECK(counted.count() == 4 * 3 + 11 - 3);
   }
+  SECTION("rkf78 lands on the output times: each row is the next step's first stage") {
+    SimulationOptions opt = short_run();
+    opt.integrator.method = "rkf78";
+    StopAtEvaluation counted(mb, 0, never);
+    const SimulationSummary s = simulate(counted, opt, {});
+    REQUIRE(s.completed());
+    // 11 rows evaluate (t0 and 10 outputs); of the integrator's evaluations, the first stage at t0 and at the
+    // end of each of the 10 steps that land on an output are those rows' evaluations.
+    CHECK(counted.count() == 11 + (s.result.stats.rhs_evals - 11));
+  }
 }
 
 TEST_CASE("driver: observers see every output row; an observer can stop the run with its reason", "[driver]") {

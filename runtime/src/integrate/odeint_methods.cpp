@@ -138,8 +138,6 @@ void run_adaptive(Run& run, const Eigen::VectorXd& x0, Controlled& stepper, int 
       ++stats.steps;
       const int bad = first_non_finite(x_new.data(), n);
       if (bad >= 0) return run.fail(t, non_finite_text("state", "x", x_new.data(), bad, t_new));
-      if constexpr (!kDenseFsal) system(x_new, dxdt_new, t_new);
-
       for (; k < outputs.size() && outputs[k] <= t_new; ++k) {
         const double* x_k = x_new.data();
         if constexpr (kDenseFsal) {
@@ -150,6 +148,9 @@ void run_adaptive(Run& run, const Eigen::VectorXd& x0, Controlled& stepper, int 
         }
         if (!run.emit(outputs[k], x_k, n)) return;
       }
+      // After the outputs: a step that landed on one was evaluated there for its row, which a right-hand side
+      // that remembers its last evaluation (MultibodySystem) returns as this next step's first stage.
+      if constexpr (!kDenseFsal) system(x_new, dxdt_new, t_new);
       x.swap(x_new);
       dxdt.swap(dxdt_new);
       t = t_new;
