@@ -402,8 +402,9 @@ class Forwarding : public Evaluator {
   void solve_again(const Eigen::Ref<const Eigen::VectorXd>& rhs, Eigen::Ref<Eigen::VectorXd> x) const override {
     inner_->solve_again(rhs, x);
   }
-  bool solve_holding(const std::vector<int>& held, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override {
-    return inner_->solve_holding(held, ydot, failure);
+  bool solve_holding(const std::vector<int>& held, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure,
+                     const Eigen::VectorXd* f_added = nullptr) override {
+    return inner_->solve_holding(held, ydot, failure, f_added);
   }
 
  private:
@@ -493,9 +494,12 @@ class ClaimingADiagonalB final : public Forwarding {
 
 TEST_CASE("quasi-static axial: the reaction leaves out only b's structural zeros", "[quasi_static]") {
   // Given the evaluator whose structure it may use, QuasiStaticAxial leaves b_ao y'_o out of the reaction
-  // where b's pattern has no entry between an axial speed and a speed not held: the same bits as the whole
-  // column's sum of zeros. The flexible tree's axial modes do couple its joints; there a false claim of a
-  // diagonal b must change the result (the check can fail), and the true pattern must not.
+  // where b's pattern has no entry between an axial speed and a speed not held: the same sum of zeros as the
+  // whole column. Where no axial speed couples, it also solves once for f and the correction's force
+  // together: the same eta_a bits, and y' to the rounding of the two solves it replaces (b_oo^-1 f and
+  // b_oo^-1 of the force, the correction 300 times |y'| on the Kane beam): 16 ny eps cond(b_oo) times their
+  // sizes. The flexible tree's axial modes do couple its joints; there a false claim of a diagonal b must
+  // change the result by more (the check can fail), and the true pattern must not change it at all.
   struct Case {
     const char* file;
     const char* scenario;
@@ -519,10 +523,10 @@ TEST_CASE("quasi-static axial: the reaction leaves out only b's structural zeros
     ClaimingADiagonalB diagonal(make_evaluator(mb, Engine::Generated));
     QuasiStaticAxial whole(mb, bodies, opt), structural(mb, bodies, opt, QuasiStaticAxial::kDefaultCorrections,
                                                             generated.get()),
-        claimed(mb, bodies, opt, QuasiStaticAxial::kDefaultCorrections, &diagonal);
+        claimed(mb, bodies, opt, QuasiStaticAxial::kDefaultCorrections, &diagonal), guess_only(mb, bodies, opt, 0);
     const int n = mb.nq + mb.ny + 1;
-    Eigen::VectorXd x(n), xr(whole.reduced_size()), x_whole(n), x_structural(n), x_claimed(n), yd_whole(mb.ny),
-        yd_structural(mb.ny), yd_claimed(mb.ny);
+    Eigen::VectorXd x(n), xr(whole.reduced_size()), x_whole(n), x_structural(n), x_claimed(n), x_guess(n),
+        yd_whole(mb.ny), yd_structural(mb.ny), yd_claimed(mb.ny), yd_guess(mb.ny);
     std::string failure;
     int differ = 0;
     for (int sample = 0; sample < 6; ++sample) {
@@ -532,12 +536,18 @@ TEST_CASE("quasi-static axial: the reaction leaves out only b's structural zeros
       whole.expand(xr, x_whole);
       whole.expand(xr, x_structural);
       whole.expand(xr, x_claimed);
+      whole.expand(xr, x_guess);
+      REQUIRE(guess_only.solve(*generated, t, x_guess, yd_guess, failure));
       REQUIRE(whole.solve(*generated, t, x_whole, yd_whole, failure));
+      const double rounding = 16 * mb.ny * std::numeric_limits<double>::epsilon() * generated->condition_estimate() *
+                              (yd_guess.norm() + (yd_whole - yd_guess).norm());
       REQUIRE(structural.solve(*generated, t, x_structural, yd_structural, failure));
       REQUIRE(claimed.solve(diagonal, t, x_claimed, yd_claimed, failure));
+      CAPTURE(sample, rounding, (yd_structural - yd_whole).norm(), (yd_claimed - yd_whole).norm());
       CHECK(x_structural == x_whole);
-      CHECK(yd_structural == yd_whole);
-      if (!(x_claimed == x_whole && yd_claimed == yd_whole)) ++differ;
+      if (c.couples) CHECK(yd_structural == yd_whole);
+      CHECK((yd_structural - yd_whole).norm() <= rounding);
+      if (!(x_claimed == x_whole && (yd_claimed - yd_whole).norm() <= rounding)) ++differ;
     }
     CHECK((differ > 0) == c.couples);
   }

@@ -47,8 +47,8 @@ bool GenericEvaluator::solve(Eigen::Ref<Eigen::VectorXd> ydot, std::string& fail
 }
 
 bool GenericEvaluator::solve_holding(const std::vector<int>& held, Eigen::Ref<Eigen::VectorXd> ydot,
-                                     std::string& failure) {
-  detail::hold_speeds(data_.b, data_.f, held, held_b_, held_f_);
+                                     std::string& failure, const Eigen::VectorXd* f_added) {
+  detail::hold_speeds(data_.b, data_.f, held, held_b_, held_f_, f_added);
   factored_b_ = &held_b_;
   articulated_factored_ = false;
   return detail::cholesky_solve(ldlt_, held_b_, held_f_, ydot, failure);
@@ -78,7 +78,8 @@ void Evaluator::solve_again(const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref
   throw std::logic_error("solve_again: not implemented by this evaluator");
 }
 
-bool Evaluator::solve_holding(const std::vector<int>&, Eigen::Ref<Eigen::VectorXd>, std::string&) {
+bool Evaluator::solve_holding(const std::vector<int>&, Eigen::Ref<Eigen::VectorXd>, std::string&,
+                              const Eigen::VectorXd*) {
   throw std::logic_error("solve_holding: not implemented by this evaluator");
 }
 

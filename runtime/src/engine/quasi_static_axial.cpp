@@ -127,6 +127,7 @@ QuasiStaticAxial::QuasiStaticAxial(const MultibodyModel& model, const std::vecto
             structure_->mass_entry_possible(o, axial_[i].speed))
           couples_[i] = 1;
     }
+  none_couples_ = structure_ && std::find(couples_.begin(), couples_.end(), 1) == couples_.end();
 }
 
 void QuasiStaticAxial::reduce(const Eigen::Ref<const Eigen::VectorXd>& x_full,
@@ -224,6 +225,42 @@ bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd
   // free_ = y' with the axial accelerations zero and lambda_ its reaction, at the current x_full.
   EvalOptions opt = opt_;
   opt.kinetic_energy = kinetic_energy;
+  if (structural && none_couples_ && corrections_ == 1 && refresh == Refresh::Linearised) {
+    // No axial row coupled to the others: the reaction before the correction is -f_a alone, so the correction
+    // delta_a = f_a / k_a and its force on the bending rows are known before the solve, and one solve with
+    // that force added to f gives what the general path's two do (b_oo^-1 f, then b_oo^-1 of the force) up
+    // to rounding. The manipulator's and the Kane beam's right-hand sides take this path.
+    ev.evaluate(t, x_full.head(nq), x_full.segment(nq, ny), opt);
+    const Eigen::VectorXd& f = ev.view().f;
+    for (int i = 0; i < na; ++i) {
+      const AxialMode& a = axial_[static_cast<size_t>(i)];
+      lambda_[i] = -f[a.speed];
+      const double delta = f[a.speed] / a.k;
+      x_full[a.coord] += delta;
+      shift_[i] = delta_[i] = delta;
+    }
+    if (rates_from_membrane_) membrane_correction_force(delta_);
+    if (!ev.solve_holding(axial_speeds_, free_, failure, rates_from_membrane_ ? &correction_force_ : nullptr))
+      return false;
+  } else if (!solve_general(ev, t, x_full, failure, refresh, structural, opt)) {
+    return false;
+  }
+  ydot = free_;
+  // The membrane guess has no stretch (N_r = 0), so the strain energy of a stretch delta_r is k_r delta_r^2 / 2
+  // exactly; evaluated again, the evaluator has it already.
+  stretch_energy_ = 0.0;
+  if (refresh == Refresh::Linearised)
+    for (int i = 0; i < na; ++i) {
+      const double delta = x_full[axial_[i].coord] - guess_[i];
+      stretch_energy_ += 0.5 * axial_[i].k * delta * delta;
+    }
+  return true;
+}
+
+// solve()'s general path: the evaluation, the held solve and the reaction, then each correction.
+bool QuasiStaticAxial::solve_general(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd> x_full, std::string& failure,
+                                     Refresh refresh, bool structural, const EvalOptions& opt) {
+  const int nq = model_.nq, ny = model_.ny, na = axial_count();
   const auto evaluate = [&]() {
     ev.evaluate(t, x_full.head(nq), x_full.segment(nq, ny), opt);
     if (!ev.solve_holding(axial_speeds_, free_, failure)) return false;
@@ -257,15 +294,6 @@ bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd
     }
     if (it + 1 < corrections_) reaction(ev.view(), structural);
   }
-  ydot = free_;
-  // The membrane guess has no stretch (N_r = 0), so the strain energy of a stretch delta_r is k_r delta_r^2 / 2
-  // exactly; evaluated again, the evaluator has it already.
-  stretch_energy_ = 0.0;
-  if (refresh == Refresh::Linearised)
-    for (int i = 0; i < na; ++i) {
-      const double delta = x_full[axial_[i].coord] - guess_[i];
-      stretch_energy_ += 0.5 * axial_[i].k * delta * delta;
-    }
   return true;
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
 
@@ -197,22 +198,24 @@ std::vector<RunSetup> default_plan(const MultibodyModel& model, const StudyOptio
   // limit may fall between 0.95 and 1.2, where a run's failure shows it.
   const std::vector<double> factors = quick ? std::vector<double>{1.2, 0.8, 0.4, 0.2, 0.1}
                                             : std::vector<double>{1.2, 0.95, 0.8, 0.6, 0.4, 0.3, 0.2, 0.1};
-  const auto add = [&](const char* method, double h) {
-    if (opt.t_end / h > static_cast<double>(opt.max_steps)) return;
-    for (const RunSetup& s : plan)
-      if (s.method == method && std::abs(s.tolerance - h) <= 1e-12 * h) return;
-    plan.push_back({method, h});
-  };
-  for (const char* method : quick ? std::vector<const char*>{"rk4"} : std::vector<const char*>{"rk4", "rk4-dense"})
+  for (const char* method : quick ? std::vector<const char*>{"rk4"} : std::vector<const char*>{"rk4", "rk4-dense"}) {
+    std::vector<double> steps;
     for (double factor : factors) {
       const double h = factor * h_limit;
-      add(method, h);
+      steps.push_back(h);
       // rk4-dense also at the largest step below h that puts every output time, or every k-th step's end, on
       // a step's end: the output row there is the next step's first stage (one evaluation for both).
       if (std::string(method) == "rk4-dense" && opt.output_dt > 0)
-        add(method, h >= opt.output_dt ? opt.output_dt * std::floor(h / opt.output_dt + 1e-9)
-                                       : opt.output_dt / std::ceil(opt.output_dt / h - 1e-9));
+        steps.push_back(h >= opt.output_dt ? opt.output_dt * std::floor(h / opt.output_dt + 1e-9)
+                                           : opt.output_dt / std::ceil(opt.output_dt / h - 1e-9));
     }
+    std::sort(steps.begin(), steps.end(), std::greater<>());
+    for (size_t i = 0; i < steps.size(); ++i) {
+      if (opt.t_end / steps[i] > static_cast<double>(opt.max_steps)) continue;
+      if (i > 0 && steps[i] >= steps[i - 1] * (1 - 1e-12)) continue;  // a factor's step already on the outputs
+      plan.push_back({method, steps[i]});
+    }
+  }
   return plan;
 }
 

@@ -97,8 +97,11 @@ class Evaluator {
   // held rows and columns cleared to their diagonal entries (detail::hold_speeds()); solve_again() and
   // condition_estimate() then work on that matrix, and rhs entries at held speeds come back divided
   // by b's diagonal. The view's b and f stay as evaluated. Same failures as solve(). Allocates
-  // nothing. Both engines have it; the default throws std::logic_error.
-  virtual bool solve_holding(const std::vector<int>& held, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure);
+  // nothing. Both engines have it; the default throws std::logic_error. f_added (size ny, zero at the
+  // held speeds) is added to f for this solve only: a force known before it, as the quasi-static
+  // axial correction's where no axial row is coupled to the others (quasi_static_axial.hpp).
+  virtual bool solve_holding(const std::vector<int>& held, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure,
+                             const Eigen::VectorXd* f_added = nullptr);
 
   // The membrane guess's products of quasi-static axial coordinates (quasi_static_axial.hpp) for beam
   // `body` (1..N), where the engine has them unrolled. For its j-th of n axial modes: eta^T G_j eta into
@@ -142,7 +145,8 @@ class GenericEvaluator final : public Evaluator {
   double condition_estimate() const override;
   Engine engine() const override { return Engine::Generic; }
   void solve_again(const Eigen::Ref<const Eigen::VectorXd>& rhs, Eigen::Ref<Eigen::VectorXd> x) const override;
-  bool solve_holding(const std::vector<int>& held, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override;
+  bool solve_holding(const std::vector<int>& held, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure,
+                     const Eigen::VectorXd* f_added = nullptr) override;
   const MultibodyData& data() const { return data_; }
   // Whether solve() runs the articulated-body recursion (articulated_solve.hpp) after a composite
   // evaluation: a tree of rigid bodies on which it costs fewer operations than the dense LDL^T.

@@ -67,18 +67,19 @@ class GeneratedEvaluator final : public Evaluator {
     remember_factored(ok ? Factored::Plain : Factored::None, {});
     return ok;
   }
-  bool solve_holding(const std::vector<int>& held, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure) override {
+  bool solve_holding(const std::vector<int>& held, Eigen::Ref<Eigen::VectorXd> ydot, std::string& failure,
+                     const Eigen::VectorXd* f_added = nullptr) override {
     factored_b_ = &held_->b;
     articulated_factored_ = false;
     held_factored_ = holds_kernel_speeds(held);
     if constexpr (GeneratedModel::kConstantMass) {
       if (factored_ == Factored::Held && held == held_speeds_ && same_b_factored()) {
-        detail::hold_forces(work_->f, held, held_->f);
+        detail::hold_forces(work_->f, held, held_->f, f_added);
         return held_factored_ ? detail::solve_factored(held_llt_, held_->b, held_->f, ydot, failure)
                               : detail::solve_factored(llt_, held_->b, held_->f, ydot, failure);
       }
     }
-    detail::hold_speeds(work_->b, work_->f, held, held_->b, held_->f);
+    detail::hold_speeds(work_->b, work_->f, held, held_->b, held_->f, f_added);
     const bool ok = held_factored_ ? detail::cholesky_solve(held_llt_, held_->b, held_->f, ydot, failure)
                                    : detail::cholesky_solve(llt_, held_->b, held_->f, ydot, failure);
     remember_factored(ok ? Factored::Held : Factored::None, held);

@@ -188,14 +188,18 @@ bool cholesky_solve(Factor& fac, const BMatrix& b, const FVector& f, YVector& yd
 // hb and hf (sized as b and f): the system whose solution has the held accelerations zero and the
 // others those of b_oo y'_o = f_o (Evaluator::solve_holding()). Keeping the diagonal leaves the
 // pivots and the condition estimate in b's own scale. hold_forces() is f's half alone.
+// f_added: Evaluator::solve_holding()'s, added to f (its held entries cleared with f's).
 template <class FVector, class HVector>
-void hold_forces(const FVector& f, const std::vector<int>& held, HVector& hf) {
+void hold_forces(const FVector& f, const std::vector<int>& held, HVector& hf, const Eigen::VectorXd* f_added = nullptr) {
   hf = f;
+  if (f_added)
+    for (Eigen::Index i = 0; i < hf.size(); ++i) hf[i] += (*f_added)[i];
   for (const int i : held) hf[i] = 0.0;
 }
 
 template <class BMatrix, class FVector, class HMatrix, class HVector>
-void hold_speeds(const BMatrix& b, const FVector& f, const std::vector<int>& held, HMatrix& hb, HVector& hf) {
+void hold_speeds(const BMatrix& b, const FVector& f, const std::vector<int>& held, HMatrix& hb, HVector& hf,
+                 const Eigen::VectorXd* f_added = nullptr) {
   hb = b;
   for (const int i : held) {
     const double d = b(i, i);
@@ -203,7 +207,7 @@ void hold_speeds(const BMatrix& b, const FVector& f, const std::vector<int>& hel
     hb.col(i).setZero();
     hb(i, i) = d;
   }
-  hold_forces(f, held, hf);
+  hold_forces(f, held, hf, f_added);
 }
 
 // Estimate of cond_1(b) = |b|_1 |b^-1|_1 on the factorisation of the last solve: |b^-1|_1 by Hager's

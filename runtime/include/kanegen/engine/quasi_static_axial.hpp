@@ -120,6 +120,8 @@ class QuasiStaticAxial {
   void membrane_correction_force(const Eigen::VectorXd& delta);
   // With `structural`, b_ao y'_o is left out where couples_ says it is a sum of zeros.
   void reaction(const EvaluationView& v, bool structural);
+  bool solve_general(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd> x_full, std::string& failure, Refresh refresh,
+                     bool structural, const EvalOptions& opt);
 
   const MultibodyModel& model_;
   EvalOptions opt_;
@@ -143,6 +145,7 @@ class QuasiStaticAxial {
   // zeros: the manipulator's and the Kane beam's modal mass does not couple the mode families.
   const Evaluator* structure_ = nullptr;
   std::vector<char> couples_;  // na
+  bool none_couples_ = false;  // structure_ set and no entry of couples_
   Eigen::VectorXd shift_;   // na: the linearised corrections since the evaluation
   Eigen::VectorXd guess_;   // na: eta_a of the membrane guess
   Eigen::VectorXd delta_;   // na: the last correction of eta_a
