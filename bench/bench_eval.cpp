@@ -76,6 +76,7 @@ void BM_RightHandSide(benchmark::State& state, const char* name, Engine engine) 
   Eigen::VectorXd x = sys.initial_state(), xd(sys.state_size());
   x.head(fx.mb.nq) = fx.q;
   for (auto _ : state) {
+    sys.forget_evaluation();  // else rhs() returns the x' it remembers for the same state
     sys.rhs(0.3, x, xd);
     benchmark::DoNotOptimize(xd.data());
   }
@@ -99,6 +100,7 @@ void BM_QuasiStaticRightHandSide(benchmark::State& state, const char* name) {
   // The reduced state: the full one without the axial coordinates and speeds (reduce() drops them).
   QuasiStaticAxial(fx.mb, quasi_static_axial_bodies(fx.mb, opt), opt).reduce(x_full, x);
   for (auto _ : state) {
+    sys.forget_evaluation();
     sys.rhs(0.3, x, xd);
     benchmark::DoNotOptimize(xd.data());
   }
@@ -120,6 +122,7 @@ void BM_Jacobian(benchmark::State& state, const char* name, JacobianBench kind) 
   x.segment(fx.mb.nq, fx.mb.ny) = fx.y;
   Eigen::MatrixXd J(n, n);
   for (auto _ : state) {
+    sys.forget_evaluation();  // each Jacobian evaluates F at x as it would inside a run
     switch (kind) {
       case JacobianBench::Exact:
         jac.compute(0.3, x, J, JacobianMethod::Exact);
@@ -129,6 +132,7 @@ void BM_Jacobian(benchmark::State& state, const char* name, JacobianBench kind) 
         break;
       case JacobianBench::ForwardDifferenceCost:
         for (int j = 0; j <= n; ++j) {
+          sys.forget_evaluation();
           sys.rhs(0.3, x, xd);
           J.col(j % n) = xd;
         }
