@@ -222,21 +222,21 @@ def _own_terms(topo, o, gravity):
     b = topo.body(o.k)
     terms, defs = body_frame_terms(topo, o, gravity)
     it = inertia_terms(b, [terms.w_B[i] for i in range(3)])
-    return b, terms, defs, it, body_sums(terms, it, 6 + b.n_modes)
+    return SimpleNamespace(b=b, terms=terms, defs=defs, it=it, sums=body_sums(terms, it, 6 + b.n_modes))
 
 
-def _mk_pattern(topo, o):
-    """What the composite recursion needs of body o.k before its own step is formed: its number, modes and
-    M_k's non-zero entries (i, j, expression) with i <= j (gravity does not enter M_k)."""
-    b, _, _, _, sums = _own_terms(topo, o, [0, 0, 0])
-    return SimpleNamespace(k=o.k, M=b.n_modes, mk=sums.mk)
+def _mk_pattern(own, o):
+    """What the composite recursion needs of body o.k (own: its _own_terms) before its own step is formed: its
+    number, modes and M_k's non-zero entries (i, j, expression) with i <= j."""
+    return SimpleNamespace(k=o.k, M=own.b.n_modes, mk=own.sums.mk)
 
 
-def body_dynamics(model, topo, o, live):
+def body_dynamics(model, o, live, own):
     """The Kane assembly of body o.k (kinematics output o) as structured data. live: the workspace
     entries (composite.mk_name, composite.gen_name) that the composite recursion reads; M_k's other
-    entries are not formed, and gen_k's are zero."""
-    b, terms, defs, it, sums = _own_terms(topo, o, model.gravity)
+    entries are not formed, and gen_k's are zero. own: the body's _own_terms, which the recursion's plan
+    read M_k's pattern from; its sums are pruned here."""
+    b, terms, defs, it, sums = own.b, own.terms, own.defs, own.it, own.sums
     M = b.n_modes
     ki = o.k - 1
     sums.mk = [(i, j, e) for i, j, e in sums.mk if composite.mk_name(ki, i, j) in live]
@@ -514,11 +514,12 @@ class DynamicsContext:
 def dynamics_context(model, topo, outs, syms, column_walk="auto"):
     """Per body its own terms, the composite recursion (its column walk in the form `column_walk`,
     composite.WALK_FORMS), the applied loads, the reduction to b y' = f and b's LDL^T."""
-    inward = composite.inward_pass(topo, outs, [_mk_pattern(topo, o) for o in outs], column_walk)
+    own = [_own_terms(topo, o, model.gravity) for o in outs]
+    inward = composite.inward_pass(topo, outs, [_mk_pattern(w, o) for w, o in zip(own, outs)], column_walk)
     # The bodies' own steps with what the recursion reads: on a body whose joints leave DOFs locked, the entries
     # of M_k and gen_k that reach no free or prescribed speed (the Kane beam's out-of-plane moments, J_00, J_11).
     live = composite.workspace_reads(inward)
-    bodies = [body_dynamics(model, topo, o, live) for o in outs]
+    bodies = [body_dynamics(model, o, live, w) for w, o in zip(own, outs)]
     looped = any(st[0] == "walk" for ib in inward for st in ib.statements)
     def reads_of(exprs):
         return sorted(((n, syms.accessors[n]) for n in _names(exprs) if n in syms.accessors),

@@ -222,7 +222,6 @@ bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd
   const bool structural = &ev == structure_;
   set_membrane_guess(ev, x_full);
   for (int i = 0; i < na; ++i) guess_[i] = x_full[axial_[i].coord];
-  // free_ = y' with the axial accelerations zero and lambda_ its reaction, at the current x_full.
   EvalOptions opt = opt_;
   opt.kinetic_energy = kinetic_energy;
   if (structural && none_couples_ && corrections_ == 1 && refresh == Refresh::Linearised) {
@@ -234,7 +233,6 @@ bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd
     const Eigen::VectorXd& f = ev.view().f;
     for (int i = 0; i < na; ++i) {
       const AxialMode& a = axial_[static_cast<size_t>(i)];
-      lambda_[i] = -f[a.speed];
       const double delta = f[a.speed] / a.k;
       x_full[a.coord] += delta;
       shift_[i] = delta_[i] = delta;
@@ -257,7 +255,8 @@ bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd
   return true;
 }
 
-// solve()'s general path: the evaluation, the held solve and the reaction, then each correction.
+// solve()'s general path: the evaluation, the held solve and the reaction, then each correction. free_ = y' with
+// the axial accelerations zero and lambda_ its reaction, at the current x_full.
 bool QuasiStaticAxial::solve_general(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd> x_full, std::string& failure,
                                      Refresh refresh, bool structural, const EvalOptions& opt) {
   const int nq = model_.nq, ny = model_.ny, na = axial_count();

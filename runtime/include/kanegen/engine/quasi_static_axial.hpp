@@ -139,7 +139,7 @@ class QuasiStaticAxial {
   std::vector<Run> runs_;
   bool rates_from_membrane_ = false;  // stiffening on: the foreshortening rate
   // Workspace.
-  Eigen::VectorXd lambda_;  // na: the reaction on the axial rows
+  Eigen::VectorXd lambda_;  // na: the reaction on the axial rows (solve_general())
   // Whether b's column of each axial speed can couple a speed that is not held, by the structural
   // zeros of structure_'s b (free_ is zero at the held ones). Where none can, b_ao y'_o is a sum of
   // zeros: the manipulator's and the Kane beam's modal mass does not couple the mode families.
