@@ -231,6 +231,75 @@ TEST_CASE("harmonic oscillator: rk4-dense takes no split steps and its interpola
   }
 }
 
+TEST_CASE("harmonic oscillator: adams-bashforth3 has order 3, one evaluation a step, and its stability limit",
+          "[integrate]") {
+  // The three-step Adams-Bashforth method has the local error C h^4 x'''' with C = 3/8; on x' = i w x it is a loss of
+  // amplitude (3/8) (w h)^4 a step (the root of rho - z sigma near e^z is e^z - C z^4, z^4 = (w h)^4 real), which
+  // adds up over T / h steps to e(h) = (3/8) T w^4 h^3 to leading order (relative corrections O((w h)^2); the two
+  // RK4 starting steps add O(h^5)).
+  const double w = 2 * kPi, t_end = 5;
+  std::vector<double> errors;
+  for (double h : {1e-3, 5e-4}) {
+    IntegratorOptions opt = with_method("adams-bashforth3");
+    opt.fixed_step = h;
+    const OscillatorRun run = run_oscillator(opt, w, t_end, 100);
+    REQUIRE(run.result.status == IntegrationStatus::Completed);
+    CHECK(run.observed == 101);
+    const long steps = std::lround(t_end / h);
+    CHECK(run.result.stats.steps == steps);
+    CHECK(run.result.stats.rhs_evals == steps + 6);  // one a step, and three stages in each RK4 starting step
+    const double predicted = 0.375 * t_end * std::pow(w, 4) * std::pow(h, 3);
+    CAPTURE(h, run.max_error, predicted);
+    CHECK(run.max_error == Approx(predicted).epsilon(0.01));
+    errors.push_back(run.max_error);
+  }
+  CHECK(errors[0] / errors[1] == Approx(8).epsilon(0.02));  // halving h divides the error by 2^3
+
+  SECTION("outputs inside a step come from the Adams polynomial at the step's order") {
+    // x(t_n + s h) = x_n + h sum_j a_j(s) f_{n-j}, with the interpolation error of the quadratic through the last
+    // three derivatives integrated over [0, s]: (s^4/4 + s^3 + s^2)/6 h^4 x'''' <= (3/8) (w h)^4. The errors
+    // e_grid of x_n and of the f_{n-j} = i w x_{n-j} are carried with weights 1 and w h |a_j(s)| / h <= w h (23 + 16
+    // + 5) / 12: the bound is e_grid (1 + 3.67 w h) + (3/8) (w h)^4.
+    const double h = 0.0137;  // outputs every 0.05 s: inside steps, never on the grid
+    IntegratorOptions opt = with_method("adams-bashforth3");
+    opt.fixed_step = h;
+    const OscillatorRun run = run_oscillator(opt, w, t_end, 100);
+    REQUIRE(run.result.status == IntegrationStatus::Completed);
+    CHECK(run.observed == 101);
+    const long grid_steps = static_cast<long>(std::ceil(t_end / h));  // the last one ends at t_end by the polynomial
+    CHECK(run.result.stats.steps == grid_steps);
+    CHECK(run.result.stats.rhs_evals == grid_steps + 6);
+    const double e_grid = 1.02 * 0.375 * t_end * std::pow(w, 4) * std::pow(h, 3);
+    const double bound = e_grid * (1 + 3.67 * w * h) + 0.375 * std::pow(w * h, 4);
+    CAPTURE(run.max_error, e_grid, bound);
+    CHECK(run.max_error <= bound);
+    CHECK(run.max_error >= 0.5 * e_grid);
+  }
+  SECTION("stable for |h w| <= 0.7237 on the imaginary axis, unstable beyond") {
+    // For z = i 0.70 the roots of zeta^3 - (1 + 23 z / 12) zeta^2 + (16 z / 12) zeta - 5 z / 12 are inside the unit
+    // circle (the largest 0.953); for z = i 0.75 one is at 1.058, which 300 steps raise to 2.5e7.
+    for (const double wh : {0.70, 0.75}) {
+      IntegratorOptions opt = with_method("adams-bashforth3");
+      opt.fixed_step = wh;
+      double amplitude = 0;
+      const auto observe = [&](double, const Eigen::Ref<const Eigen::VectorXd>& x) {
+        amplitude = std::hypot(x[0], x[1]);
+        return amplitude < 1e3;
+      };
+      Eigen::VectorXd x0(2);
+      x0 << 1, 0;
+      const IntegrationResult r = kanegen::integrate(oscillator(1), x0, 0, uniform_times(300 * wh, 300), opt, observe);
+      CAPTURE(wh, amplitude);
+      if (wh < 0.7237) {
+        CHECK(r.status == IntegrationStatus::Completed);
+        CHECK(amplitude <= 1.0);
+      } else {
+        CHECK(r.status == IntegrationStatus::StoppedByObserver);
+      }
+    }
+  }
+}
+
 TEST_CASE("output times: the observer sees exactly the requested times, t0 first, once", "[integrate]") {
   // Irregular times, a duplicate, and times that are not multiples of the rk4 step or fall on it only up to
   // rounding (0.3 = 3 * 0.1 + 4e-17).
@@ -261,9 +330,13 @@ TEST_CASE("output times: the observer sees exactly the requested times, t0 first
     const double rho = opt.rho_inf, c = (rho * rho - rho + 1) / (3 * (1 + rho) * (1 + rho));
     const double h = opt.fixed_step;
     // gen-alpha (order 2, adaptive) is held to the oscillator test's bound, steps * 2 tol (1 + w).
-    const double bound = method == "gen-alpha-fixed" ? 1.1 * c * w * w * w * h * h
-                         : method == "gen-alpha"     ? static_cast<double>(result.stats.steps) * 2 * 1e-8 * (1 + w)
-                                                     : 1e-6;
+    // adams-bashforth3 is third order: (3/8) T w^4 h^3 = 2.2e-6 on the grid (its own test above), with 10 % margin
+    // and what that test's section adds inside a step.
+    const double e_ab3 = 1.1 * 0.375 * std::pow(w, 4) * h * h * h;
+    const double bound = method == "gen-alpha-fixed"    ? 1.1 * c * w * w * w * h * h
+                         : method == "gen-alpha"        ? static_cast<double>(result.stats.steps) * 2 * 1e-8 * (1 + w)
+                         : method == "adams-bashforth3" ? e_ab3 * (1 + 3.67 * w * h) + 0.375 * std::pow(w * h, 4)
+                                                        : 1e-6;
     CAPTURE(max_error, bound, result.stats.steps);
     CHECK(max_error < bound);
   }
@@ -445,8 +518,11 @@ TEST_CASE("failure diagnosis: a NaN from rhs is a failure with the time, for eve
     CHECK(time_in(r.diagnosis) > 0.5);  // the first evaluation that returned NaN
     CHECK(time_in(r.diagnosis) < 1.0);
     // The last good state precedes it. Generalized-alpha evaluates F only at t_n + alpha_f h, inside the step, so a
-    // step ending past 0.5 can be accepted on evaluations before 0.5: its bound is the failing evaluation.
-    CHECK(r.t_reached <= (method.rfind("gen-alpha", 0) == 0 ? time_in(r.diagnosis) : 0.5));
+    // step ending past 0.5 can be accepted on evaluations before 0.5; Adams-Bashforth's state at a grid point comes
+    // from the derivatives before it, so the state where the evaluation fails is itself good: for both the bound is
+    // the failing evaluation.
+    const bool late_bound = method.rfind("gen-alpha", 0) == 0 || method == "adams-bashforth3";
+    CHECK(r.t_reached <= (late_bound ? time_in(r.diagnosis) : 0.5));
     CHECK_FALSE(saw_nan);
   }
   SECTION("a non-finite initial state is diagnosed before any step") {
@@ -476,7 +552,8 @@ TEST_CASE("failure diagnosis: rhs returning false quotes last_failure, for every
     CHECK_THAT(r.diagnosis, Catch::Contains("right-hand side failed at t = "));
     CHECK_THAT(r.diagnosis, Catch::Contains("mass matrix singular (cond 1e17)"));
     CHECK(time_in(r.diagnosis) > 0.5);
-    CHECK(r.t_reached <= (method.rfind("gen-alpha", 0) == 0 ? time_in(r.diagnosis) : 0.5));  // as above
+    const bool late_bound = method.rfind("gen-alpha", 0) == 0 || method == "adams-bashforth3";  // as above
+    CHECK(r.t_reached <= (late_bound ? time_in(r.diagnosis) : 0.5));
   }
 }
 

@@ -152,6 +152,19 @@ TEST_CASE("driver: rhs() at the state of its last evaluation returns it without 
     CHECK(s.result.stats.rhs_evals == 4 * 3);
     CHECK(counted.count() == 4 * 3 + 11 - 3);
   }
+  SECTION("adams-bashforth3 at the output interval: a step's one evaluation is its start's row") {
+    SimulationOptions opt = short_run();
+    opt.integrator.method = "adams-bashforth3";
+    opt.integrator.fixed_step = opt.output_dt;
+    StopAtEvaluation counted(mb, 0, never);
+    RunRecorder rows;
+    const SimulationSummary s = simulate(counted, opt, {&rows});
+    REQUIRE(s.completed());
+    CHECK(s.result.stats.steps == 10);
+    CHECK(rows.rows() == 11);
+    CHECK(s.result.stats.rhs_evals == 10 + 6);  // each step's start, and the stages 2 to 4 of two RK4 starting steps
+    CHECK(counted.count() == 11 + 6);           // the steps' starts are the rows at t0 .. 0.9
+  }
   SECTION("rkf78 lands on the output times: each row is the next step's first stage") {
     SimulationOptions opt = short_run();
     opt.integrator.method = "rkf78";

@@ -61,7 +61,7 @@ std::string non_finite_text(const char* what, const char* name, const double* v,
 }  // namespace integrate_detail
 
 std::vector<std::string> integrator_names() {
-  return {"dopri5", "cash-karp54", "rkf78", "rk4", "rk4-dense", "cvode-bdf", "cvode-adams", "arkode-esdirk3", "arkode-esdirk4",
+  return {"dopri5", "cash-karp54", "rkf78", "rk4", "rk4-dense", "adams-bashforth3", "cvode-bdf", "cvode-adams", "arkode-esdirk3", "arkode-esdirk4",
           "arkode-esdirk5", "gen-alpha", "gen-alpha-fixed"};
 }
 
@@ -71,6 +71,8 @@ std::string integrator_descriptions() {
          "rkf78: Runge-Kutta-Fehlberg 7(8), adaptive, steps land on output times (Boost.Odeint)\n"
          "rk4: classical Runge-Kutta 4, fixed step (fixed_step), steps split at output times (Boost.Odeint)\n"
          "rk4-dense: classical Runge-Kutta 4, fixed step, outputs by its continuous extension of order 3 (no split steps)\n"
+         "adams-bashforth3: explicit 3-step Adams, fixed step, one evaluation a step (the output row's, where the step is\n"
+         "  the output interval); outputs by its polynomial; stable for |h omega| <= 0.72 (undamped modes)\n"
          "cvode-bdf: SUNDIALS CVODE, BDF orders 1-5, Newton with dense direct solver, for stiff systems\n"
          "cvode-adams: SUNDIALS CVODE, Adams-Moulton orders 1-12, Newton with dense direct solver\n"
          "arkode-esdirk3: SUNDIALS ARKODE, L-stable ESDIRK 3(2), 5 stages (ESDIRK325L2SA), Newton, dense solver\n"
@@ -114,7 +116,8 @@ IntegrationResult integrate(const OdeSystem& sys, Eigen::VectorXd x0, double t0,
                                 "' (expected exact or difference)");
   if (!(opt.rtol > 0) || !(opt.atol > 0) || opt.initial_step < 0 || opt.max_step < 0 || opt.min_step < 0 ||
       opt.max_steps <= 0 || !(opt.rho_inf >= 0 && opt.rho_inf <= 1) ||
-      ((opt.method == "rk4" || opt.method == "rk4-dense" || opt.method == "gen-alpha-fixed") && !(opt.fixed_step > 0)))
+      ((opt.method == "rk4" || opt.method == "rk4-dense" || opt.method == "adams-bashforth3" ||
+        opt.method == "gen-alpha-fixed") && !(opt.fixed_step > 0)))
     throw std::invalid_argument(
         "integrate: invalid options (need rtol > 0, atol > 0, step sizes >= 0, max_steps > 0, fixed_step > 0, "
         "0 <= rho_inf <= 1)");

@@ -280,6 +280,92 @@ void run_rk4_dense(Run& run, const Eigen::VectorXd& x0) {
   }
 }
 
+// The three-step Adams-Bashforth polynomial from t_n on, in s = (t - t_n) / h: x(t_n + s h) = x_n + h (a0(s) f_n +
+// a1(s) f_{n-1} + a2(s) f_{n-2}), the integral of the quadratic through the last three derivatives. At s = 1 it
+// is the step (23/12, -16/12, 5/12); between, the outputs keep the step's order, from derivatives already known.
+void adams_bashforth3_polynomial(double s, double h, const State& x0, const State& f0, const State& f1,
+                                 const State& f2, State& out) {
+  const double s2 = s * s, s3 = s2 * s;
+  const double a0 = h * (s3 / 6 + 0.75 * s2 + s), a1 = -h * (s3 / 3 + s2), a2 = h * (s3 / 6 + 0.25 * s2);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = x0[i] + a0 * f0[i] + a1 * f1[i] + a2 * f2[i];
+}
+
+// adams-bashforth3: the explicit three-step Adams method on the grid t0 + m h, one new evaluation a step, started
+// by two RK4 steps. Its stability interval on the imaginary axis is |h omega| <= 0.7237 (against RK4's 2.83 for
+// four evaluations): a third of RK4's step for a quarter of its evaluations. Where the step is the output
+// interval, each step's one evaluation is also its end's output row (the row, observed first, is remembered
+// by MultibodySystem and served as the step's derivative), so a run costs little more than its rows. Outputs
+// inside a step, and a last step short of the grid, come from the Adams polynomial: no evaluation past t_end.
+void run_adams_bashforth3(Run& run, const Eigen::VectorXd& x0) {
+  const int n = run.sys.size;
+  IntegrationStats& stats = run.result.stats;
+  RhsEvaluator evaluator(run.sys, stats);
+  State stages[3] = {State(n), State(n), State(n)};
+  int next_stage = 0;
+  const StageRecorder rk4_system{&evaluator, stages, &next_stage};
+  odeint::runge_kutta4<State> starter;
+  State f[3] = {State(n), State(n), State(n)};  // f_n, f_{n-1}, f_{n-2} at f[newest], f[newest - 1], f[newest - 2] (mod 3)
+  int newest = 0;
+  State x(x0.data(), x0.data() + n), x_new(n), x_out(n);
+  const std::vector<double>& outputs = run.output_times;
+  const double h = run.opt.fixed_step;
+  // An output within 1e-9 h of a grid point is given the grid point's state (the step stays h, as a multistep
+  // method needs), and the next step starts at the output's time, where its row was evaluated.
+  const double snap = 1e-9 * h;
+  double t = run.t0;
+  long m = 0;
+  try {
+    std::size_t k = run.first_output;
+    while (k < outputs.size()) {
+      if (stats.steps >= run.opt.max_steps) return run.fail(t, max_steps_text(run.opt.max_steps, t));
+      const State& f0 = f[newest];
+      const State& f1 = f[(newest + 2) % 3];
+      const State& f2 = f[(newest + 1) % 3];
+      evaluator.eval(x.data(), f[newest].data(), t);
+      double t_new = run.t0 + static_cast<double>(++m) * h;
+      const bool last = t_new > run.t_end - snap;  // its outputs come from the polynomial or a short RK4 step
+      const bool starting = m <= 2;
+      const double h_step = starting && last ? run.t_end - t : h;
+      std::size_t k_end = k;
+      while (k_end < outputs.size() && outputs[k_end] <= t_new + snap) ++k_end;
+      if (k_end > k && outputs[k_end - 1] >= t_new - snap) t_new = outputs[k_end - 1];
+      if (starting) {
+        next_stage = 0;
+        starter.do_step(rk4_system, x, f0, t, x_new, h_step);
+      } else if (!last) {
+        adams_bashforth3_polynomial(1.0, h, x, f0, f1, f2, x_new);
+      }
+      ++stats.steps;
+      if (!last || starting) {
+        const int bad = first_non_finite(x_new.data(), n);
+        if (bad >= 0) return run.fail(t, non_finite_text("state", "x", x_new.data(), bad, t + h_step));
+      }
+      for (; k < k_end; ++k) {
+        const double* x_k = x_new.data();
+        if (outputs[k] < t_new - snap || (last && !starting)) {
+          const double s = (outputs[k] - t) / h_step;
+          if (starting)
+            rk4_continuous(s, h_step, x, f0, stages, x_out);
+          else
+            adams_bashforth3_polynomial(s, h, x, f0, f1, f2, x_out);
+          const int bad = first_non_finite(x_out.data(), n);
+          if (bad >= 0) return run.fail(t, non_finite_text("state", "x", x_out.data(), bad, outputs[k]));
+          x_k = x_out.data();
+        }
+        if (!run.emit(outputs[k], x_k, n)) return;
+      }
+      if (last) break;
+      x.swap(x_new);
+      t = t_new;
+      newest = (newest + 1) % 3;
+    }
+    run.result.status = IntegrationStatus::Completed;
+    run.result.t_reached = run.t_end;
+  } catch (const StepFailure& failure) {
+    run.fail(t, failure.diagnosis);
+  }
+}
+
 template <class Stepper>
 odeint::controlled_runge_kutta<Stepper> make_controlled_stepper(const IntegratorOptions& opt) {
   using Checker =
@@ -305,6 +391,8 @@ void integrate_odeint(Run& run, const Eigen::VectorXd& x) {
     run_adaptive<false>(run, x, stepper, Stepper::stepper_order_value);
   } else if (method == "rk4-dense") {
     run_rk4_dense(run, x);
+  } else if (method == "adams-bashforth3") {
+    run_adams_bashforth3(run, x);
   } else {
     run_rk4(run, x);
   }

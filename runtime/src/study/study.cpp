@@ -10,6 +10,7 @@
 #include <functional>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "kanegen/beam/modal_data.hpp"
 #include "kanegen/engine/quasi_static_axial.hpp"
@@ -189,23 +190,30 @@ std::vector<RunSetup> default_plan(const MultibodyModel& model, const StudyOptio
     for (double tol : tolerances) plan.push_back({"cvode-bdf", tol, "difference"});
   // Classical RK4 on y' = lambda y is stable for |h lambda| <= 2.83 on the imaginary axis (undamped modes)
   // and 2.785 on the negative real axis: the smaller over the highest kept frequency is the largest
-  // usable step (a rigid model: the output interval).
+  // usable step (a rigid model: the output interval). The three-step Adams-Bashforth method is stable for
+  // |h lambda| <= 0.7237 on the imaginary axis and 0.545 on the real one: the bundled models' modes are
+  // undamped, so its limit is the imaginary one, and its factors from 0.6 down are within the real one too.
   const FrequencyRange f = kept_frequencies(model, opt.eval);
-  const double h_limit = f.highest > 0 ? 2.785 / f.highest : opt.output_dt;
   // The full plan steps by sqrt(2)-ish rather than 2: rk4's error goes as h^4, so a factor of 2
   // moves it 16 times and the fastest step within a tolerance could be missed by up to 2x in cost.
   // 0.95: geometric stiffening raises the highest frequency of a spinning model above the one at rest, so the
   // limit may fall between 0.95 and 1.2, where a run's failure shows it.
   const std::vector<double> factors = quick ? std::vector<double>{1.2, 0.8, 0.4, 0.2, 0.1}
                                             : std::vector<double>{1.2, 0.95, 0.8, 0.6, 0.4, 0.3, 0.2, 0.1};
-  for (const char* method : quick ? std::vector<const char*>{"rk4"} : std::vector<const char*>{"rk4", "rk4-dense"}) {
+  const std::vector<std::pair<const char*, double>> fixed_step_methods =
+      quick ? std::vector<std::pair<const char*, double>>{{"rk4", 2.785}}
+            : std::vector<std::pair<const char*, double>>{{"rk4", 2.785}, {"rk4-dense", 2.785}, {"adams-bashforth3", 0.7237}};
+  for (const auto& [method, stability] : fixed_step_methods) {
+    const double h_limit = f.highest > 0 ? stability / f.highest : opt.output_dt;
+    // rk4-dense and adams-bashforth3 also at the largest step below each that puts every output time, or every
+    // k-th step's end, on a step's end: the output row there is the next step's first stage (one evaluation for
+    // both; for adams-bashforth3 at the output interval, a step's only one).
+    const bool on_outputs = std::string(method) != "rk4" && opt.output_dt > 0;
     std::vector<double> steps;
     for (double factor : factors) {
       const double h = factor * h_limit;
       steps.push_back(h);
-      // rk4-dense also at the largest step below h that puts every output time, or every k-th step's end, on
-      // a step's end: the output row there is the next step's first stage (one evaluation for both).
-      if (std::string(method) == "rk4-dense" && opt.output_dt > 0)
+      if (on_outputs)
         steps.push_back(h >= opt.output_dt ? opt.output_dt * std::floor(h / opt.output_dt + 1e-9)
                                            : opt.output_dt / std::ceil(opt.output_dt / h - 1e-9));
     }

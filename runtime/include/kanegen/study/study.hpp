@@ -28,11 +28,11 @@ struct TipSeries {
 // One run of the study: a method with its rtol (atol = rtol * atol_ratio), or rk4(-dense) with its step.
 struct RunSetup {
   std::string method;
-  double tolerance = 1e-8;  // rtol; for rk4 and rk4-dense the fixed step, s
+  double tolerance = 1e-8;  // rtol; for rk4, rk4-dense and adams-bashforth3 the fixed step, s
   // CVODE: IntegratorOptions::jacobian ("exact": the generated engine's exact Jacobian where there is
   // one; "difference": CVODE's difference quotients).
   std::string jacobian = "exact";
-  bool fixed_step() const { return method == "rk4" || method == "rk4-dense"; }
+  bool fixed_step() const { return method == "rk4" || method == "rk4-dense" || method == "adams-bashforth3"; }
   // The integrator column: the method, "-dq" appended for a CVODE run told to use difference quotients.
   std::string label() const { return jacobian == "difference" ? method + "-dq" : method; }
 };
@@ -97,8 +97,9 @@ FrequencyRange kept_frequencies(const MultibodyModel& model);
 // coordinates are quasi-static (EvalOptions::axial_dynamics) are left out. default_plan() uses this.
 FrequencyRange kept_frequencies(const MultibodyModel& model, const EvalOptions& eval);
 
-// The runs of a study: every adaptive method of integrator_names() at `tolerances`, rk4 (and, not quick, rk4-dense) at steps
-// around its stability limit 2.78 / omega_max (1.2, 0.8, 0.4, 0.2, 0.1 times it), skipping steps that
+// The runs of a study: every adaptive method of integrator_names() at `tolerances`, rk4 (and, not quick, rk4-dense and
+// adams-bashforth3) at steps around its stability limit (2.78 / omega_max, adams-bashforth3 0.72 / omega_max; 1.2, 0.8,
+// 0.4, 0.2, 0.1 times it, and more factors when not quick), skipping steps that
 // would need more than opt.max_steps. quick: dopri5, rkf78, cvode-bdf and rk4 only. With the
 // generated engine (which has the exact Jacobian that cvode-bdf then uses) also cvode-bdf with
 // CVODE's difference-quotient Jacobian ("cvode-bdf-dq") at the same tolerances, for comparison.
