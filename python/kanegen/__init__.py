@@ -184,7 +184,7 @@ def load(path, scenario=None):
 def study(path, scenario, t_end=None, engine="generic", tolerances=None, integrators=None, quick=False, repeats=3):
     """The work-precision study of ``kanegen study``: every integrator over a range of tolerances, the
     error of the tip deflections against a reference, and the run time. Returns a dict of numpy arrays,
-    one entry per run: integrator (list of str), tolerance (rtol; rk4: the step, s), wall_s, cpu_s, steps,
+    one entry per run: integrator (list of str), tolerance (rtol; rk4, rk4-dense, adams-bashforth3: the step, s), wall_s, cpu_s, steps,
     rejected, rhs_evals, max_error_m, final_error_m, energy_error_J, energy_error_rel, status; and
     reference (the two reference set-ups) and reference_difference_m (max, final: errors below it are
     not resolved). The GIL is released while it runs."""

@@ -105,7 +105,7 @@ void add_simulate(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--max-step", a->max_step, "Largest step, s")->check(CLI::PositiveNumber);
   cmd->add_option("--max-order", a->max_order, "Highest order of the CVODE methods (BDF: 1-5, Adams: 1-12)")
       ->check(CLI::Range(1, 12));
-  cmd->add_option("--fixed-step", a->fixed_step, "Step of the fixed-step methods (rk4, rk4-dense, gen-alpha-fixed), s")
+  cmd->add_option("--fixed-step", a->fixed_step, "Step of the fixed-step methods (rk4, rk4-dense, adams-bashforth3, gen-alpha-fixed), s")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--rho-inf", a->rho_inf,
                   "gen-alpha: spectral radius at infinity, the damping of unresolved modes per step (default 0.8)")

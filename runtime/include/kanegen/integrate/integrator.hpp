@@ -28,15 +28,15 @@ struct OdeSystem {
 };
 
 struct IntegratorOptions {
-  // One of integrator_names(): "dopri5", "cash-karp54", "rkf78", "rk4", "rk4-dense", "cvode-bdf", "cvode-adams",
-  // "arkode-esdirk3", "arkode-esdirk4", "arkode-esdirk5", "gen-alpha", "gen-alpha-fixed".
+  // One of integrator_names(): "dopri5", "cash-karp54", "rkf78", "rk4", "rk4-dense", "adams-bashforth3", "cvode-bdf",
+  // "cvode-adams", "arkode-esdirk3", "arkode-esdirk4", "arkode-esdirk5", "gen-alpha", "gen-alpha-fixed".
   std::string method = "dopri5";
   double rtol = 1e-8, atol = 1e-10;  // both > 0; the error weight of x[i] is atol + rtol * |x[i]|
   double initial_step = 0;  // 0 = automatic (Hairer's starting-step heuristic for the explicit methods)
   double max_step = 0;      // 0 = unlimited
   // A step-size collapse below this is a failure; when 0, the limit is 1e-14 * max(|t|, |t_end - t0|).
   double min_step = 0;
-  double fixed_step = 1e-3;  // rk4, rk4-dense and gen-alpha-fixed only
+  double fixed_step = 1e-3;  // rk4, rk4-dense, adams-bashforth3 and gen-alpha-fixed only
   // gen-alpha only: the spectral radius of the step map for h omega -> infinity, in [0, 1]. 1 is the trapezoidal
   // rule (no numerical damping); smaller values damp modes the step does not resolve by this factor per step,
   // while modes with h omega << 1 lose amplitude only at O((h omega)^3) per step (the method is second order).
@@ -82,7 +82,8 @@ using Observer = std::function<bool(double t, const Eigen::Ref<const Eigen::Vect
 //
 // Output: dopri5 and the CVODE methods interpolate with their dense output (so output times do not limit the
 // step size); cash-karp54 and rkf78 have no dense output and shorten the step to land on each output time;
-// rk4 keeps the grid t0 + k*fixed_step and splits the step in which an output time falls (rk4-dense: interpolates).
+// rk4 keeps the grid t0 + k*fixed_step and splits the step in which an output time falls (rk4-dense: interpolates;
+// adams-bashforth3 keeps the grid and interpolates with its Adams polynomial).
 IntegrationResult integrate(const OdeSystem& sys, Eigen::VectorXd x0, double t0, const std::vector<double>& output_times,
                             const IntegratorOptions& opt, const Observer& observe);
 
