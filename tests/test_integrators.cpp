@@ -275,6 +275,26 @@ TEST_CASE("harmonic oscillator: adams-bashforth3 has order 3, one evaluation a s
     CHECK(run.max_error <= bound);
     CHECK(run.max_error >= 0.5 * e_grid);
   }
+  SECTION("a run within the two starting steps is rk4-dense's, bit for bit") {
+    // The starting steps are RK4 from the same stages, the second shortened to end at t_end as rk4-dense's last
+    // step is, and the outputs inside them come from the same continuous extension.
+    std::vector<std::vector<double>> states[2];
+    for (int k = 0; k < 2; ++k) {
+      IntegratorOptions opt = with_method(k == 0 ? "rk4-dense" : "adams-bashforth3");
+      opt.fixed_step = 0.1;
+      const auto observe = [&](double, const Eigen::Ref<const Eigen::VectorXd>& x) {
+        states[k].push_back({x[0], x[1]});
+        return true;
+      };
+      Eigen::VectorXd x0(2);
+      x0 << 1, 0;
+      const IntegrationResult r = kanegen::integrate(oscillator(w), x0, 0, {0.05, 0.1, 0.13, 0.17}, opt, observe);
+      REQUIRE(r.status == IntegrationStatus::Completed);
+      CHECK(r.stats.steps == 2);
+    }
+    CHECK(states[0].size() == 5);
+    CHECK(states[0] == states[1]);
+  }
   SECTION("stable for |h w| <= 0.7237 on the imaginary axis, unstable beyond") {
     // For z = i 0.70 the roots of zeta^3 - (1 + 23 z / 12) zeta^2 + (16 z / 12) zeta - 5 z / 12 are inside the unit
     // circle (the largest 0.953); for z = i 0.75 one is at 1.058, which 300 steps raise to 2.5e7.

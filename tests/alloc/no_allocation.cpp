@@ -142,7 +142,8 @@ int main() {
                 "solve, generic engine", n, ev.articulated() ? "yes" : "no", condition);
     if (n != 0 || !ev.articulated()) ++failures;
   }
-  // The step loops of the implicit methods: a run of 1000 steps must allocate exactly as often as one of 100 (the
+  // The step loops of the implicit methods and of the explicit fixed-step ones whose stages or past derivatives are
+  // kept for the outputs: a run of 1000 steps must allocate exactly as often as one of 100 (the
   // set-up allocates its workspaces, SUNDIALS its memory; the steps do not). Twelve oscillators, so that the
   // 24 x 24 Newton matrix takes Eigen's blocked LU (above 16 x 16) under CVODE and ARKODE; one output.
   {
@@ -168,7 +169,7 @@ int main() {
     };
     Eigen::VectorXd x0 = Eigen::VectorXd::Zero(2 * pairs);
     for (int k = 0; k < pairs; ++k) x0[2 * k] = 1.0;
-    for (const char* method : {"gen-alpha-fixed", "gen-alpha", "arkode-esdirk5", "cvode-bdf"}) {
+    for (const char* method : {"gen-alpha-fixed", "gen-alpha", "arkode-esdirk5", "cvode-bdf", "rk4-dense", "adams-bashforth3"}) {
       IntegratorOptions io;
       io.method = method;
       io.fixed_step = 1e-2;

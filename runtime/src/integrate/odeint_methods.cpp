@@ -291,10 +291,11 @@ void adams_bashforth3_polynomial(double s, double h, const State& x0, const Stat
 }
 
 // adams-bashforth3: the explicit three-step Adams method on the grid t0 + m h, one new evaluation a step, started
-// by two RK4 steps. Its stability interval on the imaginary axis is |h omega| <= 0.7237 (against RK4's 2.83 for
-// four evaluations): a third of RK4's step for a quarter of its evaluations. Where the step is the output
-// interval, each step's one evaluation is also its end's output row (the row, observed first, is remembered
-// by MultibodySystem and served as the step's derivative), so a run costs little more than its rows. Outputs
+// by two RK4 steps. Its stability interval on the imaginary axis is |h omega| <= 0.7237, against RK4's 2.83 for
+// four evaluations (three where a step's first stage is an output row's): per evaluation no further than RK4. What
+// it gains is that where the step is the output interval, each step's one evaluation is also its start's output
+// row (the row, observed first, is remembered by MultibodySystem and served as the step's derivative), so a run
+// costs little more than its rows. Outputs
 // inside a step, and a last step short of the grid, come from the Adams polynomial: no evaluation past t_end.
 void run_adams_bashforth3(Run& run, const Eigen::VectorXd& x0) {
   const int n = run.sys.size;
@@ -325,10 +326,11 @@ void run_adams_bashforth3(Run& run, const Eigen::VectorXd& x0) {
       double t_new = run.t0 + static_cast<double>(++m) * h;
       const bool last = t_new > run.t_end - snap;  // its outputs come from the polynomial or a short RK4 step
       const bool starting = m <= 2;
-      const double h_step = starting && last ? run.t_end - t : h;
+      if (starting && last) t_new = run.t_end;  // the starting steps end as rk4-dense's do
       std::size_t k_end = k;
       while (k_end < outputs.size() && outputs[k_end] <= t_new + snap) ++k_end;
       if (k_end > k && outputs[k_end - 1] >= t_new - snap) t_new = outputs[k_end - 1];
+      const double h_step = starting ? t_new - t : h;  // the Adams steps stay h
       if (starting) {
         next_stage = 0;
         starter.do_step(rk4_system, x, f0, t, x_new, h_step);

@@ -291,13 +291,13 @@ void write_study_csv(const std::string& path, const std::vector<RunRecord>& runs
 std::string format_table(const std::vector<RunRecord>& runs) {
   std::ostringstream s;
   char line[512];
-  std::snprintf(line, sizeof line, "%-12s %10s %9s %9s %9s %8s %11s %9s %11s %11s %10s  %s\n", "integrator", "rtol/step",
+  std::snprintf(line, sizeof line, "%-16s %10s %9s %9s %9s %8s %11s %9s %11s %11s %10s  %s\n", "integrator", "rtol/step",
                 "wall s", "cpu s", "steps", "rejected", "rhs evals", "jac evals", "max err m", "final err m", "energy rel",
                 "status");
   s << line;
   for (const RunRecord& r : runs) {
     const std::string tol = r.setup.fixed_step() ? "h=" + format_g(r.setup.tolerance) : format_g(r.setup.tolerance);
-    std::snprintf(line, sizeof line, "%-12s %10s %9.4f %9.4f %9ld %8ld %11ld %9ld %11.3e %11.3e %10.2e  %s\n",
+    std::snprintf(line, sizeof line, "%-16s %10s %9.4f %9.4f %9ld %8ld %11ld %9ld %11.3e %11.3e %10.2e  %s\n",
                   r.setup.label().c_str(), tol.c_str(), r.wall_seconds, r.cpu_seconds, r.stats.steps, r.stats.rejected,
                   r.stats.rhs_evals, r.stats.jac_evals, r.max_error,
                   r.final_error, r.relative_energy_error(),
