@@ -228,6 +228,32 @@ void rk4_continuous(double s, double h, const State& x0, const State& k1, const 
     out[i] = x0[i] + b1 * k1[i] + b23 * (k234[0][i] + k234[1][i]) + b4 * k234[2][i];
 }
 
+// Odeint's RK4 with its stages 2 to 4 kept for the continuous extension: rk4-dense's steps and adams-bashforth3's
+// starting steps. The stage recorder points into it, so it stays where it was made.
+class Rk4WithStages {
+ public:
+  Rk4WithStages(RhsEvaluator& evaluator, int n)
+      : stages_{State(n), State(n), State(n)}, system_{&evaluator, stages_, &next_stage_} {}
+  Rk4WithStages(const Rk4WithStages&) = delete;
+  Rk4WithStages& operator=(const Rk4WithStages&) = delete;
+
+  // One step of dt from (t, x) with x' = f0 there.
+  void step(const State& x, const State& f0, double t, State& x_new, double dt) {
+    next_stage_ = 0;
+    stepper_.do_step(system_, x, f0, t, x_new, dt);
+  }
+  // The last step's continuous extension at t + s dt.
+  void interpolate(double s, double dt, const State& x, const State& f0, State& out) const {
+    rk4_continuous(s, dt, x, f0, stages_, out);
+  }
+
+ private:
+  State stages_[3];  // k2, k3, k4
+  int next_stage_ = 0;
+  StageRecorder system_;
+  odeint::runge_kutta4<State> stepper_;
+};
+
 // rk4-dense: RK4 on the grid t0 + m h with no split steps (only the last is shortened to end at t_end); outputs
 // inside a step are interpolated with the step's stages, and a step whose end is an output time ends exactly
 // there. Every output is observed before the next step's first stage is evaluated, so a right-hand side that
@@ -237,10 +263,7 @@ void run_rk4_dense(Run& run, const Eigen::VectorXd& x0) {
   const int n = run.sys.size;
   IntegrationStats& stats = run.result.stats;
   RhsEvaluator evaluator(run.sys, stats);
-  State stages[3] = {State(n), State(n), State(n)};
-  int next_stage = 0;
-  const StageRecorder system{&evaluator, stages, &next_stage};
-  odeint::runge_kutta4<State> stepper;
+  Rk4WithStages rk4(evaluator, n);
   State x(x0.data(), x0.data() + n), dxdt(n), x_new(n), x_out(n);
   const std::vector<double>& outputs = run.output_times;
   const double h = run.opt.fixed_step;
@@ -257,15 +280,14 @@ void run_rk4_dense(Run& run, const Eigen::VectorXd& x0) {
       std::size_t k_end = k;
       while (k_end < outputs.size() && outputs[k_end] <= t_new + snap) ++k_end;
       if (k_end > k && outputs[k_end - 1] >= t_new - snap) t_new = outputs[k_end - 1];
-      next_stage = 0;
-      stepper.do_step(system, x, dxdt, t, x_new, t_new - t);
+      rk4.step(x, dxdt, t, x_new, t_new - t);
       ++stats.steps;
       const int bad = first_non_finite(x_new.data(), n);
       if (bad >= 0) return run.fail(t, non_finite_text("state", "x", x_new.data(), bad, t_new));
       for (; k < k_end; ++k) {
         const double* x_k = x_new.data();
         if (outputs[k] < t_new) {
-          rk4_continuous((outputs[k] - t) / (t_new - t), t_new - t, x, dxdt, stages, x_out);
+          rk4.interpolate((outputs[k] - t) / (t_new - t), t_new - t, x, dxdt, x_out);
           x_k = x_out.data();
         }
         if (!run.emit(outputs[k], x_k, n)) return;
@@ -295,16 +317,13 @@ void adams_bashforth3_polynomial(double s, double h, const State& x0, const Stat
 // four evaluations (three where a step's first stage is an output row's): per evaluation no further than RK4. What
 // it gains is that where the step is the output interval, each step's one evaluation is also its start's output
 // row (the row, observed first, is remembered by MultibodySystem and served as the step's derivative), so a run
-// costs little more than its rows. Outputs
-// inside a step, and a last step short of the grid, come from the Adams polynomial: no evaluation past t_end.
+// costs little more than its rows. Outputs inside a step, and a last step short of the grid, come from the Adams
+// polynomial: no evaluation past t_end.
 void run_adams_bashforth3(Run& run, const Eigen::VectorXd& x0) {
   const int n = run.sys.size;
   IntegrationStats& stats = run.result.stats;
   RhsEvaluator evaluator(run.sys, stats);
-  State stages[3] = {State(n), State(n), State(n)};
-  int next_stage = 0;
-  const StageRecorder rk4_system{&evaluator, stages, &next_stage};
-  odeint::runge_kutta4<State> starter;
+  Rk4WithStages starter(evaluator, n);
   State f[3] = {State(n), State(n), State(n)};  // f_n, f_{n-1}, f_{n-2} at f[newest], f[newest - 1], f[newest - 2] (mod 3)
   int newest = 0;
   State x(x0.data(), x0.data() + n), x_new(n), x_out(n);
@@ -332,8 +351,7 @@ void run_adams_bashforth3(Run& run, const Eigen::VectorXd& x0) {
       if (k_end > k && outputs[k_end - 1] >= t_new - snap) t_new = outputs[k_end - 1];
       const double h_step = starting ? t_new - t : h;  // the Adams steps stay h
       if (starting) {
-        next_stage = 0;
-        starter.do_step(rk4_system, x, f0, t, x_new, h_step);
+        starter.step(x, f0, t, x_new, h_step);
       } else if (!last) {
         adams_bashforth3_polynomial(1.0, h, x, f0, f1, f2, x_new);
       }
@@ -347,7 +365,7 @@ void run_adams_bashforth3(Run& run, const Eigen::VectorXd& x0) {
         if (outputs[k] < t_new - snap || (last && !starting)) {
           const double s = (outputs[k] - t) / h_step;
           if (starting)
-            rk4_continuous(s, h_step, x, f0, stages, x_out);
+            starter.interpolate(s, h_step, x, f0, x_out);
           else
             adams_bashforth3_polynomial(s, h, x, f0, f1, f2, x_out);
           const int bad = first_non_finite(x_out.data(), n);
