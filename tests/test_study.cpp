@@ -1,12 +1,14 @@
 // Work-precision study (kanegen/study/study.hpp and `kanegen study`) on short runs.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli_run.hpp"
 #include "kanegen/model/loader.hpp"
@@ -86,6 +88,26 @@ TEST_CASE("study: kept frequencies and the rk4 steps around its stability limit"
     }
   CHECK(rk4 == 5);
   CHECK(plan.size() == 3 * 2 + 5);
+}
+
+TEST_CASE("study: the full plan's adams-bashforth3 steps, around 0.7237 / omega_max and on the outputs", "[study]") {
+  const Model m = load_model(kModels + "kane_beam.yaml");
+  const MultibodyModel mb = build_multibody(m);
+  study::StudyOptions opt;
+  opt.t_end = 1.0;
+  opt.output_dt = 0.01;
+  opt.eval.axial_dynamics = AxialDynamics::QuasiStatic;  // the axial modes out: omega_max is the third bending mode
+  const double omega_max = study::kept_frequencies(mb, opt.eval).highest;
+  REQUIRE(omega_max == Approx(65.4).epsilon(1e-2));
+  std::vector<double> steps;
+  for (const auto& s : study::default_plan(mb, opt, {1e-6}, false))
+    if (s.method == "adams-bashforth3") steps.push_back(s.tolerance);
+  // Eight factors from 1.2 down, each with its largest step ending on the outputs; 0.95 x 0.7237 / 65.4 = 0.0105 s
+  // has the output interval itself as that step.
+  CHECK(steps.size() >= 8);
+  CHECK(std::is_sorted(steps.rbegin(), steps.rend()));
+  for (double h : steps) CHECK(h <= 1.2 * 0.7237 / omega_max * (1 + 1e-12));
+  CHECK(std::count(steps.begin(), steps.end(), opt.output_dt) == 1);
 }
 
 TEST_CASE("kanegen study writes study.csv and study.png and prints the table", "[study]") {
