@@ -235,7 +235,7 @@ bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd
       const AxialMode& a = axial_[static_cast<size_t>(i)];
       const double delta = f[a.speed] / a.k;
       x_full[a.coord] += delta;
-      shift_[i] = delta_[i] = delta;
+      delta_[i] = delta;
     }
     if (rates_from_membrane_) membrane_correction_force(delta_);
     if (!ev.solve_holding(axial_speeds_, free_, failure, rates_from_membrane_ ? &correction_force_ : nullptr))

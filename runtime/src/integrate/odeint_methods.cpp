@@ -228,6 +228,15 @@ void rk4_continuous(double s, double h, const State& x0, const State& k1, const 
     out[i] = x0[i] + b1 * k1[i] + b23 * (k234[0][i] + k234[1][i]) + b4 * k234[2][i];
 }
 
+// The end of the outputs [k, returned) that a step ending at t_new reaches (an output within snap of t_new
+// included); t_new is moved onto the last of them when it is that close, so the step ends exactly there.
+std::size_t outputs_in_step(const std::vector<double>& outputs, std::size_t k, double& t_new, double snap) {
+  std::size_t k_end = k;
+  while (k_end < outputs.size() && outputs[k_end] <= t_new + snap) ++k_end;
+  if (k_end > k && outputs[k_end - 1] >= t_new - snap) t_new = outputs[k_end - 1];
+  return k_end;
+}
+
 // Odeint's RK4 with its stages 2 to 4 kept for the continuous extension: rk4-dense's steps and adams-bashforth3's
 // starting steps. The stage recorder points into it, so it stays where it was made.
 class Rk4WithStages {
@@ -277,9 +286,7 @@ void run_rk4_dense(Run& run, const Eigen::VectorXd& x0) {
       evaluator.eval(x.data(), dxdt.data(), t);
       double t_new = run.t0 + static_cast<double>(++m) * h;
       if (t_new > run.t_end - snap) t_new = run.t_end;
-      std::size_t k_end = k;
-      while (k_end < outputs.size() && outputs[k_end] <= t_new + snap) ++k_end;
-      if (k_end > k && outputs[k_end - 1] >= t_new - snap) t_new = outputs[k_end - 1];
+      const std::size_t k_end = outputs_in_step(outputs, k, t_new, snap);
       rk4.step(x, dxdt, t, x_new, t_new - t);
       ++stats.steps;
       const int bad = first_non_finite(x_new.data(), n);
@@ -346,23 +353,22 @@ void run_adams_bashforth3(Run& run, const Eigen::VectorXd& x0) {
       const bool last = t_new > run.t_end - snap;  // its outputs come from the polynomial or a short RK4 step
       const bool starting = m <= 2;
       if (starting && last) t_new = run.t_end;  // the starting steps end as rk4-dense's do
-      std::size_t k_end = k;
-      while (k_end < outputs.size() && outputs[k_end] <= t_new + snap) ++k_end;
-      if (k_end > k && outputs[k_end - 1] >= t_new - snap) t_new = outputs[k_end - 1];
+      const std::size_t k_end = outputs_in_step(outputs, k, t_new, snap);
       const double h_step = starting ? t_new - t : h;  // the Adams steps stay h
-      if (starting) {
+      // The last Adams step is not taken: its outputs, t_end among them, come from the polynomial.
+      const bool step_taken = starting || !last;
+      if (starting)
         starter.step(x, f0, t, x_new, h_step);
-      } else if (!last) {
+      else if (step_taken)
         adams_bashforth3_polynomial(1.0, h, x, f0, f1, f2, x_new);
-      }
       ++stats.steps;
-      if (!last || starting) {
+      if (step_taken) {
         const int bad = first_non_finite(x_new.data(), n);
         if (bad >= 0) return run.fail(t, non_finite_text("state", "x", x_new.data(), bad, t + h_step));
       }
       for (; k < k_end; ++k) {
         const double* x_k = x_new.data();
-        if (outputs[k] < t_new - snap || (last && !starting)) {
+        if (outputs[k] < t_new - snap || !step_taken) {
           const double s = (outputs[k] - t) / h_step;
           if (starting)
             starter.interpolate(s, h_step, x, f0, x_out);

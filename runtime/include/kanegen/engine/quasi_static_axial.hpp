@@ -146,7 +146,7 @@ class QuasiStaticAxial {
   const Evaluator* structure_ = nullptr;
   std::vector<char> couples_;  // na
   bool none_couples_ = false;  // structure_ set and no entry of couples_
-  Eigen::VectorXd shift_;   // na: the linearised corrections since the evaluation
+  Eigen::VectorXd shift_;   // na: the linearised corrections since the evaluation (solve_general())
   Eigen::VectorXd guess_;   // na: eta_a of the membrane guess
   Eigen::VectorXd delta_;   // na: the last correction of eta_a
   double stretch_energy_ = 0;
