@@ -141,8 +141,9 @@ TEST_CASE("quasi-static axial: the linearised correction against the evaluated o
   const std::vector<int> bodies = quasi_static_axial_bodies(mb, opt.eval);
   QuasiStaticAxial qs(mb, bodies, opt.eval), guess_only(mb, bodies, opt.eval, 0);
   const std::unique_ptr<Evaluator> ev = make_evaluator(mb, Engine::Generated);
-  // The simulation driver's system, whose view reports the linearised model with the stretch's strain
-  // energy k delta^2 / 2 added to the evaluation at the membrane guess (N = 0 there, so it is exact).
+  // The simulation driver's system, whose view reports the linearised model: the evaluation at the membrane
+  // guess without the membrane energy (N = 0 there), the guess's k eta_a^2 / 2 taken out and the stretch's
+  // k delta^2 / 2 added.
   const std::unique_ptr<Evaluator> ev_system = make_evaluator(mb, Engine::Generated);
   MultibodySystem system(*ev_system, opt.eval);
   REQUIRE(system.reduce_quasi_static_axial());
@@ -459,7 +460,7 @@ TEST_CASE("quasi-static axial: the generated membrane products give the guess th
       REQUIRE(qs_loops.solve(loops, t, x_loops, yd_loops, failure));
       CHECK(kanegen::test::same_order_sums(x_generated, x_loops));
       CHECK(kanegen::test::same_order_sums(yd_generated, yd_loops));
-      CHECK(kanegen::test::same_order_sums(qs_generated.stretch_energy(), qs_loops.stretch_energy()));
+      CHECK(kanegen::test::same_order_sums(qs_generated.strain_energy_added(), qs_loops.strain_energy_added()));
       // The products themselves, on the state with the axial coordinates zero.
       Eigen::VectorXd eta = x.segment(bm.modal_coord, M), etad(M);
       for (int r = 0; r < M; ++r) etad[r] = x[mb.nq + mb.speeds[bm.modal_speed + r].index_in_set];

@@ -224,33 +224,45 @@ bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd
   for (int i = 0; i < na; ++i) guess_[i] = x_full[axial_[i].coord];
   EvalOptions opt = opt_;
   opt.kinetic_energy = kinetic_energy;
+  // At the membrane guess every axial force N_r is zero, so the condensed membrane energy adds nothing to f's
+  // bending rows and -N_r = 0 to its axial rows, whose stiffness force -k_r eta_r it replaces. The evaluation
+  // at the guess leaves it out (on kane_beam_axial that was 1,100 of 9,500 instructions per right-hand side,
+  // rounding noise around zero), and the axial rows' force there is f_r + k_r eta_r of that evaluation. The
+  // corrected states (Refresh::Evaluated) have N_r != 0: they are evaluated with it. Without corrections the
+  // evaluation at the guess is what solve() reports: with it.
+  membrane_left_out_ = rates_from_membrane_ && corrections_ > 0;
+  EvalOptions opt_at_guess = opt;
+  if (membrane_left_out_) opt_at_guess.geometric_stiffening = false;
   if (structural && none_couples_ && corrections_ == 1 && refresh == Refresh::Linearised) {
     // No axial row coupled to the others: the reaction before the correction is -f_a alone, so the correction
     // delta_a = f_a / k_a and its force on the bending rows are known before the solve, and one solve with
     // that force added to f gives what the general path's two do (b_oo^-1 f, then b_oo^-1 of the force) up
     // to rounding. The manipulator's and the Kane beam's right-hand sides take this path.
-    ev.evaluate(t, x_full.head(nq), x_full.segment(nq, ny), opt);
+    ev.evaluate(t, x_full.head(nq), x_full.segment(nq, ny), opt_at_guess);
     const Eigen::VectorXd& f = ev.view().f;
     for (int i = 0; i < na; ++i) {
       const AxialMode& a = axial_[static_cast<size_t>(i)];
-      const double delta = f[a.speed] / a.k;
+      const double delta = (membrane_left_out_ ? f[a.speed] + a.k * guess_[i] : f[a.speed]) / a.k;
       x_full[a.coord] += delta;
       delta_[i] = delta;
     }
     if (rates_from_membrane_) membrane_correction_force(delta_);
     if (!ev.solve_holding(axial_speeds_, free_, failure, rates_from_membrane_ ? &correction_force_ : nullptr))
       return false;
-  } else if (!solve_general(ev, t, x_full, failure, refresh, structural, opt)) {
+  } else if (!solve_general(ev, t, x_full, failure, refresh, structural, opt_at_guess, opt)) {
     return false;
   }
   ydot = free_;
   // The membrane guess has no stretch (N_r = 0), so the strain energy of a stretch delta_r is k_r delta_r^2 / 2
-  // exactly; evaluated again, the evaluator has it already.
-  stretch_energy_ = 0.0;
+  // exactly; an evaluation without the membrane energy counted k_r eta_r^2 / 2 of the guess in its place (the
+  // modal stiffness is diagonal among the axial modes and has no entry between them and the other families);
+  // evaluated again, the evaluator has it.
+  strain_energy_added_ = 0.0;
   if (refresh == Refresh::Linearised)
     for (int i = 0; i < na; ++i) {
       const double delta = x_full[axial_[i].coord] - guess_[i];
-      stretch_energy_ += 0.5 * axial_[i].k * delta * delta;
+      const double guess_energy_counted = membrane_left_out_ ? guess_[i] * guess_[i] : 0.0;
+      strain_energy_added_ += 0.5 * axial_[i].k * (delta * delta - guess_energy_counted);
     }
   return true;
 }
@@ -258,16 +270,22 @@ bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd
 // solve()'s general path: the evaluation, the held solve and the reaction, then each correction. free_ = y' with
 // the axial accelerations zero and lambda_ its reaction, at the current x_full.
 bool QuasiStaticAxial::solve_general(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd> x_full, std::string& failure,
-                                     Refresh refresh, bool structural, const EvalOptions& opt) {
+                                     Refresh refresh, bool structural, const EvalOptions& opt_at_guess,
+                                     const EvalOptions& opt) {
   const int nq = model_.nq, ny = model_.ny, na = axial_count();
-  const auto evaluate = [&]() {
-    ev.evaluate(t, x_full.head(nq), x_full.segment(nq, ny), opt);
+  const auto evaluate = [&](bool at_guess) {
+    ev.evaluate(t, x_full.head(nq), x_full.segment(nq, ny), at_guess ? opt_at_guess : opt);
     if (!ev.solve_holding(axial_speeds_, free_, failure)) return false;
-    shift_.setZero();
+    // Without the membrane energy the axial rows have -k_a eta_a where the model has -N_a, zero at the guess:
+    // as if the guess were the shift -eta_a from an axial force of zero.
+    if (at_guess && membrane_left_out_)
+      shift_ = -guess_;
+    else
+      shift_.setZero();
     reaction(ev.view(), structural);
     return true;
   };
-  if (!evaluate()) return false;
+  if (!evaluate(true)) return false;
   for (int it = 0; it < corrections_; ++it) {
     // r = -lambda has slope -K_aa in eta_a up to the centrifugal softening (~Omega^2/omega_a^2): from
     // the membrane guess, one correction leaves 1e-5 of the stretch it corrects (Kane beam, 6 rad/s).
@@ -283,7 +301,7 @@ bool QuasiStaticAxial::solve_general(Evaluator& ev, double t, Eigen::Ref<Eigen::
       }
     }
     if (refresh == Refresh::Evaluated) {
-      if (!evaluate()) return false;
+      if (!evaluate(false)) return false;
       continue;
     }
     if (rates_from_membrane_) {
@@ -330,7 +348,7 @@ bool MultibodySystem::derivative_reduced(double t, const Eigen::Ref<const Eigen:
     return fail_naming_state(x);
   const EvaluationView& v = ev_.view();
   reduced_energies_ = *v.energies;
-  reduced_energies_.strain += qs_->stretch_energy();
+  reduced_energies_.strain += qs_->strain_energy_added();
   power_prescribed_ = ev_.prescribed_forces(ydot_, lambda_);
   rates_of_coordinates(x_full_.head(nq), xdot_full_.head(nq));
   xdot_full_.segment(nq, ny) = ydot_;

@@ -20,7 +20,7 @@
 //     stretch (relative order: the strain). The right-hand side updates f by that slope alone and
 //     solves again on the same factorisation (Refresh::Linearised: one evaluation per call, not
 //     two), and what it reports is of that model: b, f, positions and energies of the evaluation at
-//     the membrane guess, with the stretch's strain energy k_r delta_r^2 / 2 added (stretch_energy());
+//     the membrane guess, with the stretch's strain energy k_r delta_r^2 / 2 added (strain_energy_added());
 //     the axial coordinates are the corrected ones. On the Kane beam spin-up the linearised y' is
 //     within 2e-5 of the correction's own effect on y' (which is most of y': without it there is no
 //     stiffening), and the modelling error against the full model is 1.79e-4 m, against 1.65e-4 m
@@ -70,8 +70,10 @@ class QuasiStaticAxial {
 
   // How a correction of eta_a reaches y': by the membrane force's exact slope on the factorisation
   // already made (Linearised: one evaluation per call, what MultibodySystem uses; `ev` is left
-  // evaluated at the membrane guess), or by evaluating again at the corrected state (Evaluated:
-  // 1 + corrections evaluations; `ev` is left evaluated at the state filled in).
+  // evaluated at the membrane guess, without the membrane energy when there are corrections: its f's
+  // axial rows have -k_r eta_r where the model's have -N_r = 0), or by evaluating again at the
+  // corrected state (Evaluated: 1 + corrections evaluations; `ev` is left evaluated at the state
+  // filled in).
   enum class Refresh { Linearised, Evaluated };
 
   // Fills the axial coordinates and speeds of x_full (expanded) with their equilibrium and rate and
@@ -84,9 +86,10 @@ class QuasiStaticAxial {
   // The full indices of the reduced state's coordinates (in q) and speeds (in y), in its order.
   const std::vector<int>& kept_coordinates() const { return kept_q_; }
   const std::vector<int>& kept_speeds() const { return kept_y_; }
-  // The strain energy of the stretch that the last solve() found and `ev`'s evaluation does not have:
-  // sum k_r delta_r^2 / 2 over the corrections delta_r from the membrane guess (Linearised), 0 (Evaluated).
-  double stretch_energy() const { return stretch_energy_; }
+  // What the last solve() adds to the strain energy of `ev`'s evaluation for the model's: the stretch's
+  // sum k_r delta_r^2 / 2 over the corrections delta_r from the membrane guess, less the guess's
+  // sum k_r eta_r^2 / 2 that the evaluation without the membrane energy counted (Linearised); 0 (Evaluated).
+  double strain_energy_added() const { return strain_energy_added_; }
 
  private:
   struct MembraneRow {  // row c of G_a: (coordinate of eta_e in q, G_a(c, e)) over its non-zeros
@@ -121,7 +124,7 @@ class QuasiStaticAxial {
   // With `structural`, b_ao y'_o is left out where couples_ says it is a sum of zeros.
   void reaction(const EvaluationView& v, bool structural);
   bool solve_general(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd> x_full, std::string& failure, Refresh refresh,
-                     bool structural, const EvalOptions& opt);
+                     bool structural, const EvalOptions& opt_at_guess, const EvalOptions& opt);
 
   const MultibodyModel& model_;
   EvalOptions opt_;
@@ -149,7 +152,8 @@ class QuasiStaticAxial {
   Eigen::VectorXd shift_;   // na: the linearised corrections since the evaluation (solve_general())
   Eigen::VectorXd guess_;   // na: eta_a of the membrane guess
   Eigen::VectorXd delta_;   // na: the last correction of eta_a
-  double stretch_energy_ = 0;
+  double strain_energy_added_ = 0;
+  bool membrane_left_out_ = false;  // the last solve() evaluated the membrane guess without the membrane energy
   Eigen::VectorXd free_;              // ny: y' with the axial accelerations zero, moved by the corrections
   Eigen::VectorXd correction_force_;  // ny: the corrections' move of f on the bending rows
   Eigen::VectorXd correction_;        // ny: b_oo^-1 of it

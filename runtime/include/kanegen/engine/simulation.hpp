@@ -59,7 +59,7 @@ class MultibodySystem {
   const MultibodyModel& model() const { return model_; }
   // The evaluation of the last rhs() call. Reduced, it is the evaluator's at the membrane guess of the
   // axial coordinates, as the right-hand side used it (QuasiStaticAxial::Refresh::Linearised), with the
-  // stretch's strain energy added to the energies.
+  // strain energy the model has there (QuasiStaticAxial::strain_energy_added()).
   const EvaluationView& view() const { return qs_ ? *reduced_view_ : ev_.view(); }
   const Eigen::VectorXd& ydot() const { return ydot_; }
   // Generalized forces at the prescribed DOFs and their power, at the last rhs() call.
@@ -114,7 +114,7 @@ class MultibodySystem {
   std::unique_ptr<QuasiStaticAxial> qs_;      // set by reduce_quasi_static_axial()
   int reduced_size_ = 0;
   Eigen::VectorXd x_full_, xdot_full_;        // reduced: the full state and its rate at the last rhs()
-  Energies reduced_energies_;                 // reduced: the evaluator's, with the stretch's strain energy
+  Energies reduced_energies_;                 // reduced: the evaluator's, with the model's strain energy
   std::optional<EvaluationView> reduced_view_;  // reduced: the evaluator's view onto reduced_energies_
   // The last evaluation with all the energies, while it is the evaluator's last (rhs()); sized with the state.
   struct Remembered {
