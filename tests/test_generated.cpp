@@ -465,8 +465,8 @@ TEST_CASE("a constant b is factorised once: every solve gives a fresh evaluator'
 }
 
 // The claim is a hint: the evaluator compares b with the one it factorised, bit for bit. A model that claims a
-// constant b and changes it with time (the Kane beam's code, b(0, 0) moved) must still be solved as a fresh
-// evaluator solves it.
+// constant b and changes it with time (the Kane beam's code, b(0, 0) and b(2, 2) moved) must still be solved as
+// a fresh evaluator solves it.
 namespace {
 struct KaneBeamClaimingAConstantB : kanegen::generated::kane_beam::GeneratedModel {
   using Base = kanegen::generated::kane_beam::GeneratedModel;
@@ -475,7 +475,8 @@ struct KaneBeamClaimingAConstantB : kanegen::generated::kane_beam::GeneratedMode
   template <class T>
   void evaluate(double t, const T* q, const T* y, const EvalOptions& opt, kanegen::generated::kane_beam::DynamicsT<T>& out) const {
     Base::evaluate(t, q, y, opt, out);
-    out.b(0, 0) += 0.1 * t;
+    out.b(0, 0) += 0.1 * t;  // an axial speed's pivot
+    out.b(2, 2) += 0.1 * t;  // a bending speed's, which the solve with the axial speeds held reads
   }
 };
 }  // namespace
@@ -488,7 +489,11 @@ TEST_CASE("a b that changes despite the claim is factorised again", "[generated]
   Lying used(mb);
   const Eigen::VectorXd q = Eigen::VectorXd::Zero(mb.nq), y = Eigen::VectorXd::Constant(mb.ny, 0.1);
   std::string failure;
-  for (const std::vector<int>& held : {std::vector<int>{}, std::vector<int>{0}}) {
+  // Held: one axial speed (b's own factorisation) and both (the held kernel's, which compares only the entries
+  // it reads: b(2, 2) is one).
+  const std::vector<int> kernel_held(g::GeneratedModel::kHeldSpeeds.begin(), g::GeneratedModel::kHeldSpeeds.end());
+  REQUIRE(kernel_held == std::vector<int>{0, 1});
+  for (const std::vector<int>& held : {std::vector<int>{}, std::vector<int>{0}, kernel_held}) {
     for (const double t : {0.0, 1.0, 2.0, 2.0, 3.0}) {
       INFO("t = " << t << ", " << held.size() << " held");
       Lying fresh(mb);

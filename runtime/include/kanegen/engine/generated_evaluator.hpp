@@ -73,7 +73,8 @@ class GeneratedEvaluator final : public Evaluator {
     articulated_factored_ = false;
     held_factored_ = holds_kernel_speeds(held);
     if constexpr (GeneratedModel::kConstantMass) {
-      if (factored_ == Factored::Held && held == held_speeds_ && same_b_factored()) {
+      if (factored_ == Factored::Held && held == held_speeds_ &&
+          (held_factored_ ? same_held_b_factored() : same_b_factored())) {
         detail::hold_forces(work_->f, held, held_->f, f_added);
         return held_factored_ ? detail::solve_factored(held_llt_, held_->b, held_->f, ydot, failure)
                               : detail::solve_factored(llt_, held_->b, held_->f, ydot, failure);
@@ -211,6 +212,44 @@ class GeneratedEvaluator final : public Evaluator {
     } else {
       return std::memcmp(now, then, sizeof(double) * kNy * kNy) == 0;
     }
+  }
+  // With every axial speed held on its own kernel (holds_kernel_speeds()), what the factorisation and the held b
+  // (the condition estimate's) depend on is the held speeds' diagonal and kMassPattern's lower triangle among the
+  // others: kane_beam_axial's 22 entries of 256, where the memcmp of the whole b was 360 instructions per
+  // quasi-static right-hand side (callgrind).
+  static constexpr bool held_by_kernel(int i) {
+    if constexpr (GeneratedModel::kHeldCount == 0) {
+      return false;
+    } else {
+      for (const int h : GeneratedModel::kHeldSpeeds)
+        if (h == i) return true;
+      return false;
+    }
+  }
+  static constexpr bool held_entry_read(int i, int j) {
+    return i == j || (!held_by_kernel(i) && !held_by_kernel(j) &&
+                      GeneratedModel::kMassPattern[static_cast<size_t>(i)][static_cast<size_t>(j)]);
+  }
+  static constexpr int held_lower_pattern_size() {
+    int n = 0;
+    for (int j = 0; j < kNy; ++j)
+      for (int i = j; i < kNy; ++i) n += held_entry_read(i, j) ? 1 : 0;
+    return n;
+  }
+  static constexpr std::array<int, held_lower_pattern_size()> kHeldLowerPattern = [] {
+    std::array<int, held_lower_pattern_size()> at{};
+    size_t k = 0;
+    for (int j = 0; j < kNy; ++j)
+      for (int i = j; i < kNy; ++i)
+        if (held_entry_read(i, j)) at[k++] = i + kNy * j;
+    return at;
+  }();
+  bool same_held_b_factored() const {
+    const double* now = work_->b.data();
+    const double* then = b_factored_->data();
+    for (const int i : kHeldLowerPattern)
+      if (std::memcmp(now + i, then + i, sizeof(double)) != 0) return false;
+    return true;
   }
   void remember_factored(Factored kind, const std::vector<int>& held) {
     if constexpr (GeneratedModel::kConstantMass) {
