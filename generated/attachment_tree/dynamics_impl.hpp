@@ -1792,11 +1792,6 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
     }
   }
   out.F.template segment<11>(21) -= g;
-  for (int r = 0; r < 11; ++r) {
-    const T damp = md.damping[r] * etad[r];
-    out.F[21 + r] -= damp;
-    out.power_damping -= damp * etad[r];
-  }
 }
 
 // Body 4 (tip) on the way out: M_k and gen_k into the workspace, its energies, stiffness,

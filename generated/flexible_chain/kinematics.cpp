@@ -132,12 +132,12 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[0].parent == 0 && mb.bodies[0].n_modes == 6 && mb.bodies[0].flexible == true && mb.bodies[0].quaternion == false, "body 1 (beam1): parent, modes, kind, quaternion");
   require(mb.bodies[0].joint_on_beam == false && mb.bodies[0].angles.size() == 1 && mb.bodies[0].translations.size() == 0, "body 1 (beam1): joint structure");
   require(mb.bodies[0].modal_coord == 5 && mb.bodies[0].modal_speed == 5, "body 1 (beam1): modal coordinates");
-  require(mb.bodies[0].modal->membrane.size() == 2 && (mb.bodies[0].modal->damping.size() == 6) == true, "body 1 (beam1): membrane elements, damping");
+  require(mb.bodies[0].modal->membrane.size() == 2 && mb.bodies[0].modal->damping.size() == 6 && (mb.bodies[0].modal->damping.cwiseAbs().maxCoeff() > 0.0) == true, "body 1 (beam1): membrane elements, damping");
   require(mb.bodies[0].angles[0].axis == 1 && mb.bodies[0].angles[0].mode == DofMode::Free && mb.bodies[0].angles[0].coord == 0 && mb.bodies[0].angles[0].speed == 0, "body 1 (beam1): joint1.r2");
   require(mb.bodies[1].parent == 1 && mb.bodies[1].n_modes == 6 && mb.bodies[1].flexible == true && mb.bodies[1].quaternion == false, "body 2 (beam2): parent, modes, kind, quaternion");
   require(mb.bodies[1].joint_on_beam == true && mb.bodies[1].angles.size() == 1 && mb.bodies[1].translations.size() == 0, "body 2 (beam2): joint structure");
   require(mb.bodies[1].modal_coord == 11 && mb.bodies[1].modal_speed == 11, "body 2 (beam2): modal coordinates");
-  require(mb.bodies[1].modal->membrane.size() == 2 && (mb.bodies[1].modal->damping.size() == 6) == true, "body 2 (beam2): membrane elements, damping");
+  require(mb.bodies[1].modal->membrane.size() == 2 && mb.bodies[1].modal->damping.size() == 6 && (mb.bodies[1].modal->damping.cwiseAbs().maxCoeff() > 0.0) == true, "body 2 (beam2): membrane elements, damping");
   require(mb.bodies[1].angles[0].axis == 1 && mb.bodies[1].angles[0].mode == DofMode::Free && mb.bodies[1].angles[0].coord == 1 && mb.bodies[1].angles[0].speed == 1, "body 2 (beam2): joint2.r2");
   require(mb.bodies[1].joint_shape.phi(0, 1) == 0.0, "body 2 (beam2): zero pattern of the connection-point shape");
   require(mb.bodies[1].joint_shape.phi(0, 2) == 0.0, "body 2 (beam2): zero pattern of the connection-point shape");
@@ -168,7 +168,7 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[2].parent == 2 && mb.bodies[2].n_modes == 6 && mb.bodies[2].flexible == true && mb.bodies[2].quaternion == false, "body 3 (beam3): parent, modes, kind, quaternion");
   require(mb.bodies[2].joint_on_beam == true && mb.bodies[2].angles.size() == 1 && mb.bodies[2].translations.size() == 0, "body 3 (beam3): joint structure");
   require(mb.bodies[2].modal_coord == 17 && mb.bodies[2].modal_speed == 17, "body 3 (beam3): modal coordinates");
-  require(mb.bodies[2].modal->membrane.size() == 2 && (mb.bodies[2].modal->damping.size() == 6) == true, "body 3 (beam3): membrane elements, damping");
+  require(mb.bodies[2].modal->membrane.size() == 2 && mb.bodies[2].modal->damping.size() == 6 && (mb.bodies[2].modal->damping.cwiseAbs().maxCoeff() > 0.0) == true, "body 3 (beam3): membrane elements, damping");
   require(mb.bodies[2].angles[0].axis == 1 && mb.bodies[2].angles[0].mode == DofMode::Free && mb.bodies[2].angles[0].coord == 2 && mb.bodies[2].angles[0].speed == 2, "body 3 (beam3): joint3.r2");
   require(mb.bodies[2].joint_shape.phi(0, 1) == 0.0, "body 3 (beam3): zero pattern of the connection-point shape");
   require(mb.bodies[2].joint_shape.phi(0, 2) == 0.0, "body 3 (beam3): zero pattern of the connection-point shape");
@@ -199,7 +199,7 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[3].parent == 3 && mb.bodies[3].n_modes == 6 && mb.bodies[3].flexible == true && mb.bodies[3].quaternion == false, "body 4 (beam4): parent, modes, kind, quaternion");
   require(mb.bodies[3].joint_on_beam == true && mb.bodies[3].angles.size() == 1 && mb.bodies[3].translations.size() == 0, "body 4 (beam4): joint structure");
   require(mb.bodies[3].modal_coord == 23 && mb.bodies[3].modal_speed == 23, "body 4 (beam4): modal coordinates");
-  require(mb.bodies[3].modal->membrane.size() == 2 && (mb.bodies[3].modal->damping.size() == 6) == true, "body 4 (beam4): membrane elements, damping");
+  require(mb.bodies[3].modal->membrane.size() == 2 && mb.bodies[3].modal->damping.size() == 6 && (mb.bodies[3].modal->damping.cwiseAbs().maxCoeff() > 0.0) == true, "body 4 (beam4): membrane elements, damping");
   require(mb.bodies[3].angles[0].axis == 1 && mb.bodies[3].angles[0].mode == DofMode::Free && mb.bodies[3].angles[0].coord == 3 && mb.bodies[3].angles[0].speed == 3, "body 4 (beam4): joint4.r2");
   require(mb.bodies[3].joint_shape.phi(0, 1) == 0.0, "body 4 (beam4): zero pattern of the connection-point shape");
   require(mb.bodies[3].joint_shape.phi(0, 2) == 0.0, "body 4 (beam4): zero pattern of the connection-point shape");
@@ -230,7 +230,7 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[4].parent == 4 && mb.bodies[4].n_modes == 6 && mb.bodies[4].flexible == true && mb.bodies[4].quaternion == false, "body 5 (beam5): parent, modes, kind, quaternion");
   require(mb.bodies[4].joint_on_beam == true && mb.bodies[4].angles.size() == 1 && mb.bodies[4].translations.size() == 0, "body 5 (beam5): joint structure");
   require(mb.bodies[4].modal_coord == 29 && mb.bodies[4].modal_speed == 29, "body 5 (beam5): modal coordinates");
-  require(mb.bodies[4].modal->membrane.size() == 2 && (mb.bodies[4].modal->damping.size() == 6) == true, "body 5 (beam5): membrane elements, damping");
+  require(mb.bodies[4].modal->membrane.size() == 2 && mb.bodies[4].modal->damping.size() == 6 && (mb.bodies[4].modal->damping.cwiseAbs().maxCoeff() > 0.0) == true, "body 5 (beam5): membrane elements, damping");
   require(mb.bodies[4].angles[0].axis == 1 && mb.bodies[4].angles[0].mode == DofMode::Free && mb.bodies[4].angles[0].coord == 4 && mb.bodies[4].angles[0].speed == 4, "body 5 (beam5): joint5.r2");
   require(mb.bodies[4].joint_shape.phi(0, 1) == 0.0, "body 5 (beam5): zero pattern of the connection-point shape");
   require(mb.bodies[4].joint_shape.phi(0, 2) == 0.0, "body 5 (beam5): zero pattern of the connection-point shape");

@@ -361,11 +361,6 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
     }
   }
   out.F.template segment<6>(3) -= g;
-  for (int r = 0; r < 6; ++r) {
-    const T damp = md.damping[r] * etad[r];
-    out.F[3 + r] -= damp;
-    out.power_damping -= damp * etad[r];
-  }
 }
 
 // Body 3 (beam2) on the way out: M_k and gen_k into the workspace, its energies, stiffness,
@@ -757,11 +752,6 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
     }
   }
   out.F.template segment<6>(9) -= g;
-  for (int r = 0; r < 6; ++r) {
-    const T damp = md.damping[r] * etad[r];
-    out.F[9 + r] -= damp;
-    out.power_damping -= damp * etad[r];
-  }
 }
 
 // Body 4 (tip) on the way out: M_k and gen_k into the workspace, its energies, stiffness,

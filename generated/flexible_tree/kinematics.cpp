@@ -79,11 +79,11 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[1].parent == 1 && mb.bodies[1].n_modes == 6 && mb.bodies[1].flexible == true && mb.bodies[1].quaternion == false, "body 2 (beam1): parent, modes, kind, quaternion");
   require(mb.bodies[1].joint_on_beam == false && mb.bodies[1].angles.size() == 0 && mb.bodies[1].translations.size() == 0, "body 2 (beam1): joint structure");
   require(mb.bodies[1].modal_coord == 2 && mb.bodies[1].modal_speed == 3, "body 2 (beam1): modal coordinates");
-  require(mb.bodies[1].modal->membrane.size() == 5 && (mb.bodies[1].modal->damping.size() == 6) == true, "body 2 (beam1): membrane elements, damping");
+  require(mb.bodies[1].modal->membrane.size() == 5 && mb.bodies[1].modal->damping.size() == 6 && (mb.bodies[1].modal->damping.cwiseAbs().maxCoeff() > 0.0) == false, "body 2 (beam1): membrane elements, damping");
   require(mb.bodies[2].parent == 2 && mb.bodies[2].n_modes == 6 && mb.bodies[2].flexible == true && mb.bodies[2].quaternion == false, "body 3 (beam2): parent, modes, kind, quaternion");
   require(mb.bodies[2].joint_on_beam == true && mb.bodies[2].angles.size() == 1 && mb.bodies[2].translations.size() == 0, "body 3 (beam2): joint structure");
   require(mb.bodies[2].modal_coord == 8 && mb.bodies[2].modal_speed == 9, "body 3 (beam2): modal coordinates");
-  require(mb.bodies[2].modal->membrane.size() == 4 && (mb.bodies[2].modal->damping.size() == 6) == true, "body 3 (beam2): membrane elements, damping");
+  require(mb.bodies[2].modal->membrane.size() == 4 && mb.bodies[2].modal->damping.size() == 6 && (mb.bodies[2].modal->damping.cwiseAbs().maxCoeff() > 0.0) == false, "body 3 (beam2): membrane elements, damping");
   require(mb.bodies[2].angles[0].axis == 1 && mb.bodies[2].angles[0].mode == DofMode::Free && mb.bodies[2].angles[0].coord == 1 && mb.bodies[2].angles[0].speed == 1, "body 3 (beam2): elbow.r2");
   require(mb.bodies[2].joint_shape.phi(0, 1) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");
   require(mb.bodies[2].joint_shape.phi(0, 2) == 0.0, "body 3 (beam2): zero pattern of the connection-point shape");

@@ -281,11 +281,6 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
     }
   }
   out.F.template segment<8>(1) -= g;
-  for (int r = 0; r < 8; ++r) {
-    const T damp = md.damping[r] * etad[r];
-    out.F[1 + r] -= damp;
-    out.power_damping -= damp * etad[r];
-  }
 }
 
 // Body 2 (beam), composite recursion: 10 operations.

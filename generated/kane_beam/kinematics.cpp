@@ -63,7 +63,7 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[1].parent == 1 && mb.bodies[1].n_modes == 8 && mb.bodies[1].flexible == true && mb.bodies[1].quaternion == false, "body 2 (beam): parent, modes, kind, quaternion");
   require(mb.bodies[1].joint_on_beam == false && mb.bodies[1].angles.size() == 0 && mb.bodies[1].translations.size() == 0, "body 2 (beam): joint structure");
   require(mb.bodies[1].modal_coord == 0 && mb.bodies[1].modal_speed == 1, "body 2 (beam): modal coordinates");
-  require(mb.bodies[1].modal->membrane.size() == 10 && (mb.bodies[1].modal->damping.size() == 8) == true, "body 2 (beam): membrane elements, damping");
+  require(mb.bodies[1].modal->membrane.size() == 10 && mb.bodies[1].modal->damping.size() == 8 && (mb.bodies[1].modal->damping.cwiseAbs().maxCoeff() > 0.0) == false, "body 2 (beam): membrane elements, damping");
 }
 
 // Each body's kinematics is a function of its own, which reads what it needs of its ancestors'

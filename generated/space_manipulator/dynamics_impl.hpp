@@ -727,11 +727,6 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
     }
   }
   out.F.template segment<9>(3) -= g;
-  for (int r = 0; r < 9; ++r) {
-    const T damp = md.damping[r] * etad[r];
-    out.F[3 + r] -= damp;
-    out.power_damping -= damp * etad[r];
-  }
 }
 
 // Body 3 (flex), composite recursion: 195 operations.

@@ -72,7 +72,7 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[2].parent == 2 && mb.bodies[2].n_modes == 9 && mb.bodies[2].flexible == true && mb.bodies[2].quaternion == false, "body 3 (flex): parent, modes, kind, quaternion");
   require(mb.bodies[2].joint_on_beam == false && mb.bodies[2].angles.size() == 1 && mb.bodies[2].translations.size() == 0, "body 3 (flex): joint structure");
   require(mb.bodies[2].modal_coord == 0 && mb.bodies[2].modal_speed == 3, "body 3 (flex): modal coordinates");
-  require(mb.bodies[2].modal->membrane.size() == 12 && (mb.bodies[2].modal->damping.size() == 9) == true, "body 3 (flex): membrane elements, damping");
+  require(mb.bodies[2].modal->membrane.size() == 12 && mb.bodies[2].modal->damping.size() == 9 && (mb.bodies[2].modal->damping.cwiseAbs().maxCoeff() > 0.0) == false, "body 3 (flex): membrane elements, damping");
   require(mb.bodies[2].angles[0].axis == 2 && mb.bodies[2].angles[0].mode == DofMode::Prescribed && mb.bodies[2].angles[0].coord == -1 && mb.bodies[2].angles[0].speed == 2, "body 3 (flex): joint3.r3");
 }
 

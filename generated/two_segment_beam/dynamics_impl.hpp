@@ -178,11 +178,6 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
     }
   }
   out.F.template segment<12>(0) -= g;
-  for (int r = 0; r < 12; ++r) {
-    const T damp = md.damping[r] * etad[r];
-    out.F[0 + r] -= damp;
-    out.power_damping -= damp * etad[r];
-  }
 }
 
 // Body 1 (beam), composite recursion: 12 operations.

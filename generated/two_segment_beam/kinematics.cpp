@@ -77,7 +77,7 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[0].parent == 0 && mb.bodies[0].n_modes == 12 && mb.bodies[0].flexible == true && mb.bodies[0].quaternion == false, "body 1 (beam): parent, modes, kind, quaternion");
   require(mb.bodies[0].joint_on_beam == false && mb.bodies[0].angles.size() == 0 && mb.bodies[0].translations.size() == 0, "body 1 (beam): joint structure");
   require(mb.bodies[0].modal_coord == 0 && mb.bodies[0].modal_speed == 0, "body 1 (beam): modal coordinates");
-  require(mb.bodies[0].modal->membrane.size() == 16 && (mb.bodies[0].modal->damping.size() == 12) == true, "body 1 (beam): membrane elements, damping");
+  require(mb.bodies[0].modal->membrane.size() == 16 && mb.bodies[0].modal->damping.size() == 12 && (mb.bodies[0].modal->damping.cwiseAbs().maxCoeff() > 0.0) == false, "body 1 (beam): membrane elements, damping");
 }
 
 // Each body's kinematics is a function of its own, which reads what it needs of its ancestors'

@@ -131,9 +131,10 @@ void print(const Model& m, const MultibodyModel& mb, std::ostream& out) {
         out << (j ? ", " : "") << str(zero_pattern(b.modal->G_axial[j]));
       out << "],\n";
     }
+    // All-zero damping (modal_damping: 0) is none: the generated code leaves the loop out.
+    const bool damped = b.modal && b.modal->damping.size() == b.n_modes && b.modal->damping.cwiseAbs().maxCoeff() > 0.0;
     out << "     \"n_membrane_elements\": " << (b.modal ? b.modal->membrane.size() : 0) << ", \"has_damping\": "
-        << (b.modal && b.modal->damping.size() == b.n_modes ? "true" : "false") << "}"
-        << (i + 1 < mb.bodies.size() ? "," : "") << "\n";
+        << (damped ? "true" : "false") << "}" << (i + 1 < mb.bodies.size() ? "," : "") << "\n";
   }
   out << "  ],\n  \"speeds\": [\n";
   for (int j = 0; j < mb.nu; ++j) {
