@@ -287,8 +287,10 @@ TEST_CASE("generated code refuses second moments that are not exactly symmetric"
     for (int s = 0; s < r; ++s) off_diagonal += (inv.X2[r * inv.M + s].array() != 0.0).count();
   CHECK(off_diagonal > 0);
   BodyInvariants nudged = inv;
-  // X2_10 (axial modes 1 and 0): non-zero in the pattern, nudged by one unit in the last place.
-  nudged.X2[1 * inv.M + 0](0, 0) = std::nextafter(inv.X2[1 * inv.M + 0](0, 0), 1e300);
+  // X2_32 (in-plane bending modes 2 and 1; axial modes' X2_rs(0, 0) is their modal mass, zero): non-zero in the
+  // pattern, nudged by one unit in the last place.
+  REQUIRE(inv.X2[3 * inv.M + 2](1, 1) != 0.0);
+  nudged.X2[3 * inv.M + 2](1, 1) = std::nextafter(inv.X2[3 * inv.M + 2](1, 1), 1e300);
   CHECK_FALSE(second_moments_symmetric(nudged));
   mb.bodies[1].invariants = std::make_shared<BodyInvariants>(nudged);
   CHECK_THROWS_WITH(kanegen::generated::kane_beam::GeneratedModel(mb), Catch::Contains("X2_sr not exactly X2_rs^T"));

@@ -2,7 +2,7 @@
 // Model: attachment_tree
 // Model content hash (SHA-256): 644b2975a5079c3c1051fbeaef022244a3d130468c5f60706bc905c6dd5abaa9
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 1059 (before CSE 20741), dynamics 12838
+// Operations (sympy.count_ops after CSE): kinematics 1059 (before CSE 20741), dynamics 12451
 //
 // Kane's equations in double precision (dynamics_impl.hpp) and the LDL^T of b (kinematics.hpp).
 #include "attachment_tree/dynamics_impl.hpp"

@@ -2,7 +2,7 @@
 // Model: flexible_chain
 // Model content hash (SHA-256): fad2bca04aef11c59be22fd7071315d541f41033422f32b991825893989ff168
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 1508 (before CSE 16163), dynamics 17194
+// Operations (sympy.count_ops after CSE): kinematics 1508 (before CSE 16163), dynamics 17106
 //
 // Kane's equations in double precision (dynamics_impl.hpp) and the LDL^T of b (kinematics.hpp).
 #include "flexible_chain/dynamics_impl.hpp"

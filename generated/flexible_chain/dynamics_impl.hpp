@@ -2,7 +2,7 @@
 // Model: flexible_chain
 // Model content hash (SHA-256): fad2bca04aef11c59be22fd7071315d541f41033422f32b991825893989ff168
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 1508 (before CSE 16163), dynamics 17194
+// Operations (sympy.count_ops after CSE): kinematics 1508 (before CSE 16163), dynamics 17106
 //
 // Kane's equations by the composite-body recursion (runtime/src/engine/composite_assembly.cpp).
 // On the way out, per body: acc_k, v_B, w_B, g_B unrolled; M_k(eta), h_k over the inertia
@@ -153,10 +153,8 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   Mk(6, 6) = inv.Me(0, 0);
   Mk(7, 7) = inv.Me(1, 1);
   Mk(8, 8) = inv.Me(2, 2);
-  Mk(8, 9) = inv.Me(2, 3);
   Mk(9, 9) = inv.Me(3, 3);
   Mk(10, 10) = inv.Me(4, 4);
-  Mk(10, 11) = inv.Me(4, 5);
   Mk(11, 11) = inv.Me(5, 5);
   const Vec3T g_B(gB0_0_0, 0, gB0_2_0);
   gen.template head<3>() += inv.mass * g_B;
@@ -170,7 +168,7 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
     const T nu9 = etad[3];
     const T nu10 = etad[4];
     const T nu11 = etad[5];
-    out.kinetic += 0.5 * (2.0*G_1_0*nu4*nu6 + 2.0*G_1_4*nu10*nu4 + 2.0*G_1_5*nu11*nu4 + J_11*(nu4)*(nu4) + inv.Me(0, 0)*(nu6)*(nu6) + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + 2.0*inv.Me(2, 3)*nu8*nu9 + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + 2.0*inv.Me(4, 5)*nu10*nu11 + inv.Me(5, 5)*(nu11)*(nu11));
+    out.kinetic += 0.5 * (2.0*G_1_0*nu4*nu6 + 2.0*G_1_4*nu10*nu4 + 2.0*G_1_5*nu11*nu4 + J_11*(nu4)*(nu4) + inv.Me(0, 0)*(nu6)*(nu6) + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + inv.Me(5, 5)*(nu11)*(nu11));
   }
   out.potential -= gravity.dot(inv.mass * kin.p_WBo[0] + kin.R_WB[0] * c_B);
 
@@ -179,10 +177,10 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   Eigen::Matrix<T, 6, 1> g;
   g[0] = eta[0]*md.K(0, 0);
   g[1] = eta[1]*md.K(1, 1);
-  g[2] = eta[2]*md.K(2, 2) + eta[3]*md.K(2, 3);
-  g[3] = eta[2]*md.K(3, 2) + eta[3]*md.K(3, 3);
-  g[4] = eta[4]*md.K(4, 4) + eta[5]*md.K(4, 5);
-  g[5] = eta[4]*md.K(5, 4) + eta[5]*md.K(5, 5);
+  g[2] = eta[2]*md.K(2, 2);
+  g[3] = eta[3]*md.K(3, 3);
+  g[4] = eta[4]*md.K(4, 4);
+  g[5] = eta[5]*md.K(5, 5);
   out.strain += 0.5 * eta.dot(g);
   if (opt.geometric_stiffening && mb_.geometric_stiffening) {
     if (opt.membrane == MembraneEnergy::Condensed) {
@@ -544,10 +542,8 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   Mk(6, 6) = inv.Me(0, 0);
   Mk(7, 7) = inv.Me(1, 1);
   Mk(8, 8) = inv.Me(2, 2);
-  Mk(8, 9) = inv.Me(2, 3);
   Mk(9, 9) = inv.Me(3, 3);
   Mk(10, 10) = inv.Me(4, 4);
-  Mk(10, 11) = inv.Me(4, 5);
   Mk(11, 11) = inv.Me(5, 5);
   const Vec3T g_B(gB1_0_0, gB1_1_0, gB1_2_0);
   gen.template head<3>() += inv.mass * g_B;
@@ -566,7 +562,7 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
     const T nu9 = etad[3];
     const T nu10 = etad[4];
     const T nu11 = etad[5];
-    out.kinetic += 0.5 * (2.0*G_0_1*nu3*nu7 + 2.0*G_0_2*nu3*nu8 + 2.0*G_0_3*nu3*nu9 + 2.0*G_0_4*nu10*nu3 + 2.0*G_0_5*nu11*nu3 + 2.0*G_1_0*nu4*nu6 + 2.0*G_1_4*nu10*nu4 + 2.0*G_1_5*nu11*nu4 + 2.0*G_2_0*nu5*nu6 + 2.0*G_2_2*nu5*nu8 + 2.0*G_2_3*nu5*nu9 + J_00*(nu3)*(nu3) + 2.0*J_01*nu3*nu4 + 2.0*J_02*nu3*nu5 + J_11*(nu4)*(nu4) + 2.0*J_12*nu4*nu5 + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 - 2.0*c_1*nu0*nu5 + 2.0*c_1*nu2*nu3 + 2.0*c_2*nu0*nu4 - 2.0*c_2*nu1*nu3 + 2.0*inv.C1(0, 0)*nu0*nu6 + 2.0*inv.C1(1, 2)*nu1*nu8 + 2.0*inv.C1(1, 3)*nu1*nu9 + 2.0*inv.C1(2, 4)*nu10*nu2 + 2.0*inv.C1(2, 5)*nu11*nu2 + inv.Me(0, 0)*(nu6)*(nu6) + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + 2.0*inv.Me(2, 3)*nu8*nu9 + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + 2.0*inv.Me(4, 5)*nu10*nu11 + inv.Me(5, 5)*(nu11)*(nu11) + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+    out.kinetic += 0.5 * (2.0*G_0_1*nu3*nu7 + 2.0*G_0_2*nu3*nu8 + 2.0*G_0_3*nu3*nu9 + 2.0*G_0_4*nu10*nu3 + 2.0*G_0_5*nu11*nu3 + 2.0*G_1_0*nu4*nu6 + 2.0*G_1_4*nu10*nu4 + 2.0*G_1_5*nu11*nu4 + 2.0*G_2_0*nu5*nu6 + 2.0*G_2_2*nu5*nu8 + 2.0*G_2_3*nu5*nu9 + J_00*(nu3)*(nu3) + 2.0*J_01*nu3*nu4 + 2.0*J_02*nu3*nu5 + J_11*(nu4)*(nu4) + 2.0*J_12*nu4*nu5 + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 - 2.0*c_1*nu0*nu5 + 2.0*c_1*nu2*nu3 + 2.0*c_2*nu0*nu4 - 2.0*c_2*nu1*nu3 + 2.0*inv.C1(0, 0)*nu0*nu6 + 2.0*inv.C1(1, 2)*nu1*nu8 + 2.0*inv.C1(1, 3)*nu1*nu9 + 2.0*inv.C1(2, 4)*nu10*nu2 + 2.0*inv.C1(2, 5)*nu11*nu2 + inv.Me(0, 0)*(nu6)*(nu6) + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + inv.Me(5, 5)*(nu11)*(nu11) + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
   }
   out.potential -= gravity.dot(inv.mass * kin.p_WBo[1] + kin.R_WB[1] * c_B);
 
@@ -575,10 +571,10 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   Eigen::Matrix<T, 6, 1> g;
   g[0] = eta[0]*md.K(0, 0);
   g[1] = eta[1]*md.K(1, 1);
-  g[2] = eta[2]*md.K(2, 2) + eta[3]*md.K(2, 3);
-  g[3] = eta[2]*md.K(3, 2) + eta[3]*md.K(3, 3);
-  g[4] = eta[4]*md.K(4, 4) + eta[5]*md.K(4, 5);
-  g[5] = eta[4]*md.K(5, 4) + eta[5]*md.K(5, 5);
+  g[2] = eta[2]*md.K(2, 2);
+  g[3] = eta[3]*md.K(3, 3);
+  g[4] = eta[4]*md.K(4, 4);
+  g[5] = eta[5]*md.K(5, 5);
   out.strain += 0.5 * eta.dot(g);
   if (opt.geometric_stiffening && mb_.geometric_stiffening) {
     if (opt.membrane == MembraneEnergy::Condensed) {
@@ -941,10 +937,8 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   Mk(6, 6) = inv.Me(0, 0);
   Mk(7, 7) = inv.Me(1, 1);
   Mk(8, 8) = inv.Me(2, 2);
-  Mk(8, 9) = inv.Me(2, 3);
   Mk(9, 9) = inv.Me(3, 3);
   Mk(10, 10) = inv.Me(4, 4);
-  Mk(10, 11) = inv.Me(4, 5);
   Mk(11, 11) = inv.Me(5, 5);
   const Vec3T g_B(gB2_0_0, gB2_1_0, gB2_2_0);
   gen.template head<3>() += inv.mass * g_B;
@@ -963,7 +957,7 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
     const T nu9 = etad[3];
     const T nu10 = etad[4];
     const T nu11 = etad[5];
-    out.kinetic += 0.5 * (2.0*G_0_1*nu3*nu7 + 2.0*G_0_2*nu3*nu8 + 2.0*G_0_3*nu3*nu9 + 2.0*G_0_4*nu10*nu3 + 2.0*G_0_5*nu11*nu3 + 2.0*G_1_0*nu4*nu6 + 2.0*G_1_4*nu10*nu4 + 2.0*G_1_5*nu11*nu4 + 2.0*G_2_0*nu5*nu6 + 2.0*G_2_2*nu5*nu8 + 2.0*G_2_3*nu5*nu9 + J_00*(nu3)*(nu3) + 2.0*J_01*nu3*nu4 + 2.0*J_02*nu3*nu5 + J_11*(nu4)*(nu4) + 2.0*J_12*nu4*nu5 + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 - 2.0*c_1*nu0*nu5 + 2.0*c_1*nu2*nu3 + 2.0*c_2*nu0*nu4 - 2.0*c_2*nu1*nu3 + 2.0*inv.C1(0, 0)*nu0*nu6 + 2.0*inv.C1(1, 2)*nu1*nu8 + 2.0*inv.C1(1, 3)*nu1*nu9 + 2.0*inv.C1(2, 4)*nu10*nu2 + 2.0*inv.C1(2, 5)*nu11*nu2 + inv.Me(0, 0)*(nu6)*(nu6) + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + 2.0*inv.Me(2, 3)*nu8*nu9 + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + 2.0*inv.Me(4, 5)*nu10*nu11 + inv.Me(5, 5)*(nu11)*(nu11) + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+    out.kinetic += 0.5 * (2.0*G_0_1*nu3*nu7 + 2.0*G_0_2*nu3*nu8 + 2.0*G_0_3*nu3*nu9 + 2.0*G_0_4*nu10*nu3 + 2.0*G_0_5*nu11*nu3 + 2.0*G_1_0*nu4*nu6 + 2.0*G_1_4*nu10*nu4 + 2.0*G_1_5*nu11*nu4 + 2.0*G_2_0*nu5*nu6 + 2.0*G_2_2*nu5*nu8 + 2.0*G_2_3*nu5*nu9 + J_00*(nu3)*(nu3) + 2.0*J_01*nu3*nu4 + 2.0*J_02*nu3*nu5 + J_11*(nu4)*(nu4) + 2.0*J_12*nu4*nu5 + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 - 2.0*c_1*nu0*nu5 + 2.0*c_1*nu2*nu3 + 2.0*c_2*nu0*nu4 - 2.0*c_2*nu1*nu3 + 2.0*inv.C1(0, 0)*nu0*nu6 + 2.0*inv.C1(1, 2)*nu1*nu8 + 2.0*inv.C1(1, 3)*nu1*nu9 + 2.0*inv.C1(2, 4)*nu10*nu2 + 2.0*inv.C1(2, 5)*nu11*nu2 + inv.Me(0, 0)*(nu6)*(nu6) + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + inv.Me(5, 5)*(nu11)*(nu11) + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
   }
   out.potential -= gravity.dot(inv.mass * kin.p_WBo[k] + kin.R_WB[k] * c_B);
 
@@ -972,10 +966,10 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   Eigen::Matrix<T, 6, 1> g;
   g[0] = eta[0]*md.K(0, 0);
   g[1] = eta[1]*md.K(1, 1);
-  g[2] = eta[2]*md.K(2, 2) + eta[3]*md.K(2, 3);
-  g[3] = eta[2]*md.K(3, 2) + eta[3]*md.K(3, 3);
-  g[4] = eta[4]*md.K(4, 4) + eta[5]*md.K(4, 5);
-  g[5] = eta[4]*md.K(5, 4) + eta[5]*md.K(5, 5);
+  g[2] = eta[2]*md.K(2, 2);
+  g[3] = eta[3]*md.K(3, 3);
+  g[4] = eta[4]*md.K(4, 4);
+  g[5] = eta[5]*md.K(5, 5);
   out.strain += 0.5 * eta.dot(g);
   if (opt.geometric_stiffening && mb_.geometric_stiffening) {
     if (opt.membrane == MembraneEnergy::Condensed) {
@@ -1016,7 +1010,7 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
 // membrane and damping forces into out. 66 operations for acc, v_B, w_B, g_B.
 // (the same code as body 3's: evaluate_steps::outward2)
 
-// Body 5 (beam5), composite recursion: 4716 operations.
+// Body 5 (beam5), composite recursion: 4714 operations.
 template <class T>
 void inward4(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] Eigen::Matrix<T, 12, 12>& Mk,
             [[maybe_unused]] Eigen::Matrix<T, 12, 1>& gen, [[maybe_unused]] Eigen::Matrix<T, 12, 12>& Mkp,
@@ -1099,10 +1093,8 @@ void inward4(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] E
   const T mc4_6_6 = Mk(6, 6);
   const T mc4_7_7 = Mk(7, 7);
   const T mc4_8_8 = Mk(8, 8);
-  const T mc4_8_9 = Mk(8, 9);
   const T mc4_9_9 = Mk(9, 9);
   const T mc4_10_10 = Mk(10, 10);
-  const T mc4_10_11 = Mk(10, 11);
   const T mc4_11_11 = Mk(11, 11);
   const T fc4_0 = gen[0];
   const T fc4_1 = gen[1];
@@ -1137,7 +1129,6 @@ void inward4(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] E
     const T wf[6] = {0, mc4_1_8, 0, mc4_3_8, 0, mc4_5_8};
     detail::walk_column<T>(kin, kWalkBodies, 5, 31, wf, out.B);
   }
-  out.B(31, 32) = mc4_8_9;
   out.B(32, 32) = mc4_9_9;
   {  // the column of speed 32 up the ancestors
     const T wf[6] = {0, mc4_1_9, 0, mc4_3_9, 0, mc4_5_9};
@@ -1150,7 +1141,6 @@ void inward4(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] E
     detail::walk_column<T>(kin, kWalkBodies, 5, 33, wf, out.B);
   }
   out.B(4, 34) = mc4_4_11;
-  out.B(33, 34) = mc4_10_11;
   out.B(34, 34) = mc4_11_11;
   {  // the column of speed 34 up the ancestors
     const T wf[6] = {0, 0, mc4_2_11, mc4_3_11, mc4_4_11, 0};
@@ -1295,14 +1285,14 @@ void inward4(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] E
   Mkp(7, 10) = Tm4_3_1*y4_3_4 + Tm4_4_1*y4_4_4 + Tm4_5_1*y4_5_4;
   Mkp(7, 11) = Tm4_3_1*y4_3_5 + Tm4_4_1*y4_4_5 + Tm4_5_1*y4_5_5;
   Mkp(8, 8) += Tm4_0_2*y4_0_2 + Tm4_1_2*y4_1_2 + Tm4_2_2*y4_2_2 + Tm4_3_2*y4_3_2 + Tm4_4_2*y4_4_2 + Tm4_5_2*y4_5_2;
-  Mkp(8, 9) += Tm4_0_2*y4_0_3 + Tm4_1_2*y4_1_3 + Tm4_2_2*y4_2_3 + Tm4_3_2*y4_3_3 + Tm4_4_2*y4_4_3 + Tm4_5_2*y4_5_3;
+  Mkp(8, 9) = Tm4_0_2*y4_0_3 + Tm4_1_2*y4_1_3 + Tm4_2_2*y4_2_3 + Tm4_3_2*y4_3_3 + Tm4_4_2*y4_4_3 + Tm4_5_2*y4_5_3;
   Mkp(8, 10) = Tm4_0_2*y4_0_4 + Tm4_1_2*y4_1_4 + Tm4_2_2*y4_2_4 + Tm4_3_2*y4_3_4 + Tm4_4_2*y4_4_4 + Tm4_5_2*y4_5_4;
   Mkp(8, 11) = Tm4_0_2*y4_0_5 + Tm4_1_2*y4_1_5 + Tm4_2_2*y4_2_5 + Tm4_3_2*y4_3_5 + Tm4_4_2*y4_4_5 + Tm4_5_2*y4_5_5;
   Mkp(9, 9) += Tm4_0_3*y4_0_3 + Tm4_1_3*y4_1_3 + Tm4_2_3*y4_2_3 + Tm4_3_3*y4_3_3 + Tm4_4_3*y4_4_3 + Tm4_5_3*y4_5_3;
   Mkp(9, 10) = Tm4_0_3*y4_0_4 + Tm4_1_3*y4_1_4 + Tm4_2_3*y4_2_4 + Tm4_3_3*y4_3_4 + Tm4_4_3*y4_4_4 + Tm4_5_3*y4_5_4;
   Mkp(9, 11) = Tm4_0_3*y4_0_5 + Tm4_1_3*y4_1_5 + Tm4_2_3*y4_2_5 + Tm4_3_3*y4_3_5 + Tm4_4_3*y4_4_5 + Tm4_5_3*y4_5_5;
   Mkp(10, 10) += Tm4_0_4*y4_0_4 + Tm4_1_4*y4_1_4 + Tm4_2_4*y4_2_4 + Tm4_3_4*y4_3_4 + Tm4_4_4*y4_4_4 + Tm4_5_4*y4_5_4;
-  Mkp(10, 11) += Tm4_0_4*y4_0_5 + Tm4_1_4*y4_1_5 + Tm4_2_4*y4_2_5 + Tm4_3_4*y4_3_5 + Tm4_4_4*y4_4_5 + Tm4_5_4*y4_5_5;
+  Mkp(10, 11) = Tm4_0_4*y4_0_5 + Tm4_1_4*y4_1_5 + Tm4_2_4*y4_2_5 + Tm4_3_4*y4_3_5 + Tm4_4_4*y4_4_5 + Tm4_5_4*y4_5_5;
   Mkp(11, 11) += Tm4_0_5*y4_0_5 + Tm4_1_5*y4_1_5 + Tm4_2_5*y4_2_5 + Tm4_3_5*y4_3_5 + Tm4_4_5*y4_4_5 + Tm4_5_5*y4_5_5;
   const T ft4_v0 = RBP4_0_0*fc4_0 + RBP4_1_0*fc4_1 + RBP4_2_0*fc4_2;
   const T ft4_v1 = RBP4_0_1*fc4_0 + RBP4_1_1*fc4_1 + RBP4_2_1*fc4_2;
@@ -1324,7 +1314,7 @@ void inward4(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] E
   genp[11] += Tm4_0_5*fc4_0 + Tm4_1_5*fc4_1 + Tm4_2_5*fc4_2 + Tm4_3_5*fc4_3 + Tm4_4_5*fc4_4 + Tm4_5_5*fc4_5;
 }
 
-// Body 4 (beam4), composite recursion: 4192 operations.
+// Body 4 (beam4), composite recursion: 4190 operations.
 template <class T>
 void inward3(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] Eigen::Matrix<T, 12, 12>& Mk,
             [[maybe_unused]] Eigen::Matrix<T, 12, 1>& gen, [[maybe_unused]] Eigen::Matrix<T, 12, 12>& Mkp,
@@ -1658,14 +1648,14 @@ void inward3(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] E
   Mkp(7, 10) = Tm3_3_1*y3_3_4 + Tm3_4_1*y3_4_4 + Tm3_5_1*y3_5_4;
   Mkp(7, 11) = Tm3_3_1*y3_3_5 + Tm3_4_1*y3_4_5 + Tm3_5_1*y3_5_5;
   Mkp(8, 8) += Tm3_0_2*y3_0_2 + Tm3_1_2*y3_1_2 + Tm3_2_2*y3_2_2 + Tm3_3_2*y3_3_2 + Tm3_4_2*y3_4_2 + Tm3_5_2*y3_5_2;
-  Mkp(8, 9) += Tm3_0_2*y3_0_3 + Tm3_1_2*y3_1_3 + Tm3_2_2*y3_2_3 + Tm3_3_2*y3_3_3 + Tm3_4_2*y3_4_3 + Tm3_5_2*y3_5_3;
+  Mkp(8, 9) = Tm3_0_2*y3_0_3 + Tm3_1_2*y3_1_3 + Tm3_2_2*y3_2_3 + Tm3_3_2*y3_3_3 + Tm3_4_2*y3_4_3 + Tm3_5_2*y3_5_3;
   Mkp(8, 10) = Tm3_0_2*y3_0_4 + Tm3_1_2*y3_1_4 + Tm3_2_2*y3_2_4 + Tm3_3_2*y3_3_4 + Tm3_4_2*y3_4_4 + Tm3_5_2*y3_5_4;
   Mkp(8, 11) = Tm3_0_2*y3_0_5 + Tm3_1_2*y3_1_5 + Tm3_2_2*y3_2_5 + Tm3_3_2*y3_3_5 + Tm3_4_2*y3_4_5 + Tm3_5_2*y3_5_5;
   Mkp(9, 9) += Tm3_0_3*y3_0_3 + Tm3_1_3*y3_1_3 + Tm3_2_3*y3_2_3 + Tm3_3_3*y3_3_3 + Tm3_4_3*y3_4_3 + Tm3_5_3*y3_5_3;
   Mkp(9, 10) = Tm3_0_3*y3_0_4 + Tm3_1_3*y3_1_4 + Tm3_2_3*y3_2_4 + Tm3_3_3*y3_3_4 + Tm3_4_3*y3_4_4 + Tm3_5_3*y3_5_4;
   Mkp(9, 11) = Tm3_0_3*y3_0_5 + Tm3_1_3*y3_1_5 + Tm3_2_3*y3_2_5 + Tm3_3_3*y3_3_5 + Tm3_4_3*y3_4_5 + Tm3_5_3*y3_5_5;
   Mkp(10, 10) += Tm3_0_4*y3_0_4 + Tm3_1_4*y3_1_4 + Tm3_2_4*y3_2_4 + Tm3_3_4*y3_3_4 + Tm3_4_4*y3_4_4 + Tm3_5_4*y3_5_4;
-  Mkp(10, 11) += Tm3_0_4*y3_0_5 + Tm3_1_4*y3_1_5 + Tm3_2_4*y3_2_5 + Tm3_3_4*y3_3_5 + Tm3_4_4*y3_4_5 + Tm3_5_4*y3_5_5;
+  Mkp(10, 11) = Tm3_0_4*y3_0_5 + Tm3_1_4*y3_1_5 + Tm3_2_4*y3_2_5 + Tm3_3_4*y3_3_5 + Tm3_4_4*y3_4_5 + Tm3_5_4*y3_5_5;
   Mkp(11, 11) += Tm3_0_5*y3_0_5 + Tm3_1_5*y3_1_5 + Tm3_2_5*y3_2_5 + Tm3_3_5*y3_3_5 + Tm3_4_5*y3_4_5 + Tm3_5_5*y3_5_5;
   const T ft3_v0 = RBP3_0_0*fc3_0 + RBP3_1_0*fc3_1 + RBP3_2_0*fc3_2;
   const T ft3_v1 = RBP3_0_1*fc3_0 + RBP3_1_1*fc3_1 + RBP3_2_1*fc3_2;
@@ -1687,10 +1677,10 @@ void inward3(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] E
   genp[11] += Tm3_0_5*fc3_0 + Tm3_1_5*fc3_1 + Tm3_2_5*fc3_2 + Tm3_3_5*fc3_3 + Tm3_4_5*fc3_4 + Tm3_5_5*fc3_5;
 }
 
-// Body 3 (beam3), composite recursion: 3359 operations.
+// Body 3 (beam3), composite recursion: 3357 operations.
 // (the same code as body 4's: evaluate_steps::inward3)
 
-// Body 2 (beam2), composite recursion: 1681 operations.
+// Body 2 (beam2), composite recursion: 1679 operations.
 template <class T>
 void inward1(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] Eigen::Matrix<T, 12, 12>& Mk,
             [[maybe_unused]] Eigen::Matrix<T, 12, 1>& gen, [[maybe_unused]] Eigen::Matrix<T, 12, 12>& Mkp,
@@ -1952,14 +1942,14 @@ void inward1(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] E
   Mkp(7, 10) = Tm1_3_1*y1_3_4 + Tm1_4_1*y1_4_4 + Tm1_5_1*y1_5_4;
   Mkp(7, 11) = Tm1_3_1*y1_3_5 + Tm1_4_1*y1_4_5 + Tm1_5_1*y1_5_5;
   Mkp(8, 8) += Tm1_0_2*y1_0_2 + Tm1_1_2*y1_1_2 + Tm1_2_2*y1_2_2 + Tm1_3_2*y1_3_2 + Tm1_4_2*y1_4_2 + Tm1_5_2*y1_5_2;
-  Mkp(8, 9) += Tm1_0_2*y1_0_3 + Tm1_1_2*y1_1_3 + Tm1_2_2*y1_2_3 + Tm1_3_2*y1_3_3 + Tm1_4_2*y1_4_3 + Tm1_5_2*y1_5_3;
+  Mkp(8, 9) = Tm1_0_2*y1_0_3 + Tm1_1_2*y1_1_3 + Tm1_2_2*y1_2_3 + Tm1_3_2*y1_3_3 + Tm1_4_2*y1_4_3 + Tm1_5_2*y1_5_3;
   Mkp(8, 10) = Tm1_0_2*y1_0_4 + Tm1_1_2*y1_1_4 + Tm1_2_2*y1_2_4 + Tm1_3_2*y1_3_4 + Tm1_4_2*y1_4_4 + Tm1_5_2*y1_5_4;
   Mkp(8, 11) = Tm1_0_2*y1_0_5 + Tm1_1_2*y1_1_5 + Tm1_2_2*y1_2_5 + Tm1_3_2*y1_3_5 + Tm1_4_2*y1_4_5 + Tm1_5_2*y1_5_5;
   Mkp(9, 9) += Tm1_0_3*y1_0_3 + Tm1_1_3*y1_1_3 + Tm1_2_3*y1_2_3 + Tm1_3_3*y1_3_3 + Tm1_4_3*y1_4_3 + Tm1_5_3*y1_5_3;
   Mkp(9, 10) = Tm1_0_3*y1_0_4 + Tm1_1_3*y1_1_4 + Tm1_2_3*y1_2_4 + Tm1_3_3*y1_3_4 + Tm1_4_3*y1_4_4 + Tm1_5_3*y1_5_4;
   Mkp(9, 11) = Tm1_0_3*y1_0_5 + Tm1_1_3*y1_1_5 + Tm1_2_3*y1_2_5 + Tm1_3_3*y1_3_5 + Tm1_4_3*y1_4_5 + Tm1_5_3*y1_5_5;
   Mkp(10, 10) += Tm1_0_4*y1_0_4 + Tm1_1_4*y1_1_4 + Tm1_2_4*y1_2_4 + Tm1_3_4*y1_3_4 + Tm1_4_4*y1_4_4 + Tm1_5_4*y1_5_4;
-  Mkp(10, 11) += Tm1_0_4*y1_0_5 + Tm1_1_4*y1_1_5 + Tm1_2_4*y1_2_5 + Tm1_3_4*y1_3_5 + Tm1_4_4*y1_4_5 + Tm1_5_4*y1_5_5;
+  Mkp(10, 11) = Tm1_0_4*y1_0_5 + Tm1_1_4*y1_1_5 + Tm1_2_4*y1_2_5 + Tm1_3_4*y1_3_5 + Tm1_4_4*y1_4_5 + Tm1_5_4*y1_5_5;
   Mkp(11, 11) += Tm1_0_5*y1_0_5 + Tm1_1_5*y1_1_5 + Tm1_2_5*y1_2_5 + Tm1_3_5*y1_3_5 + Tm1_4_5*y1_4_5 + Tm1_5_5*y1_5_5;
   const T ft1_v0 = RBP1_0_0*fc1_0 + RBP1_1_0*fc1_1 + RBP1_2_0*fc1_2;
   const T ft1_v2 = RBP1_0_2*fc1_0 + RBP1_1_2*fc1_1 + RBP1_2_2*fc1_2;

@@ -2,7 +2,7 @@
 // Model: flexible_chain
 // Model content hash (SHA-256): fad2bca04aef11c59be22fd7071315d541f41033422f32b991825893989ff168
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 1508 (before CSE 16163), dynamics 17194
+// Operations (sympy.count_ops after CSE): kinematics 1508 (before CSE 16163), dynamics 17106
 //
 // Kinematics and partial velocities of every body, specialised for this model: the recursion of
 // runtime/src/engine/multibody_eval.cpp unrolled at generation time (same conventions, world
@@ -140,10 +140,10 @@ class GeneratedModel {
       {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}},
       {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0, 0}},
       {{1, 1, 1, 1, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 1, 0, 0, 0, 0}},
-      {{1, 1, 1, 1, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 1, 1, 0, 0}},
-      {{1, 1, 1, 1, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 1, 1, 0, 0}},
-      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0, 1, 1}},
-      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0, 1, 1}},
+      {{1, 1, 1, 1, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 1, 0, 0, 0}},
+      {{1, 1, 1, 1, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 1, 0, 0}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0, 1, 0}},
+      {{1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0, 0, 1}},
   }};
 
   // Whether b is the same at every state, time and option: its entries are the inertia invariants'
@@ -162,11 +162,11 @@ class GeneratedModel {
   static double prescribed_forces(const DynamicsT<double>& d, const double* ydot, double* lambda);
 
   // The LDL^T of b over kMassPattern (kanegen/engine/emitted_ldlt.hpp runs it; planned by
-  // generator/kanegen_gen/ldlt.py): minimum-degree order, 579 entries of L (0 of them fill),
-  // 16249 operations to factorise and solve, as loops over the dense lower triangle. Defined in dynamics.cpp.
+  // generator/kanegen_gen/ldlt.py): minimum-degree order, 577 entries of L (0 of them fill),
+  // 16121 operations to factorise and solve, as loops over the dense lower triangle. Defined in dynamics.cpp.
   struct MassLdltKernel {
-    static constexpr int kN = kNy, kStored = 1260, kOperations = 16249;
-    static constexpr std::array<int, kNy> kOrder{30, 32, 31, 29, 34, 33, 28, 27, 26, 25, 24, 23, 22, 21, 20, 19, 18, 17, 16, 15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0};
+    static constexpr int kN = kNy, kStored = 1260, kOperations = 16121;
+    static constexpr std::array<int, kNy> kOrder{32, 31, 30, 34, 33, 29, 28, 27, 26, 25, 24, 23, 22, 21, 20, 19, 18, 17, 16, 15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0};
     static void factor(const double* b, double* out, double* inv_d);
     static double finite_probe(const double* b);
     static void solve(const double* a, const double* inv_d, double* x);
@@ -178,10 +178,10 @@ class GeneratedModel {
   // held speeds are eliminated alone, and no operation multiplies a cleared entry.
   static constexpr int kHeldCount = 5;
   static constexpr std::array<int, kHeldCount> kHeldSpeeds{5, 11, 17, 23, 29};
-  // 424 entries of L (0 of them fill), 10592 operations, dense. Defined in dynamics.cpp.
+  // 422 entries of L (0 of them fill), 10480 operations, dense. Defined in dynamics.cpp.
   struct HeldLdltKernel {
-    static constexpr int kN = kNy, kStored = 1260, kOperations = 10592;
-    static constexpr std::array<int, kNy> kOrder{29, 23, 17, 11, 5, 30, 32, 31, 34, 33, 28, 27, 26, 25, 24, 22, 21, 20, 19, 18, 16, 15, 14, 13, 12, 10, 9, 8, 7, 6, 4, 3, 2, 1, 0};
+    static constexpr int kN = kNy, kStored = 1260, kOperations = 10480;
+    static constexpr std::array<int, kNy> kOrder{29, 23, 17, 11, 5, 32, 31, 30, 34, 33, 28, 27, 26, 25, 24, 22, 21, 20, 19, 18, 16, 15, 14, 13, 12, 10, 9, 8, 7, 6, 4, 3, 2, 1, 0};
     static void factor(const double* b, double* out, double* inv_d);
     static double finite_probe(const double* b);
     static void solve(const double* a, const double* inv_d, double* x);

@@ -2,7 +2,7 @@
 // Model: flexible_tree
 // Model content hash (SHA-256): 4b0f729ebdd3045178d3cc5b905257c357d868315a72161172c604e277a21523
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 724 (before CSE 6286), dynamics 4653
+// Operations (sympy.count_ops after CSE): kinematics 724 (before CSE 6286), dynamics 4617
 //
 // Kane's equations in double precision (dynamics_impl.hpp) and the LDL^T of b (kinematics.hpp).
 #include "flexible_tree/dynamics_impl.hpp"

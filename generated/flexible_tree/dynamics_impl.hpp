@@ -2,7 +2,7 @@
 // Model: flexible_tree
 // Model content hash (SHA-256): 4b0f729ebdd3045178d3cc5b905257c357d868315a72161172c604e277a21523
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 724 (before CSE 6286), dynamics 4653
+// Operations (sympy.count_ops after CSE): kinematics 724 (before CSE 6286), dynamics 4617
 //
 // Kane's equations by the composite-body recursion (runtime/src/engine/composite_assembly.cpp).
 // On the way out, per body: acc_k, v_B, w_B, g_B unrolled; M_k(eta), h_k over the inertia
@@ -302,10 +302,8 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   Mk(6, 6) = inv.Me(0, 0);
   Mk(7, 7) = inv.Me(1, 1);
   Mk(8, 8) = inv.Me(2, 2);
-  Mk(8, 9) = inv.Me(2, 3);
   Mk(9, 9) = inv.Me(3, 3);
   Mk(10, 10) = inv.Me(4, 4);
-  Mk(10, 11) = inv.Me(4, 5);
   Mk(11, 11) = inv.Me(5, 5);
   const Vec3T g_B(2.899053227347741, 0, -9.371850958322195);
   gen.template head<3>() += inv.mass * g_B;
@@ -323,7 +321,7 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
     const T nu9 = etad[3];
     const T nu10 = etad[4];
     const T nu11 = etad[5];
-    out.kinetic += 0.5 * (2.0*G_0_1*nu3*nu7 + 2.0*G_0_2*nu3*nu8 + 2.0*G_0_3*nu3*nu9 + 2.0*G_0_4*nu10*nu3 + 2.0*G_0_5*nu11*nu3 + 2.0*G_2_0*nu5*nu6 + 2.0*G_2_2*nu5*nu8 + 2.0*G_2_3*nu5*nu9 + J_00*(nu3)*(nu3) + 2.0*J_02*nu3*nu5 + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_1*nu0*nu5 + 2.0*c_1*nu2*nu3 - 2.0*c_2*nu1*nu3 + 2.0*inv.C1(0, 0)*nu0*nu6 + 2.0*inv.C1(1, 2)*nu1*nu8 + 2.0*inv.C1(1, 3)*nu1*nu9 + 2.0*inv.C1(2, 4)*nu10*nu2 + 2.0*inv.C1(2, 5)*nu11*nu2 + inv.Me(0, 0)*(nu6)*(nu6) + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + 2.0*inv.Me(2, 3)*nu8*nu9 + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + 2.0*inv.Me(4, 5)*nu10*nu11 + inv.Me(5, 5)*(nu11)*(nu11) + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+    out.kinetic += 0.5 * (2.0*G_0_1*nu3*nu7 + 2.0*G_0_2*nu3*nu8 + 2.0*G_0_3*nu3*nu9 + 2.0*G_0_4*nu10*nu3 + 2.0*G_0_5*nu11*nu3 + 2.0*G_2_0*nu5*nu6 + 2.0*G_2_2*nu5*nu8 + 2.0*G_2_3*nu5*nu9 + J_00*(nu3)*(nu3) + 2.0*J_02*nu3*nu5 + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_1*nu0*nu5 + 2.0*c_1*nu2*nu3 - 2.0*c_2*nu1*nu3 + 2.0*inv.C1(0, 0)*nu0*nu6 + 2.0*inv.C1(1, 2)*nu1*nu8 + 2.0*inv.C1(1, 3)*nu1*nu9 + 2.0*inv.C1(2, 4)*nu10*nu2 + 2.0*inv.C1(2, 5)*nu11*nu2 + inv.Me(0, 0)*(nu6)*(nu6) + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + inv.Me(5, 5)*(nu11)*(nu11) + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
   }
   out.potential -= gravity.dot(inv.mass * kin.p_WBo[1] + kin.R_WB[1] * c_B);
 
@@ -332,10 +330,10 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   Eigen::Matrix<T, 6, 1> g;
   g[0] = eta[0]*md.K(0, 0);
   g[1] = eta[1]*md.K(1, 1);
-  g[2] = eta[2]*md.K(2, 2) + eta[3]*md.K(2, 3);
-  g[3] = eta[2]*md.K(3, 2) + eta[3]*md.K(3, 3);
-  g[4] = eta[4]*md.K(4, 4) + eta[5]*md.K(4, 5);
-  g[5] = eta[4]*md.K(5, 4) + eta[5]*md.K(5, 5);
+  g[2] = eta[2]*md.K(2, 2);
+  g[3] = eta[3]*md.K(3, 3);
+  g[4] = eta[4]*md.K(4, 4);
+  g[5] = eta[5]*md.K(5, 5);
   out.strain += 0.5 * eta.dot(g);
   if (opt.geometric_stiffening && mb_.geometric_stiffening) {
     if (opt.membrane == MembraneEnergy::Condensed) {
@@ -692,10 +690,8 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   Mk(6, 6) = inv.Me(0, 0);
   Mk(7, 7) = inv.Me(1, 1);
   Mk(8, 8) = inv.Me(2, 2);
-  Mk(8, 9) = inv.Me(2, 3);
   Mk(9, 9) = inv.Me(3, 3);
   Mk(10, 10) = inv.Me(4, 4);
-  Mk(10, 11) = inv.Me(4, 5);
   Mk(11, 11) = inv.Me(5, 5);
   const Vec3T g_B(gB2_0_0, gB2_1_0, gB2_2_0);
   gen.template head<3>() += inv.mass * g_B;
@@ -714,7 +710,7 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
     const T nu9 = etad[3];
     const T nu10 = etad[4];
     const T nu11 = etad[5];
-    out.kinetic += 0.5 * (2.0*G_0_1*nu3*nu7 + 2.0*G_0_2*nu3*nu8 + 2.0*G_0_3*nu3*nu9 + 2.0*G_0_4*nu10*nu3 + 2.0*G_0_5*nu11*nu3 + 2.0*G_1_0*nu4*nu6 + 2.0*G_1_4*nu10*nu4 + 2.0*G_1_5*nu11*nu4 + 2.0*G_2_0*nu5*nu6 + 2.0*G_2_2*nu5*nu8 + 2.0*G_2_3*nu5*nu9 + J_00*(nu3)*(nu3) + 2.0*J_01*nu3*nu4 + 2.0*J_02*nu3*nu5 + J_11*(nu4)*(nu4) + 2.0*J_12*nu4*nu5 + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 - 2.0*c_1*nu0*nu5 + 2.0*c_1*nu2*nu3 + 2.0*c_2*nu0*nu4 - 2.0*c_2*nu1*nu3 + 2.0*inv.C1(0, 0)*nu0*nu6 + 2.0*inv.C1(1, 2)*nu1*nu8 + 2.0*inv.C1(1, 3)*nu1*nu9 + 2.0*inv.C1(2, 4)*nu10*nu2 + 2.0*inv.C1(2, 5)*nu11*nu2 + inv.Me(0, 0)*(nu6)*(nu6) + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + 2.0*inv.Me(2, 3)*nu8*nu9 + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + 2.0*inv.Me(4, 5)*nu10*nu11 + inv.Me(5, 5)*(nu11)*(nu11) + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
+    out.kinetic += 0.5 * (2.0*G_0_1*nu3*nu7 + 2.0*G_0_2*nu3*nu8 + 2.0*G_0_3*nu3*nu9 + 2.0*G_0_4*nu10*nu3 + 2.0*G_0_5*nu11*nu3 + 2.0*G_1_0*nu4*nu6 + 2.0*G_1_4*nu10*nu4 + 2.0*G_1_5*nu11*nu4 + 2.0*G_2_0*nu5*nu6 + 2.0*G_2_2*nu5*nu8 + 2.0*G_2_3*nu5*nu9 + J_00*(nu3)*(nu3) + 2.0*J_01*nu3*nu4 + 2.0*J_02*nu3*nu5 + J_11*(nu4)*(nu4) + 2.0*J_12*nu4*nu5 + J_22*(nu5)*(nu5) + 2.0*c_0*nu1*nu5 - 2.0*c_0*nu2*nu4 - 2.0*c_1*nu0*nu5 + 2.0*c_1*nu2*nu3 + 2.0*c_2*nu0*nu4 - 2.0*c_2*nu1*nu3 + 2.0*inv.C1(0, 0)*nu0*nu6 + 2.0*inv.C1(1, 2)*nu1*nu8 + 2.0*inv.C1(1, 3)*nu1*nu9 + 2.0*inv.C1(2, 4)*nu10*nu2 + 2.0*inv.C1(2, 5)*nu11*nu2 + inv.Me(0, 0)*(nu6)*(nu6) + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + inv.Me(5, 5)*(nu11)*(nu11) + inv.mass*(nu0)*(nu0) + inv.mass*(nu1)*(nu1) + inv.mass*(nu2)*(nu2));
   }
   out.potential -= gravity.dot(inv.mass * kin.p_WBo[2] + kin.R_WB[2] * c_B);
 
@@ -723,10 +719,10 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   Eigen::Matrix<T, 6, 1> g;
   g[0] = eta[0]*md.K(0, 0);
   g[1] = eta[1]*md.K(1, 1);
-  g[2] = eta[2]*md.K(2, 2) + eta[3]*md.K(2, 3);
-  g[3] = eta[2]*md.K(3, 2) + eta[3]*md.K(3, 3);
-  g[4] = eta[4]*md.K(4, 4) + eta[5]*md.K(4, 5);
-  g[5] = eta[4]*md.K(5, 4) + eta[5]*md.K(5, 5);
+  g[2] = eta[2]*md.K(2, 2);
+  g[3] = eta[3]*md.K(3, 3);
+  g[4] = eta[4]*md.K(4, 4);
+  g[5] = eta[5]*md.K(5, 5);
   out.strain += 0.5 * eta.dot(g);
   if (opt.geometric_stiffening && mb_.geometric_stiffening) {
     if (opt.membrane == MembraneEnergy::Condensed) {
@@ -863,7 +859,7 @@ void outward3([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   out.potential -= gravity.dot(inv.mass * kin.p_WBo[3] + kin.R_WB[3] * c_B);
 }
 
-// Body 4 (tip), composite recursion: 1072 operations.
+// Body 4 (tip), composite recursion: 1070 operations.
 template <class T>
 void inward3(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk,
             [[maybe_unused]] Eigen::Matrix<T, 6, 1>& gen, [[maybe_unused]] Eigen::Matrix<T, 12, 12>& Mkp,
@@ -1054,14 +1050,14 @@ void inward3(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] E
   Mkp(7, 10) = Tm3_3_1*y3_3_4 + Tm3_4_1*y3_4_4 + Tm3_5_1*y3_5_4;
   Mkp(7, 11) = Tm3_3_1*y3_3_5 + Tm3_4_1*y3_4_5 + Tm3_5_1*y3_5_5;
   Mkp(8, 8) += Tm3_0_2*y3_0_2 + Tm3_1_2*y3_1_2 + Tm3_2_2*y3_2_2 + Tm3_3_2*y3_3_2 + Tm3_4_2*y3_4_2 + Tm3_5_2*y3_5_2;
-  Mkp(8, 9) += Tm3_0_2*y3_0_3 + Tm3_1_2*y3_1_3 + Tm3_2_2*y3_2_3 + Tm3_3_2*y3_3_3 + Tm3_4_2*y3_4_3 + Tm3_5_2*y3_5_3;
+  Mkp(8, 9) = Tm3_0_2*y3_0_3 + Tm3_1_2*y3_1_3 + Tm3_2_2*y3_2_3 + Tm3_3_2*y3_3_3 + Tm3_4_2*y3_4_3 + Tm3_5_2*y3_5_3;
   Mkp(8, 10) = Tm3_0_2*y3_0_4 + Tm3_1_2*y3_1_4 + Tm3_2_2*y3_2_4 + Tm3_3_2*y3_3_4 + Tm3_4_2*y3_4_4 + Tm3_5_2*y3_5_4;
   Mkp(8, 11) = Tm3_0_2*y3_0_5 + Tm3_1_2*y3_1_5 + Tm3_2_2*y3_2_5 + Tm3_3_2*y3_3_5 + Tm3_4_2*y3_4_5 + Tm3_5_2*y3_5_5;
   Mkp(9, 9) += Tm3_0_3*y3_0_3 + Tm3_1_3*y3_1_3 + Tm3_2_3*y3_2_3 + Tm3_3_3*y3_3_3 + Tm3_4_3*y3_4_3 + Tm3_5_3*y3_5_3;
   Mkp(9, 10) = Tm3_0_3*y3_0_4 + Tm3_1_3*y3_1_4 + Tm3_2_3*y3_2_4 + Tm3_3_3*y3_3_4 + Tm3_4_3*y3_4_4 + Tm3_5_3*y3_5_4;
   Mkp(9, 11) = Tm3_0_3*y3_0_5 + Tm3_1_3*y3_1_5 + Tm3_2_3*y3_2_5 + Tm3_3_3*y3_3_5 + Tm3_4_3*y3_4_5 + Tm3_5_3*y3_5_5;
   Mkp(10, 10) += Tm3_0_4*y3_0_4 + Tm3_1_4*y3_1_4 + Tm3_2_4*y3_2_4 + Tm3_3_4*y3_3_4 + Tm3_4_4*y3_4_4;
-  Mkp(10, 11) += Tm3_0_4*y3_0_5 + Tm3_1_4*y3_1_5 + Tm3_2_4*y3_2_5 + Tm3_3_4*y3_3_5 + Tm3_4_4*y3_4_5;
+  Mkp(10, 11) = Tm3_0_4*y3_0_5 + Tm3_1_4*y3_1_5 + Tm3_2_4*y3_2_5 + Tm3_3_4*y3_3_5 + Tm3_4_4*y3_4_5;
   Mkp(11, 11) += Tm3_0_5*y3_0_5 + Tm3_1_5*y3_1_5 + Tm3_2_5*y3_2_5 + Tm3_3_5*y3_3_5 + Tm3_4_5*y3_4_5;
   const T ft3_v0 = RBP3_0_0*fc3_0 + RBP3_1_0*fc3_1 + RBP3_2_0*fc3_2;
   const T ft3_v1 = RBP3_0_1*fc3_0 + RBP3_1_1*fc3_1 + RBP3_2_1*fc3_2;
@@ -1083,7 +1079,7 @@ void inward3(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] E
   genp[11] += Tm3_0_5*fc3_0 + Tm3_1_5*fc3_1 + Tm3_2_5*fc3_2 + Tm3_3_5*fc3_3 + Tm3_4_5*fc3_4;
 }
 
-// Body 3 (beam2), composite recursion: 2046 operations.
+// Body 3 (beam2), composite recursion: 2044 operations.
 template <class T>
 void inward2(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] Eigen::Matrix<T, 12, 12>& Mk,
             [[maybe_unused]] Eigen::Matrix<T, 12, 1>& gen, [[maybe_unused]] Eigen::Matrix<T, 12, 12>& Mkp,
@@ -1478,14 +1474,14 @@ void inward2(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] E
   Mkp(7, 10) = Tm2_3_1*y2_3_4 + Tm2_4_1*y2_4_4 + Tm2_5_1*y2_5_4;
   Mkp(7, 11) = Tm2_3_1*y2_3_5 + Tm2_4_1*y2_4_5 + Tm2_5_1*y2_5_5;
   Mkp(8, 8) += Tm2_0_2*y2_0_2 + Tm2_1_2*y2_1_2 + Tm2_2_2*y2_2_2 + Tm2_3_2*y2_3_2 + Tm2_4_2*y2_4_2 + Tm2_5_2*y2_5_2;
-  Mkp(8, 9) += Tm2_0_2*y2_0_3 + Tm2_1_2*y2_1_3 + Tm2_2_2*y2_2_3 + Tm2_3_2*y2_3_3 + Tm2_4_2*y2_4_3 + Tm2_5_2*y2_5_3;
+  Mkp(8, 9) = Tm2_0_2*y2_0_3 + Tm2_1_2*y2_1_3 + Tm2_2_2*y2_2_3 + Tm2_3_2*y2_3_3 + Tm2_4_2*y2_4_3 + Tm2_5_2*y2_5_3;
   Mkp(8, 10) = Tm2_0_2*y2_0_4 + Tm2_1_2*y2_1_4 + Tm2_2_2*y2_2_4 + Tm2_3_2*y2_3_4 + Tm2_4_2*y2_4_4 + Tm2_5_2*y2_5_4;
   Mkp(8, 11) = Tm2_0_2*y2_0_5 + Tm2_1_2*y2_1_5 + Tm2_2_2*y2_2_5 + Tm2_3_2*y2_3_5 + Tm2_4_2*y2_4_5 + Tm2_5_2*y2_5_5;
   Mkp(9, 9) += Tm2_0_3*y2_0_3 + Tm2_1_3*y2_1_3 + Tm2_2_3*y2_2_3 + Tm2_3_3*y2_3_3 + Tm2_4_3*y2_4_3 + Tm2_5_3*y2_5_3;
   Mkp(9, 10) = Tm2_0_3*y2_0_4 + Tm2_1_3*y2_1_4 + Tm2_2_3*y2_2_4 + Tm2_3_3*y2_3_4 + Tm2_4_3*y2_4_4 + Tm2_5_3*y2_5_4;
   Mkp(9, 11) = Tm2_0_3*y2_0_5 + Tm2_1_3*y2_1_5 + Tm2_2_3*y2_2_5 + Tm2_3_3*y2_3_5 + Tm2_4_3*y2_4_5 + Tm2_5_3*y2_5_5;
   Mkp(10, 10) += Tm2_0_4*y2_0_4 + Tm2_1_4*y2_1_4 + Tm2_2_4*y2_2_4 + Tm2_3_4*y2_3_4 + Tm2_4_4*y2_4_4 + Tm2_5_4*y2_5_4;
-  Mkp(10, 11) += Tm2_0_4*y2_0_5 + Tm2_1_4*y2_1_5 + Tm2_2_4*y2_2_5 + Tm2_3_4*y2_3_5 + Tm2_4_4*y2_4_5 + Tm2_5_4*y2_5_5;
+  Mkp(10, 11) = Tm2_0_4*y2_0_5 + Tm2_1_4*y2_1_5 + Tm2_2_4*y2_2_5 + Tm2_3_4*y2_3_5 + Tm2_4_4*y2_4_5 + Tm2_5_4*y2_5_5;
   Mkp(11, 11) += Tm2_0_5*y2_0_5 + Tm2_1_5*y2_1_5 + Tm2_2_5*y2_2_5 + Tm2_3_5*y2_3_5 + Tm2_4_5*y2_4_5 + Tm2_5_5*y2_5_5;
   const T ft2_v0 = RBP2_0_0*fc2_0 + RBP2_1_0*fc2_1 + RBP2_2_0*fc2_2;
   const T ft2_v1 = RBP2_0_1*fc2_0 + RBP2_1_1*fc2_1 + RBP2_2_1*fc2_2;

@@ -2,7 +2,7 @@
 // Model: flexible_tree
 // Model content hash (SHA-256): 4b0f729ebdd3045178d3cc5b905257c357d868315a72161172c604e277a21523
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 724 (before CSE 6286), dynamics 4653
+// Operations (sympy.count_ops after CSE): kinematics 724 (before CSE 6286), dynamics 4617
 //
 // Registers this model's generated code in kanegen::GeneratedRegistry, as an Evaluator whose view
 // maps this code's fixed-size workspace (kanegen/engine/generated_evaluator.hpp).

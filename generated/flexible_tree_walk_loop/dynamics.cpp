@@ -2,7 +2,7 @@
 // Model: flexible_tree_walk_loop
 // Model content hash (SHA-256): cd9fe336818937b7a41ef5e3508b7beafcffffc9d3e2d9a4a551f1f705feb64a
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 724 (before CSE 6286), dynamics 5621
+// Operations (sympy.count_ops after CSE): kinematics 724 (before CSE 6286), dynamics 5585
 //
 // Kane's equations in double precision (dynamics_impl.hpp) and the LDL^T of b (kinematics.hpp).
 #include "flexible_tree_walk_loop/dynamics_impl.hpp"

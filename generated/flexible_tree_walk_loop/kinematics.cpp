@@ -2,7 +2,7 @@
 // Model: flexible_tree_walk_loop
 // Model content hash (SHA-256): cd9fe336818937b7a41ef5e3508b7beafcffffc9d3e2d9a4a551f1f705feb64a
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 724 (before CSE 6286), dynamics 5621
+// Operations (sympy.count_ops after CSE): kinematics 724 (before CSE 6286), dynamics 5585
 #include "flexible_tree_walk_loop/kinematics.hpp"
 
 #include <cmath>
@@ -34,7 +34,7 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
           "010000000010001000000000000000000001000000001000000000001000000001001000000000000000000001000000"
           "001000000000001000000001100010001000100001001010010000000001001010010000000001001010010000000000"
           "000000000001000000000100100001000000000100100010000100100000000010000100100000000100000010000001"
-          "100001100000011000011000000001001010010000000000000000000001000000000100100001000000000100100010"
+          "000000100000010000001000000001001010010000000000000000000001000000000100100001000000000100100010"
           "000100100000000010000100100000000000000000000001010010100000010100000001000100001000100000000000"
           "000000000000000010010001001000010000000100100000010000000100100000001100100000000000001100100000"
           "000"),
@@ -46,7 +46,7 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
           "010000000010001000000000000000000001000000001000000000001000000001001000000000000000000001000000"
           "001000000000001000000001100010001000100001001010010000000001001010010000000001001010010000000000"
           "000000000001000000000100100001000000000100100010000100100000000010000100100000000100000010000001"
-          "100001100000011000011000000001001010010000000000000000000001000000000100100001000000000100100010"
+          "000000100000010000001000000001001010010000000000000000000001000000000100100001000000000100100010"
           "000100100000000010000100100000000000000000000001010010100000010100000001000100001000100000000000"
           "000000000000000010010001001000010000000100100000010000000100100000001100100000000000001100100000"
           "000"),
@@ -57,7 +57,7 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(second_moments_symmetric(*mb.bodies[1].invariants),
           "body 2 (beam1): inertia invariants X2_sr not exactly X2_rs^T, which the generated code assumes");
   require(mb.bodies[1].modal && pattern_within(zero_pattern(mb.bodies[1].modal->K),
-          "100000010000001100001100000011000011"),
+          "100000010000001000000100000010000001"),
           "body 2 (beam1): modal stiffness non-zero where the generated code leaves it out");
   require(mb.bodies[1].modal->G_axial.size() == 1, "body 2 (beam1): number of axial G matrices");
   require(pattern_within(zero_pattern(mb.bodies[1].modal->G_axial[0]),
@@ -66,7 +66,7 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(second_moments_symmetric(*mb.bodies[2].invariants),
           "body 3 (beam2): inertia invariants X2_sr not exactly X2_rs^T, which the generated code assumes");
   require(mb.bodies[2].modal && pattern_within(zero_pattern(mb.bodies[2].modal->K),
-          "100000010000001100001100000011000011"),
+          "100000010000001000000100000010000001"),
           "body 3 (beam2): modal stiffness non-zero where the generated code leaves it out");
   require(mb.bodies[2].modal->G_axial.size() == 1, "body 3 (beam2): number of axial G matrices");
   require(pattern_within(zero_pattern(mb.bodies[2].modal->G_axial[0]),

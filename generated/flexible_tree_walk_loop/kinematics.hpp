@@ -2,7 +2,7 @@
 // Model: flexible_tree_walk_loop
 // Model content hash (SHA-256): cd9fe336818937b7a41ef5e3508b7beafcffffc9d3e2d9a4a551f1f705feb64a
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 724 (before CSE 6286), dynamics 5621
+// Operations (sympy.count_ops after CSE): kinematics 724 (before CSE 6286), dynamics 5585
 //
 // Kinematics and partial velocities of every body, specialised for this model: the recursion of
 // runtime/src/engine/multibody_eval.cpp unrolled at generation time (same conventions, world

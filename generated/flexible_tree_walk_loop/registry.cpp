@@ -2,7 +2,7 @@
 // Model: flexible_tree_walk_loop
 // Model content hash (SHA-256): cd9fe336818937b7a41ef5e3508b7beafcffffc9d3e2d9a4a551f1f705feb64a
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 724 (before CSE 6286), dynamics 5621
+// Operations (sympy.count_ops after CSE): kinematics 724 (before CSE 6286), dynamics 5585
 //
 // Registers this model's generated code in kanegen::GeneratedRegistry, as an Evaluator whose view
 // maps this code's fixed-size workspace (kanegen/engine/generated_evaluator.hpp).

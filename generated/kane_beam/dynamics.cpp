@@ -2,7 +2,7 @@
 // Model: kane_beam
 // Model content hash (SHA-256): ca83ad7f541b13a7e43b2843afda21dcdf9ce3f6f08f50e2d122fbb507168c7b
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 3 (before CSE 5), dynamics 405
+// Operations (sympy.count_ops after CSE): kinematics 3 (before CSE 5), dynamics 347
 //
 // Kane's equations in double precision (dynamics_impl.hpp) and the LDL^T of b (kinematics.hpp).
 #include "kane_beam/dynamics_impl.hpp"
@@ -71,51 +71,21 @@ bool GeneratedModel::membrane_products(int body, const double* eta, const double
 // b's LDL^T as straight-line code over its pattern (generator/kanegen_gen/ldlt.py): every stored
 // entry a local, the results stored once at the end.
 void GeneratedModel::MassLdltKernel::factor(const double* b, double* out, double* inv_d) {
-  double a0 = b[9];
-  double a8 = b[1];
-  double a1 = b[0];
-  double a2 = b[63];
-  double a9 = b[55];
-  double a10 = b[47];
-  double a3 = b[54];
-  double a11 = b[46];
-  double a4 = b[45];
-  double a5 = b[36];
-  double a12 = b[28];
-  double a13 = b[20];
-  double a6 = b[27];
-  double a14 = b[19];
-  double a7 = b[18];
+  double a0 = b[63];
+  double a1 = b[54];
+  double a2 = b[45];
+  double a3 = b[36];
+  double a4 = b[27];
+  double a5 = b[18];
+  double a6 = b[9];
+  double a7 = b[0];
   const double inv_d0 = 1.0 / a0;
-  const double w8 = a8;
-  a8 *= inv_d0;
-  a1 -= a8 * w8;
   const double inv_d1 = 1.0 / a1;
   const double inv_d2 = 1.0 / a2;
-  const double w9 = a9;
-  a9 *= inv_d2;
-  const double w10 = a10;
-  a10 *= inv_d2;
-  a3 -= a9 * w9;
-  a11 -= a10 * w9;
-  a4 -= a10 * w10;
   const double inv_d3 = 1.0 / a3;
-  const double w11 = a11;
-  a11 *= inv_d3;
-  a4 -= a11 * w11;
   const double inv_d4 = 1.0 / a4;
   const double inv_d5 = 1.0 / a5;
-  const double w12 = a12;
-  a12 *= inv_d5;
-  const double w13 = a13;
-  a13 *= inv_d5;
-  a6 -= a12 * w12;
-  a14 -= a13 * w12;
-  a7 -= a13 * w13;
   const double inv_d6 = 1.0 / a6;
-  const double w14 = a14;
-  a14 *= inv_d6;
-  a7 -= a14 * w14;
   const double inv_d7 = 1.0 / a7;
   out[0] = a0;
   out[1] = a1;
@@ -125,13 +95,6 @@ void GeneratedModel::MassLdltKernel::factor(const double* b, double* out, double
   out[5] = a5;
   out[6] = a6;
   out[7] = a7;
-  out[8] = a8;
-  out[9] = a9;
-  out[10] = a10;
-  out[11] = a11;
-  out[12] = a12;
-  out[13] = a13;
-  out[14] = a14;
   inv_d[0] = inv_d0;
   inv_d[1] = inv_d1;
   inv_d[2] = inv_d2;
@@ -144,32 +107,18 @@ void GeneratedModel::MassLdltKernel::factor(const double* b, double* out, double
 
 double GeneratedModel::MassLdltKernel::finite_probe(const double* b) {
   double zero = 0.0;
-  zero += 0.0 * b[9];
-  zero += 0.0 * b[1];
-  zero += 0.0 * b[0];
   zero += 0.0 * b[63];
-  zero += 0.0 * b[55];
-  zero += 0.0 * b[47];
   zero += 0.0 * b[54];
-  zero += 0.0 * b[46];
   zero += 0.0 * b[45];
   zero += 0.0 * b[36];
-  zero += 0.0 * b[28];
-  zero += 0.0 * b[20];
   zero += 0.0 * b[27];
-  zero += 0.0 * b[19];
   zero += 0.0 * b[18];
+  zero += 0.0 * b[9];
+  zero += 0.0 * b[0];
   return zero;
 }
 
-void GeneratedModel::MassLdltKernel::solve(const double* a, const double* inv_d, double* x) {
-  x[1] -= a[8] * x[0];
-  x[3] -= a[9] * x[2];
-  x[4] -= a[10] * x[2];
-  x[4] -= a[11] * x[3];
-  x[6] -= a[12] * x[5];
-  x[7] -= a[13] * x[5];
-  x[7] -= a[14] * x[6];
+void GeneratedModel::MassLdltKernel::solve(const double*, const double* inv_d, double* x) {
   x[0] *= inv_d[0];
   x[1] *= inv_d[1];
   x[2] *= inv_d[2];
@@ -178,59 +127,26 @@ void GeneratedModel::MassLdltKernel::solve(const double* a, const double* inv_d,
   x[5] *= inv_d[5];
   x[6] *= inv_d[6];
   x[7] *= inv_d[7];
-  x[6] -= a[14] * x[7];
-  x[5] -= a[13] * x[7];
-  x[5] -= a[12] * x[6];
-  x[3] -= a[11] * x[4];
-  x[2] -= a[10] * x[4];
-  x[2] -= a[9] * x[3];
-  x[0] -= a[8] * x[1];
 }
 
 // The held b's LDL^T (kHeldSpeeds) as straight-line code over its pattern (generator/kanegen_gen/ldlt.py): every stored
 // entry a local, the results stored once at the end.
 void GeneratedModel::HeldLdltKernel::factor(const double* b, double* out, double* inv_d) {
-  double a0 = b[9];
-  double a1 = b[0];
-  double a2 = b[63];
-  double a8 = b[55];
-  double a9 = b[47];
-  double a3 = b[54];
-  double a10 = b[46];
-  double a4 = b[45];
-  double a5 = b[36];
-  double a11 = b[28];
-  double a12 = b[20];
-  double a6 = b[27];
-  double a13 = b[19];
-  double a7 = b[18];
+  double a0 = b[63];
+  double a1 = b[54];
+  double a2 = b[45];
+  double a3 = b[36];
+  double a4 = b[27];
+  double a5 = b[18];
+  double a6 = b[9];
+  double a7 = b[0];
   const double inv_d0 = 1.0 / a0;
   const double inv_d1 = 1.0 / a1;
   const double inv_d2 = 1.0 / a2;
-  const double w8 = a8;
-  a8 *= inv_d2;
-  const double w9 = a9;
-  a9 *= inv_d2;
-  a3 -= a8 * w8;
-  a10 -= a9 * w8;
-  a4 -= a9 * w9;
   const double inv_d3 = 1.0 / a3;
-  const double w10 = a10;
-  a10 *= inv_d3;
-  a4 -= a10 * w10;
   const double inv_d4 = 1.0 / a4;
   const double inv_d5 = 1.0 / a5;
-  const double w11 = a11;
-  a11 *= inv_d5;
-  const double w12 = a12;
-  a12 *= inv_d5;
-  a6 -= a11 * w11;
-  a13 -= a12 * w11;
-  a7 -= a12 * w12;
   const double inv_d6 = 1.0 / a6;
-  const double w13 = a13;
-  a13 *= inv_d6;
-  a7 -= a13 * w13;
   const double inv_d7 = 1.0 / a7;
   out[0] = a0;
   out[1] = a1;
@@ -240,12 +156,6 @@ void GeneratedModel::HeldLdltKernel::factor(const double* b, double* out, double
   out[5] = a5;
   out[6] = a6;
   out[7] = a7;
-  out[8] = a8;
-  out[9] = a9;
-  out[10] = a10;
-  out[11] = a11;
-  out[12] = a12;
-  out[13] = a13;
   inv_d[0] = inv_d0;
   inv_d[1] = inv_d1;
   inv_d[2] = inv_d2;
@@ -258,30 +168,18 @@ void GeneratedModel::HeldLdltKernel::factor(const double* b, double* out, double
 
 double GeneratedModel::HeldLdltKernel::finite_probe(const double* b) {
   double zero = 0.0;
-  zero += 0.0 * b[9];
-  zero += 0.0 * b[0];
   zero += 0.0 * b[63];
-  zero += 0.0 * b[55];
-  zero += 0.0 * b[47];
   zero += 0.0 * b[54];
-  zero += 0.0 * b[46];
   zero += 0.0 * b[45];
   zero += 0.0 * b[36];
-  zero += 0.0 * b[28];
-  zero += 0.0 * b[20];
   zero += 0.0 * b[27];
-  zero += 0.0 * b[19];
   zero += 0.0 * b[18];
+  zero += 0.0 * b[9];
+  zero += 0.0 * b[0];
   return zero;
 }
 
-void GeneratedModel::HeldLdltKernel::solve(const double* a, const double* inv_d, double* x) {
-  x[3] -= a[8] * x[2];
-  x[4] -= a[9] * x[2];
-  x[4] -= a[10] * x[3];
-  x[6] -= a[11] * x[5];
-  x[7] -= a[12] * x[5];
-  x[7] -= a[13] * x[6];
+void GeneratedModel::HeldLdltKernel::solve(const double*, const double* inv_d, double* x) {
   x[0] *= inv_d[0];
   x[1] *= inv_d[1];
   x[2] *= inv_d[2];
@@ -290,12 +188,6 @@ void GeneratedModel::HeldLdltKernel::solve(const double* a, const double* inv_d,
   x[5] *= inv_d[5];
   x[6] *= inv_d[6];
   x[7] *= inv_d[7];
-  x[6] -= a[13] * x[7];
-  x[5] -= a[12] * x[7];
-  x[5] -= a[11] * x[6];
-  x[3] -= a[10] * x[4];
-  x[2] -= a[9] * x[4];
-  x[2] -= a[8] * x[3];
 }
 
 }  // namespace kanegen::generated::kane_beam

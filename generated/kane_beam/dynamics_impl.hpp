@@ -2,7 +2,7 @@
 // Model: kane_beam
 // Model content hash (SHA-256): ca83ad7f541b13a7e43b2843afda21dcdf9ce3f6f08f50e2d122fbb507168c7b
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 3 (before CSE 5), dynamics 405
+// Operations (sympy.count_ops after CSE): kinematics 3 (before CSE 5), dynamics 347
 //
 // Kane's equations by the composite-body recursion (runtime/src/engine/composite_assembly.cpp).
 // On the way out, per body: acc_k, v_B, w_B, g_B unrolled; M_k(eta), h_k over the inertia
@@ -77,7 +77,7 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const Vec3T w_B(0, 0, wB1_2_0);
   const Eigen::Map<const Eigen::Matrix<T, 8, 1>> eta(q + 0);
   const Eigen::Matrix<T, 8, 1> etad = kin.u.template segment<8>(1);
-  // M_k(eta) and h_k over the invariants' possibly non-zero entries: 140 operations.
+  // M_k(eta) and h_k over the invariants' possibly non-zero entries: 138 operations.
   const T e_0 = eta[0];
   const T e_1 = eta[1];
   const T e_2 = eta[2];
@@ -120,7 +120,6 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const auto i1_X2_0_0_0 = inv.X2[0](0, 0);
   const auto i1_X2_18_1_1 = inv.X2[18](1, 1);
   const auto i1_X2_19_1_1 = inv.X2[19](1, 1);
-  const auto i1_X2_1_0_0 = inv.X2[1](0, 0);
   const auto i1_X2_20_1_1 = inv.X2[20](1, 1);
   const auto i1_X2_26_1_1 = inv.X2[26](1, 1);
   const auto i1_X2_27_1_1 = inv.X2[27](1, 1);
@@ -137,7 +136,6 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const auto i1_X2_61_2_2 = inv.X2[61](2, 2);
   const auto i1_X2_62_2_2 = inv.X2[62](2, 2);
   const auto i1_X2_63_2_2 = inv.X2[63](2, 2);
-  const auto i1_X2_8_0_0 = inv.X2[8](0, 0);
   const auto i1_X2_9_0_0 = inv.X2[9](0, 0);
   const auto i1_cw_10_2_0 = inv.w[10][2];
   const auto i1_cw_11_2_0 = inv.w[11][2];
@@ -151,27 +149,25 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const auto i1_cw_33_2_0 = inv.w[33][2];
   const auto i1_cw_3_2_0 = inv.w[3][2];
   const auto i1_cw_4_2_0 = inv.w[4][2];
-  const T tm1_0 = e_0*i1_X2_0_0_0 + e_1*i1_X2_1_0_0;
-  const T tm1_1 = e_0*i1_X2_8_0_0 + e_1*i1_X2_9_0_0;
-  const T tm1_2 = e_2*i1_X2_18_1_1 + e_3*i1_X2_19_1_1 + e_4*i1_X2_20_1_1;
-  const T tm1_3 = e_2*i1_X2_26_1_1 + e_3*i1_X2_27_1_1 + e_4*i1_X2_28_1_1;
-  const T tm1_4 = e_2*i1_X2_34_1_1 + e_3*i1_X2_35_1_1 + e_4*i1_X2_36_1_1;
-  const T tm1_5 = ed_5*(e_5*i1_X2_45_2_2 + e_6*i1_X2_46_2_2 + e_7*i1_X2_47_2_2) + ed_6*(e_5*i1_X2_53_2_2 + e_6*i1_X2_54_2_2 + e_7*i1_X2_55_2_2) + ed_7*(e_5*i1_X2_61_2_2 + e_6*i1_X2_62_2_2 + e_7*i1_X2_63_2_2);
-  const T tm1_6 = i1_X1_0_0_0 + tm1_0;
-  const T tm1_7 = i1_X1_1_0_0 + tm1_1;
-  const T tm1_8 = (wB_2)*(wB_2);
-  const T J_22 = 2.0*e_0*i1_X1_0_0_0 + e_0*tm1_0 + 2.0*e_1*i1_X1_1_0_0 + e_1*tm1_1 + e_2*tm1_2 + e_3*tm1_3 + e_4*tm1_4 + i1_Js_2_2 + i1_X0_0_0;
+  const T tm1_0 = e_2*i1_X2_18_1_1 + e_3*i1_X2_19_1_1 + e_4*i1_X2_20_1_1;
+  const T tm1_1 = e_2*i1_X2_26_1_1 + e_3*i1_X2_27_1_1 + e_4*i1_X2_28_1_1;
+  const T tm1_2 = e_2*i1_X2_34_1_1 + e_3*i1_X2_35_1_1 + e_4*i1_X2_36_1_1;
+  const T tm1_3 = ed_5*(e_5*i1_X2_45_2_2 + e_6*i1_X2_46_2_2 + e_7*i1_X2_47_2_2) + ed_6*(e_5*i1_X2_53_2_2 + e_6*i1_X2_54_2_2 + e_7*i1_X2_55_2_2) + ed_7*(e_5*i1_X2_61_2_2 + e_6*i1_X2_62_2_2 + e_7*i1_X2_63_2_2);
+  const T tm1_4 = e_0*i1_X2_0_0_0 + i1_X1_0_0_0;
+  const T tm1_5 = e_1*i1_X2_9_0_0 + i1_X1_1_0_0;
+  const T tm1_6 = (wB_2)*(wB_2);
+  const T J_22 = (e_0)*(e_0)*i1_X2_0_0_0 + 2.0*e_0*i1_X1_0_0_0 + (e_1)*(e_1)*i1_X2_9_0_0 + 2.0*e_1*i1_X1_1_0_0 + e_2*tm1_0 + e_3*tm1_1 + e_4*tm1_2 + i1_Js_2_2 + i1_X0_0_0;
   const T G_2_0 = e_2*i1_G1_2_2_0 + e_3*i1_G1_3_2_0 + e_4*i1_G1_4_2_0;
   const T G_2_1 = e_2*i1_G1_2_2_1 + e_3*i1_G1_3_2_1 + e_4*i1_G1_4_2_1;
   const T G_2_2 = e_0*i1_G1_0_2_2 + e_1*i1_G1_1_2_2 + i1_G0_2_2 + i1_Jpsi_2_2;
   const T G_2_3 = e_0*i1_G1_0_2_3 + e_1*i1_G1_1_2_3 + i1_G0_2_3 + i1_Jpsi_2_3;
   const T G_2_4 = e_0*i1_G1_0_2_4 + e_1*i1_G1_1_2_4 + i1_G0_2_4 + i1_Jpsi_2_4;
-  const T h_5 = -2.0*tm1_5*wB_2 + 2.0*wB_2*(ed_0*tm1_6 + ed_1*tm1_7 + ed_2*tm1_2 + ed_3*tm1_3 + ed_4*tm1_4 + tm1_5);
-  const T h_6 = -tm1_6*tm1_8 + 2.0*wB_2*(ed_2*i1_cw_16_2_0 + ed_3*i1_cw_24_2_0 + ed_4*i1_cw_32_2_0);
-  const T h_7 = -tm1_7*tm1_8 + 2.0*wB_2*(ed_2*i1_cw_17_2_0 + ed_3*i1_cw_25_2_0 + ed_4*i1_cw_33_2_0);
-  const T h_8 = -tm1_2*tm1_8 + 2.0*wB_2*(ed_0*i1_cw_2_2_0 + ed_1*i1_cw_10_2_0);
-  const T h_9 = -tm1_3*tm1_8 + 2.0*wB_2*(ed_0*i1_cw_3_2_0 + ed_1*i1_cw_11_2_0);
-  const T h_10 = -tm1_4*tm1_8 + 2.0*wB_2*(ed_0*i1_cw_4_2_0 + ed_1*i1_cw_12_2_0);
+  const T h_5 = -2.0*tm1_3*wB_2 + 2.0*wB_2*(ed_0*tm1_4 + ed_1*tm1_5 + ed_2*tm1_0 + ed_3*tm1_1 + ed_4*tm1_2 + tm1_3);
+  const T h_6 = -tm1_4*tm1_6 + 2.0*wB_2*(ed_2*i1_cw_16_2_0 + ed_3*i1_cw_24_2_0 + ed_4*i1_cw_32_2_0);
+  const T h_7 = -tm1_5*tm1_6 + 2.0*wB_2*(ed_2*i1_cw_17_2_0 + ed_3*i1_cw_25_2_0 + ed_4*i1_cw_33_2_0);
+  const T h_8 = -tm1_0*tm1_6 + 2.0*wB_2*(ed_0*i1_cw_2_2_0 + ed_1*i1_cw_10_2_0);
+  const T h_9 = -tm1_1*tm1_6 + 2.0*wB_2*(ed_0*i1_cw_3_2_0 + ed_1*i1_cw_11_2_0);
+  const T h_10 = -tm1_2*tm1_6 + 2.0*wB_2*(ed_0*i1_cw_4_2_0 + ed_1*i1_cw_12_2_0);
   // gen_k = -h_k - M_k acc over the non-zero entries of M_k and acc (+ gravity).
   gen[0] = 0;
   gen[1] = 0;
@@ -194,19 +190,12 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   Mk(5, 9) = G_2_3;
   Mk(5, 10) = G_2_4;
   Mk(6, 6) = inv.Me(0, 0);
-  Mk(6, 7) = inv.Me(0, 1);
   Mk(7, 7) = inv.Me(1, 1);
   Mk(8, 8) = inv.Me(2, 2);
-  Mk(8, 9) = inv.Me(2, 3);
-  Mk(8, 10) = inv.Me(2, 4);
   Mk(9, 9) = inv.Me(3, 3);
-  Mk(9, 10) = inv.Me(3, 4);
   Mk(10, 10) = inv.Me(4, 4);
   Mk(11, 11) = inv.Me(5, 5);
-  Mk(11, 12) = inv.Me(5, 6);
-  Mk(11, 13) = inv.Me(5, 7);
   Mk(12, 12) = inv.Me(6, 6);
-  Mk(12, 13) = inv.Me(6, 7);
   Mk(13, 13) = inv.Me(7, 7);
   if (opt.kinetic_energy) {
     const T nu5 = wB1_2_0;
@@ -218,20 +207,20 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
     const T nu11 = etad[5];
     const T nu12 = etad[6];
     const T nu13 = etad[7];
-    out.kinetic += 0.5 * (2.0*G_2_0*nu5*nu6 + 2.0*G_2_1*nu5*nu7 + 2.0*G_2_2*nu5*nu8 + 2.0*G_2_3*nu5*nu9 + 2.0*G_2_4*nu10*nu5 + J_22*(nu5)*(nu5) + inv.Me(0, 0)*(nu6)*(nu6) + 2.0*inv.Me(0, 1)*nu6*nu7 + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + 2.0*inv.Me(2, 3)*nu8*nu9 + 2.0*inv.Me(2, 4)*nu10*nu8 + inv.Me(3, 3)*(nu9)*(nu9) + 2.0*inv.Me(3, 4)*nu10*nu9 + inv.Me(4, 4)*(nu10)*(nu10) + inv.Me(5, 5)*(nu11)*(nu11) + 2.0*inv.Me(5, 6)*nu11*nu12 + 2.0*inv.Me(5, 7)*nu11*nu13 + inv.Me(6, 6)*(nu12)*(nu12) + 2.0*inv.Me(6, 7)*nu12*nu13 + inv.Me(7, 7)*(nu13)*(nu13));
+    out.kinetic += 0.5 * (2.0*G_2_0*nu5*nu6 + 2.0*G_2_1*nu5*nu7 + 2.0*G_2_2*nu5*nu8 + 2.0*G_2_3*nu5*nu9 + 2.0*G_2_4*nu10*nu5 + J_22*(nu5)*(nu5) + inv.Me(0, 0)*(nu6)*(nu6) + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(2, 2)*(nu8)*(nu8) + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + inv.Me(5, 5)*(nu11)*(nu11) + inv.Me(6, 6)*(nu12)*(nu12) + inv.Me(7, 7)*(nu13)*(nu13));
   }
 
   // Stiffness, geometric stiffening (gradient of the membrane energy), damping: numeric model data.
   const BeamModalData& md = *bm.modal;
   Eigen::Matrix<T, 8, 1> g;
-  g[0] = eta[0]*md.K(0, 0) + eta[1]*md.K(0, 1);
-  g[1] = eta[0]*md.K(1, 0) + eta[1]*md.K(1, 1);
-  g[2] = eta[2]*md.K(2, 2) + eta[3]*md.K(2, 3) + eta[4]*md.K(2, 4);
-  g[3] = eta[2]*md.K(3, 2) + eta[3]*md.K(3, 3) + eta[4]*md.K(3, 4);
-  g[4] = eta[2]*md.K(4, 2) + eta[3]*md.K(4, 3) + eta[4]*md.K(4, 4);
-  g[5] = eta[5]*md.K(5, 5) + eta[6]*md.K(5, 6) + eta[7]*md.K(5, 7);
-  g[6] = eta[5]*md.K(6, 5) + eta[6]*md.K(6, 6) + eta[7]*md.K(6, 7);
-  g[7] = eta[5]*md.K(7, 5) + eta[6]*md.K(7, 6) + eta[7]*md.K(7, 7);
+  g[0] = eta[0]*md.K(0, 0);
+  g[1] = eta[1]*md.K(1, 1);
+  g[2] = eta[2]*md.K(2, 2);
+  g[3] = eta[3]*md.K(3, 3);
+  g[4] = eta[4]*md.K(4, 4);
+  g[5] = eta[5]*md.K(5, 5);
+  g[6] = eta[6]*md.K(6, 6);
+  g[7] = eta[7]*md.K(7, 7);
   out.strain += 0.5 * eta.dot(g);
   if (opt.geometric_stiffening && mb_.geometric_stiffening) {
     if (opt.membrane == MembraneEnergy::Condensed) {
@@ -297,19 +286,12 @@ void inward1(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] E
   const T mc1_5_9 = Mk(5, 9);
   const T mc1_5_10 = Mk(5, 10);
   const T mc1_6_6 = Mk(6, 6);
-  const T mc1_6_7 = Mk(6, 7);
   const T mc1_7_7 = Mk(7, 7);
   const T mc1_8_8 = Mk(8, 8);
-  const T mc1_8_9 = Mk(8, 9);
-  const T mc1_8_10 = Mk(8, 10);
   const T mc1_9_9 = Mk(9, 9);
-  const T mc1_9_10 = Mk(9, 10);
   const T mc1_10_10 = Mk(10, 10);
   const T mc1_11_11 = Mk(11, 11);
-  const T mc1_11_12 = Mk(11, 12);
-  const T mc1_11_13 = Mk(11, 13);
   const T mc1_12_12 = Mk(12, 12);
-  const T mc1_12_13 = Mk(12, 13);
   const T mc1_13_13 = Mk(13, 13);
   const T fc1_5 = gen[5];
   const T fc1_6 = gen[6];
@@ -322,23 +304,16 @@ void inward1(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] E
   const T fc1_13 = gen[13];
   out.B(1, 1) = mc1_6_6;
   out.B(0, 1) = mc1_5_6;
-  out.B(1, 2) = mc1_6_7;
   out.B(2, 2) = mc1_7_7;
   out.B(0, 2) = mc1_5_7;
   out.B(3, 3) = mc1_8_8;
   out.B(0, 3) = mc1_5_8;
-  out.B(3, 4) = mc1_8_9;
   out.B(4, 4) = mc1_9_9;
   out.B(0, 4) = mc1_5_9;
-  out.B(3, 5) = mc1_8_10;
-  out.B(4, 5) = mc1_9_10;
   out.B(5, 5) = mc1_10_10;
   out.B(0, 5) = mc1_5_10;
   out.B(6, 6) = mc1_11_11;
-  out.B(6, 7) = mc1_11_12;
   out.B(7, 7) = mc1_12_12;
-  out.B(6, 8) = mc1_11_13;
-  out.B(7, 8) = mc1_12_13;
   out.B(8, 8) = mc1_13_13;
   out.F[1] += fc1_6;
   out.F[2] += fc1_7;

@@ -2,7 +2,7 @@
 // Model: space_manipulator
 // Model content hash (SHA-256): 2b1b0102d19b054fe57209066b386e14f2c62da25f58afd9661d88124fd39995
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 100 (before CSE 169), dynamics 1590
+// Operations (sympy.count_ops after CSE): kinematics 100 (before CSE 169), dynamics 1532
 //
 // Kane's equations in double precision (dynamics_impl.hpp) and the LDL^T of b (kinematics.hpp).
 #include "space_manipulator/dynamics_impl.hpp"
@@ -81,53 +81,23 @@ bool GeneratedModel::membrane_products(int body, const double* eta, const double
 // b's LDL^T as straight-line code over its pattern (generator/kanegen_gen/ldlt.py): every stored
 // entry a local, the results stored once at the end.
 void GeneratedModel::MassLdltKernel::factor(const double* b, double* out, double* inv_d) {
-  double a0 = b[20];
-  double a1 = b[10];
-  double a9 = b[1];
-  double a2 = b[0];
-  double a3 = b[80];
-  double a10 = b[71];
-  double a11 = b[62];
-  double a4 = b[70];
-  double a12 = b[61];
-  double a5 = b[60];
-  double a6 = b[50];
-  double a13 = b[41];
-  double a14 = b[32];
-  double a7 = b[40];
-  double a15 = b[31];
-  double a8 = b[30];
+  double a0 = b[80];
+  double a1 = b[70];
+  double a2 = b[60];
+  double a3 = b[50];
+  double a4 = b[40];
+  double a5 = b[30];
+  double a6 = b[20];
+  double a7 = b[10];
+  double a8 = b[0];
   const double inv_d0 = 1.0 / a0;
   const double inv_d1 = 1.0 / a1;
-  const double w9 = a9;
-  a9 *= inv_d1;
-  a2 -= a9 * w9;
   const double inv_d2 = 1.0 / a2;
   const double inv_d3 = 1.0 / a3;
-  const double w10 = a10;
-  a10 *= inv_d3;
-  const double w11 = a11;
-  a11 *= inv_d3;
-  a4 -= a10 * w10;
-  a12 -= a11 * w10;
-  a5 -= a11 * w11;
   const double inv_d4 = 1.0 / a4;
-  const double w12 = a12;
-  a12 *= inv_d4;
-  a5 -= a12 * w12;
   const double inv_d5 = 1.0 / a5;
   const double inv_d6 = 1.0 / a6;
-  const double w13 = a13;
-  a13 *= inv_d6;
-  const double w14 = a14;
-  a14 *= inv_d6;
-  a7 -= a13 * w13;
-  a15 -= a14 * w13;
-  a8 -= a14 * w14;
   const double inv_d7 = 1.0 / a7;
-  const double w15 = a15;
-  a15 *= inv_d7;
-  a8 -= a15 * w15;
   const double inv_d8 = 1.0 / a8;
   out[0] = a0;
   out[1] = a1;
@@ -138,13 +108,6 @@ void GeneratedModel::MassLdltKernel::factor(const double* b, double* out, double
   out[6] = a6;
   out[7] = a7;
   out[8] = a8;
-  out[9] = a9;
-  out[10] = a10;
-  out[11] = a11;
-  out[12] = a12;
-  out[13] = a13;
-  out[14] = a14;
-  out[15] = a15;
   inv_d[0] = inv_d0;
   inv_d[1] = inv_d1;
   inv_d[2] = inv_d2;
@@ -158,33 +121,19 @@ void GeneratedModel::MassLdltKernel::factor(const double* b, double* out, double
 
 double GeneratedModel::MassLdltKernel::finite_probe(const double* b) {
   double zero = 0.0;
-  zero += 0.0 * b[20];
-  zero += 0.0 * b[10];
-  zero += 0.0 * b[1];
-  zero += 0.0 * b[0];
   zero += 0.0 * b[80];
-  zero += 0.0 * b[71];
-  zero += 0.0 * b[62];
   zero += 0.0 * b[70];
-  zero += 0.0 * b[61];
   zero += 0.0 * b[60];
   zero += 0.0 * b[50];
-  zero += 0.0 * b[41];
-  zero += 0.0 * b[32];
   zero += 0.0 * b[40];
-  zero += 0.0 * b[31];
   zero += 0.0 * b[30];
+  zero += 0.0 * b[20];
+  zero += 0.0 * b[10];
+  zero += 0.0 * b[0];
   return zero;
 }
 
-void GeneratedModel::MassLdltKernel::solve(const double* a, const double* inv_d, double* x) {
-  x[2] -= a[9] * x[1];
-  x[4] -= a[10] * x[3];
-  x[5] -= a[11] * x[3];
-  x[5] -= a[12] * x[4];
-  x[7] -= a[13] * x[6];
-  x[8] -= a[14] * x[6];
-  x[8] -= a[15] * x[7];
+void GeneratedModel::MassLdltKernel::solve(const double*, const double* inv_d, double* x) {
   x[0] *= inv_d[0];
   x[1] *= inv_d[1];
   x[2] *= inv_d[2];
@@ -194,61 +143,28 @@ void GeneratedModel::MassLdltKernel::solve(const double* a, const double* inv_d,
   x[6] *= inv_d[6];
   x[7] *= inv_d[7];
   x[8] *= inv_d[8];
-  x[7] -= a[15] * x[8];
-  x[6] -= a[14] * x[8];
-  x[6] -= a[13] * x[7];
-  x[4] -= a[12] * x[5];
-  x[3] -= a[11] * x[5];
-  x[3] -= a[10] * x[4];
-  x[1] -= a[9] * x[2];
 }
 
 // The held b's LDL^T (kHeldSpeeds) as straight-line code over its pattern (generator/kanegen_gen/ldlt.py): every stored
 // entry a local, the results stored once at the end.
 void GeneratedModel::HeldLdltKernel::factor(const double* b, double* out, double* inv_d) {
-  double a0 = b[20];
-  double a1 = b[10];
-  double a2 = b[0];
-  double a3 = b[80];
-  double a9 = b[71];
-  double a10 = b[62];
-  double a4 = b[70];
-  double a11 = b[61];
-  double a5 = b[60];
-  double a6 = b[50];
-  double a12 = b[41];
-  double a13 = b[32];
-  double a7 = b[40];
-  double a14 = b[31];
-  double a8 = b[30];
+  double a0 = b[80];
+  double a1 = b[70];
+  double a2 = b[60];
+  double a3 = b[50];
+  double a4 = b[40];
+  double a5 = b[30];
+  double a6 = b[20];
+  double a7 = b[10];
+  double a8 = b[0];
   const double inv_d0 = 1.0 / a0;
   const double inv_d1 = 1.0 / a1;
   const double inv_d2 = 1.0 / a2;
   const double inv_d3 = 1.0 / a3;
-  const double w9 = a9;
-  a9 *= inv_d3;
-  const double w10 = a10;
-  a10 *= inv_d3;
-  a4 -= a9 * w9;
-  a11 -= a10 * w9;
-  a5 -= a10 * w10;
   const double inv_d4 = 1.0 / a4;
-  const double w11 = a11;
-  a11 *= inv_d4;
-  a5 -= a11 * w11;
   const double inv_d5 = 1.0 / a5;
   const double inv_d6 = 1.0 / a6;
-  const double w12 = a12;
-  a12 *= inv_d6;
-  const double w13 = a13;
-  a13 *= inv_d6;
-  a7 -= a12 * w12;
-  a14 -= a13 * w12;
-  a8 -= a13 * w13;
   const double inv_d7 = 1.0 / a7;
-  const double w14 = a14;
-  a14 *= inv_d7;
-  a8 -= a14 * w14;
   const double inv_d8 = 1.0 / a8;
   out[0] = a0;
   out[1] = a1;
@@ -259,12 +175,6 @@ void GeneratedModel::HeldLdltKernel::factor(const double* b, double* out, double
   out[6] = a6;
   out[7] = a7;
   out[8] = a8;
-  out[9] = a9;
-  out[10] = a10;
-  out[11] = a11;
-  out[12] = a12;
-  out[13] = a13;
-  out[14] = a14;
   inv_d[0] = inv_d0;
   inv_d[1] = inv_d1;
   inv_d[2] = inv_d2;
@@ -278,31 +188,19 @@ void GeneratedModel::HeldLdltKernel::factor(const double* b, double* out, double
 
 double GeneratedModel::HeldLdltKernel::finite_probe(const double* b) {
   double zero = 0.0;
+  zero += 0.0 * b[80];
+  zero += 0.0 * b[70];
+  zero += 0.0 * b[60];
+  zero += 0.0 * b[50];
+  zero += 0.0 * b[40];
+  zero += 0.0 * b[30];
   zero += 0.0 * b[20];
   zero += 0.0 * b[10];
   zero += 0.0 * b[0];
-  zero += 0.0 * b[80];
-  zero += 0.0 * b[71];
-  zero += 0.0 * b[62];
-  zero += 0.0 * b[70];
-  zero += 0.0 * b[61];
-  zero += 0.0 * b[60];
-  zero += 0.0 * b[50];
-  zero += 0.0 * b[41];
-  zero += 0.0 * b[32];
-  zero += 0.0 * b[40];
-  zero += 0.0 * b[31];
-  zero += 0.0 * b[30];
   return zero;
 }
 
-void GeneratedModel::HeldLdltKernel::solve(const double* a, const double* inv_d, double* x) {
-  x[4] -= a[9] * x[3];
-  x[5] -= a[10] * x[3];
-  x[5] -= a[11] * x[4];
-  x[7] -= a[12] * x[6];
-  x[8] -= a[13] * x[6];
-  x[8] -= a[14] * x[7];
+void GeneratedModel::HeldLdltKernel::solve(const double*, const double* inv_d, double* x) {
   x[0] *= inv_d[0];
   x[1] *= inv_d[1];
   x[2] *= inv_d[2];
@@ -312,12 +210,6 @@ void GeneratedModel::HeldLdltKernel::solve(const double* a, const double* inv_d,
   x[6] *= inv_d[6];
   x[7] *= inv_d[7];
   x[8] *= inv_d[8];
-  x[7] -= a[14] * x[8];
-  x[6] -= a[13] * x[8];
-  x[6] -= a[12] * x[7];
-  x[4] -= a[11] * x[5];
-  x[3] -= a[10] * x[5];
-  x[3] -= a[9] * x[4];
 }
 
 }  // namespace kanegen::generated::space_manipulator

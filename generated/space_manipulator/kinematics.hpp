@@ -2,7 +2,7 @@
 // Model: space_manipulator
 // Model content hash (SHA-256): 2b1b0102d19b054fe57209066b386e14f2c62da25f58afd9661d88124fd39995
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 100 (before CSE 169), dynamics 1590
+// Operations (sympy.count_ops after CSE): kinematics 100 (before CSE 169), dynamics 1532
 //
 // Kinematics and partial velocities of every body, specialised for this model: the recursion of
 // runtime/src/engine/multibody_eval.cpp unrolled at generation time (same conventions, world
@@ -105,15 +105,15 @@ class GeneratedModel {
   // cannot write stay zero, so the solve of b y' = f factorises over this pattern only
   // (kanegen/engine/sparse_ldlt.hpp: the elimination order and fill are worked out at compile time).
   static constexpr std::array<std::array<bool, kNy>, kNy> kMassPattern{{
-      {{1, 1, 0, 0, 0, 0, 0, 0, 0}},
-      {{1, 1, 0, 0, 0, 0, 0, 0, 0}},
+      {{1, 0, 0, 0, 0, 0, 0, 0, 0}},
+      {{0, 1, 0, 0, 0, 0, 0, 0, 0}},
       {{0, 0, 1, 0, 0, 0, 0, 0, 0}},
-      {{0, 0, 0, 1, 1, 1, 0, 0, 0}},
-      {{0, 0, 0, 1, 1, 1, 0, 0, 0}},
-      {{0, 0, 0, 1, 1, 1, 0, 0, 0}},
-      {{0, 0, 0, 0, 0, 0, 1, 1, 1}},
-      {{0, 0, 0, 0, 0, 0, 1, 1, 1}},
-      {{0, 0, 0, 0, 0, 0, 1, 1, 1}},
+      {{0, 0, 0, 1, 0, 0, 0, 0, 0}},
+      {{0, 0, 0, 0, 1, 0, 0, 0, 0}},
+      {{0, 0, 0, 0, 0, 1, 0, 0, 0}},
+      {{0, 0, 0, 0, 0, 0, 1, 0, 0}},
+      {{0, 0, 0, 0, 0, 0, 0, 1, 0}},
+      {{0, 0, 0, 0, 0, 0, 0, 0, 1}},
   }};
 
   // Whether b is the same at every state, time and option: its entries are the inertia invariants'
@@ -132,11 +132,11 @@ class GeneratedModel {
   static double prescribed_forces(const DynamicsT<double>& d, const double* ydot, double* lambda);
 
   // The LDL^T of b over kMassPattern (kanegen/engine/emitted_ldlt.hpp runs it; planned by
-  // generator/kanegen_gen/ldlt.py): minimum-degree order, 7 entries of L (0 of them fill),
-  // 71 operations to factorise and solve, straight-line. Defined in dynamics.cpp.
+  // generator/kanegen_gen/ldlt.py): minimum-degree order, 0 entries of L (0 of them fill),
+  // 18 operations to factorise and solve, straight-line. Defined in dynamics.cpp.
   struct MassLdltKernel {
-    static constexpr int kN = kNy, kStored = 16, kOperations = 71;
-    static constexpr std::array<int, kNy> kOrder{2, 1, 0, 8, 7, 6, 5, 4, 3};
+    static constexpr int kN = kNy, kStored = 9, kOperations = 18;
+    static constexpr std::array<int, kNy> kOrder{8, 7, 6, 5, 4, 3, 2, 1, 0};
     static void factor(const double* b, double* out, double* inv_d);
     static double finite_probe(const double* b);
     static void solve(const double* a, const double* inv_d, double* x);
@@ -148,10 +148,10 @@ class GeneratedModel {
   // held speeds are eliminated alone, and no operation multiplies a cleared entry.
   static constexpr int kHeldCount = 2;
   static constexpr std::array<int, kHeldCount> kHeldSpeeds{0, 1};
-  // 6 entries of L (0 of them fill), 64 operations, straight-line. Defined in dynamics.cpp.
+  // 0 entries of L (0 of them fill), 18 operations, straight-line. Defined in dynamics.cpp.
   struct HeldLdltKernel {
-    static constexpr int kN = kNy, kStored = 15, kOperations = 64;
-    static constexpr std::array<int, kNy> kOrder{2, 1, 0, 8, 7, 6, 5, 4, 3};
+    static constexpr int kN = kNy, kStored = 9, kOperations = 18;
+    static constexpr std::array<int, kNy> kOrder{8, 7, 6, 5, 4, 3, 2, 1, 0};
     static void factor(const double* b, double* out, double* inv_d);
     static double finite_probe(const double* b);
     static void solve(const double* a, const double* inv_d, double* x);

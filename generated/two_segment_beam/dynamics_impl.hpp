@@ -2,7 +2,7 @@
 // Model: two_segment_beam
 // Model content hash (SHA-256): 0e51961569186d3cbc34ce84d67cff7f4865f0d08ed14765f8bc5fd90b126eef
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 0 (before CSE 0), dynamics 373
+// Operations (sympy.count_ops after CSE): kinematics 0 (before CSE 0), dynamics 261
 //
 // Kane's equations by the composite-body recursion (runtime/src/engine/composite_assembly.cpp).
 // On the way out, per body: acc_k, v_B, w_B, g_B unrolled; M_k(eta), h_k over the inertia
@@ -65,30 +65,16 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   gen[16] = 0;
   gen[17] = 0;
   Mk(6, 6) = inv.Me(0, 0);
-  Mk(6, 7) = inv.Me(0, 1);
   Mk(7, 7) = inv.Me(1, 1);
   Mk(8, 8) = inv.Me(2, 2);
-  Mk(8, 9) = inv.Me(2, 3);
   Mk(9, 9) = inv.Me(3, 3);
   Mk(10, 10) = inv.Me(4, 4);
-  Mk(10, 11) = inv.Me(4, 5);
-  Mk(10, 12) = inv.Me(4, 6);
-  Mk(10, 13) = inv.Me(4, 7);
   Mk(11, 11) = inv.Me(5, 5);
-  Mk(11, 12) = inv.Me(5, 6);
-  Mk(11, 13) = inv.Me(5, 7);
   Mk(12, 12) = inv.Me(6, 6);
-  Mk(12, 13) = inv.Me(6, 7);
   Mk(13, 13) = inv.Me(7, 7);
   Mk(14, 14) = inv.Me(8, 8);
-  Mk(14, 15) = inv.Me(8, 9);
-  Mk(14, 16) = inv.Me(8, 10);
-  Mk(14, 17) = inv.Me(8, 11);
   Mk(15, 15) = inv.Me(9, 9);
-  Mk(15, 16) = inv.Me(9, 10);
-  Mk(15, 17) = inv.Me(9, 11);
   Mk(16, 16) = inv.Me(10, 10);
-  Mk(16, 17) = inv.Me(10, 11);
   Mk(17, 17) = inv.Me(11, 11);
   if (opt.kinetic_energy) {
     const T nu6 = etad[0];
@@ -103,24 +89,24 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
     const T nu15 = etad[9];
     const T nu16 = etad[10];
     const T nu17 = etad[11];
-    out.kinetic += 0.5 * (inv.Me(0, 0)*(nu6)*(nu6) + 2.0*inv.Me(0, 1)*nu6*nu7 + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(10, 10)*(nu16)*(nu16) + 2.0*inv.Me(10, 11)*nu16*nu17 + inv.Me(11, 11)*(nu17)*(nu17) + inv.Me(2, 2)*(nu8)*(nu8) + 2.0*inv.Me(2, 3)*nu8*nu9 + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + 2.0*inv.Me(4, 5)*nu10*nu11 + 2.0*inv.Me(4, 6)*nu10*nu12 + 2.0*inv.Me(4, 7)*nu10*nu13 + inv.Me(5, 5)*(nu11)*(nu11) + 2.0*inv.Me(5, 6)*nu11*nu12 + 2.0*inv.Me(5, 7)*nu11*nu13 + inv.Me(6, 6)*(nu12)*(nu12) + 2.0*inv.Me(6, 7)*nu12*nu13 + inv.Me(7, 7)*(nu13)*(nu13) + 2.0*inv.Me(8, 10)*nu14*nu16 + 2.0*inv.Me(8, 11)*nu14*nu17 + inv.Me(8, 8)*(nu14)*(nu14) + 2.0*inv.Me(8, 9)*nu14*nu15 + 2.0*inv.Me(9, 10)*nu15*nu16 + 2.0*inv.Me(9, 11)*nu15*nu17 + inv.Me(9, 9)*(nu15)*(nu15));
+    out.kinetic += 0.5 * (inv.Me(0, 0)*(nu6)*(nu6) + inv.Me(1, 1)*(nu7)*(nu7) + inv.Me(10, 10)*(nu16)*(nu16) + inv.Me(11, 11)*(nu17)*(nu17) + inv.Me(2, 2)*(nu8)*(nu8) + inv.Me(3, 3)*(nu9)*(nu9) + inv.Me(4, 4)*(nu10)*(nu10) + inv.Me(5, 5)*(nu11)*(nu11) + inv.Me(6, 6)*(nu12)*(nu12) + inv.Me(7, 7)*(nu13)*(nu13) + inv.Me(8, 8)*(nu14)*(nu14) + inv.Me(9, 9)*(nu15)*(nu15));
   }
 
   // Stiffness, geometric stiffening (gradient of the membrane energy), damping: numeric model data.
   const BeamModalData& md = *bm.modal;
   Eigen::Matrix<T, 12, 1> g;
-  g[0] = eta[0]*md.K(0, 0) + eta[1]*md.K(0, 1);
-  g[1] = eta[0]*md.K(1, 0) + eta[1]*md.K(1, 1);
-  g[2] = eta[2]*md.K(2, 2) + eta[3]*md.K(2, 3);
-  g[3] = eta[2]*md.K(3, 2) + eta[3]*md.K(3, 3);
-  g[4] = eta[4]*md.K(4, 4) + eta[5]*md.K(4, 5) + eta[6]*md.K(4, 6) + eta[7]*md.K(4, 7);
-  g[5] = eta[4]*md.K(5, 4) + eta[5]*md.K(5, 5) + eta[6]*md.K(5, 6) + eta[7]*md.K(5, 7);
-  g[6] = eta[4]*md.K(6, 4) + eta[5]*md.K(6, 5) + eta[6]*md.K(6, 6) + eta[7]*md.K(6, 7);
-  g[7] = eta[4]*md.K(7, 4) + eta[5]*md.K(7, 5) + eta[6]*md.K(7, 6) + eta[7]*md.K(7, 7);
-  g[8] = eta[10]*md.K(8, 10) + eta[11]*md.K(8, 11) + eta[8]*md.K(8, 8) + eta[9]*md.K(8, 9);
-  g[9] = eta[10]*md.K(9, 10) + eta[11]*md.K(9, 11) + eta[8]*md.K(9, 8) + eta[9]*md.K(9, 9);
-  g[10] = eta[10]*md.K(10, 10) + eta[11]*md.K(10, 11) + eta[8]*md.K(10, 8) + eta[9]*md.K(10, 9);
-  g[11] = eta[10]*md.K(11, 10) + eta[11]*md.K(11, 11) + eta[8]*md.K(11, 8) + eta[9]*md.K(11, 9);
+  g[0] = eta[0]*md.K(0, 0);
+  g[1] = eta[1]*md.K(1, 1);
+  g[2] = eta[2]*md.K(2, 2);
+  g[3] = eta[3]*md.K(3, 3);
+  g[4] = eta[4]*md.K(4, 4);
+  g[5] = eta[5]*md.K(5, 5);
+  g[6] = eta[6]*md.K(6, 6);
+  g[7] = eta[7]*md.K(7, 7);
+  g[8] = eta[8]*md.K(8, 8);
+  g[9] = eta[9]*md.K(9, 9);
+  g[10] = eta[10]*md.K(10, 10);
+  g[11] = eta[11]*md.K(11, 11);
   out.strain += 0.5 * eta.dot(g);
   if (opt.geometric_stiffening && mb_.geometric_stiffening) {
     if (opt.membrane == MembraneEnergy::Condensed) {
@@ -187,30 +173,16 @@ void inward0(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] E
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
   const T mc0_6_6 = Mk(6, 6);
-  const T mc0_6_7 = Mk(6, 7);
   const T mc0_7_7 = Mk(7, 7);
   const T mc0_8_8 = Mk(8, 8);
-  const T mc0_8_9 = Mk(8, 9);
   const T mc0_9_9 = Mk(9, 9);
   const T mc0_10_10 = Mk(10, 10);
-  const T mc0_10_11 = Mk(10, 11);
-  const T mc0_10_12 = Mk(10, 12);
-  const T mc0_10_13 = Mk(10, 13);
   const T mc0_11_11 = Mk(11, 11);
-  const T mc0_11_12 = Mk(11, 12);
-  const T mc0_11_13 = Mk(11, 13);
   const T mc0_12_12 = Mk(12, 12);
-  const T mc0_12_13 = Mk(12, 13);
   const T mc0_13_13 = Mk(13, 13);
   const T mc0_14_14 = Mk(14, 14);
-  const T mc0_14_15 = Mk(14, 15);
-  const T mc0_14_16 = Mk(14, 16);
-  const T mc0_14_17 = Mk(14, 17);
   const T mc0_15_15 = Mk(15, 15);
-  const T mc0_15_16 = Mk(15, 16);
-  const T mc0_15_17 = Mk(15, 17);
   const T mc0_16_16 = Mk(16, 16);
-  const T mc0_16_17 = Mk(16, 17);
   const T mc0_17_17 = Mk(17, 17);
   const T fc0_6 = gen[6];
   const T fc0_7 = gen[7];
@@ -225,30 +197,16 @@ void inward0(DynamicsT<T>& out, [[maybe_unused]] const int k, [[maybe_unused]] E
   const T fc0_16 = gen[16];
   const T fc0_17 = gen[17];
   out.B(0, 0) = mc0_6_6;
-  out.B(0, 1) = mc0_6_7;
   out.B(1, 1) = mc0_7_7;
   out.B(2, 2) = mc0_8_8;
-  out.B(2, 3) = mc0_8_9;
   out.B(3, 3) = mc0_9_9;
   out.B(4, 4) = mc0_10_10;
-  out.B(4, 5) = mc0_10_11;
   out.B(5, 5) = mc0_11_11;
-  out.B(4, 6) = mc0_10_12;
-  out.B(5, 6) = mc0_11_12;
   out.B(6, 6) = mc0_12_12;
-  out.B(4, 7) = mc0_10_13;
-  out.B(5, 7) = mc0_11_13;
-  out.B(6, 7) = mc0_12_13;
   out.B(7, 7) = mc0_13_13;
   out.B(8, 8) = mc0_14_14;
-  out.B(8, 9) = mc0_14_15;
   out.B(9, 9) = mc0_15_15;
-  out.B(8, 10) = mc0_14_16;
-  out.B(9, 10) = mc0_15_16;
   out.B(10, 10) = mc0_16_16;
-  out.B(8, 11) = mc0_14_17;
-  out.B(9, 11) = mc0_15_17;
-  out.B(10, 11) = mc0_16_17;
   out.B(11, 11) = mc0_17_17;
   out.F[0] += fc0_6;
   out.F[1] += fc0_7;

@@ -2,7 +2,7 @@
 // Model: two_segment_beam
 // Model content hash (SHA-256): 0e51961569186d3cbc34ce84d67cff7f4865f0d08ed14765f8bc5fd90b126eef
 // Generator: kanegen_gen 0.1.0, sympy 1.11.1
-// Operations (sympy.count_ops after CSE): kinematics 0 (before CSE 0), dynamics 373
+// Operations (sympy.count_ops after CSE): kinematics 0 (before CSE 0), dynamics 261
 //
 // Kinematics and partial velocities of every body, specialised for this model: the recursion of
 // runtime/src/engine/multibody_eval.cpp unrolled at generation time (same conventions, world
@@ -101,18 +101,18 @@ class GeneratedModel {
   // cannot write stay zero, so the solve of b y' = f factorises over this pattern only
   // (kanegen/engine/sparse_ldlt.hpp: the elimination order and fill are worked out at compile time).
   static constexpr std::array<std::array<bool, kNy>, kNy> kMassPattern{{
-      {{1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}},
-      {{1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}},
-      {{0, 0, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0}},
-      {{0, 0, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0}},
-      {{0, 0, 0, 0, 1, 1, 1, 1, 0, 0, 0, 0}},
-      {{0, 0, 0, 0, 1, 1, 1, 1, 0, 0, 0, 0}},
-      {{0, 0, 0, 0, 1, 1, 1, 1, 0, 0, 0, 0}},
-      {{0, 0, 0, 0, 1, 1, 1, 1, 0, 0, 0, 0}},
-      {{0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1}},
-      {{0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1}},
-      {{0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1}},
-      {{0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1}},
+      {{1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}},
+      {{0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}},
+      {{0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0}},
+      {{0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0}},
+      {{0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0}},
+      {{0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0}},
+      {{0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0}},
+      {{0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0}},
+      {{0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0}},
+      {{0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0}},
+      {{0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0}},
+      {{0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1}},
   }};
 
   // Whether b is the same at every state, time and option: its entries are the inertia invariants'
@@ -131,11 +131,11 @@ class GeneratedModel {
   static double prescribed_forces(const DynamicsT<double>& d, const double* ydot, double* lambda);
 
   // The LDL^T of b over kMassPattern (kanegen/engine/emitted_ldlt.hpp runs it; planned by
-  // generator/kanegen_gen/ldlt.py): minimum-degree order, 14 entries of L (0 of them fill),
-  // 138 operations to factorise and solve, straight-line. Defined in dynamics.cpp.
+  // generator/kanegen_gen/ldlt.py): minimum-degree order, 0 entries of L (0 of them fill),
+  // 24 operations to factorise and solve, straight-line. Defined in dynamics.cpp.
   struct MassLdltKernel {
-    static constexpr int kN = kNy, kStored = 26, kOperations = 138;
-    static constexpr std::array<int, kNy> kOrder{3, 2, 1, 0, 11, 10, 9, 8, 7, 6, 5, 4};
+    static constexpr int kN = kNy, kStored = 12, kOperations = 24;
+    static constexpr std::array<int, kNy> kOrder{11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0};
     static void factor(const double* b, double* out, double* inv_d);
     static double finite_probe(const double* b);
     static void solve(const double* a, const double* inv_d, double* x);
@@ -147,10 +147,10 @@ class GeneratedModel {
   // held speeds are eliminated alone, and no operation multiplies a cleared entry.
   static constexpr int kHeldCount = 2;
   static constexpr std::array<int, kHeldCount> kHeldSpeeds{0, 1};
-  // 13 entries of L (0 of them fill), 131 operations, straight-line. Defined in dynamics.cpp.
+  // 0 entries of L (0 of them fill), 24 operations, straight-line. Defined in dynamics.cpp.
   struct HeldLdltKernel {
-    static constexpr int kN = kNy, kStored = 25, kOperations = 131;
-    static constexpr std::array<int, kNy> kOrder{1, 0, 3, 2, 11, 10, 9, 8, 7, 6, 5, 4};
+    static constexpr int kN = kNy, kStored = 12, kOperations = 24;
+    static constexpr std::array<int, kNy> kOrder{11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0};
     static void factor(const double* b, double* out, double* inv_d);
     static double finite_probe(const double* b);
     static void solve(const double* a, const double* inv_d, double* x);

@@ -134,12 +134,12 @@ class EmittedPattern(unittest.TestCase):
     def tearDownClass(cls):
         cls.tmp.cleanup()
 
-    def test_kane_beam_is_block_diagonal_by_mode_family(self):
+    def test_kane_beam_is_diagonal(self):
         # The hub's speed is prescribed; y holds the beam's modes: families of 2, 3 and 3 modes that
-        # the invariants' zero pattern leaves uncoupled.
+        # the invariants' zero pattern leaves uncoupled, each orthonormal in the modal mass, whose
+        # off-diagonal entries are exact zeros (runtime/include/kanegen/numeric/orthogonality.hpp).
         p = _header_pattern(self.files[("kane_beam", "kinematics.hpp")])
-        family = [0, 0, 1, 1, 1, 2, 2, 2]
-        self.assertEqual(p, [[family[i] == family[j] for j in range(8)] for i in range(8)])
+        self.assertEqual(p, [[i == j for j in range(8)] for i in range(8)])
 
     def test_pattern_is_what_the_assembly_writes(self):
         # flexible_tree: free speeds 0, 1, 3..14 around the prescribed speed 2.

@@ -17,6 +17,7 @@
 
 #include "kanegen/beam/beam_element.hpp"
 #include "kanegen/model/errors.hpp"
+#include "kanegen/numeric/orthogonality.hpp"
 
 namespace kanegen {
 
@@ -391,6 +392,10 @@ FamilyBasis family_basis(const Body& body, const std::vector<BeamElement>& eleme
     out.K = fm.lambda.asDiagonal();
   else
     out.K = fm.V.transpose() * a.K * fm.V;
+  // Diagonal in exact arithmetic (orthogonality.hpp); the closed-form modes' mass is so only to
+  // discretisation error, entries far above the rounding noise, which stay.
+  detail::zero_orthogonal_to_rounding(out.M);
+  detail::zero_orthogonal_to_rounding(out.K);
   out.V = std::move(fm.V);
   out.lambda = std::move(fm.lambda);
   return out;

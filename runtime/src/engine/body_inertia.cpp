@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "kanegen/engine/zero_pattern.hpp"
+#include "kanegen/numeric/orthogonality.hpp"
 #include "rotations.hpp"
 
 namespace kanegen {
@@ -56,6 +57,17 @@ BodyInvariants compute_invariants(const std::vector<MassPoint>& points, const st
       }
     }
   }
+  // The modal mass and the second moments of two modes orthogonal by construction (orthogonality.hpp): Me's
+  // off-diagonal, and X2_rs's components whose mass-weighted inner product of phi_r and phi_s is noise (two
+  // axial modes' X2_rs(0, 0) is their modal mass).
+  detail::zero_orthogonal_to_rounding(inv.Me);
+  for (int r = 0; r < M; ++r)
+    for (int s = r; s < M; ++s)
+      for (int c = 0; c < 3; ++c)
+        for (int d = 0; d < 3; ++d)
+          if ((r != s || c != d) &&
+              detail::orthogonal_to_rounding(inv.X2[r * M + s](c, d), inv.X2[r * M + r](c, c), inv.X2[s * M + s](d, d)))
+            inv.X2[r * M + s](c, d) = 0.0;
   // X2_sr = X2_rs^T by definition; formed as a transpose it is so to the bit, which the generated code relies on
   // (it forms Y's sum_s eta_s X2_sr as the transpose of X's sum_s eta_s X2_rs: second_moments_symmetric()).
   for (int r = 0; r < M; ++r)
