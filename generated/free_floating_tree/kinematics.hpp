@@ -69,9 +69,12 @@ struct DynamicsT {
   // Fixed-size: nothing to size. B's entries that the assembly never writes are zero from here on: evaluate()
   // assigns every other entry of its upper triangle on every call (none is accumulated, none is written only
   // under an option) and mirrors it, so it does not clear B each time (183 instructions a call for the
-  // manipulator's 12 x 12, 1.4 % of its spin-up). tests/test_generated.cpp checks a used workspace against a
-  // fresh one.
-  explicit DynamicsT(const GeneratedModel&) { B.setZero(); }
+  // manipulator's 12 x 12, 1.4 % of its spin-up). b likewise, where evaluate() copies only the entries the
+  // assembly writes. tests/test_generated.cpp checks a used workspace against a fresh one.
+  explicit DynamicsT(const GeneratedModel&) {
+    B.setZero();
+    b.setZero();
+  }
   KinematicsT<T> kin;
   CompositeT<T> composite;
   Eigen::Matrix<T, kNu, kNu> B;

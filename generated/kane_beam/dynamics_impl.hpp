@@ -353,11 +353,24 @@ void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOption
   evaluate_steps::inward1(out, 1, ws.Mk1, ws.gen1, ws.Mk0, ws.gen0, {{1, 2, 3, 4, 5, 6, 7, 8}});
   evaluate_steps::inward0(out, 0, ws.Mk0, ws.gen0, {{0}});
 
-  out.B.template triangularView<Eigen::StrictlyLower>() = out.B.transpose();
+  // B's lower triangle and b over the entries the recursion writes (5 and 8); the others are zero
+  // from DynamicsT's constructor on.
+  out.B(1, 0) = out.B(0, 1);
+  out.B(2, 0) = out.B(0, 2);
+  out.B(3, 0) = out.B(0, 3);
+  out.B(4, 0) = out.B(0, 4);
+  out.B(5, 0) = out.B(0, 5);
 
   // Reduced system: b y' = f with the prescribed accelerations on the right-hand side.
-  out.b = out.B.template bottomRightCorner<kNy, kNy>();
-  out.f = out.F.template tail<kNy>();
+  out.b(0, 0) = out.B(1, 1);
+  out.b(1, 1) = out.B(2, 2);
+  out.b(2, 2) = out.B(3, 3);
+  out.b(3, 3) = out.B(4, 4);
+  out.b(4, 4) = out.B(5, 5);
+  out.b(5, 5) = out.B(6, 6);
+  out.b(6, 6) = out.B(7, 7);
+  out.b(7, 7) = out.B(8, 8);
+  out.f.template segment<8>(0) = out.F.template segment<8>(1);
   out.f.template segment<8>(0).noalias() -= out.B.template block<8, 1>(1, 0) * kin.ud_p.template segment<1>(0);
 }
 

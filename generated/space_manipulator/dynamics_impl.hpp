@@ -970,11 +970,42 @@ void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOption
   evaluate_steps::inward1(out, 1, ws.Mk1, ws.gen1, ws.Mk0, ws.gen0, {{1}});
   evaluate_steps::inward0(out, 0, ws.Mk0, ws.gen0, {{0}});
 
-  out.B.template triangularView<Eigen::StrictlyLower>() = out.B.transpose();
+  // B's lower triangle and b over the entries the recursion writes (22 and 9); the others are zero
+  // from DynamicsT's constructor on.
+  out.B(1, 0) = out.B(0, 1);
+  out.B(2, 0) = out.B(0, 2);
+  out.B(3, 0) = out.B(0, 3);
+  out.B(4, 0) = out.B(0, 4);
+  out.B(5, 0) = out.B(0, 5);
+  out.B(6, 0) = out.B(0, 6);
+  out.B(7, 0) = out.B(0, 7);
+  out.B(8, 0) = out.B(0, 8);
+  out.B(9, 0) = out.B(0, 9);
+  out.B(10, 0) = out.B(0, 10);
+  out.B(11, 0) = out.B(0, 11);
+  out.B(2, 1) = out.B(1, 2);
+  out.B(3, 1) = out.B(1, 3);
+  out.B(4, 1) = out.B(1, 4);
+  out.B(6, 1) = out.B(1, 6);
+  out.B(7, 1) = out.B(1, 7);
+  out.B(8, 1) = out.B(1, 8);
+  out.B(3, 2) = out.B(2, 3);
+  out.B(4, 2) = out.B(2, 4);
+  out.B(6, 2) = out.B(2, 6);
+  out.B(7, 2) = out.B(2, 7);
+  out.B(8, 2) = out.B(2, 8);
 
   // Reduced system: b y' = f with the prescribed accelerations on the right-hand side.
-  out.b = out.B.template bottomRightCorner<kNy, kNy>();
-  out.f = out.F.template tail<kNy>();
+  out.b(0, 0) = out.B(3, 3);
+  out.b(1, 1) = out.B(4, 4);
+  out.b(2, 2) = out.B(5, 5);
+  out.b(3, 3) = out.B(6, 6);
+  out.b(4, 4) = out.B(7, 7);
+  out.b(5, 5) = out.B(8, 8);
+  out.b(6, 6) = out.B(9, 9);
+  out.b(7, 7) = out.B(10, 10);
+  out.b(8, 8) = out.B(11, 11);
+  out.f.template segment<9>(0) = out.F.template segment<9>(3);
   out.f.template segment<9>(0).noalias() -= out.B.template block<9, 3>(3, 0) * kin.ud_p.template segment<3>(0);
 }
 

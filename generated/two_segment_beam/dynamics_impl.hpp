@@ -252,11 +252,23 @@ void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOption
   }
   evaluate_steps::inward0(out, 0, ws.Mk0, ws.gen0, {{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11}});
 
-  out.B.template triangularView<Eigen::StrictlyLower>() = out.B.transpose();
+  // B's lower triangle and b over the entries the recursion writes (0 and 12); the others are zero
+  // from DynamicsT's constructor on.
 
   // Reduced system: b y' = f with the prescribed accelerations on the right-hand side.
-  out.b = out.B.template bottomRightCorner<kNy, kNy>();
-  out.f = out.F.template tail<kNy>();
+  out.b(0, 0) = out.B(0, 0);
+  out.b(1, 1) = out.B(1, 1);
+  out.b(2, 2) = out.B(2, 2);
+  out.b(3, 3) = out.B(3, 3);
+  out.b(4, 4) = out.B(4, 4);
+  out.b(5, 5) = out.B(5, 5);
+  out.b(6, 6) = out.B(6, 6);
+  out.b(7, 7) = out.B(7, 7);
+  out.b(8, 8) = out.B(8, 8);
+  out.b(9, 9) = out.B(9, 9);
+  out.b(10, 10) = out.B(10, 10);
+  out.b(11, 11) = out.B(11, 11);
+  out.f.template segment<12>(0) = out.F.template segment<12>(0);
 }
 
 }  // namespace kanegen::generated::two_segment_beam

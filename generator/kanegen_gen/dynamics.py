@@ -337,6 +337,40 @@ def mass_pattern(model, inward):
 
 
 @dataclass
+class SymmetricCopies:
+    """B's lower triangle and b from the entries the recursion writes, one statement each, where they are
+    few: mirror holds (r, c), r < c, for B(c, r) = B(r, c); b holds (i, j, r, c) for b(i, j) = B(r, c)."""
+    mirror: List[Tuple[int, int]]
+    b: List[Tuple[int, int, int, int]]
+
+
+# Above this share of B's upper triangle written, or this many statements, the whole triangle and block are
+# copied (Eigen's loops): kane_beam_axial's recursion writes 30 of its 153 entries, where the whole copies cost
+# 910 instructions per quasi-static right-hand side (callgrind of the adams-bashforth3 run, 2,006 of them).
+SYMMETRIC_COPIES_SHARE = 0.5
+SYMMETRIC_COPIES_MAX = 2000
+
+
+def symmetric_copies(model, inward):
+    """SymmetricCopies of the entries the composite recursion writes (its "B" and "walk" statements, upper
+    triangle), or None where the whole copies are the cheaper code."""
+    entries = {(st[1], st[2]) for ib in inward for st in ib.statements if st[0] == "B"}
+    if any(r > c for r, c in entries):
+        raise ValueError("the composite recursion writes B below its diagonal")
+    # detail::walk_column() writes B(min(r, c), max(r, c)).
+    entries |= {(min(r, st[2]), max(r, st[2])) for ib in inward for st in ib.statements if st[0] == "walk"
+                for r in st[3]}
+    nu = model.nu
+    mirror = sorted((r, c) for r, c in entries if r < c)
+    pos = {sp.index: sp.index_in_set for sp in model.speeds if not sp.prescribed}
+    b = [(pos[r], pos[c], r, c) for r, c in entries if r in pos and c in pos]
+    b += [(pos[c], pos[r], r, c) for r, c in entries if r != c and r in pos and c in pos]
+    if len(entries) > SYMMETRIC_COPIES_SHARE * nu * (nu + 1) / 2 or len(mirror) + len(b) > SYMMETRIC_COPIES_MAX:
+        return None
+    return SymmetricCopies(mirror=mirror, b=sorted(b))
+
+
+@dataclass
 class PrescribedRow:
     """One prescribed speed's row of lambda_p = B_py y' + B_pp u'_p - F_p (kanegen::prescribed_forces()):
     the entries of B's row that the composite recursion writes, as (position in y or u'_p, speed)."""
@@ -499,6 +533,7 @@ class DynamicsContext:
     loads: List[LoadTerms]
     reduction: Reduction
     mass_pattern: List[List[bool]]  # b's structural non-zeros, row-major
+    symmetric_copies: Optional[SymmetricCopies]  # None: B's lower triangle and b copied whole
     constant_mass: bool  # b is the same at every state, time and option (constant_mass())
     membrane_products: List[MembraneProducts]
     prescribed_rows: List[PrescribedRow]
@@ -539,7 +574,8 @@ def dynamics_context(model, topo, outs, syms, column_walk="auto"):
     held = held_speeds(model, topo, bodies)
     return DynamicsContext(bodies=bodies, inward=inward, ldlt=ldlt.kernel(pattern), gravity=None if model.gravity_zero else list(model.gravity),
                            loads=loads, reduction=reduction(model),
-                           mass_pattern=pattern, constant_mass=constant_mass(model, bodies, inward),
+                           mass_pattern=pattern, symmetric_copies=symmetric_copies(model, inward),
+                           constant_mass=constant_mass(model, bodies, inward),
                            membrane_products=membrane_products(topo, bodies),
                            prescribed_rows=prescribed_rows(model, inward), held_speeds=held,
                            held_ldlt=ldlt.kernel(held_pattern(pattern, held)) if held else None,

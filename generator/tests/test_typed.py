@@ -111,17 +111,25 @@ class GeneratedCode(unittest.TestCase):
     def tearDownClass(cls):
         cls.tmp.cleanup()
 
-    def test_reduced_system_is_block_copies(self):
+    def test_reduced_system_copies(self):
+        # The Kane beam's recursion writes 13 of B's 45 upper entries: B's lower triangle and b are copied
+        # entry by entry over them (b is diagonal: 8 entries); the flexible tree's writes more than half:
+        # the whole triangle, and b in blocks around its prescribed speed.
         beam = self.files[("kane_beam", "dynamics_impl.hpp")]
-        self.assertIn("out.b = out.B.template bottomRightCorner<kNy, kNy>();", beam)
-        self.assertIn("out.f = out.F.template tail<kNy>();", beam)
+        self.assertNotIn("triangularView", beam)
+        self.assertIn("out.B(5, 0) = out.B(0, 5);", beam)
+        self.assertEqual(len(re.findall(r"^  out\.b\(\d+, \d+\) = out\.B\(\d+, \d+\);$", beam, re.M)), 8)
+        self.assertIn("out.b(0, 0) = out.B(1, 1);", beam)
+        self.assertIn("out.b(7, 7) = out.B(8, 8);", beam)
+        self.assertIn("out.f.template segment<8>(0) = out.F.template segment<8>(1);", beam)
         self.assertIn("out.f.template segment<8>(0).noalias() -= out.B.template block<8, 1>(1, 0) * kin.ud_p.template segment<1>(0);", beam)
         tree = self.files[("flexible_tree", "dynamics_impl.hpp")]
+        self.assertIn("out.B.template triangularView<Eigen::StrictlyLower>() = out.B.transpose();", tree)
         # Free speeds 0, 1 and 3..14 around the prescribed 2: four blocks of b, two segments of f.
         self.assertIn("out.b.template block<2, 12>(0, 2) = out.B.template block<2, 12>(0, 3);", tree)
         self.assertIn("out.f.template segment<12>(2) = out.F.template segment<12>(3);", tree)
+        self.assertNotRegex(tree, r"out\.b\(\d+, \d+\) =")
         for text in (beam, tree):
-            self.assertNotRegex(text, r"out\.b\(\d+, \d+\) =")
             self.assertNotRegex(text, r"out\.f\[\d+\] =")
 
     def test_no_void_casts_or_unused_includes(self):
