@@ -76,6 +76,7 @@ QuasiStaticAxial::QuasiStaticAxial(const MultibodyModel& model, const std::vecto
       a.coord = bm.modal_coord + a.eta;
       a.speed = model.speeds[bm.modal_speed + a.eta].index_in_set;
       a.k = bm.modal->K(a.eta, a.eta);
+      a.compliance = 1.0 / a.k;
       if (stiffening && j < static_cast<int>(bm.modal->G_axial.size())) {
         // G_a's non-zero rows (the bending blocks), indexed by q and y; the zeros cost as much as
         // the rest in a dense product at this size.
@@ -166,8 +167,8 @@ void QuasiStaticAxial::set_membrane_guess(const Evaluator& ev, Eigen::Ref<Eigen:
                              m.G_eta.data())) {
       for (int j = 0; j < m.count; ++j) {
         const AxialMode& a = axial_[static_cast<size_t>(m.first + j)];
-        x_full[a.coord] = -0.5 * m.eta_G_eta[static_cast<size_t>(j)] / a.k;
-        x_full[nq + a.speed] = -m.etad_G_eta[static_cast<size_t>(j)] / a.k;
+        x_full[a.coord] = -0.5 * m.eta_G_eta[static_cast<size_t>(j)] * a.compliance;
+        x_full[nq + a.speed] = -m.etad_G_eta[static_cast<size_t>(j)] * a.compliance;
       }
       continue;
     }
@@ -182,8 +183,8 @@ void QuasiStaticAxial::set_membrane_guess(const Evaluator& ev, Eigen::Ref<Eigen:
         qdot_half += Ge_c * x_full[nq + row.speed];
         G_eta[(row.coord - m.coord0) * m.count] = Ge_c;
       }
-      x_full[a.coord] = -0.5 * q / a.k;
-      x_full[nq + a.speed] = -qdot_half / a.k;
+      x_full[a.coord] = -0.5 * q * a.compliance;
+      x_full[nq + a.speed] = -qdot_half * a.compliance;
     }
   }
 }
@@ -242,7 +243,7 @@ bool QuasiStaticAxial::solve(Evaluator& ev, double t, Eigen::Ref<Eigen::VectorXd
     const Eigen::VectorXd& f = ev.view().f;
     for (int i = 0; i < na; ++i) {
       const AxialMode& a = axial_[static_cast<size_t>(i)];
-      const double delta = (membrane_left_out_ ? f[a.speed] + a.k * guess_[i] : f[a.speed]) / a.k;
+      const double delta = (membrane_left_out_ ? f[a.speed] + a.k * guess_[i] : f[a.speed]) * a.compliance;
       x_full[a.coord] += delta;
       delta_[i] = delta;
     }
@@ -293,7 +294,7 @@ bool QuasiStaticAxial::solve_general(Evaluator& ev, double t, Eigen::Ref<Eigen::
     // shifts the reaction, the bending part moves y'_o by b_oo^-1 of it, one solve on the same
     // factorisation for all the axial modes together.
     for (int i = 0; i < na; ++i) {
-      const double delta = -lambda_[i] / axial_[i].k;
+      const double delta = -lambda_[i] * axial_[i].compliance;
       x_full[axial_[i].coord] += delta;
       if (refresh == Refresh::Linearised) {
         shift_[i] += delta;

@@ -103,6 +103,9 @@ class QuasiStaticAxial {
     int coord = 0;      // index in q
     int speed = 0;      // index in y
     double k = 0;       // modal stiffness
+    // 1 / k: the right-hand side multiplies by it (a division each is 3 per mode and right-hand side, each
+    // with the latency of a dozen multiplications).
+    double compliance = 0;
     std::vector<MembraneRow> G_rows;  // stiffening on
   };
   // One beam's axial modes with G_a, axial_[first, first + count), for Evaluator::membrane_products():
