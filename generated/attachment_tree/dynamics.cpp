@@ -6,6 +6,9 @@
 //
 // Kane's equations in double precision (dynamics_impl.hpp) and the LDL^T of b (kinematics.hpp).
 #include "attachment_tree/dynamics_impl.hpp"
+
+#include <algorithm>
+#include <array>
 #include "kanegen/engine/emitted_ldlt.hpp"
 
 namespace kanegen::generated::attachment_tree {
@@ -27,136 +30,175 @@ bool GeneratedModel::membrane_products(int body, const double* eta, const double
                                        double* etad_G_eta, double* G_eta) const {
   switch (body) {
     case 2: {
-      const BeamModalData& md = *mb_.bodies[1].modal;
-      {  // axial mode 0
-        const Eigen::MatrixXd& Ga = md.G_axial[0];
-        const double ge6 = Ga(6, 6)*eta[6] + Ga(6, 7)*eta[7] + Ga(6, 8)*eta[8] + Ga(6, 9)*eta[9] + Ga(6, 10)*eta[10] + Ga(6, 11)*eta[11];
-        const double ge7 = Ga(7, 6)*eta[6] + Ga(7, 7)*eta[7] + Ga(7, 8)*eta[8] + Ga(7, 9)*eta[9] + Ga(7, 10)*eta[10] + Ga(7, 11)*eta[11];
-        const double ge8 = Ga(8, 6)*eta[6] + Ga(8, 7)*eta[7] + Ga(8, 8)*eta[8] + Ga(8, 9)*eta[9] + Ga(8, 10)*eta[10] + Ga(8, 11)*eta[11];
-        const double ge9 = Ga(9, 6)*eta[6] + Ga(9, 7)*eta[7] + Ga(9, 8)*eta[8] + Ga(9, 9)*eta[9] + Ga(9, 10)*eta[10] + Ga(9, 11)*eta[11];
-        const double ge10 = Ga(10, 6)*eta[6] + Ga(10, 7)*eta[7] + Ga(10, 8)*eta[8] + Ga(10, 9)*eta[9] + Ga(10, 10)*eta[10] + Ga(10, 11)*eta[11];
-        const double ge11 = Ga(11, 6)*eta[6] + Ga(11, 7)*eta[7] + Ga(11, 8)*eta[8] + Ga(11, 9)*eta[9] + Ga(11, 10)*eta[10] + Ga(11, 11)*eta[11];
-        const double ge12 = Ga(12, 12)*eta[12] + Ga(12, 13)*eta[13] + Ga(12, 14)*eta[14] + Ga(12, 15)*eta[15] + Ga(12, 16)*eta[16] + Ga(12, 17)*eta[17];
-        const double ge13 = Ga(13, 12)*eta[12] + Ga(13, 13)*eta[13] + Ga(13, 14)*eta[14] + Ga(13, 15)*eta[15] + Ga(13, 16)*eta[16] + Ga(13, 17)*eta[17];
-        const double ge14 = Ga(14, 12)*eta[12] + Ga(14, 13)*eta[13] + Ga(14, 14)*eta[14] + Ga(14, 15)*eta[15] + Ga(14, 16)*eta[16] + Ga(14, 17)*eta[17];
-        const double ge15 = Ga(15, 12)*eta[12] + Ga(15, 13)*eta[13] + Ga(15, 14)*eta[14] + Ga(15, 15)*eta[15] + Ga(15, 16)*eta[16] + Ga(15, 17)*eta[17];
-        const double ge16 = Ga(16, 12)*eta[12] + Ga(16, 13)*eta[13] + Ga(16, 14)*eta[14] + Ga(16, 15)*eta[15] + Ga(16, 16)*eta[16] + Ga(16, 17)*eta[17];
-        const double ge17 = Ga(17, 12)*eta[12] + Ga(17, 13)*eta[13] + Ga(17, 14)*eta[14] + Ga(17, 15)*eta[15] + Ga(17, 16)*eta[16] + Ga(17, 17)*eta[17];
-        eta_G_eta[0] = ge6*eta[6] + ge7*eta[7] + ge8*eta[8] + ge9*eta[9] + ge10*eta[10] + ge11*eta[11] + ge12*eta[12] + ge13*eta[13] + ge14*eta[14] + ge15*eta[15] + ge16*eta[16] + ge17*eta[17];
-        etad_G_eta[0] = ge6*etad[6] + ge7*etad[7] + ge8*etad[8] + ge9*etad[9] + ge10*etad[10] + ge11*etad[11] + ge12*etad[12] + ge13*etad[13] + ge14*etad[14] + ge15*etad[15] + ge16*etad[16] + ge17*etad[17];
-        G_eta[18] = ge6;
-        G_eta[21] = ge7;
-        G_eta[24] = ge8;
-        G_eta[27] = ge9;
-        G_eta[30] = ge10;
-        G_eta[33] = ge11;
-        G_eta[36] = ge12;
-        G_eta[39] = ge13;
-        G_eta[42] = ge14;
-        G_eta[45] = ge15;
-        G_eta[48] = ge16;
-        G_eta[51] = ge17;
+      // The 3 modes' G_j share one pattern: each product is a loop over the modes on their entries packed
+      // mode-innermost (membrane_pack_), which the compiler vectorises; each mode's sums keep the order above.
+      // eta and eta' are read before the first store into G_eta, which the compiler cannot tell apart from them.
+      const double* g = membrane_pack_.data() + 0;
+      const double e6 = eta[6];
+      const double e7 = eta[7];
+      const double e8 = eta[8];
+      const double e9 = eta[9];
+      const double e10 = eta[10];
+      const double e11 = eta[11];
+      const double e12 = eta[12];
+      const double e13 = eta[13];
+      const double e14 = eta[14];
+      const double e15 = eta[15];
+      const double e16 = eta[16];
+      const double e17 = eta[17];
+      const double ed6 = etad[6];
+      const double ed7 = etad[7];
+      const double ed8 = etad[8];
+      const double ed9 = etad[9];
+      const double ed10 = etad[10];
+      const double ed11 = etad[11];
+      const double ed12 = etad[12];
+      const double ed13 = etad[13];
+      const double ed14 = etad[14];
+      const double ed15 = etad[15];
+      const double ed16 = etad[16];
+      const double ed17 = etad[17];
+      std::array<double, 3> ge, q, qd;
+      for (int j = 0; j < 3; ++j) {
+        ge[j] = g[0 + j]*e6 + g[3 + j]*e7 + g[6 + j]*e8 + g[9 + j]*e9 + g[12 + j]*e10 + g[15 + j]*e11;
+        G_eta[18 + j] = ge[j];
+        q[j] = ge[j]*e6;
+        qd[j] = ge[j]*ed6;
       }
-      {  // axial mode 1
-        const Eigen::MatrixXd& Ga = md.G_axial[1];
-        const double ge6 = Ga(6, 6)*eta[6] + Ga(6, 7)*eta[7] + Ga(6, 8)*eta[8] + Ga(6, 9)*eta[9] + Ga(6, 10)*eta[10] + Ga(6, 11)*eta[11];
-        const double ge7 = Ga(7, 6)*eta[6] + Ga(7, 7)*eta[7] + Ga(7, 8)*eta[8] + Ga(7, 9)*eta[9] + Ga(7, 10)*eta[10] + Ga(7, 11)*eta[11];
-        const double ge8 = Ga(8, 6)*eta[6] + Ga(8, 7)*eta[7] + Ga(8, 8)*eta[8] + Ga(8, 9)*eta[9] + Ga(8, 10)*eta[10] + Ga(8, 11)*eta[11];
-        const double ge9 = Ga(9, 6)*eta[6] + Ga(9, 7)*eta[7] + Ga(9, 8)*eta[8] + Ga(9, 9)*eta[9] + Ga(9, 10)*eta[10] + Ga(9, 11)*eta[11];
-        const double ge10 = Ga(10, 6)*eta[6] + Ga(10, 7)*eta[7] + Ga(10, 8)*eta[8] + Ga(10, 9)*eta[9] + Ga(10, 10)*eta[10] + Ga(10, 11)*eta[11];
-        const double ge11 = Ga(11, 6)*eta[6] + Ga(11, 7)*eta[7] + Ga(11, 8)*eta[8] + Ga(11, 9)*eta[9] + Ga(11, 10)*eta[10] + Ga(11, 11)*eta[11];
-        const double ge12 = Ga(12, 12)*eta[12] + Ga(12, 13)*eta[13] + Ga(12, 14)*eta[14] + Ga(12, 15)*eta[15] + Ga(12, 16)*eta[16] + Ga(12, 17)*eta[17];
-        const double ge13 = Ga(13, 12)*eta[12] + Ga(13, 13)*eta[13] + Ga(13, 14)*eta[14] + Ga(13, 15)*eta[15] + Ga(13, 16)*eta[16] + Ga(13, 17)*eta[17];
-        const double ge14 = Ga(14, 12)*eta[12] + Ga(14, 13)*eta[13] + Ga(14, 14)*eta[14] + Ga(14, 15)*eta[15] + Ga(14, 16)*eta[16] + Ga(14, 17)*eta[17];
-        const double ge15 = Ga(15, 12)*eta[12] + Ga(15, 13)*eta[13] + Ga(15, 14)*eta[14] + Ga(15, 15)*eta[15] + Ga(15, 16)*eta[16] + Ga(15, 17)*eta[17];
-        const double ge16 = Ga(16, 12)*eta[12] + Ga(16, 13)*eta[13] + Ga(16, 14)*eta[14] + Ga(16, 15)*eta[15] + Ga(16, 16)*eta[16] + Ga(16, 17)*eta[17];
-        const double ge17 = Ga(17, 12)*eta[12] + Ga(17, 13)*eta[13] + Ga(17, 14)*eta[14] + Ga(17, 15)*eta[15] + Ga(17, 16)*eta[16] + Ga(17, 17)*eta[17];
-        eta_G_eta[1] = ge6*eta[6] + ge7*eta[7] + ge8*eta[8] + ge9*eta[9] + ge10*eta[10] + ge11*eta[11] + ge12*eta[12] + ge13*eta[13] + ge14*eta[14] + ge15*eta[15] + ge16*eta[16] + ge17*eta[17];
-        etad_G_eta[1] = ge6*etad[6] + ge7*etad[7] + ge8*etad[8] + ge9*etad[9] + ge10*etad[10] + ge11*etad[11] + ge12*etad[12] + ge13*etad[13] + ge14*etad[14] + ge15*etad[15] + ge16*etad[16] + ge17*etad[17];
-        G_eta[19] = ge6;
-        G_eta[22] = ge7;
-        G_eta[25] = ge8;
-        G_eta[28] = ge9;
-        G_eta[31] = ge10;
-        G_eta[34] = ge11;
-        G_eta[37] = ge12;
-        G_eta[40] = ge13;
-        G_eta[43] = ge14;
-        G_eta[46] = ge15;
-        G_eta[49] = ge16;
-        G_eta[52] = ge17;
+      for (int j = 0; j < 3; ++j) {
+        ge[j] = g[18 + j]*e6 + g[21 + j]*e7 + g[24 + j]*e8 + g[27 + j]*e9 + g[30 + j]*e10 + g[33 + j]*e11;
+        G_eta[21 + j] = ge[j];
+        q[j] += ge[j]*e7;
+        qd[j] += ge[j]*ed7;
       }
-      {  // axial mode 2
-        const Eigen::MatrixXd& Ga = md.G_axial[2];
-        const double ge6 = Ga(6, 6)*eta[6] + Ga(6, 7)*eta[7] + Ga(6, 8)*eta[8] + Ga(6, 9)*eta[9] + Ga(6, 10)*eta[10] + Ga(6, 11)*eta[11];
-        const double ge7 = Ga(7, 6)*eta[6] + Ga(7, 7)*eta[7] + Ga(7, 8)*eta[8] + Ga(7, 9)*eta[9] + Ga(7, 10)*eta[10] + Ga(7, 11)*eta[11];
-        const double ge8 = Ga(8, 6)*eta[6] + Ga(8, 7)*eta[7] + Ga(8, 8)*eta[8] + Ga(8, 9)*eta[9] + Ga(8, 10)*eta[10] + Ga(8, 11)*eta[11];
-        const double ge9 = Ga(9, 6)*eta[6] + Ga(9, 7)*eta[7] + Ga(9, 8)*eta[8] + Ga(9, 9)*eta[9] + Ga(9, 10)*eta[10] + Ga(9, 11)*eta[11];
-        const double ge10 = Ga(10, 6)*eta[6] + Ga(10, 7)*eta[7] + Ga(10, 8)*eta[8] + Ga(10, 9)*eta[9] + Ga(10, 10)*eta[10] + Ga(10, 11)*eta[11];
-        const double ge11 = Ga(11, 6)*eta[6] + Ga(11, 7)*eta[7] + Ga(11, 8)*eta[8] + Ga(11, 9)*eta[9] + Ga(11, 10)*eta[10] + Ga(11, 11)*eta[11];
-        const double ge12 = Ga(12, 12)*eta[12] + Ga(12, 13)*eta[13] + Ga(12, 14)*eta[14] + Ga(12, 15)*eta[15] + Ga(12, 16)*eta[16] + Ga(12, 17)*eta[17];
-        const double ge13 = Ga(13, 12)*eta[12] + Ga(13, 13)*eta[13] + Ga(13, 14)*eta[14] + Ga(13, 15)*eta[15] + Ga(13, 16)*eta[16] + Ga(13, 17)*eta[17];
-        const double ge14 = Ga(14, 12)*eta[12] + Ga(14, 13)*eta[13] + Ga(14, 14)*eta[14] + Ga(14, 15)*eta[15] + Ga(14, 16)*eta[16] + Ga(14, 17)*eta[17];
-        const double ge15 = Ga(15, 12)*eta[12] + Ga(15, 13)*eta[13] + Ga(15, 14)*eta[14] + Ga(15, 15)*eta[15] + Ga(15, 16)*eta[16] + Ga(15, 17)*eta[17];
-        const double ge16 = Ga(16, 12)*eta[12] + Ga(16, 13)*eta[13] + Ga(16, 14)*eta[14] + Ga(16, 15)*eta[15] + Ga(16, 16)*eta[16] + Ga(16, 17)*eta[17];
-        const double ge17 = Ga(17, 12)*eta[12] + Ga(17, 13)*eta[13] + Ga(17, 14)*eta[14] + Ga(17, 15)*eta[15] + Ga(17, 16)*eta[16] + Ga(17, 17)*eta[17];
-        eta_G_eta[2] = ge6*eta[6] + ge7*eta[7] + ge8*eta[8] + ge9*eta[9] + ge10*eta[10] + ge11*eta[11] + ge12*eta[12] + ge13*eta[13] + ge14*eta[14] + ge15*eta[15] + ge16*eta[16] + ge17*eta[17];
-        etad_G_eta[2] = ge6*etad[6] + ge7*etad[7] + ge8*etad[8] + ge9*etad[9] + ge10*etad[10] + ge11*etad[11] + ge12*etad[12] + ge13*etad[13] + ge14*etad[14] + ge15*etad[15] + ge16*etad[16] + ge17*etad[17];
-        G_eta[20] = ge6;
-        G_eta[23] = ge7;
-        G_eta[26] = ge8;
-        G_eta[29] = ge9;
-        G_eta[32] = ge10;
-        G_eta[35] = ge11;
-        G_eta[38] = ge12;
-        G_eta[41] = ge13;
-        G_eta[44] = ge14;
-        G_eta[47] = ge15;
-        G_eta[50] = ge16;
-        G_eta[53] = ge17;
+      for (int j = 0; j < 3; ++j) {
+        ge[j] = g[36 + j]*e6 + g[39 + j]*e7 + g[42 + j]*e8 + g[45 + j]*e9 + g[48 + j]*e10 + g[51 + j]*e11;
+        G_eta[24 + j] = ge[j];
+        q[j] += ge[j]*e8;
+        qd[j] += ge[j]*ed8;
       }
+      for (int j = 0; j < 3; ++j) {
+        ge[j] = g[54 + j]*e6 + g[57 + j]*e7 + g[60 + j]*e8 + g[63 + j]*e9 + g[66 + j]*e10 + g[69 + j]*e11;
+        G_eta[27 + j] = ge[j];
+        q[j] += ge[j]*e9;
+        qd[j] += ge[j]*ed9;
+      }
+      for (int j = 0; j < 3; ++j) {
+        ge[j] = g[72 + j]*e6 + g[75 + j]*e7 + g[78 + j]*e8 + g[81 + j]*e9 + g[84 + j]*e10 + g[87 + j]*e11;
+        G_eta[30 + j] = ge[j];
+        q[j] += ge[j]*e10;
+        qd[j] += ge[j]*ed10;
+      }
+      for (int j = 0; j < 3; ++j) {
+        ge[j] = g[90 + j]*e6 + g[93 + j]*e7 + g[96 + j]*e8 + g[99 + j]*e9 + g[102 + j]*e10 + g[105 + j]*e11;
+        G_eta[33 + j] = ge[j];
+        q[j] += ge[j]*e11;
+        qd[j] += ge[j]*ed11;
+      }
+      for (int j = 0; j < 3; ++j) {
+        ge[j] = g[108 + j]*e12 + g[111 + j]*e13 + g[114 + j]*e14 + g[117 + j]*e15 + g[120 + j]*e16 + g[123 + j]*e17;
+        G_eta[36 + j] = ge[j];
+        q[j] += ge[j]*e12;
+        qd[j] += ge[j]*ed12;
+      }
+      for (int j = 0; j < 3; ++j) {
+        ge[j] = g[126 + j]*e12 + g[129 + j]*e13 + g[132 + j]*e14 + g[135 + j]*e15 + g[138 + j]*e16 + g[141 + j]*e17;
+        G_eta[39 + j] = ge[j];
+        q[j] += ge[j]*e13;
+        qd[j] += ge[j]*ed13;
+      }
+      for (int j = 0; j < 3; ++j) {
+        ge[j] = g[144 + j]*e12 + g[147 + j]*e13 + g[150 + j]*e14 + g[153 + j]*e15 + g[156 + j]*e16 + g[159 + j]*e17;
+        G_eta[42 + j] = ge[j];
+        q[j] += ge[j]*e14;
+        qd[j] += ge[j]*ed14;
+      }
+      for (int j = 0; j < 3; ++j) {
+        ge[j] = g[162 + j]*e12 + g[165 + j]*e13 + g[168 + j]*e14 + g[171 + j]*e15 + g[174 + j]*e16 + g[177 + j]*e17;
+        G_eta[45 + j] = ge[j];
+        q[j] += ge[j]*e15;
+        qd[j] += ge[j]*ed15;
+      }
+      for (int j = 0; j < 3; ++j) {
+        ge[j] = g[180 + j]*e12 + g[183 + j]*e13 + g[186 + j]*e14 + g[189 + j]*e15 + g[192 + j]*e16 + g[195 + j]*e17;
+        G_eta[48 + j] = ge[j];
+        q[j] += ge[j]*e16;
+        qd[j] += ge[j]*ed16;
+      }
+      for (int j = 0; j < 3; ++j) {
+        ge[j] = g[198 + j]*e12 + g[201 + j]*e13 + g[204 + j]*e14 + g[207 + j]*e15 + g[210 + j]*e16 + g[213 + j]*e17;
+        G_eta[51 + j] = ge[j];
+        q[j] += ge[j]*e17;
+        qd[j] += ge[j]*ed17;
+      }
+      std::copy(q.begin(), q.end(), eta_G_eta);
+      std::copy(qd.begin(), qd.end(), etad_G_eta);
       return true;
     }
     case 3: {
-      const BeamModalData& md = *mb_.bodies[2].modal;
-      {  // axial mode 0
-        const Eigen::MatrixXd& Ga = md.G_axial[0];
-        const double ge4 = Ga(4, 4)*eta[4] + Ga(4, 5)*eta[5] + Ga(4, 6)*eta[6];
-        const double ge5 = Ga(5, 4)*eta[4] + Ga(5, 5)*eta[5] + Ga(5, 6)*eta[6];
-        const double ge6 = Ga(6, 4)*eta[4] + Ga(6, 5)*eta[5] + Ga(6, 6)*eta[6];
-        const double ge7 = Ga(7, 7)*eta[7] + Ga(7, 8)*eta[8] + Ga(7, 9)*eta[9] + Ga(7, 10)*eta[10];
-        const double ge8 = Ga(8, 7)*eta[7] + Ga(8, 8)*eta[8] + Ga(8, 9)*eta[9] + Ga(8, 10)*eta[10];
-        const double ge9 = Ga(9, 7)*eta[7] + Ga(9, 8)*eta[8] + Ga(9, 9)*eta[9] + Ga(9, 10)*eta[10];
-        const double ge10 = Ga(10, 7)*eta[7] + Ga(10, 8)*eta[8] + Ga(10, 9)*eta[9] + Ga(10, 10)*eta[10];
-        eta_G_eta[0] = ge4*eta[4] + ge5*eta[5] + ge6*eta[6] + ge7*eta[7] + ge8*eta[8] + ge9*eta[9] + ge10*eta[10];
-        etad_G_eta[0] = ge4*etad[4] + ge5*etad[5] + ge6*etad[6] + ge7*etad[7] + ge8*etad[8] + ge9*etad[9] + ge10*etad[10];
-        G_eta[8] = ge4;
-        G_eta[10] = ge5;
-        G_eta[12] = ge6;
-        G_eta[14] = ge7;
-        G_eta[16] = ge8;
-        G_eta[18] = ge9;
-        G_eta[20] = ge10;
+      // The 2 modes' G_j share one pattern: each product is a loop over the modes on their entries packed
+      // mode-innermost (membrane_pack_), which the compiler vectorises; each mode's sums keep the order above.
+      // eta and eta' are read before the first store into G_eta, which the compiler cannot tell apart from them.
+      const double* g = membrane_pack_.data() + 216;
+      const double e4 = eta[4];
+      const double e5 = eta[5];
+      const double e6 = eta[6];
+      const double e7 = eta[7];
+      const double e8 = eta[8];
+      const double e9 = eta[9];
+      const double e10 = eta[10];
+      const double ed4 = etad[4];
+      const double ed5 = etad[5];
+      const double ed6 = etad[6];
+      const double ed7 = etad[7];
+      const double ed8 = etad[8];
+      const double ed9 = etad[9];
+      const double ed10 = etad[10];
+      std::array<double, 2> ge, q, qd;
+      for (int j = 0; j < 2; ++j) {
+        ge[j] = g[0 + j]*e4 + g[2 + j]*e5 + g[4 + j]*e6;
+        G_eta[8 + j] = ge[j];
+        q[j] = ge[j]*e4;
+        qd[j] = ge[j]*ed4;
       }
-      {  // axial mode 1
-        const Eigen::MatrixXd& Ga = md.G_axial[1];
-        const double ge4 = Ga(4, 4)*eta[4] + Ga(4, 5)*eta[5] + Ga(4, 6)*eta[6];
-        const double ge5 = Ga(5, 4)*eta[4] + Ga(5, 5)*eta[5] + Ga(5, 6)*eta[6];
-        const double ge6 = Ga(6, 4)*eta[4] + Ga(6, 5)*eta[5] + Ga(6, 6)*eta[6];
-        const double ge7 = Ga(7, 7)*eta[7] + Ga(7, 8)*eta[8] + Ga(7, 9)*eta[9] + Ga(7, 10)*eta[10];
-        const double ge8 = Ga(8, 7)*eta[7] + Ga(8, 8)*eta[8] + Ga(8, 9)*eta[9] + Ga(8, 10)*eta[10];
-        const double ge9 = Ga(9, 7)*eta[7] + Ga(9, 8)*eta[8] + Ga(9, 9)*eta[9] + Ga(9, 10)*eta[10];
-        const double ge10 = Ga(10, 7)*eta[7] + Ga(10, 8)*eta[8] + Ga(10, 9)*eta[9] + Ga(10, 10)*eta[10];
-        eta_G_eta[1] = ge4*eta[4] + ge5*eta[5] + ge6*eta[6] + ge7*eta[7] + ge8*eta[8] + ge9*eta[9] + ge10*eta[10];
-        etad_G_eta[1] = ge4*etad[4] + ge5*etad[5] + ge6*etad[6] + ge7*etad[7] + ge8*etad[8] + ge9*etad[9] + ge10*etad[10];
-        G_eta[9] = ge4;
-        G_eta[11] = ge5;
-        G_eta[13] = ge6;
-        G_eta[15] = ge7;
-        G_eta[17] = ge8;
-        G_eta[19] = ge9;
-        G_eta[21] = ge10;
+      for (int j = 0; j < 2; ++j) {
+        ge[j] = g[6 + j]*e4 + g[8 + j]*e5 + g[10 + j]*e6;
+        G_eta[10 + j] = ge[j];
+        q[j] += ge[j]*e5;
+        qd[j] += ge[j]*ed5;
       }
+      for (int j = 0; j < 2; ++j) {
+        ge[j] = g[12 + j]*e4 + g[14 + j]*e5 + g[16 + j]*e6;
+        G_eta[12 + j] = ge[j];
+        q[j] += ge[j]*e6;
+        qd[j] += ge[j]*ed6;
+      }
+      for (int j = 0; j < 2; ++j) {
+        ge[j] = g[18 + j]*e7 + g[20 + j]*e8 + g[22 + j]*e9 + g[24 + j]*e10;
+        G_eta[14 + j] = ge[j];
+        q[j] += ge[j]*e7;
+        qd[j] += ge[j]*ed7;
+      }
+      for (int j = 0; j < 2; ++j) {
+        ge[j] = g[26 + j]*e7 + g[28 + j]*e8 + g[30 + j]*e9 + g[32 + j]*e10;
+        G_eta[16 + j] = ge[j];
+        q[j] += ge[j]*e8;
+        qd[j] += ge[j]*ed8;
+      }
+      for (int j = 0; j < 2; ++j) {
+        ge[j] = g[34 + j]*e7 + g[36 + j]*e8 + g[38 + j]*e9 + g[40 + j]*e10;
+        G_eta[18 + j] = ge[j];
+        q[j] += ge[j]*e9;
+        qd[j] += ge[j]*ed9;
+      }
+      for (int j = 0; j < 2; ++j) {
+        ge[j] = g[42 + j]*e7 + g[44 + j]*e8 + g[46 + j]*e9 + g[48 + j]*e10;
+        G_eta[20 + j] = ge[j];
+        q[j] += ge[j]*e10;
+        qd[j] += ge[j]*ed10;
+      }
+      std::copy(q.begin(), q.end(), eta_G_eta);
+      std::copy(qd.begin(), qd.end(), etad_G_eta);
       return true;
     }
     default:

@@ -258,6 +258,66 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[4].joint_shape.psi(2, 1) == 0.0, "body 5 (beam5): zero pattern of the connection-point shape");
   require(mb.bodies[4].joint_shape.psi(2, 4) == 0.0, "body 5 (beam5): zero pattern of the connection-point shape");
   require(mb.bodies[4].joint_shape.psi(2, 5) == 0.0, "body 5 (beam5): zero pattern of the connection-point shape");
+  {  // body 1's G_j for membrane_products(), [row][column][mode]
+    const BeamModalData& md = *mb.bodies[0].modal;
+    double* pack = membrane_pack_.data() + 0;
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](2, 2);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](2, 3);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](3, 2);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](3, 3);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](4, 4);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](4, 5);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](5, 4);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](5, 5);
+  }
+  {  // body 2's G_j for membrane_products(), [row][column][mode]
+    const BeamModalData& md = *mb.bodies[1].modal;
+    double* pack = membrane_pack_.data() + 8;
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](2, 2);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](2, 3);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](3, 2);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](3, 3);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](4, 4);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](4, 5);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](5, 4);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](5, 5);
+  }
+  {  // body 3's G_j for membrane_products(), [row][column][mode]
+    const BeamModalData& md = *mb.bodies[2].modal;
+    double* pack = membrane_pack_.data() + 16;
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](2, 2);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](2, 3);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](3, 2);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](3, 3);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](4, 4);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](4, 5);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](5, 4);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](5, 5);
+  }
+  {  // body 4's G_j for membrane_products(), [row][column][mode]
+    const BeamModalData& md = *mb.bodies[3].modal;
+    double* pack = membrane_pack_.data() + 24;
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](2, 2);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](2, 3);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](3, 2);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](3, 3);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](4, 4);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](4, 5);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](5, 4);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](5, 5);
+  }
+  {  // body 5's G_j for membrane_products(), [row][column][mode]
+    const BeamModalData& md = *mb.bodies[4].modal;
+    double* pack = membrane_pack_.data() + 32;
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](2, 2);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](2, 3);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](3, 2);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](3, 3);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](4, 4);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](4, 5);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](5, 4);
+    for (int j = 0; j < 1; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](5, 5);
+  }
 }
 
 // Each body's kinematics is a function of its own, which reads what it needs of its ancestors'

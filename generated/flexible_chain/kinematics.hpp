@@ -192,6 +192,9 @@ class GeneratedModel {
 
  private:
   const MultibodyModel& mb_;
+  // The G_j of the beams whose modes share one pattern, mode-innermost (membrane_products()), copied from the
+  // model at construction, as the zero patterns are checked then.
+  std::array<double, 40> membrane_pack_{};
 };
 
 }  // namespace kanegen::generated::flexible_chain

@@ -7,6 +7,9 @@
 // Kane's equations in double precision (dynamics_impl.hpp) and the LDL^T of b (kinematics.hpp).
 #include "flexible_tree/dynamics_impl.hpp"
 
+#include <algorithm>
+#include <array>
+
 namespace kanegen::generated::flexible_tree {
 
 template void GeneratedModel::evaluate<double>(double, const double*, const double*, const EvalOptions&, DynamicsT<double>&) const;
@@ -26,37 +29,87 @@ bool GeneratedModel::membrane_products(int body, const double* eta, const double
                                        double* etad_G_eta, double* G_eta) const {
   switch (body) {
     case 2: {
-      const BeamModalData& md = *mb_.bodies[1].modal;
-      {  // axial mode 0
-        const Eigen::MatrixXd& Ga = md.G_axial[0];
-        const double ge2 = Ga(2, 2)*eta[2] + Ga(2, 3)*eta[3];
-        const double ge3 = Ga(3, 2)*eta[2] + Ga(3, 3)*eta[3];
-        const double ge4 = Ga(4, 4)*eta[4] + Ga(4, 5)*eta[5];
-        const double ge5 = Ga(5, 4)*eta[4] + Ga(5, 5)*eta[5];
-        eta_G_eta[0] = ge2*eta[2] + ge3*eta[3] + ge4*eta[4] + ge5*eta[5];
-        etad_G_eta[0] = ge2*etad[2] + ge3*etad[3] + ge4*etad[4] + ge5*etad[5];
-        G_eta[2] = ge2;
-        G_eta[3] = ge3;
-        G_eta[4] = ge4;
-        G_eta[5] = ge5;
+      // The 1 modes' G_j share one pattern: each product is a loop over the modes on their entries packed
+      // mode-innermost (membrane_pack_), which the compiler vectorises; each mode's sums keep the order above.
+      // eta and eta' are read before the first store into G_eta, which the compiler cannot tell apart from them.
+      const double* g = membrane_pack_.data() + 0;
+      const double e2 = eta[2];
+      const double e3 = eta[3];
+      const double e4 = eta[4];
+      const double e5 = eta[5];
+      const double ed2 = etad[2];
+      const double ed3 = etad[3];
+      const double ed4 = etad[4];
+      const double ed5 = etad[5];
+      std::array<double, 1> ge, q, qd;
+      for (int j = 0; j < 1; ++j) {
+        ge[j] = g[0 + j]*e2 + g[1 + j]*e3;
+        G_eta[2 + j] = ge[j];
+        q[j] = ge[j]*e2;
+        qd[j] = ge[j]*ed2;
       }
+      for (int j = 0; j < 1; ++j) {
+        ge[j] = g[2 + j]*e2 + g[3 + j]*e3;
+        G_eta[3 + j] = ge[j];
+        q[j] += ge[j]*e3;
+        qd[j] += ge[j]*ed3;
+      }
+      for (int j = 0; j < 1; ++j) {
+        ge[j] = g[4 + j]*e4 + g[5 + j]*e5;
+        G_eta[4 + j] = ge[j];
+        q[j] += ge[j]*e4;
+        qd[j] += ge[j]*ed4;
+      }
+      for (int j = 0; j < 1; ++j) {
+        ge[j] = g[6 + j]*e4 + g[7 + j]*e5;
+        G_eta[5 + j] = ge[j];
+        q[j] += ge[j]*e5;
+        qd[j] += ge[j]*ed5;
+      }
+      std::copy(q.begin(), q.end(), eta_G_eta);
+      std::copy(qd.begin(), qd.end(), etad_G_eta);
       return true;
     }
     case 3: {
-      const BeamModalData& md = *mb_.bodies[2].modal;
-      {  // axial mode 0
-        const Eigen::MatrixXd& Ga = md.G_axial[0];
-        const double ge2 = Ga(2, 2)*eta[2] + Ga(2, 3)*eta[3];
-        const double ge3 = Ga(3, 2)*eta[2] + Ga(3, 3)*eta[3];
-        const double ge4 = Ga(4, 4)*eta[4] + Ga(4, 5)*eta[5];
-        const double ge5 = Ga(5, 4)*eta[4] + Ga(5, 5)*eta[5];
-        eta_G_eta[0] = ge2*eta[2] + ge3*eta[3] + ge4*eta[4] + ge5*eta[5];
-        etad_G_eta[0] = ge2*etad[2] + ge3*etad[3] + ge4*etad[4] + ge5*etad[5];
-        G_eta[2] = ge2;
-        G_eta[3] = ge3;
-        G_eta[4] = ge4;
-        G_eta[5] = ge5;
+      // The 1 modes' G_j share one pattern: each product is a loop over the modes on their entries packed
+      // mode-innermost (membrane_pack_), which the compiler vectorises; each mode's sums keep the order above.
+      // eta and eta' are read before the first store into G_eta, which the compiler cannot tell apart from them.
+      const double* g = membrane_pack_.data() + 8;
+      const double e2 = eta[2];
+      const double e3 = eta[3];
+      const double e4 = eta[4];
+      const double e5 = eta[5];
+      const double ed2 = etad[2];
+      const double ed3 = etad[3];
+      const double ed4 = etad[4];
+      const double ed5 = etad[5];
+      std::array<double, 1> ge, q, qd;
+      for (int j = 0; j < 1; ++j) {
+        ge[j] = g[0 + j]*e2 + g[1 + j]*e3;
+        G_eta[2 + j] = ge[j];
+        q[j] = ge[j]*e2;
+        qd[j] = ge[j]*ed2;
       }
+      for (int j = 0; j < 1; ++j) {
+        ge[j] = g[2 + j]*e2 + g[3 + j]*e3;
+        G_eta[3 + j] = ge[j];
+        q[j] += ge[j]*e3;
+        qd[j] += ge[j]*ed3;
+      }
+      for (int j = 0; j < 1; ++j) {
+        ge[j] = g[4 + j]*e4 + g[5 + j]*e5;
+        G_eta[4 + j] = ge[j];
+        q[j] += ge[j]*e4;
+        qd[j] += ge[j]*ed4;
+      }
+      for (int j = 0; j < 1; ++j) {
+        ge[j] = g[6 + j]*e4 + g[7 + j]*e5;
+        G_eta[5 + j] = ge[j];
+        q[j] += ge[j]*e5;
+        qd[j] += ge[j]*ed5;
+      }
+      std::copy(q.begin(), q.end(), eta_G_eta);
+      std::copy(qd.begin(), qd.end(), etad_G_eta);
       return true;
     }
     default:

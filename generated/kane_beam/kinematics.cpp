@@ -64,6 +64,28 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[1].joint_on_beam == false && mb.bodies[1].angles.size() == 0 && mb.bodies[1].translations.size() == 0, "body 2 (beam): joint structure");
   require(mb.bodies[1].modal_coord == 0 && mb.bodies[1].modal_speed == 1, "body 2 (beam): modal coordinates");
   require(mb.bodies[1].modal->membrane.size() == 10 && mb.bodies[1].modal->damping.size() == 8 && (mb.bodies[1].modal->damping.cwiseAbs().maxCoeff() > 0.0) == false, "body 2 (beam): membrane elements, damping");
+  {  // body 2's G_j for membrane_products(), [row][column][mode]
+    const BeamModalData& md = *mb.bodies[1].modal;
+    double* pack = membrane_pack_.data() + 0;
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](2, 2);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](2, 3);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](2, 4);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](3, 2);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](3, 3);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](3, 4);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](4, 2);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](4, 3);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](4, 4);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](5, 5);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](5, 6);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](5, 7);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](6, 5);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](6, 6);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](6, 7);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](7, 5);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](7, 6);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](7, 7);
+  }
 }
 
 // Each body's kinematics is a function of its own, which reads what it needs of its ancestors'

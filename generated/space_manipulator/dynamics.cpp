@@ -7,6 +7,9 @@
 // Kane's equations in double precision (dynamics_impl.hpp) and the LDL^T of b (kinematics.hpp).
 #include "space_manipulator/dynamics_impl.hpp"
 
+#include <algorithm>
+#include <array>
+
 namespace kanegen::generated::space_manipulator {
 
 template void GeneratedModel::evaluate<double>(double, const double*, const double*, const EvalOptions&, DynamicsT<double>&) const;
@@ -36,41 +39,61 @@ bool GeneratedModel::membrane_products(int body, const double* eta, const double
                                        double* etad_G_eta, double* G_eta) const {
   switch (body) {
     case 3: {
-      const BeamModalData& md = *mb_.bodies[2].modal;
-      {  // axial mode 0
-        const Eigen::MatrixXd& Ga = md.G_axial[0];
-        const double ge3 = Ga(3, 3)*eta[3] + Ga(3, 4)*eta[4] + Ga(3, 5)*eta[5];
-        const double ge4 = Ga(4, 3)*eta[3] + Ga(4, 4)*eta[4] + Ga(4, 5)*eta[5];
-        const double ge5 = Ga(5, 3)*eta[3] + Ga(5, 4)*eta[4] + Ga(5, 5)*eta[5];
-        const double ge6 = Ga(6, 6)*eta[6] + Ga(6, 7)*eta[7] + Ga(6, 8)*eta[8];
-        const double ge7 = Ga(7, 6)*eta[6] + Ga(7, 7)*eta[7] + Ga(7, 8)*eta[8];
-        const double ge8 = Ga(8, 6)*eta[6] + Ga(8, 7)*eta[7] + Ga(8, 8)*eta[8];
-        eta_G_eta[0] = ge3*eta[3] + ge4*eta[4] + ge5*eta[5] + ge6*eta[6] + ge7*eta[7] + ge8*eta[8];
-        etad_G_eta[0] = ge3*etad[3] + ge4*etad[4] + ge5*etad[5] + ge6*etad[6] + ge7*etad[7] + ge8*etad[8];
-        G_eta[6] = ge3;
-        G_eta[8] = ge4;
-        G_eta[10] = ge5;
-        G_eta[12] = ge6;
-        G_eta[14] = ge7;
-        G_eta[16] = ge8;
+      // The 2 modes' G_j share one pattern: each product is a loop over the modes on their entries packed
+      // mode-innermost (membrane_pack_), which the compiler vectorises; each mode's sums keep the order above.
+      // eta and eta' are read before the first store into G_eta, which the compiler cannot tell apart from them.
+      const double* g = membrane_pack_.data() + 0;
+      const double e3 = eta[3];
+      const double e4 = eta[4];
+      const double e5 = eta[5];
+      const double e6 = eta[6];
+      const double e7 = eta[7];
+      const double e8 = eta[8];
+      const double ed3 = etad[3];
+      const double ed4 = etad[4];
+      const double ed5 = etad[5];
+      const double ed6 = etad[6];
+      const double ed7 = etad[7];
+      const double ed8 = etad[8];
+      std::array<double, 2> ge, q, qd;
+      for (int j = 0; j < 2; ++j) {
+        ge[j] = g[0 + j]*e3 + g[2 + j]*e4 + g[4 + j]*e5;
+        G_eta[6 + j] = ge[j];
+        q[j] = ge[j]*e3;
+        qd[j] = ge[j]*ed3;
       }
-      {  // axial mode 1
-        const Eigen::MatrixXd& Ga = md.G_axial[1];
-        const double ge3 = Ga(3, 3)*eta[3] + Ga(3, 4)*eta[4] + Ga(3, 5)*eta[5];
-        const double ge4 = Ga(4, 3)*eta[3] + Ga(4, 4)*eta[4] + Ga(4, 5)*eta[5];
-        const double ge5 = Ga(5, 3)*eta[3] + Ga(5, 4)*eta[4] + Ga(5, 5)*eta[5];
-        const double ge6 = Ga(6, 6)*eta[6] + Ga(6, 7)*eta[7] + Ga(6, 8)*eta[8];
-        const double ge7 = Ga(7, 6)*eta[6] + Ga(7, 7)*eta[7] + Ga(7, 8)*eta[8];
-        const double ge8 = Ga(8, 6)*eta[6] + Ga(8, 7)*eta[7] + Ga(8, 8)*eta[8];
-        eta_G_eta[1] = ge3*eta[3] + ge4*eta[4] + ge5*eta[5] + ge6*eta[6] + ge7*eta[7] + ge8*eta[8];
-        etad_G_eta[1] = ge3*etad[3] + ge4*etad[4] + ge5*etad[5] + ge6*etad[6] + ge7*etad[7] + ge8*etad[8];
-        G_eta[7] = ge3;
-        G_eta[9] = ge4;
-        G_eta[11] = ge5;
-        G_eta[13] = ge6;
-        G_eta[15] = ge7;
-        G_eta[17] = ge8;
+      for (int j = 0; j < 2; ++j) {
+        ge[j] = g[6 + j]*e3 + g[8 + j]*e4 + g[10 + j]*e5;
+        G_eta[8 + j] = ge[j];
+        q[j] += ge[j]*e4;
+        qd[j] += ge[j]*ed4;
       }
+      for (int j = 0; j < 2; ++j) {
+        ge[j] = g[12 + j]*e3 + g[14 + j]*e4 + g[16 + j]*e5;
+        G_eta[10 + j] = ge[j];
+        q[j] += ge[j]*e5;
+        qd[j] += ge[j]*ed5;
+      }
+      for (int j = 0; j < 2; ++j) {
+        ge[j] = g[18 + j]*e6 + g[20 + j]*e7 + g[22 + j]*e8;
+        G_eta[12 + j] = ge[j];
+        q[j] += ge[j]*e6;
+        qd[j] += ge[j]*ed6;
+      }
+      for (int j = 0; j < 2; ++j) {
+        ge[j] = g[24 + j]*e6 + g[26 + j]*e7 + g[28 + j]*e8;
+        G_eta[14 + j] = ge[j];
+        q[j] += ge[j]*e7;
+        qd[j] += ge[j]*ed7;
+      }
+      for (int j = 0; j < 2; ++j) {
+        ge[j] = g[30 + j]*e6 + g[32 + j]*e7 + g[34 + j]*e8;
+        G_eta[16 + j] = ge[j];
+        q[j] += ge[j]*e8;
+        qd[j] += ge[j]*ed8;
+      }
+      std::copy(q.begin(), q.end(), eta_G_eta);
+      std::copy(qd.begin(), qd.end(), etad_G_eta);
       return true;
     }
     default:

@@ -74,6 +74,28 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[2].modal_coord == 0 && mb.bodies[2].modal_speed == 3, "body 3 (flex): modal coordinates");
   require(mb.bodies[2].modal->membrane.size() == 12 && mb.bodies[2].modal->damping.size() == 9 && (mb.bodies[2].modal->damping.cwiseAbs().maxCoeff() > 0.0) == false, "body 3 (flex): membrane elements, damping");
   require(mb.bodies[2].angles[0].axis == 2 && mb.bodies[2].angles[0].mode == DofMode::Prescribed && mb.bodies[2].angles[0].coord == -1 && mb.bodies[2].angles[0].speed == 2, "body 3 (flex): joint3.r3");
+  {  // body 3's G_j for membrane_products(), [row][column][mode]
+    const BeamModalData& md = *mb.bodies[2].modal;
+    double* pack = membrane_pack_.data() + 0;
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](3, 3);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](3, 4);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](3, 5);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](4, 3);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](4, 4);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](4, 5);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](5, 3);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](5, 4);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](5, 5);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](6, 6);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](6, 7);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](6, 8);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](7, 6);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](7, 7);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](7, 8);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](8, 6);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](8, 7);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](8, 8);
+  }
 }
 
 // Each body's kinematics is a function of its own, which reads what it needs of its ancestors'

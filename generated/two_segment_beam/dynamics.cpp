@@ -7,6 +7,9 @@
 // Kane's equations in double precision (dynamics_impl.hpp) and the LDL^T of b (kinematics.hpp).
 #include "two_segment_beam/dynamics_impl.hpp"
 
+#include <algorithm>
+#include <array>
+
 namespace kanegen::generated::two_segment_beam {
 
 template void GeneratedModel::evaluate<double>(double, const double*, const double*, const EvalOptions&, DynamicsT<double>&) const;
@@ -21,49 +24,77 @@ bool GeneratedModel::membrane_products(int body, const double* eta, const double
                                        double* etad_G_eta, double* G_eta) const {
   switch (body) {
     case 1: {
-      const BeamModalData& md = *mb_.bodies[0].modal;
-      {  // axial mode 0
-        const Eigen::MatrixXd& Ga = md.G_axial[0];
-        const double ge4 = Ga(4, 4)*eta[4] + Ga(4, 5)*eta[5] + Ga(4, 6)*eta[6] + Ga(4, 7)*eta[7];
-        const double ge5 = Ga(5, 4)*eta[4] + Ga(5, 5)*eta[5] + Ga(5, 6)*eta[6] + Ga(5, 7)*eta[7];
-        const double ge6 = Ga(6, 4)*eta[4] + Ga(6, 5)*eta[5] + Ga(6, 6)*eta[6] + Ga(6, 7)*eta[7];
-        const double ge7 = Ga(7, 4)*eta[4] + Ga(7, 5)*eta[5] + Ga(7, 6)*eta[6] + Ga(7, 7)*eta[7];
-        const double ge8 = Ga(8, 8)*eta[8] + Ga(8, 9)*eta[9] + Ga(8, 10)*eta[10] + Ga(8, 11)*eta[11];
-        const double ge9 = Ga(9, 8)*eta[8] + Ga(9, 9)*eta[9] + Ga(9, 10)*eta[10] + Ga(9, 11)*eta[11];
-        const double ge10 = Ga(10, 8)*eta[8] + Ga(10, 9)*eta[9] + Ga(10, 10)*eta[10] + Ga(10, 11)*eta[11];
-        const double ge11 = Ga(11, 8)*eta[8] + Ga(11, 9)*eta[9] + Ga(11, 10)*eta[10] + Ga(11, 11)*eta[11];
-        eta_G_eta[0] = ge4*eta[4] + ge5*eta[5] + ge6*eta[6] + ge7*eta[7] + ge8*eta[8] + ge9*eta[9] + ge10*eta[10] + ge11*eta[11];
-        etad_G_eta[0] = ge4*etad[4] + ge5*etad[5] + ge6*etad[6] + ge7*etad[7] + ge8*etad[8] + ge9*etad[9] + ge10*etad[10] + ge11*etad[11];
-        G_eta[8] = ge4;
-        G_eta[10] = ge5;
-        G_eta[12] = ge6;
-        G_eta[14] = ge7;
-        G_eta[16] = ge8;
-        G_eta[18] = ge9;
-        G_eta[20] = ge10;
-        G_eta[22] = ge11;
+      // The 2 modes' G_j share one pattern: each product is a loop over the modes on their entries packed
+      // mode-innermost (membrane_pack_), which the compiler vectorises; each mode's sums keep the order above.
+      // eta and eta' are read before the first store into G_eta, which the compiler cannot tell apart from them.
+      const double* g = membrane_pack_.data() + 0;
+      const double e4 = eta[4];
+      const double e5 = eta[5];
+      const double e6 = eta[6];
+      const double e7 = eta[7];
+      const double e8 = eta[8];
+      const double e9 = eta[9];
+      const double e10 = eta[10];
+      const double e11 = eta[11];
+      const double ed4 = etad[4];
+      const double ed5 = etad[5];
+      const double ed6 = etad[6];
+      const double ed7 = etad[7];
+      const double ed8 = etad[8];
+      const double ed9 = etad[9];
+      const double ed10 = etad[10];
+      const double ed11 = etad[11];
+      std::array<double, 2> ge, q, qd;
+      for (int j = 0; j < 2; ++j) {
+        ge[j] = g[0 + j]*e4 + g[2 + j]*e5 + g[4 + j]*e6 + g[6 + j]*e7;
+        G_eta[8 + j] = ge[j];
+        q[j] = ge[j]*e4;
+        qd[j] = ge[j]*ed4;
       }
-      {  // axial mode 1
-        const Eigen::MatrixXd& Ga = md.G_axial[1];
-        const double ge4 = Ga(4, 4)*eta[4] + Ga(4, 5)*eta[5] + Ga(4, 6)*eta[6] + Ga(4, 7)*eta[7];
-        const double ge5 = Ga(5, 4)*eta[4] + Ga(5, 5)*eta[5] + Ga(5, 6)*eta[6] + Ga(5, 7)*eta[7];
-        const double ge6 = Ga(6, 4)*eta[4] + Ga(6, 5)*eta[5] + Ga(6, 6)*eta[6] + Ga(6, 7)*eta[7];
-        const double ge7 = Ga(7, 4)*eta[4] + Ga(7, 5)*eta[5] + Ga(7, 6)*eta[6] + Ga(7, 7)*eta[7];
-        const double ge8 = Ga(8, 8)*eta[8] + Ga(8, 9)*eta[9] + Ga(8, 10)*eta[10] + Ga(8, 11)*eta[11];
-        const double ge9 = Ga(9, 8)*eta[8] + Ga(9, 9)*eta[9] + Ga(9, 10)*eta[10] + Ga(9, 11)*eta[11];
-        const double ge10 = Ga(10, 8)*eta[8] + Ga(10, 9)*eta[9] + Ga(10, 10)*eta[10] + Ga(10, 11)*eta[11];
-        const double ge11 = Ga(11, 8)*eta[8] + Ga(11, 9)*eta[9] + Ga(11, 10)*eta[10] + Ga(11, 11)*eta[11];
-        eta_G_eta[1] = ge4*eta[4] + ge5*eta[5] + ge6*eta[6] + ge7*eta[7] + ge8*eta[8] + ge9*eta[9] + ge10*eta[10] + ge11*eta[11];
-        etad_G_eta[1] = ge4*etad[4] + ge5*etad[5] + ge6*etad[6] + ge7*etad[7] + ge8*etad[8] + ge9*etad[9] + ge10*etad[10] + ge11*etad[11];
-        G_eta[9] = ge4;
-        G_eta[11] = ge5;
-        G_eta[13] = ge6;
-        G_eta[15] = ge7;
-        G_eta[17] = ge8;
-        G_eta[19] = ge9;
-        G_eta[21] = ge10;
-        G_eta[23] = ge11;
+      for (int j = 0; j < 2; ++j) {
+        ge[j] = g[8 + j]*e4 + g[10 + j]*e5 + g[12 + j]*e6 + g[14 + j]*e7;
+        G_eta[10 + j] = ge[j];
+        q[j] += ge[j]*e5;
+        qd[j] += ge[j]*ed5;
       }
+      for (int j = 0; j < 2; ++j) {
+        ge[j] = g[16 + j]*e4 + g[18 + j]*e5 + g[20 + j]*e6 + g[22 + j]*e7;
+        G_eta[12 + j] = ge[j];
+        q[j] += ge[j]*e6;
+        qd[j] += ge[j]*ed6;
+      }
+      for (int j = 0; j < 2; ++j) {
+        ge[j] = g[24 + j]*e4 + g[26 + j]*e5 + g[28 + j]*e6 + g[30 + j]*e7;
+        G_eta[14 + j] = ge[j];
+        q[j] += ge[j]*e7;
+        qd[j] += ge[j]*ed7;
+      }
+      for (int j = 0; j < 2; ++j) {
+        ge[j] = g[32 + j]*e8 + g[34 + j]*e9 + g[36 + j]*e10 + g[38 + j]*e11;
+        G_eta[16 + j] = ge[j];
+        q[j] += ge[j]*e8;
+        qd[j] += ge[j]*ed8;
+      }
+      for (int j = 0; j < 2; ++j) {
+        ge[j] = g[40 + j]*e8 + g[42 + j]*e9 + g[44 + j]*e10 + g[46 + j]*e11;
+        G_eta[18 + j] = ge[j];
+        q[j] += ge[j]*e9;
+        qd[j] += ge[j]*ed9;
+      }
+      for (int j = 0; j < 2; ++j) {
+        ge[j] = g[48 + j]*e8 + g[50 + j]*e9 + g[52 + j]*e10 + g[54 + j]*e11;
+        G_eta[20 + j] = ge[j];
+        q[j] += ge[j]*e10;
+        qd[j] += ge[j]*ed10;
+      }
+      for (int j = 0; j < 2; ++j) {
+        ge[j] = g[56 + j]*e8 + g[58 + j]*e9 + g[60 + j]*e10 + g[62 + j]*e11;
+        G_eta[22 + j] = ge[j];
+        q[j] += ge[j]*e11;
+        qd[j] += ge[j]*ed11;
+      }
+      std::copy(q.begin(), q.end(), eta_G_eta);
+      std::copy(qd.begin(), qd.end(), etad_G_eta);
       return true;
     }
     default:

@@ -78,6 +78,42 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[0].joint_on_beam == false && mb.bodies[0].angles.size() == 0 && mb.bodies[0].translations.size() == 0, "body 1 (beam): joint structure");
   require(mb.bodies[0].modal_coord == 0 && mb.bodies[0].modal_speed == 0, "body 1 (beam): modal coordinates");
   require(mb.bodies[0].modal->membrane.size() == 16 && mb.bodies[0].modal->damping.size() == 12 && (mb.bodies[0].modal->damping.cwiseAbs().maxCoeff() > 0.0) == false, "body 1 (beam): membrane elements, damping");
+  {  // body 1's G_j for membrane_products(), [row][column][mode]
+    const BeamModalData& md = *mb.bodies[0].modal;
+    double* pack = membrane_pack_.data() + 0;
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](4, 4);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](4, 5);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](4, 6);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](4, 7);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](5, 4);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](5, 5);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](5, 6);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](5, 7);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](6, 4);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](6, 5);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](6, 6);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](6, 7);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](7, 4);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](7, 5);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](7, 6);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](7, 7);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](8, 8);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](8, 9);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](8, 10);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](8, 11);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](9, 8);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](9, 9);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](9, 10);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](9, 11);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](10, 8);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](10, 9);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](10, 10);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](10, 11);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](11, 8);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](11, 9);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](11, 10);
+    for (int j = 0; j < 2; ++j) *pack++ = md.G_axial[static_cast<size_t>(j)](11, 11);
+  }
 }
 
 // Each body's kinematics is a function of its own, which reads what it needs of its ancestors'

@@ -506,12 +506,18 @@ class MembraneProducts:
     k: int
     M: int
     modes: List[List[Tuple[int, List[int]]]]  # modes[j]: (row i, columns s) of G_j's pattern
+    # Where every G_j has the same non-empty pattern (the bundled beams'): its entries packed mode-innermost,
+    # [row i][column s][mode j], from `pack_offset` of GeneratedModel's membrane pack; each product is then a
+    # loop over the modes, which the compiler vectorises. None: each mode unrolled on its own.
+    shared: Optional[List[Tuple[int, List[int]]]] = None
+    pack_offset: int = 0
 
 
 def membrane_products(topo, bodies):
     """The beams whose geometric stiffening is generated (BodyDynamics.has_membrane) and their G_j
     patterns, row by row."""
     out = []
+    offset = 0
     for bd in bodies:
         if not bd.has_membrane:
             continue
@@ -521,8 +527,16 @@ def membrane_products(topo, bodies):
         for pat in b.G_axial_patterns:
             rows = [(i, [s for s in range(M) if pat[i + M * s] == "1"]) for i in range(M)]
             modes.append([(i, cols) for i, cols in rows if cols])
-        out.append(MembraneProducts(k=bd.k, M=M, modes=modes))
+        shared = modes[0] if modes and modes[0] and all(m == modes[0] for m in modes) else None
+        out.append(MembraneProducts(k=bd.k, M=M, modes=modes, shared=shared, pack_offset=offset))
+        if shared:
+            offset += len(modes) * sum(len(cols) for _, cols in shared)
     return out
+
+
+def membrane_pack_size(products):
+    """The membrane pack's length: every shared pattern's entries, for all its modes."""
+    return sum(len(p.modes) * sum(len(cols) for _, cols in p.shared) for p in products if p.shared)
 
 
 @dataclass
@@ -536,6 +550,7 @@ class DynamicsContext:
     symmetric_copies: Optional[SymmetricCopies]  # None: B's lower triangle and b copied whole
     constant_mass: bool  # b is the same at every state, time and option (constant_mass())
     membrane_products: List[MembraneProducts]
+    membrane_pack: int  # membrane_pack_size() of them
     prescribed_rows: List[PrescribedRow]
     held_speeds: List[int]  # held_speeds()
     held_ldlt: Optional[ldlt.Kernel]  # the LDL^T of b with them held, None without any
@@ -572,11 +587,12 @@ def dynamics_context(model, topo, outs, syms, column_walk="auto"):
                                profile=l.has_profile, M=b.n_modes, modal_coord=b.modal_coord, modal_speed=b.modal_speed))
     pattern = mass_pattern(model, inward)
     held = held_speeds(model, topo, bodies)
+    products = membrane_products(topo, bodies)
     return DynamicsContext(bodies=bodies, inward=inward, ldlt=ldlt.kernel(pattern), gravity=None if model.gravity_zero else list(model.gravity),
                            loads=loads, reduction=reduction(model),
                            mass_pattern=pattern, symmetric_copies=symmetric_copies(model, inward),
                            constant_mass=constant_mass(model, bodies, inward),
-                           membrane_products=membrane_products(topo, bodies),
+                           membrane_products=products, membrane_pack=membrane_pack_size(products),
                            prescribed_rows=prescribed_rows(model, inward), held_speeds=held,
                            held_ldlt=ldlt.kernel(held_pattern(pattern, held)) if held else None,
                            walk_bodies=walk_bodies(topo, outs) if looped else None, uses_opt=any(bd.has_membrane for bd in bodies),
