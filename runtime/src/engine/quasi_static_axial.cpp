@@ -129,6 +129,9 @@ QuasiStaticAxial::QuasiStaticAxial(const MultibodyModel& model, const std::vecto
           couples_[i] = 1;
     }
   none_couples_ = structure_ && std::find(couples_.begin(), couples_.end(), 1) == couples_.end();
+  int guessed = 0;
+  for (const MembraneBody& m : membrane_bodies_) guessed += m.count;
+  guess_writes_all_ = rates_from_membrane_ && guessed == na;
 }
 
 void QuasiStaticAxial::reduce(const Eigen::Ref<const Eigen::VectorXd>& x_full,
@@ -153,7 +156,8 @@ void QuasiStaticAxial::expand(const Eigen::Ref<const Eigen::VectorXd>& x_reduced
 // exactly -(k_r e_r + G_r eta) (the k_r e_r part, on the axial row, is the shift in reaction()).
 void QuasiStaticAxial::set_membrane_guess(const Evaluator& ev, Eigen::Ref<Eigen::VectorXd> x_full) {
   const int nq = model_.nq;
-  for (const AxialMode& a : axial_) x_full[a.coord] = x_full[nq + a.speed] = 0.0;
+  if (!guess_writes_all_)
+    for (const AxialMode& a : axial_) x_full[a.coord] = x_full[nq + a.speed] = 0.0;
   if (!rates_from_membrane_) return;
   // The axial modes without a MembraneBody have no G_a: their guess is the zero above.
   for (MembraneBody& m : membrane_bodies_) {
@@ -196,7 +200,21 @@ void QuasiStaticAxial::set_membrane_guess(const Evaluator& ev, Eigen::Ref<Eigen:
 void QuasiStaticAxial::membrane_correction_force(const Eigen::VectorXd& delta) {
   for (const MembraneBody& m : membrane_bodies_) {
     const double* d = delta.data() + m.first;
-    for (int r = m.row0; r < m.row0 + m.rows; ++r) {
+    int r = m.row0;
+    // Two rows at a time: one pass over the modes' corrections for both (kane_beam_axial: 82 instructions
+    // fewer per right-hand side, callgrind).
+    for (; r + 1 < m.row0 + m.rows; r += 2) {
+      const double* G0 = m.G_eta.data() + static_cast<size_t>(r * m.count);
+      const double* G1 = G0 + m.count;
+      double force0 = 0.0, force1 = 0.0;
+      for (int j = 0; j < m.count; ++j) {
+        force0 -= d[j] * G0[j];
+        force1 -= d[j] * G1[j];
+      }
+      correction_force_[m.speeds[static_cast<size_t>(r)]] = force0;
+      correction_force_[m.speeds[static_cast<size_t>(r + 1)]] = force1;
+    }
+    for (; r < m.row0 + m.rows; ++r) {
       const double* G_eta = m.G_eta.data() + static_cast<size_t>(r * m.count);
       double force = 0.0;
       for (int j = 0; j < m.count; ++j) force -= d[j] * G_eta[j];

@@ -144,6 +144,7 @@ class QuasiStaticAxial {
   };
   std::vector<Run> runs_;
   bool rates_from_membrane_ = false;  // stiffening on: the foreshortening rate
+  bool guess_writes_all_ = false;     // every axial mode has a MembraneBody: set_membrane_guess() writes each
   // Workspace.
   Eigen::VectorXd lambda_;  // na: the reaction on the axial rows (solve_general())
   // Whether b's column of each axial speed can couple a speed that is not held, by the structural
