@@ -32,7 +32,8 @@ namespace evaluate_steps {
 template <class T>
 void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
               [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
-              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen) {
+              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen,
+              [[maybe_unused]] const double* pk) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
@@ -41,15 +42,15 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const auto R0_22 = kin.R_WB[0](2, 2);
   const auto w0_1 = kin.w_WB[0][1];
   const BodyModel& bm = mb_.bodies[0];
-  const BodyInvariants& inv = *bm.invariants;
+  [[maybe_unused]] const BodyInvariants& inv = *bm.invariants;  // what is not in pk (M_k's constant entries)
   const T wB0_1_0 = w0_1;
   const T gB0_0_0 = -9.81*R0_20;
   const T gB0_2_0 = -9.81*R0_22;
   const Vec3T w_B(0, wB0_1_0, 0);
   // M_k(eta) and h_k over the invariants' possibly non-zero entries: 1 operations.
-  const auto i0_Js_1_1 = inv.J_slab(1, 1);
-  const auto i0_X0_0_0 = inv.X0(0, 0);
-  const auto i0_c0_0_0 = inv.c0[0];
+  const double i0_Js_1_1 = pk[0];  // inv.J_slab(1, 1)
+  const double i0_X0_0_0 = pk[1];  // inv.X0(0, 0)
+  const double i0_c0_0_0 = pk[2];  // inv.c0[0]
   const T c_0 = i0_c0_0_0;
   const T J_11 = i0_Js_1_1 + i0_X0_0_0;
   const Vec3T c_B(c_0, 0, 0);
@@ -76,7 +77,8 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
 template <class T>
 void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
               [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
-              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen) {
+              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen,
+              [[maybe_unused]] const double* pk) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
@@ -91,7 +93,7 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const auto v1_2 = kin.v_WBo[1][2];
   const auto w1_1 = kin.w_WB[1][1];
   const BodyModel& bm = mb_.bodies[1];
-  const BodyInvariants& inv = *bm.invariants;
+  [[maybe_unused]] const BodyInvariants& inv = *bm.invariants;  // what is not in pk (M_k's constant entries)
   const T acc1_0_0 = R1_00*a1_0 + R1_20*a1_2;
   const T acc1_2_0 = R1_02*a1_0 + R1_22*a1_2;
   const T vB1_0_0 = R1_00*v1_0 + R1_20*v1_2;
@@ -102,9 +104,9 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const Vec3T w_B(0, wB1_1_0, 0);
   // M_k(eta) and h_k over the invariants' possibly non-zero entries: 4 operations.
   const T wB_1 = w_B[1];
-  const auto i1_Js_1_1 = inv.J_slab(1, 1);
-  const auto i1_X0_0_0 = inv.X0(0, 0);
-  const auto i1_c0_0_0 = inv.c0[0];
+  const double i1_Js_1_1 = pk[0];  // inv.J_slab(1, 1)
+  const double i1_X0_0_0 = pk[1];  // inv.X0(0, 0)
+  const double i1_c0_0_0 = pk[2];  // inv.c0[0]
   const T c_0 = i1_c0_0_0;
   const T J_11 = i1_Js_1_1 + i1_X0_0_0;
   const T h_0 = -i1_c0_0_0*(wB_1)*(wB_1);
@@ -185,8 +187,8 @@ void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOption
   [[maybe_unused]] CompositeT<T>& ws = out.composite;
   out.F.setZero();  // accumulated; B is assigned (DynamicsT's constructor)
   out.kinetic = out.strain = out.potential = out.power_damping = out.power_loads = 0.0;
-  evaluate_steps::outward0(mb_, q, opt, out, 0, ws.Mk0, ws.gen0);
-  evaluate_steps::outward1(mb_, q, opt, out, 1, ws.Mk1, ws.gen1);
+  evaluate_steps::outward0(mb_, q, opt, out, 0, ws.Mk0, ws.gen0, inertia_pack_.data() + 0);
+  evaluate_steps::outward1(mb_, q, opt, out, 1, ws.Mk1, ws.gen1, inertia_pack_.data() + 3);
   evaluate_steps::inward1(out, 1, ws.Mk1, ws.gen1, ws.Mk0, ws.gen0, {{1}});
   evaluate_steps::inward0(out, 0, ws.Mk0, ws.gen0, {{0}});
 

@@ -34,6 +34,20 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[1].parent == 1 && mb.bodies[1].n_modes == 0 && mb.bodies[1].flexible == false && mb.bodies[1].quaternion == false, "body 2 (link2): parent, modes, kind, quaternion");
   require(mb.bodies[1].joint_on_beam == false && mb.bodies[1].angles.size() == 1 && mb.bodies[1].translations.size() == 0, "body 2 (link2): joint structure");
   require(mb.bodies[1].angles[0].axis == 1 && mb.bodies[1].angles[0].mode == DofMode::Free && mb.bodies[1].angles[0].coord == 1 && mb.bodies[1].angles[0].speed == 1, "body 2 (link2): elbow.r2");
+  {  // body 1's invariant entries that its steps read
+    [[maybe_unused]] const BodyInvariants& inv = *mb.bodies[0].invariants;
+    double* pack = inertia_pack_.data() + 0;
+    pack[0] = inv.J_slab(1, 1);
+    pack[1] = inv.X0(0, 0);
+    pack[2] = inv.c0[0];
+  }
+  {  // body 2's invariant entries that its steps read
+    [[maybe_unused]] const BodyInvariants& inv = *mb.bodies[1].invariants;
+    double* pack = inertia_pack_.data() + 3;
+    pack[0] = inv.J_slab(1, 1);
+    pack[1] = inv.X0(0, 0);
+    pack[2] = inv.c0[0];
+  }
 }
 
 // Each body's kinematics is a function of its own, which reads what it needs of its ancestors'

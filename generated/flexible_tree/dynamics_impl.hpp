@@ -34,7 +34,8 @@ namespace evaluate_steps {
 template <class T>
 void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
               [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
-              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen) {
+              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen,
+              [[maybe_unused]] const double* pk) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
@@ -44,14 +45,14 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const auto v0_1 = kin.v_WBo[0][1];
   const auto w0_2 = kin.w_WB[0][2];
   const BodyModel& bm = mb_.bodies[0];
-  const BodyInvariants& inv = *bm.invariants;
+  [[maybe_unused]] const BodyInvariants& inv = *bm.invariants;  // what is not in pk (M_k's constant entries)
   const T vB0_0_0 = R0_10*v0_1;
   const T vB0_1_0 = R0_11*v0_1;
   const T wB0_2_0 = w0_2;
   const Vec3T w_B(0, 0, wB0_2_0);
   // M_k(eta) and h_k over the invariants' possibly non-zero entries: 0 operations.
-  const auto i0_Js_2_2 = inv.J_slab(2, 2);
-  const auto i0_c0_2_0 = inv.c0[2];
+  const double i0_Js_2_2 = pk[0];  // inv.J_slab(2, 2)
+  const double i0_c0_2_0 = pk[1];  // inv.c0[2]
   const T c_2 = i0_c0_2_0;
   const T J_22 = i0_Js_2_2;
   const Vec3T c_B(0, 0, c_2);
@@ -83,7 +84,8 @@ template <class T>
 void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
               [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
               [[maybe_unused]] Eigen::Matrix<T, 12, 12>& Mk, Eigen::Matrix<T, 12, 1>& gen,
-              [[maybe_unused]] const int modal_coord, [[maybe_unused]] const int modal_speed) {
+              [[maybe_unused]] const int modal_coord, [[maybe_unused]] const int modal_speed,
+              [[maybe_unused]] const double* pk) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
@@ -100,7 +102,7 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const auto v1_1 = kin.v_WBo[1][1];
   const auto w1_2 = kin.w_WB[1][2];
   const BodyModel& bm = mb_.bodies[1];
-  const BodyInvariants& inv = *bm.invariants;
+  [[maybe_unused]] const BodyInvariants& inv = *bm.invariants;  // what is not in pk (M_k's constant entries)
   const T acc1_0_0 = R1_00*a1_0 + R1_10*a1_1;
   const T acc1_1_0 = R1_01*a1_0 + R1_11*a1_1;
   const T acc1_2_0 = R1_02*a1_0 + R1_12*a1_1;
@@ -126,84 +128,84 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T ed_5 = etad[5];
   const T wB_0 = w_B[0];
   const T wB_2 = w_B[2];
-  const auto i1_A_4_0_2 = inv.A[4](0, 2);
-  const auto i1_A_4_2_0 = inv.A[4](2, 0);
-  const auto i1_A_5_0_2 = inv.A[5](0, 2);
-  const auto i1_A_5_2_0 = inv.A[5](2, 0);
-  const auto i1_C1_0_0 = inv.C1(0, 0);
-  const auto i1_C1_1_2 = inv.C1(1, 2);
-  const auto i1_C1_1_3 = inv.C1(1, 3);
-  const auto i1_C1_2_4 = inv.C1(2, 4);
-  const auto i1_C1_2_5 = inv.C1(2, 5);
-  const auto i1_G0_2_2 = inv.Gamma0(2, 2);
-  const auto i1_G0_2_3 = inv.Gamma0(2, 3);
-  const auto i1_G1_0_2_2 = inv.Gamma1[0](2, 2);
-  const auto i1_G1_0_2_3 = inv.Gamma1[0](2, 3);
-  const auto i1_G1_2_0_4 = inv.Gamma1[2](0, 4);
-  const auto i1_G1_2_0_5 = inv.Gamma1[2](0, 5);
-  const auto i1_G1_2_2_0 = inv.Gamma1[2](2, 0);
-  const auto i1_G1_3_0_4 = inv.Gamma1[3](0, 4);
-  const auto i1_G1_3_0_5 = inv.Gamma1[3](0, 5);
-  const auto i1_G1_3_2_0 = inv.Gamma1[3](2, 0);
-  const auto i1_G1_4_0_2 = inv.Gamma1[4](0, 2);
-  const auto i1_G1_4_0_3 = inv.Gamma1[4](0, 3);
-  const auto i1_G1_5_0_2 = inv.Gamma1[5](0, 2);
-  const auto i1_G1_5_0_3 = inv.Gamma1[5](0, 3);
-  const auto i1_Jpsi_0_1 = inv.Jpsi(0, 1);
-  const auto i1_Jpsi_2_2 = inv.Jpsi(2, 2);
-  const auto i1_Jpsi_2_3 = inv.Jpsi(2, 3);
-  const auto i1_Js_0_0 = inv.J_slab(0, 0);
-  const auto i1_Js_2_2 = inv.J_slab(2, 2);
-  const auto i1_X0_0_0 = inv.X0(0, 0);
-  const auto i1_X1_0_0_0 = inv.X1[0](0, 0);
-  const auto i1_X1_2_0_1 = inv.X1[2](0, 1);
-  const auto i1_X1_3_0_1 = inv.X1[3](0, 1);
-  const auto i1_X1_4_0_2 = inv.X1[4](0, 2);
-  const auto i1_X1_5_0_2 = inv.X1[5](0, 2);
-  const auto i1_X2_0_0_0 = inv.X2[0](0, 0);
-  const auto i1_X2_12_1_0 = inv.X2[12](1, 0);
-  const auto i1_X2_14_1_1 = inv.X2[14](1, 1);
-  const auto i1_X2_15_1_1 = inv.X2[15](1, 1);
-  const auto i1_X2_16_1_2 = inv.X2[16](1, 2);
-  const auto i1_X2_17_1_2 = inv.X2[17](1, 2);
-  const auto i1_X2_18_1_0 = inv.X2[18](1, 0);
-  const auto i1_X2_20_1_1 = inv.X2[20](1, 1);
-  const auto i1_X2_21_1_1 = inv.X2[21](1, 1);
-  const auto i1_X2_22_1_2 = inv.X2[22](1, 2);
-  const auto i1_X2_23_1_2 = inv.X2[23](1, 2);
-  const auto i1_X2_24_2_0 = inv.X2[24](2, 0);
-  const auto i1_X2_28_2_2 = inv.X2[28](2, 2);
-  const auto i1_X2_29_2_2 = inv.X2[29](2, 2);
-  const auto i1_X2_30_2_0 = inv.X2[30](2, 0);
-  const auto i1_X2_34_2_2 = inv.X2[34](2, 2);
-  const auto i1_X2_35_2_2 = inv.X2[35](2, 2);
-  const auto i1_X2_4_0_2 = inv.X2[4](0, 2);
-  const auto i1_X2_5_0_2 = inv.X2[5](0, 2);
-  const auto i1_be_10_2_0 = inv.beta[10][2];
-  const auto i1_be_11_2_0 = inv.beta[11][2];
-  const auto i1_be_16_0_0 = inv.beta[16][0];
-  const auto i1_be_17_0_0 = inv.beta[17][0];
-  const auto i1_be_22_0_0 = inv.beta[22][0];
-  const auto i1_be_23_0_0 = inv.beta[23][0];
-  const auto i1_be_25_2_0 = inv.beta[25][2];
-  const auto i1_be_26_0_0 = inv.beta[26][0];
-  const auto i1_be_27_0_0 = inv.beta[27][0];
-  const auto i1_be_31_2_0 = inv.beta[31][2];
-  const auto i1_be_32_0_0 = inv.beta[32][0];
-  const auto i1_be_33_0_0 = inv.beta[33][0];
-  const auto i1_c0_0_0 = inv.c0[0];
-  const auto i1_cw_12_2_0 = inv.w[12][2];
-  const auto i1_cw_16_0_0 = inv.w[16][0];
-  const auto i1_cw_17_0_0 = inv.w[17][0];
-  const auto i1_cw_18_2_0 = inv.w[18][2];
-  const auto i1_cw_22_0_0 = inv.w[22][0];
-  const auto i1_cw_23_0_0 = inv.w[23][0];
-  const auto i1_cw_26_0_0 = inv.w[26][0];
-  const auto i1_cw_27_0_0 = inv.w[27][0];
-  const auto i1_cw_2_2_0 = inv.w[2][2];
-  const auto i1_cw_32_0_0 = inv.w[32][0];
-  const auto i1_cw_33_0_0 = inv.w[33][0];
-  const auto i1_cw_3_2_0 = inv.w[3][2];
+  const double i1_A_4_0_2 = pk[0];  // inv.A[4](0, 2)
+  const double i1_A_4_2_0 = pk[1];  // inv.A[4](2, 0)
+  const double i1_A_5_0_2 = pk[2];  // inv.A[5](0, 2)
+  const double i1_A_5_2_0 = pk[3];  // inv.A[5](2, 0)
+  const double i1_C1_0_0 = pk[4];  // inv.C1(0, 0)
+  const double i1_C1_1_2 = pk[5];  // inv.C1(1, 2)
+  const double i1_C1_1_3 = pk[6];  // inv.C1(1, 3)
+  const double i1_C1_2_4 = pk[7];  // inv.C1(2, 4)
+  const double i1_C1_2_5 = pk[8];  // inv.C1(2, 5)
+  const double i1_G0_2_2 = pk[9];  // inv.Gamma0(2, 2)
+  const double i1_G0_2_3 = pk[10];  // inv.Gamma0(2, 3)
+  const double i1_G1_0_2_2 = pk[11];  // inv.Gamma1[0](2, 2)
+  const double i1_G1_0_2_3 = pk[12];  // inv.Gamma1[0](2, 3)
+  const double i1_G1_2_0_4 = pk[13];  // inv.Gamma1[2](0, 4)
+  const double i1_G1_2_0_5 = pk[14];  // inv.Gamma1[2](0, 5)
+  const double i1_G1_2_2_0 = pk[15];  // inv.Gamma1[2](2, 0)
+  const double i1_G1_3_0_4 = pk[16];  // inv.Gamma1[3](0, 4)
+  const double i1_G1_3_0_5 = pk[17];  // inv.Gamma1[3](0, 5)
+  const double i1_G1_3_2_0 = pk[18];  // inv.Gamma1[3](2, 0)
+  const double i1_G1_4_0_2 = pk[19];  // inv.Gamma1[4](0, 2)
+  const double i1_G1_4_0_3 = pk[20];  // inv.Gamma1[4](0, 3)
+  const double i1_G1_5_0_2 = pk[21];  // inv.Gamma1[5](0, 2)
+  const double i1_G1_5_0_3 = pk[22];  // inv.Gamma1[5](0, 3)
+  const double i1_Jpsi_0_1 = pk[23];  // inv.Jpsi(0, 1)
+  const double i1_Jpsi_2_2 = pk[24];  // inv.Jpsi(2, 2)
+  const double i1_Jpsi_2_3 = pk[25];  // inv.Jpsi(2, 3)
+  const double i1_Js_0_0 = pk[26];  // inv.J_slab(0, 0)
+  const double i1_Js_2_2 = pk[27];  // inv.J_slab(2, 2)
+  const double i1_X0_0_0 = pk[28];  // inv.X0(0, 0)
+  const double i1_X1_0_0_0 = pk[29];  // inv.X1[0](0, 0)
+  const double i1_X1_2_0_1 = pk[30];  // inv.X1[2](0, 1)
+  const double i1_X1_3_0_1 = pk[31];  // inv.X1[3](0, 1)
+  const double i1_X1_4_0_2 = pk[32];  // inv.X1[4](0, 2)
+  const double i1_X1_5_0_2 = pk[33];  // inv.X1[5](0, 2)
+  const double i1_X2_0_0_0 = pk[34];  // inv.X2[0](0, 0)
+  const double i1_X2_12_1_0 = pk[35];  // inv.X2[12](1, 0)
+  const double i1_X2_14_1_1 = pk[36];  // inv.X2[14](1, 1)
+  const double i1_X2_15_1_1 = pk[37];  // inv.X2[15](1, 1)
+  const double i1_X2_16_1_2 = pk[38];  // inv.X2[16](1, 2)
+  const double i1_X2_17_1_2 = pk[39];  // inv.X2[17](1, 2)
+  const double i1_X2_18_1_0 = pk[40];  // inv.X2[18](1, 0)
+  const double i1_X2_20_1_1 = pk[41];  // inv.X2[20](1, 1)
+  const double i1_X2_21_1_1 = pk[42];  // inv.X2[21](1, 1)
+  const double i1_X2_22_1_2 = pk[43];  // inv.X2[22](1, 2)
+  const double i1_X2_23_1_2 = pk[44];  // inv.X2[23](1, 2)
+  const double i1_X2_24_2_0 = pk[45];  // inv.X2[24](2, 0)
+  const double i1_X2_28_2_2 = pk[46];  // inv.X2[28](2, 2)
+  const double i1_X2_29_2_2 = pk[47];  // inv.X2[29](2, 2)
+  const double i1_X2_30_2_0 = pk[48];  // inv.X2[30](2, 0)
+  const double i1_X2_34_2_2 = pk[49];  // inv.X2[34](2, 2)
+  const double i1_X2_35_2_2 = pk[50];  // inv.X2[35](2, 2)
+  const double i1_X2_4_0_2 = pk[51];  // inv.X2[4](0, 2)
+  const double i1_X2_5_0_2 = pk[52];  // inv.X2[5](0, 2)
+  const double i1_be_10_2_0 = pk[53];  // inv.beta[10][2]
+  const double i1_be_11_2_0 = pk[54];  // inv.beta[11][2]
+  const double i1_be_16_0_0 = pk[55];  // inv.beta[16][0]
+  const double i1_be_17_0_0 = pk[56];  // inv.beta[17][0]
+  const double i1_be_22_0_0 = pk[57];  // inv.beta[22][0]
+  const double i1_be_23_0_0 = pk[58];  // inv.beta[23][0]
+  const double i1_be_25_2_0 = pk[59];  // inv.beta[25][2]
+  const double i1_be_26_0_0 = pk[60];  // inv.beta[26][0]
+  const double i1_be_27_0_0 = pk[61];  // inv.beta[27][0]
+  const double i1_be_31_2_0 = pk[62];  // inv.beta[31][2]
+  const double i1_be_32_0_0 = pk[63];  // inv.beta[32][0]
+  const double i1_be_33_0_0 = pk[64];  // inv.beta[33][0]
+  const double i1_c0_0_0 = pk[65];  // inv.c0[0]
+  const double i1_cw_12_2_0 = pk[66];  // inv.w[12][2]
+  const double i1_cw_16_0_0 = pk[67];  // inv.w[16][0]
+  const double i1_cw_17_0_0 = pk[68];  // inv.w[17][0]
+  const double i1_cw_18_2_0 = pk[69];  // inv.w[18][2]
+  const double i1_cw_22_0_0 = pk[70];  // inv.w[22][0]
+  const double i1_cw_23_0_0 = pk[71];  // inv.w[23][0]
+  const double i1_cw_26_0_0 = pk[72];  // inv.w[26][0]
+  const double i1_cw_27_0_0 = pk[73];  // inv.w[27][0]
+  const double i1_cw_2_2_0 = pk[74];  // inv.w[2][2]
+  const double i1_cw_32_0_0 = pk[75];  // inv.w[32][0]
+  const double i1_cw_33_0_0 = pk[76];  // inv.w[33][0]
+  const double i1_cw_3_2_0 = pk[77];  // inv.w[3][2]
   const T tm1_0 = e_0*i1_C1_0_0 + i1_c0_0_0;
   const T tm1_1 = e_2*i1_C1_1_2 + e_3*i1_C1_1_3;
   const T tm1_2 = e_4*i1_C1_2_4 + e_5*i1_C1_2_5;
@@ -367,7 +369,8 @@ template <class T>
 void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
               [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
               [[maybe_unused]] Eigen::Matrix<T, 12, 12>& Mk, Eigen::Matrix<T, 12, 1>& gen,
-              [[maybe_unused]] const int modal_coord, [[maybe_unused]] const int modal_speed) {
+              [[maybe_unused]] const int modal_coord, [[maybe_unused]] const int modal_speed,
+              [[maybe_unused]] const double* pk) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
@@ -393,7 +396,7 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const auto w2_1 = kin.w_WB[2][1];
   const auto w2_2 = kin.w_WB[2][2];
   const BodyModel& bm = mb_.bodies[2];
-  const BodyInvariants& inv = *bm.invariants;
+  [[maybe_unused]] const BodyInvariants& inv = *bm.invariants;  // what is not in pk (M_k's constant entries)
   const T acc2_0_0 = R2_00*a2_0 + R2_10*a2_1;
   const T acc2_1_0 = R2_01*a2_0 + R2_11*a2_1;
   const T acc2_2_0 = R2_02*a2_0 + R2_12*a2_1;
@@ -427,113 +430,113 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T wB_0 = w_B[0];
   const T wB_1 = w_B[1];
   const T wB_2 = w_B[2];
-  const auto i2_A_1_1_2 = inv.A[1](1, 2);
-  const auto i2_A_1_2_1 = inv.A[1](2, 1);
-  const auto i2_A_2_0_1 = inv.A[2](0, 1);
-  const auto i2_A_2_1_0 = inv.A[2](1, 0);
-  const auto i2_A_3_0_1 = inv.A[3](0, 1);
-  const auto i2_A_3_1_0 = inv.A[3](1, 0);
-  const auto i2_A_4_0_2 = inv.A[4](0, 2);
-  const auto i2_A_4_2_0 = inv.A[4](2, 0);
-  const auto i2_A_5_0_2 = inv.A[5](0, 2);
-  const auto i2_A_5_2_0 = inv.A[5](2, 0);
-  const auto i2_C1_0_0 = inv.C1(0, 0);
-  const auto i2_C1_1_2 = inv.C1(1, 2);
-  const auto i2_C1_1_3 = inv.C1(1, 3);
-  const auto i2_C1_2_4 = inv.C1(2, 4);
-  const auto i2_C1_2_5 = inv.C1(2, 5);
-  const auto i2_G0_1_4 = inv.Gamma0(1, 4);
-  const auto i2_G0_1_5 = inv.Gamma0(1, 5);
-  const auto i2_G0_2_2 = inv.Gamma0(2, 2);
-  const auto i2_G0_2_3 = inv.Gamma0(2, 3);
-  const auto i2_G1_0_1_4 = inv.Gamma1[0](1, 4);
-  const auto i2_G1_0_1_5 = inv.Gamma1[0](1, 5);
-  const auto i2_G1_0_2_2 = inv.Gamma1[0](2, 2);
-  const auto i2_G1_0_2_3 = inv.Gamma1[0](2, 3);
-  const auto i2_G1_2_0_4 = inv.Gamma1[2](0, 4);
-  const auto i2_G1_2_0_5 = inv.Gamma1[2](0, 5);
-  const auto i2_G1_2_2_0 = inv.Gamma1[2](2, 0);
-  const auto i2_G1_3_0_4 = inv.Gamma1[3](0, 4);
-  const auto i2_G1_3_0_5 = inv.Gamma1[3](0, 5);
-  const auto i2_G1_3_2_0 = inv.Gamma1[3](2, 0);
-  const auto i2_G1_4_0_2 = inv.Gamma1[4](0, 2);
-  const auto i2_G1_4_0_3 = inv.Gamma1[4](0, 3);
-  const auto i2_G1_4_1_0 = inv.Gamma1[4](1, 0);
-  const auto i2_G1_5_0_2 = inv.Gamma1[5](0, 2);
-  const auto i2_G1_5_0_3 = inv.Gamma1[5](0, 3);
-  const auto i2_G1_5_1_0 = inv.Gamma1[5](1, 0);
-  const auto i2_Jpsi_0_1 = inv.Jpsi(0, 1);
-  const auto i2_Jpsi_1_4 = inv.Jpsi(1, 4);
-  const auto i2_Jpsi_1_5 = inv.Jpsi(1, 5);
-  const auto i2_Jpsi_2_2 = inv.Jpsi(2, 2);
-  const auto i2_Jpsi_2_3 = inv.Jpsi(2, 3);
-  const auto i2_Js_0_0 = inv.J_slab(0, 0);
-  const auto i2_Js_1_1 = inv.J_slab(1, 1);
-  const auto i2_Js_2_2 = inv.J_slab(2, 2);
-  const auto i2_X0_0_0 = inv.X0(0, 0);
-  const auto i2_X1_0_0_0 = inv.X1[0](0, 0);
-  const auto i2_X1_2_0_1 = inv.X1[2](0, 1);
-  const auto i2_X1_3_0_1 = inv.X1[3](0, 1);
-  const auto i2_X1_4_0_2 = inv.X1[4](0, 2);
-  const auto i2_X1_5_0_2 = inv.X1[5](0, 2);
-  const auto i2_X2_0_0_0 = inv.X2[0](0, 0);
-  const auto i2_X2_12_1_0 = inv.X2[12](1, 0);
-  const auto i2_X2_14_1_1 = inv.X2[14](1, 1);
-  const auto i2_X2_15_1_1 = inv.X2[15](1, 1);
-  const auto i2_X2_16_1_2 = inv.X2[16](1, 2);
-  const auto i2_X2_17_1_2 = inv.X2[17](1, 2);
-  const auto i2_X2_18_1_0 = inv.X2[18](1, 0);
-  const auto i2_X2_20_1_1 = inv.X2[20](1, 1);
-  const auto i2_X2_21_1_1 = inv.X2[21](1, 1);
-  const auto i2_X2_22_1_2 = inv.X2[22](1, 2);
-  const auto i2_X2_23_1_2 = inv.X2[23](1, 2);
-  const auto i2_X2_24_2_0 = inv.X2[24](2, 0);
-  const auto i2_X2_26_2_1 = inv.X2[26](2, 1);
-  const auto i2_X2_27_2_1 = inv.X2[27](2, 1);
-  const auto i2_X2_28_2_2 = inv.X2[28](2, 2);
-  const auto i2_X2_29_2_2 = inv.X2[29](2, 2);
-  const auto i2_X2_2_0_1 = inv.X2[2](0, 1);
-  const auto i2_X2_30_2_0 = inv.X2[30](2, 0);
-  const auto i2_X2_32_2_1 = inv.X2[32](2, 1);
-  const auto i2_X2_33_2_1 = inv.X2[33](2, 1);
-  const auto i2_X2_34_2_2 = inv.X2[34](2, 2);
-  const auto i2_X2_35_2_2 = inv.X2[35](2, 2);
-  const auto i2_X2_3_0_1 = inv.X2[3](0, 1);
-  const auto i2_X2_4_0_2 = inv.X2[4](0, 2);
-  const auto i2_X2_5_0_2 = inv.X2[5](0, 2);
-  const auto i2_be_10_2_0 = inv.beta[10][2];
-  const auto i2_be_11_2_0 = inv.beta[11][2];
-  const auto i2_be_13_1_0 = inv.beta[13][1];
-  const auto i2_be_16_0_0 = inv.beta[16][0];
-  const auto i2_be_17_0_0 = inv.beta[17][0];
-  const auto i2_be_19_1_0 = inv.beta[19][1];
-  const auto i2_be_22_0_0 = inv.beta[22][0];
-  const auto i2_be_23_0_0 = inv.beta[23][0];
-  const auto i2_be_25_2_0 = inv.beta[25][2];
-  const auto i2_be_26_0_0 = inv.beta[26][0];
-  const auto i2_be_27_0_0 = inv.beta[27][0];
-  const auto i2_be_31_2_0 = inv.beta[31][2];
-  const auto i2_be_32_0_0 = inv.beta[32][0];
-  const auto i2_be_33_0_0 = inv.beta[33][0];
-  const auto i2_be_8_1_0 = inv.beta[8][1];
-  const auto i2_be_9_1_0 = inv.beta[9][1];
-  const auto i2_c0_0_0 = inv.c0[0];
-  const auto i2_cw_12_2_0 = inv.w[12][2];
-  const auto i2_cw_16_0_0 = inv.w[16][0];
-  const auto i2_cw_17_0_0 = inv.w[17][0];
-  const auto i2_cw_18_2_0 = inv.w[18][2];
-  const auto i2_cw_22_0_0 = inv.w[22][0];
-  const auto i2_cw_23_0_0 = inv.w[23][0];
-  const auto i2_cw_24_1_0 = inv.w[24][1];
-  const auto i2_cw_26_0_0 = inv.w[26][0];
-  const auto i2_cw_27_0_0 = inv.w[27][0];
-  const auto i2_cw_2_2_0 = inv.w[2][2];
-  const auto i2_cw_30_1_0 = inv.w[30][1];
-  const auto i2_cw_32_0_0 = inv.w[32][0];
-  const auto i2_cw_33_0_0 = inv.w[33][0];
-  const auto i2_cw_3_2_0 = inv.w[3][2];
-  const auto i2_cw_4_1_0 = inv.w[4][1];
-  const auto i2_cw_5_1_0 = inv.w[5][1];
+  const double i2_A_1_1_2 = pk[0];  // inv.A[1](1, 2)
+  const double i2_A_1_2_1 = pk[1];  // inv.A[1](2, 1)
+  const double i2_A_2_0_1 = pk[2];  // inv.A[2](0, 1)
+  const double i2_A_2_1_0 = pk[3];  // inv.A[2](1, 0)
+  const double i2_A_3_0_1 = pk[4];  // inv.A[3](0, 1)
+  const double i2_A_3_1_0 = pk[5];  // inv.A[3](1, 0)
+  const double i2_A_4_0_2 = pk[6];  // inv.A[4](0, 2)
+  const double i2_A_4_2_0 = pk[7];  // inv.A[4](2, 0)
+  const double i2_A_5_0_2 = pk[8];  // inv.A[5](0, 2)
+  const double i2_A_5_2_0 = pk[9];  // inv.A[5](2, 0)
+  const double i2_C1_0_0 = pk[10];  // inv.C1(0, 0)
+  const double i2_C1_1_2 = pk[11];  // inv.C1(1, 2)
+  const double i2_C1_1_3 = pk[12];  // inv.C1(1, 3)
+  const double i2_C1_2_4 = pk[13];  // inv.C1(2, 4)
+  const double i2_C1_2_5 = pk[14];  // inv.C1(2, 5)
+  const double i2_G0_1_4 = pk[15];  // inv.Gamma0(1, 4)
+  const double i2_G0_1_5 = pk[16];  // inv.Gamma0(1, 5)
+  const double i2_G0_2_2 = pk[17];  // inv.Gamma0(2, 2)
+  const double i2_G0_2_3 = pk[18];  // inv.Gamma0(2, 3)
+  const double i2_G1_0_1_4 = pk[19];  // inv.Gamma1[0](1, 4)
+  const double i2_G1_0_1_5 = pk[20];  // inv.Gamma1[0](1, 5)
+  const double i2_G1_0_2_2 = pk[21];  // inv.Gamma1[0](2, 2)
+  const double i2_G1_0_2_3 = pk[22];  // inv.Gamma1[0](2, 3)
+  const double i2_G1_2_0_4 = pk[23];  // inv.Gamma1[2](0, 4)
+  const double i2_G1_2_0_5 = pk[24];  // inv.Gamma1[2](0, 5)
+  const double i2_G1_2_2_0 = pk[25];  // inv.Gamma1[2](2, 0)
+  const double i2_G1_3_0_4 = pk[26];  // inv.Gamma1[3](0, 4)
+  const double i2_G1_3_0_5 = pk[27];  // inv.Gamma1[3](0, 5)
+  const double i2_G1_3_2_0 = pk[28];  // inv.Gamma1[3](2, 0)
+  const double i2_G1_4_0_2 = pk[29];  // inv.Gamma1[4](0, 2)
+  const double i2_G1_4_0_3 = pk[30];  // inv.Gamma1[4](0, 3)
+  const double i2_G1_4_1_0 = pk[31];  // inv.Gamma1[4](1, 0)
+  const double i2_G1_5_0_2 = pk[32];  // inv.Gamma1[5](0, 2)
+  const double i2_G1_5_0_3 = pk[33];  // inv.Gamma1[5](0, 3)
+  const double i2_G1_5_1_0 = pk[34];  // inv.Gamma1[5](1, 0)
+  const double i2_Jpsi_0_1 = pk[35];  // inv.Jpsi(0, 1)
+  const double i2_Jpsi_1_4 = pk[36];  // inv.Jpsi(1, 4)
+  const double i2_Jpsi_1_5 = pk[37];  // inv.Jpsi(1, 5)
+  const double i2_Jpsi_2_2 = pk[38];  // inv.Jpsi(2, 2)
+  const double i2_Jpsi_2_3 = pk[39];  // inv.Jpsi(2, 3)
+  const double i2_Js_0_0 = pk[40];  // inv.J_slab(0, 0)
+  const double i2_Js_1_1 = pk[41];  // inv.J_slab(1, 1)
+  const double i2_Js_2_2 = pk[42];  // inv.J_slab(2, 2)
+  const double i2_X0_0_0 = pk[43];  // inv.X0(0, 0)
+  const double i2_X1_0_0_0 = pk[44];  // inv.X1[0](0, 0)
+  const double i2_X1_2_0_1 = pk[45];  // inv.X1[2](0, 1)
+  const double i2_X1_3_0_1 = pk[46];  // inv.X1[3](0, 1)
+  const double i2_X1_4_0_2 = pk[47];  // inv.X1[4](0, 2)
+  const double i2_X1_5_0_2 = pk[48];  // inv.X1[5](0, 2)
+  const double i2_X2_0_0_0 = pk[49];  // inv.X2[0](0, 0)
+  const double i2_X2_12_1_0 = pk[50];  // inv.X2[12](1, 0)
+  const double i2_X2_14_1_1 = pk[51];  // inv.X2[14](1, 1)
+  const double i2_X2_15_1_1 = pk[52];  // inv.X2[15](1, 1)
+  const double i2_X2_16_1_2 = pk[53];  // inv.X2[16](1, 2)
+  const double i2_X2_17_1_2 = pk[54];  // inv.X2[17](1, 2)
+  const double i2_X2_18_1_0 = pk[55];  // inv.X2[18](1, 0)
+  const double i2_X2_20_1_1 = pk[56];  // inv.X2[20](1, 1)
+  const double i2_X2_21_1_1 = pk[57];  // inv.X2[21](1, 1)
+  const double i2_X2_22_1_2 = pk[58];  // inv.X2[22](1, 2)
+  const double i2_X2_23_1_2 = pk[59];  // inv.X2[23](1, 2)
+  const double i2_X2_24_2_0 = pk[60];  // inv.X2[24](2, 0)
+  const double i2_X2_26_2_1 = pk[61];  // inv.X2[26](2, 1)
+  const double i2_X2_27_2_1 = pk[62];  // inv.X2[27](2, 1)
+  const double i2_X2_28_2_2 = pk[63];  // inv.X2[28](2, 2)
+  const double i2_X2_29_2_2 = pk[64];  // inv.X2[29](2, 2)
+  const double i2_X2_2_0_1 = pk[65];  // inv.X2[2](0, 1)
+  const double i2_X2_30_2_0 = pk[66];  // inv.X2[30](2, 0)
+  const double i2_X2_32_2_1 = pk[67];  // inv.X2[32](2, 1)
+  const double i2_X2_33_2_1 = pk[68];  // inv.X2[33](2, 1)
+  const double i2_X2_34_2_2 = pk[69];  // inv.X2[34](2, 2)
+  const double i2_X2_35_2_2 = pk[70];  // inv.X2[35](2, 2)
+  const double i2_X2_3_0_1 = pk[71];  // inv.X2[3](0, 1)
+  const double i2_X2_4_0_2 = pk[72];  // inv.X2[4](0, 2)
+  const double i2_X2_5_0_2 = pk[73];  // inv.X2[5](0, 2)
+  const double i2_be_10_2_0 = pk[74];  // inv.beta[10][2]
+  const double i2_be_11_2_0 = pk[75];  // inv.beta[11][2]
+  const double i2_be_13_1_0 = pk[76];  // inv.beta[13][1]
+  const double i2_be_16_0_0 = pk[77];  // inv.beta[16][0]
+  const double i2_be_17_0_0 = pk[78];  // inv.beta[17][0]
+  const double i2_be_19_1_0 = pk[79];  // inv.beta[19][1]
+  const double i2_be_22_0_0 = pk[80];  // inv.beta[22][0]
+  const double i2_be_23_0_0 = pk[81];  // inv.beta[23][0]
+  const double i2_be_25_2_0 = pk[82];  // inv.beta[25][2]
+  const double i2_be_26_0_0 = pk[83];  // inv.beta[26][0]
+  const double i2_be_27_0_0 = pk[84];  // inv.beta[27][0]
+  const double i2_be_31_2_0 = pk[85];  // inv.beta[31][2]
+  const double i2_be_32_0_0 = pk[86];  // inv.beta[32][0]
+  const double i2_be_33_0_0 = pk[87];  // inv.beta[33][0]
+  const double i2_be_8_1_0 = pk[88];  // inv.beta[8][1]
+  const double i2_be_9_1_0 = pk[89];  // inv.beta[9][1]
+  const double i2_c0_0_0 = pk[90];  // inv.c0[0]
+  const double i2_cw_12_2_0 = pk[91];  // inv.w[12][2]
+  const double i2_cw_16_0_0 = pk[92];  // inv.w[16][0]
+  const double i2_cw_17_0_0 = pk[93];  // inv.w[17][0]
+  const double i2_cw_18_2_0 = pk[94];  // inv.w[18][2]
+  const double i2_cw_22_0_0 = pk[95];  // inv.w[22][0]
+  const double i2_cw_23_0_0 = pk[96];  // inv.w[23][0]
+  const double i2_cw_24_1_0 = pk[97];  // inv.w[24][1]
+  const double i2_cw_26_0_0 = pk[98];  // inv.w[26][0]
+  const double i2_cw_27_0_0 = pk[99];  // inv.w[27][0]
+  const double i2_cw_2_2_0 = pk[100];  // inv.w[2][2]
+  const double i2_cw_30_1_0 = pk[101];  // inv.w[30][1]
+  const double i2_cw_32_0_0 = pk[102];  // inv.w[32][0]
+  const double i2_cw_33_0_0 = pk[103];  // inv.w[33][0]
+  const double i2_cw_3_2_0 = pk[104];  // inv.w[3][2]
+  const double i2_cw_4_1_0 = pk[105];  // inv.w[4][1]
+  const double i2_cw_5_1_0 = pk[106];  // inv.w[5][1]
   const T tm2_0 = e_0*i2_C1_0_0 + i2_c0_0_0;
   const T tm2_1 = e_2*i2_C1_1_2 + e_3*i2_C1_1_3;
   const T tm2_2 = e_4*i2_C1_2_4 + e_5*i2_C1_2_5;
@@ -755,7 +758,8 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
 template <class T>
 void outward3([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
               [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
-              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen) {
+              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen,
+              [[maybe_unused]] const double* pk) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
@@ -782,7 +786,7 @@ void outward3([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const auto w3_1 = kin.w_WB[3][1];
   const auto w3_2 = kin.w_WB[3][2];
   const BodyModel& bm = mb_.bodies[3];
-  const BodyInvariants& inv = *bm.invariants;
+  [[maybe_unused]] const BodyInvariants& inv = *bm.invariants;  // what is not in pk (M_k's constant entries)
   const T acc3_0_0 = R3_00*a3_0 + R3_10*a3_1 + R3_20*a3_2;
   const T acc3_1_0 = R3_01*a3_0 + R3_11*a3_1 + R3_21*a3_2;
   const T acc3_2_0 = R3_02*a3_0 + R3_12*a3_1 + R3_22*a3_2;
@@ -803,11 +807,11 @@ void outward3([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T wB_0 = w_B[0];
   const T wB_1 = w_B[1];
   const T wB_2 = w_B[2];
-  const auto i3_Js_0_0 = inv.J_slab(0, 0);
-  const auto i3_Js_1_1 = inv.J_slab(1, 1);
-  const auto i3_Js_2_2 = inv.J_slab(2, 2);
-  const auto i3_X0_0_0 = inv.X0(0, 0);
-  const auto i3_c0_0_0 = inv.c0[0];
+  const double i3_Js_0_0 = pk[0];  // inv.J_slab(0, 0)
+  const double i3_Js_1_1 = pk[1];  // inv.J_slab(1, 1)
+  const double i3_Js_2_2 = pk[2];  // inv.J_slab(2, 2)
+  const double i3_X0_0_0 = pk[3];  // inv.X0(0, 0)
+  const double i3_c0_0_0 = pk[4];  // inv.c0[0]
   const T tm3_0 = i3_Js_1_1 + i3_X0_0_0;
   const T tm3_1 = i3_Js_2_2 + i3_X0_0_0;
   const T tm3_2 = i3_c0_0_0*wB_0;
@@ -1694,10 +1698,10 @@ void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOption
   [[maybe_unused]] CompositeT<T>& ws = out.composite;
   out.F.setZero();  // accumulated; B is assigned (DynamicsT's constructor)
   out.kinetic = out.strain = out.potential = out.power_damping = out.power_loads = 0.0;
-  evaluate_steps::outward0(mb_, q, opt, out, 0, ws.Mk0, ws.gen0);
-  evaluate_steps::outward1(mb_, q, opt, out, 1, ws.Mk1, ws.gen1, 2, 3);
-  evaluate_steps::outward2(mb_, q, opt, out, 2, ws.Mk2, ws.gen2, 8, 9);
-  evaluate_steps::outward3(mb_, q, opt, out, 3, ws.Mk3, ws.gen3);
+  evaluate_steps::outward0(mb_, q, opt, out, 0, ws.Mk0, ws.gen0, inertia_pack_.data() + 0);
+  evaluate_steps::outward1(mb_, q, opt, out, 1, ws.Mk1, ws.gen1, 2, 3, inertia_pack_.data() + 2);
+  evaluate_steps::outward2(mb_, q, opt, out, 2, ws.Mk2, ws.gen2, 8, 9, inertia_pack_.data() + 80);
+  evaluate_steps::outward3(mb_, q, opt, out, 3, ws.Mk3, ws.gen3, inertia_pack_.data() + 187);
   evaluate_steps::inward3(out, 3, ws.Mk3, ws.gen3, ws.Mk2, ws.gen2);
   evaluate_steps::inward2(out, 2, ws.Mk2, ws.gen2, ws.Mk1, ws.gen1, {{1, 9, 10, 11, 12, 13, 14}});
   evaluate_steps::inward1(out, 1, ws.Mk1, ws.gen1, ws.Mk0, ws.gen0, {{3, 4, 5, 6, 7, 8}});

@@ -43,7 +43,8 @@ constexpr detail::WalkBody kWalkBodies[kBodies] = {
 template <class T>
 void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
               [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
-              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen) {
+              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen,
+              [[maybe_unused]] const double* pk) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
@@ -63,7 +64,7 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const auto w0_1 = kin.w_WB[0][1];
   const auto w0_2 = kin.w_WB[0][2];
   const BodyModel& bm = mb_.bodies[0];
-  const BodyInvariants& inv = *bm.invariants;
+  [[maybe_unused]] const BodyInvariants& inv = *bm.invariants;  // what is not in pk (M_k's constant entries)
   const T vB0_0_0 = R0_00*v0_0 + R0_10*v0_1 + R0_20*v0_2;
   const T vB0_1_0 = R0_01*v0_0 + R0_11*v0_1 + R0_21*v0_2;
   const T vB0_2_0 = R0_02*v0_0 + R0_12*v0_1 + R0_22*v0_2;
@@ -75,21 +76,21 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T wB_0 = w_B[0];
   const T wB_1 = w_B[1];
   const T wB_2 = w_B[2];
-  const auto i0_Js_0_0 = inv.J_slab(0, 0);
-  const auto i0_Js_1_1 = inv.J_slab(1, 1);
-  const auto i0_Js_2_2 = inv.J_slab(2, 2);
-  const auto i0_X0_0_0 = inv.X0(0, 0);
-  const auto i0_X0_0_1 = inv.X0(0, 1);
-  const auto i0_X0_0_2 = inv.X0(0, 2);
-  const auto i0_X0_1_0 = inv.X0(1, 0);
-  const auto i0_X0_1_1 = inv.X0(1, 1);
-  const auto i0_X0_1_2 = inv.X0(1, 2);
-  const auto i0_X0_2_0 = inv.X0(2, 0);
-  const auto i0_X0_2_1 = inv.X0(2, 1);
-  const auto i0_X0_2_2 = inv.X0(2, 2);
-  const auto i0_c0_0_0 = inv.c0[0];
-  const auto i0_c0_1_0 = inv.c0[1];
-  const auto i0_c0_2_0 = inv.c0[2];
+  const double i0_Js_0_0 = pk[0];  // inv.J_slab(0, 0)
+  const double i0_Js_1_1 = pk[1];  // inv.J_slab(1, 1)
+  const double i0_Js_2_2 = pk[2];  // inv.J_slab(2, 2)
+  const double i0_X0_0_0 = pk[3];  // inv.X0(0, 0)
+  const double i0_X0_0_1 = pk[4];  // inv.X0(0, 1)
+  const double i0_X0_0_2 = pk[5];  // inv.X0(0, 2)
+  const double i0_X0_1_0 = pk[6];  // inv.X0(1, 0)
+  const double i0_X0_1_1 = pk[7];  // inv.X0(1, 1)
+  const double i0_X0_1_2 = pk[8];  // inv.X0(1, 2)
+  const double i0_X0_2_0 = pk[9];  // inv.X0(2, 0)
+  const double i0_X0_2_1 = pk[10];  // inv.X0(2, 1)
+  const double i0_X0_2_2 = pk[11];  // inv.X0(2, 2)
+  const double i0_c0_0_0 = pk[12];  // inv.c0[0]
+  const double i0_c0_1_0 = pk[13];  // inv.c0[1]
+  const double i0_c0_2_0 = pk[14];  // inv.c0[2]
   const T tm0_0 = i0_Js_0_0 + i0_X0_1_1 + i0_X0_2_2;
   const T tm0_1 = i0_Js_1_1 + i0_X0_0_0 + i0_X0_2_2;
   const T tm0_2 = i0_Js_2_2 + i0_X0_0_0 + i0_X0_1_1;
@@ -152,7 +153,8 @@ void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
 template <class T>
 void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
               [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
-              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen) {
+              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen,
+              [[maybe_unused]] const double* pk) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
@@ -178,7 +180,7 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const auto w1_1 = kin.w_WB[1][1];
   const auto w1_2 = kin.w_WB[1][2];
   const BodyModel& bm = mb_.bodies[1];
-  const BodyInvariants& inv = *bm.invariants;
+  [[maybe_unused]] const BodyInvariants& inv = *bm.invariants;  // what is not in pk (M_k's constant entries)
   const T acc1_0_0 = R1_00*a1_0 + R1_10*a1_1 + R1_20*a1_2;
   const T acc1_1_0 = R1_01*a1_0 + R1_11*a1_1 + R1_21*a1_2;
   const T acc1_2_0 = R1_02*a1_0 + R1_12*a1_1 + R1_22*a1_2;
@@ -196,11 +198,11 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T wB_0 = w_B[0];
   const T wB_1 = w_B[1];
   const T wB_2 = w_B[2];
-  const auto i1_Js_0_0 = inv.J_slab(0, 0);
-  const auto i1_Js_1_1 = inv.J_slab(1, 1);
-  const auto i1_Js_2_2 = inv.J_slab(2, 2);
-  const auto i1_X0_0_0 = inv.X0(0, 0);
-  const auto i1_c0_0_0 = inv.c0[0];
+  const double i1_Js_0_0 = pk[0];  // inv.J_slab(0, 0)
+  const double i1_Js_1_1 = pk[1];  // inv.J_slab(1, 1)
+  const double i1_Js_2_2 = pk[2];  // inv.J_slab(2, 2)
+  const double i1_X0_0_0 = pk[3];  // inv.X0(0, 0)
+  const double i1_c0_0_0 = pk[4];  // inv.c0[0]
   const T tm1_0 = i1_Js_1_1 + i1_X0_0_0;
   const T tm1_1 = i1_Js_2_2 + i1_X0_0_0;
   const T tm1_2 = i1_c0_0_0*wB_0;
@@ -252,7 +254,8 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
 template <class T>
 void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
               [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
-              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen) {
+              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen,
+              [[maybe_unused]] const double* pk) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
@@ -278,7 +281,7 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const auto w2_1 = kin.w_WB[2][1];
   const auto w2_2 = kin.w_WB[2][2];
   const BodyModel& bm = mb_.bodies[2];
-  const BodyInvariants& inv = *bm.invariants;
+  [[maybe_unused]] const BodyInvariants& inv = *bm.invariants;  // what is not in pk (M_k's constant entries)
   const T acc2_0_0 = R2_00*a2_0 + R2_10*a2_1 + R2_20*a2_2;
   const T acc2_1_0 = R2_01*a2_0 + R2_11*a2_1 + R2_21*a2_2;
   const T acc2_2_0 = R2_02*a2_0 + R2_12*a2_1 + R2_22*a2_2;
@@ -296,15 +299,15 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T wB_0 = w_B[0];
   const T wB_1 = w_B[1];
   const T wB_2 = w_B[2];
-  const auto i2_Js_0_0 = inv.J_slab(0, 0);
-  const auto i2_Js_1_1 = inv.J_slab(1, 1);
-  const auto i2_Js_2_2 = inv.J_slab(2, 2);
-  const auto i2_X0_0_0 = inv.X0(0, 0);
-  const auto i2_X0_0_1 = inv.X0(0, 1);
-  const auto i2_X0_1_0 = inv.X0(1, 0);
-  const auto i2_X0_1_1 = inv.X0(1, 1);
-  const auto i2_c0_0_0 = inv.c0[0];
-  const auto i2_c0_1_0 = inv.c0[1];
+  const double i2_Js_0_0 = pk[0];  // inv.J_slab(0, 0)
+  const double i2_Js_1_1 = pk[1];  // inv.J_slab(1, 1)
+  const double i2_Js_2_2 = pk[2];  // inv.J_slab(2, 2)
+  const double i2_X0_0_0 = pk[3];  // inv.X0(0, 0)
+  const double i2_X0_0_1 = pk[4];  // inv.X0(0, 1)
+  const double i2_X0_1_0 = pk[5];  // inv.X0(1, 0)
+  const double i2_X0_1_1 = pk[6];  // inv.X0(1, 1)
+  const double i2_c0_0_0 = pk[7];  // inv.c0[0]
+  const double i2_c0_1_0 = pk[8];  // inv.c0[1]
   const T tm2_0 = i2_Js_0_0 + i2_X0_1_1;
   const T tm2_1 = i2_Js_1_1 + i2_X0_0_0;
   const T tm2_2 = i2_Js_2_2 + i2_X0_0_0 + i2_X0_1_1;
@@ -366,7 +369,8 @@ void outward2([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
 template <class T>
 void outward3([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
               [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
-              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen) {
+              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen,
+              [[maybe_unused]] const double* pk) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
@@ -392,7 +396,7 @@ void outward3([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const auto w3_1 = kin.w_WB[3][1];
   const auto w3_2 = kin.w_WB[3][2];
   const BodyModel& bm = mb_.bodies[3];
-  const BodyInvariants& inv = *bm.invariants;
+  [[maybe_unused]] const BodyInvariants& inv = *bm.invariants;  // what is not in pk (M_k's constant entries)
   const T acc3_0_0 = R3_00*a3_0 + R3_10*a3_1 + R3_20*a3_2;
   const T acc3_1_0 = R3_01*a3_0 + R3_11*a3_1 + R3_21*a3_2;
   const T acc3_2_0 = R3_02*a3_0 + R3_12*a3_1 + R3_22*a3_2;
@@ -410,15 +414,15 @@ void outward3([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T wB_0 = w_B[0];
   const T wB_1 = w_B[1];
   const T wB_2 = w_B[2];
-  const auto i3_Js_0_0 = inv.J_slab(0, 0);
-  const auto i3_Js_1_1 = inv.J_slab(1, 1);
-  const auto i3_Js_2_2 = inv.J_slab(2, 2);
-  const auto i3_X0_0_0 = inv.X0(0, 0);
-  const auto i3_X0_0_2 = inv.X0(0, 2);
-  const auto i3_X0_2_0 = inv.X0(2, 0);
-  const auto i3_X0_2_2 = inv.X0(2, 2);
-  const auto i3_c0_0_0 = inv.c0[0];
-  const auto i3_c0_2_0 = inv.c0[2];
+  const double i3_Js_0_0 = pk[0];  // inv.J_slab(0, 0)
+  const double i3_Js_1_1 = pk[1];  // inv.J_slab(1, 1)
+  const double i3_Js_2_2 = pk[2];  // inv.J_slab(2, 2)
+  const double i3_X0_0_0 = pk[3];  // inv.X0(0, 0)
+  const double i3_X0_0_2 = pk[4];  // inv.X0(0, 2)
+  const double i3_X0_2_0 = pk[5];  // inv.X0(2, 0)
+  const double i3_X0_2_2 = pk[6];  // inv.X0(2, 2)
+  const double i3_c0_0_0 = pk[7];  // inv.c0[0]
+  const double i3_c0_2_0 = pk[8];  // inv.c0[2]
   const T tm3_0 = i3_Js_0_0 + i3_X0_2_2;
   const T tm3_1 = i3_Js_1_1 + i3_X0_0_0 + i3_X0_2_2;
   const T tm3_2 = i3_Js_2_2 + i3_X0_0_0;
@@ -907,10 +911,10 @@ void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOption
   [[maybe_unused]] CompositeT<T>& ws = out.composite;
   out.F.setZero();  // accumulated; B is assigned (DynamicsT's constructor)
   out.kinetic = out.strain = out.potential = out.power_damping = out.power_loads = 0.0;
-  evaluate_steps::outward0(mb_, q, opt, out, 0, ws.Mk0, ws.gen0);
-  evaluate_steps::outward1(mb_, q, opt, out, 1, ws.Mk1, ws.gen1);
-  evaluate_steps::outward2(mb_, q, opt, out, 2, ws.Mk2, ws.gen2);
-  evaluate_steps::outward3(mb_, q, opt, out, 3, ws.Mk3, ws.gen3);
+  evaluate_steps::outward0(mb_, q, opt, out, 0, ws.Mk0, ws.gen0, inertia_pack_.data() + 0);
+  evaluate_steps::outward1(mb_, q, opt, out, 1, ws.Mk1, ws.gen1, inertia_pack_.data() + 15);
+  evaluate_steps::outward2(mb_, q, opt, out, 2, ws.Mk2, ws.gen2, inertia_pack_.data() + 20);
+  evaluate_steps::outward3(mb_, q, opt, out, 3, ws.Mk3, ws.gen3, inertia_pack_.data() + 29);
   evaluate_steps::inward3(out, 3, ws.Mk3, ws.gen3, ws.Mk0, ws.gen0, {{6}});
   evaluate_steps::inward2(out, 2, ws.Mk2, ws.gen2, ws.Mk1, ws.gen1, {{4, 5}});
   evaluate_steps::inward1(out, 1, ws.Mk1, ws.gen1, ws.Mk0, ws.gen0, {{3}});

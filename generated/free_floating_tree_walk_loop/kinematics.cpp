@@ -52,6 +52,60 @@ GeneratedModel::GeneratedModel(const MultibodyModel& mb) : mb_(mb) {
   require(mb.bodies[3].angles[0].axis == 0 && mb.bodies[3].angles[0].mode == DofMode::Locked && mb.bodies[3].angles[0].coord == -1 && mb.bodies[3].angles[0].speed == -1 && mb.bodies[3].angles[0].locked_value == 0.25, "body 4 (arm3): side.r1");
   require(mb.bodies[3].angles[1].axis == 1 && mb.bodies[3].angles[1].mode == DofMode::Free && mb.bodies[3].angles[1].coord == 7 && mb.bodies[3].angles[1].speed == 6, "body 4 (arm3): side.r2");
   require(mb.bodies[3].translations[0].axis == 2 && mb.bodies[3].translations[0].mode == DofMode::Locked && mb.bodies[3].translations[0].coord == -1 && mb.bodies[3].translations[0].speed == -1 && mb.bodies[3].translations[0].locked_value == 0.05, "body 4 (arm3): side.t3");
+  {  // body 1's invariant entries that its steps read
+    [[maybe_unused]] const BodyInvariants& inv = *mb.bodies[0].invariants;
+    double* pack = inertia_pack_.data() + 0;
+    pack[0] = inv.J_slab(0, 0);
+    pack[1] = inv.J_slab(1, 1);
+    pack[2] = inv.J_slab(2, 2);
+    pack[3] = inv.X0(0, 0);
+    pack[4] = inv.X0(0, 1);
+    pack[5] = inv.X0(0, 2);
+    pack[6] = inv.X0(1, 0);
+    pack[7] = inv.X0(1, 1);
+    pack[8] = inv.X0(1, 2);
+    pack[9] = inv.X0(2, 0);
+    pack[10] = inv.X0(2, 1);
+    pack[11] = inv.X0(2, 2);
+    pack[12] = inv.c0[0];
+    pack[13] = inv.c0[1];
+    pack[14] = inv.c0[2];
+  }
+  {  // body 2's invariant entries that its steps read
+    [[maybe_unused]] const BodyInvariants& inv = *mb.bodies[1].invariants;
+    double* pack = inertia_pack_.data() + 15;
+    pack[0] = inv.J_slab(0, 0);
+    pack[1] = inv.J_slab(1, 1);
+    pack[2] = inv.J_slab(2, 2);
+    pack[3] = inv.X0(0, 0);
+    pack[4] = inv.c0[0];
+  }
+  {  // body 3's invariant entries that its steps read
+    [[maybe_unused]] const BodyInvariants& inv = *mb.bodies[2].invariants;
+    double* pack = inertia_pack_.data() + 20;
+    pack[0] = inv.J_slab(0, 0);
+    pack[1] = inv.J_slab(1, 1);
+    pack[2] = inv.J_slab(2, 2);
+    pack[3] = inv.X0(0, 0);
+    pack[4] = inv.X0(0, 1);
+    pack[5] = inv.X0(1, 0);
+    pack[6] = inv.X0(1, 1);
+    pack[7] = inv.c0[0];
+    pack[8] = inv.c0[1];
+  }
+  {  // body 4's invariant entries that its steps read
+    [[maybe_unused]] const BodyInvariants& inv = *mb.bodies[3].invariants;
+    double* pack = inertia_pack_.data() + 29;
+    pack[0] = inv.J_slab(0, 0);
+    pack[1] = inv.J_slab(1, 1);
+    pack[2] = inv.J_slab(2, 2);
+    pack[3] = inv.X0(0, 0);
+    pack[4] = inv.X0(0, 2);
+    pack[5] = inv.X0(2, 0);
+    pack[6] = inv.X0(2, 2);
+    pack[7] = inv.c0[0];
+    pack[8] = inv.c0[2];
+  }
 }
 
 // Each body's kinematics is a function of its own, which reads what it needs of its ancestors'

@@ -34,17 +34,18 @@ namespace evaluate_steps {
 template <class T>
 void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
               [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
-              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen) {
+              [[maybe_unused]] Eigen::Matrix<T, 6, 6>& Mk, Eigen::Matrix<T, 6, 1>& gen,
+              [[maybe_unused]] const double* pk) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
   const auto w0_2 = kin.w_WB[0][2];
   const BodyModel& bm = mb_.bodies[0];
-  const BodyInvariants& inv = *bm.invariants;
+  [[maybe_unused]] const BodyInvariants& inv = *bm.invariants;  // what is not in pk (M_k's constant entries)
   const T wB0_2_0 = w0_2;
   const Vec3T w_B(0, 0, wB0_2_0);
   // M_k(eta) and h_k over the invariants' possibly non-zero entries: 0 operations.
-  const auto i0_Js_2_2 = inv.J_slab(2, 2);
+  const double i0_Js_2_2 = pk[0];  // inv.J_slab(2, 2)
   const T J_22 = i0_Js_2_2;
   // gen_k = -h_k - M_k acc over the non-zero entries of M_k and acc (+ gravity).
   gen[0] = 0;
@@ -66,13 +67,14 @@ template <class T>
 void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
               [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
               [[maybe_unused]] Eigen::Matrix<T, 14, 14>& Mk, Eigen::Matrix<T, 14, 1>& gen,
-              [[maybe_unused]] const int modal_coord, [[maybe_unused]] const int modal_speed) {
+              [[maybe_unused]] const int modal_coord, [[maybe_unused]] const int modal_speed,
+              [[maybe_unused]] const double* pk) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
   const auto w1_2 = kin.w_WB[1][2];
   const BodyModel& bm = mb_.bodies[1];
-  const BodyInvariants& inv = *bm.invariants;
+  [[maybe_unused]] const BodyInvariants& inv = *bm.invariants;  // what is not in pk (M_k's constant entries)
   const T wB1_2_0 = w1_2;
   const Vec3T w_B(0, 0, wB1_2_0);
   const Eigen::Map<const Eigen::Matrix<T, 8, 1>> eta(q + 0);
@@ -95,60 +97,60 @@ void outward1([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const
   const T ed_6 = etad[6];
   const T ed_7 = etad[7];
   const T wB_2 = w_B[2];
-  const auto i1_G0_2_2 = inv.Gamma0(2, 2);
-  const auto i1_G0_2_3 = inv.Gamma0(2, 3);
-  const auto i1_G0_2_4 = inv.Gamma0(2, 4);
-  const auto i1_G1_0_2_2 = inv.Gamma1[0](2, 2);
-  const auto i1_G1_0_2_3 = inv.Gamma1[0](2, 3);
-  const auto i1_G1_0_2_4 = inv.Gamma1[0](2, 4);
-  const auto i1_G1_1_2_2 = inv.Gamma1[1](2, 2);
-  const auto i1_G1_1_2_3 = inv.Gamma1[1](2, 3);
-  const auto i1_G1_1_2_4 = inv.Gamma1[1](2, 4);
-  const auto i1_G1_2_2_0 = inv.Gamma1[2](2, 0);
-  const auto i1_G1_2_2_1 = inv.Gamma1[2](2, 1);
-  const auto i1_G1_3_2_0 = inv.Gamma1[3](2, 0);
-  const auto i1_G1_3_2_1 = inv.Gamma1[3](2, 1);
-  const auto i1_G1_4_2_0 = inv.Gamma1[4](2, 0);
-  const auto i1_G1_4_2_1 = inv.Gamma1[4](2, 1);
-  const auto i1_Jpsi_2_2 = inv.Jpsi(2, 2);
-  const auto i1_Jpsi_2_3 = inv.Jpsi(2, 3);
-  const auto i1_Jpsi_2_4 = inv.Jpsi(2, 4);
-  const auto i1_Js_2_2 = inv.J_slab(2, 2);
-  const auto i1_X0_0_0 = inv.X0(0, 0);
-  const auto i1_X1_0_0_0 = inv.X1[0](0, 0);
-  const auto i1_X1_1_0_0 = inv.X1[1](0, 0);
-  const auto i1_X2_0_0_0 = inv.X2[0](0, 0);
-  const auto i1_X2_18_1_1 = inv.X2[18](1, 1);
-  const auto i1_X2_19_1_1 = inv.X2[19](1, 1);
-  const auto i1_X2_20_1_1 = inv.X2[20](1, 1);
-  const auto i1_X2_26_1_1 = inv.X2[26](1, 1);
-  const auto i1_X2_27_1_1 = inv.X2[27](1, 1);
-  const auto i1_X2_28_1_1 = inv.X2[28](1, 1);
-  const auto i1_X2_34_1_1 = inv.X2[34](1, 1);
-  const auto i1_X2_35_1_1 = inv.X2[35](1, 1);
-  const auto i1_X2_36_1_1 = inv.X2[36](1, 1);
-  const auto i1_X2_45_2_2 = inv.X2[45](2, 2);
-  const auto i1_X2_46_2_2 = inv.X2[46](2, 2);
-  const auto i1_X2_47_2_2 = inv.X2[47](2, 2);
-  const auto i1_X2_53_2_2 = inv.X2[53](2, 2);
-  const auto i1_X2_54_2_2 = inv.X2[54](2, 2);
-  const auto i1_X2_55_2_2 = inv.X2[55](2, 2);
-  const auto i1_X2_61_2_2 = inv.X2[61](2, 2);
-  const auto i1_X2_62_2_2 = inv.X2[62](2, 2);
-  const auto i1_X2_63_2_2 = inv.X2[63](2, 2);
-  const auto i1_X2_9_0_0 = inv.X2[9](0, 0);
-  const auto i1_cw_10_2_0 = inv.w[10][2];
-  const auto i1_cw_11_2_0 = inv.w[11][2];
-  const auto i1_cw_12_2_0 = inv.w[12][2];
-  const auto i1_cw_16_2_0 = inv.w[16][2];
-  const auto i1_cw_17_2_0 = inv.w[17][2];
-  const auto i1_cw_24_2_0 = inv.w[24][2];
-  const auto i1_cw_25_2_0 = inv.w[25][2];
-  const auto i1_cw_2_2_0 = inv.w[2][2];
-  const auto i1_cw_32_2_0 = inv.w[32][2];
-  const auto i1_cw_33_2_0 = inv.w[33][2];
-  const auto i1_cw_3_2_0 = inv.w[3][2];
-  const auto i1_cw_4_2_0 = inv.w[4][2];
+  const double i1_G0_2_2 = pk[0];  // inv.Gamma0(2, 2)
+  const double i1_G0_2_3 = pk[1];  // inv.Gamma0(2, 3)
+  const double i1_G0_2_4 = pk[2];  // inv.Gamma0(2, 4)
+  const double i1_G1_0_2_2 = pk[3];  // inv.Gamma1[0](2, 2)
+  const double i1_G1_0_2_3 = pk[4];  // inv.Gamma1[0](2, 3)
+  const double i1_G1_0_2_4 = pk[5];  // inv.Gamma1[0](2, 4)
+  const double i1_G1_1_2_2 = pk[6];  // inv.Gamma1[1](2, 2)
+  const double i1_G1_1_2_3 = pk[7];  // inv.Gamma1[1](2, 3)
+  const double i1_G1_1_2_4 = pk[8];  // inv.Gamma1[1](2, 4)
+  const double i1_G1_2_2_0 = pk[9];  // inv.Gamma1[2](2, 0)
+  const double i1_G1_2_2_1 = pk[10];  // inv.Gamma1[2](2, 1)
+  const double i1_G1_3_2_0 = pk[11];  // inv.Gamma1[3](2, 0)
+  const double i1_G1_3_2_1 = pk[12];  // inv.Gamma1[3](2, 1)
+  const double i1_G1_4_2_0 = pk[13];  // inv.Gamma1[4](2, 0)
+  const double i1_G1_4_2_1 = pk[14];  // inv.Gamma1[4](2, 1)
+  const double i1_Jpsi_2_2 = pk[15];  // inv.Jpsi(2, 2)
+  const double i1_Jpsi_2_3 = pk[16];  // inv.Jpsi(2, 3)
+  const double i1_Jpsi_2_4 = pk[17];  // inv.Jpsi(2, 4)
+  const double i1_Js_2_2 = pk[18];  // inv.J_slab(2, 2)
+  const double i1_X0_0_0 = pk[19];  // inv.X0(0, 0)
+  const double i1_X1_0_0_0 = pk[20];  // inv.X1[0](0, 0)
+  const double i1_X1_1_0_0 = pk[21];  // inv.X1[1](0, 0)
+  const double i1_X2_0_0_0 = pk[22];  // inv.X2[0](0, 0)
+  const double i1_X2_18_1_1 = pk[23];  // inv.X2[18](1, 1)
+  const double i1_X2_19_1_1 = pk[24];  // inv.X2[19](1, 1)
+  const double i1_X2_20_1_1 = pk[25];  // inv.X2[20](1, 1)
+  const double i1_X2_26_1_1 = pk[26];  // inv.X2[26](1, 1)
+  const double i1_X2_27_1_1 = pk[27];  // inv.X2[27](1, 1)
+  const double i1_X2_28_1_1 = pk[28];  // inv.X2[28](1, 1)
+  const double i1_X2_34_1_1 = pk[29];  // inv.X2[34](1, 1)
+  const double i1_X2_35_1_1 = pk[30];  // inv.X2[35](1, 1)
+  const double i1_X2_36_1_1 = pk[31];  // inv.X2[36](1, 1)
+  const double i1_X2_45_2_2 = pk[32];  // inv.X2[45](2, 2)
+  const double i1_X2_46_2_2 = pk[33];  // inv.X2[46](2, 2)
+  const double i1_X2_47_2_2 = pk[34];  // inv.X2[47](2, 2)
+  const double i1_X2_53_2_2 = pk[35];  // inv.X2[53](2, 2)
+  const double i1_X2_54_2_2 = pk[36];  // inv.X2[54](2, 2)
+  const double i1_X2_55_2_2 = pk[37];  // inv.X2[55](2, 2)
+  const double i1_X2_61_2_2 = pk[38];  // inv.X2[61](2, 2)
+  const double i1_X2_62_2_2 = pk[39];  // inv.X2[62](2, 2)
+  const double i1_X2_63_2_2 = pk[40];  // inv.X2[63](2, 2)
+  const double i1_X2_9_0_0 = pk[41];  // inv.X2[9](0, 0)
+  const double i1_cw_10_2_0 = pk[42];  // inv.w[10][2]
+  const double i1_cw_11_2_0 = pk[43];  // inv.w[11][2]
+  const double i1_cw_12_2_0 = pk[44];  // inv.w[12][2]
+  const double i1_cw_16_2_0 = pk[45];  // inv.w[16][2]
+  const double i1_cw_17_2_0 = pk[46];  // inv.w[17][2]
+  const double i1_cw_24_2_0 = pk[47];  // inv.w[24][2]
+  const double i1_cw_25_2_0 = pk[48];  // inv.w[25][2]
+  const double i1_cw_2_2_0 = pk[49];  // inv.w[2][2]
+  const double i1_cw_32_2_0 = pk[50];  // inv.w[32][2]
+  const double i1_cw_33_2_0 = pk[51];  // inv.w[33][2]
+  const double i1_cw_3_2_0 = pk[52];  // inv.w[3][2]
+  const double i1_cw_4_2_0 = pk[53];  // inv.w[4][2]
   const T tm1_0 = e_2*i1_X2_18_1_1 + e_3*i1_X2_19_1_1 + e_4*i1_X2_20_1_1;
   const T tm1_1 = e_2*i1_X2_26_1_1 + e_3*i1_X2_27_1_1 + e_4*i1_X2_28_1_1;
   const T tm1_2 = e_2*i1_X2_34_1_1 + e_3*i1_X2_35_1_1 + e_4*i1_X2_36_1_1;
@@ -348,8 +350,8 @@ void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOption
   [[maybe_unused]] CompositeT<T>& ws = out.composite;
   out.F.setZero();  // accumulated; B is assigned (DynamicsT's constructor)
   out.kinetic = out.strain = out.potential = out.power_damping = out.power_loads = 0.0;
-  evaluate_steps::outward0(mb_, q, opt, out, 0, ws.Mk0, ws.gen0);
-  evaluate_steps::outward1(mb_, q, opt, out, 1, ws.Mk1, ws.gen1, 0, 1);
+  evaluate_steps::outward0(mb_, q, opt, out, 0, ws.Mk0, ws.gen0, inertia_pack_.data() + 0);
+  evaluate_steps::outward1(mb_, q, opt, out, 1, ws.Mk1, ws.gen1, 0, 1, inertia_pack_.data() + 1);
   evaluate_steps::inward1(out, 1, ws.Mk1, ws.gen1, ws.Mk0, ws.gen0, {{1, 2, 3, 4, 5, 6, 7, 8}});
   evaluate_steps::inward0(out, 0, ws.Mk0, ws.gen0, {{0}});
 

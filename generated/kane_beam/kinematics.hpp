@@ -159,6 +159,10 @@ class GeneratedModel {
 
  private:
   const MultibodyModel& mb_;
+  // The inertia invariants' entries that the bodies' steps read (pk, body by body), copied from the model at
+  // construction, as their zero patterns are checked then: contiguous, where the invariants' blocks are apart
+  // (X2 of 16 modes alone is 256 3 x 3 blocks) and each read follows a pointer or two.
+  std::array<double, 55> inertia_pack_{};
   // The G_j of the beams whose modes share one pattern, mode-innermost (membrane_products()), copied from the
   // model at construction, as the zero patterns are checked then.
   std::array<double, 36> membrane_pack_{};

@@ -35,12 +35,13 @@ template <class T>
 void outward0([[maybe_unused]] const MultibodyModel& mb_, [[maybe_unused]] const T* q,
               [[maybe_unused]] const EvalOptions& opt, DynamicsT<T>& out, [[maybe_unused]] const int k,
               [[maybe_unused]] Eigen::Matrix<T, 18, 18>& Mk, Eigen::Matrix<T, 18, 1>& gen,
-              [[maybe_unused]] const int modal_coord, [[maybe_unused]] const int modal_speed) {
+              [[maybe_unused]] const int modal_coord, [[maybe_unused]] const int modal_speed,
+              [[maybe_unused]] const double* pk) {
   using std::sin, std::cos, std::tan, std::sqrt, std::exp, std::log, std::fabs, std::atan2, std::pow;
   using Vec3T = Eigen::Matrix<T, 3, 1>;
   [[maybe_unused]] const KinematicsT<T>& kin = out.kin;
   const BodyModel& bm = mb_.bodies[0];
-  const BodyInvariants& inv = *bm.invariants;
+  [[maybe_unused]] const BodyInvariants& inv = *bm.invariants;  // what is not in pk (M_k's constant entries)
   const Vec3T w_B(0, 0, 0);
   const Eigen::Map<const Eigen::Matrix<T, 12, 1>> eta(q + 0);
   const Eigen::Matrix<T, 12, 1> etad = kin.u.template segment<12>(0);
@@ -232,7 +233,7 @@ void GeneratedModel::evaluate(double t, const T* q, const T* y, const EvalOption
   [[maybe_unused]] CompositeT<T>& ws = out.composite;
   out.F.setZero();  // accumulated; B is assigned (DynamicsT's constructor)
   out.kinetic = out.strain = out.potential = out.power_damping = out.power_loads = 0.0;
-  evaluate_steps::outward0(mb_, q, opt, out, 0, ws.Mk0, ws.gen0, 0, 0);
+  evaluate_steps::outward0(mb_, q, opt, out, 0, ws.Mk0, ws.gen0, 0, 0, nullptr);
 
   {  // Applied load 1: force on body 1 (beam), body components; its value, point and shapes are model data.
     // It joins the body's generalized forces (body components), as in the generic engine.

@@ -72,6 +72,9 @@ class BodyDynamics:
     frame_ops: int  # P, acc, w_B, g_B after CSE
     ops: int  # everything of the body
     reads: List[Tuple[str, emit.Ref]] = field(default_factory=list)  # kinematics results it reads
+    # Where its inertia.reads start in GeneratedModel's inertia pack (the invariants' entries it reads, copied
+    # contiguous at construction).
+    pack_offset: int = 0
 
     @property
     def ki(self):
@@ -551,6 +554,7 @@ class DynamicsContext:
     constant_mass: bool  # b is the same at every state, time and option (constant_mass())
     membrane_products: List[MembraneProducts]
     membrane_pack: int  # membrane_pack_size() of them
+    inertia_pack: int  # the bodies' inertia.reads, all of them
     prescribed_rows: List[PrescribedRow]
     held_speeds: List[int]  # held_speeds()
     held_ldlt: Optional[ldlt.Kernel]  # the LDL^T of b with them held, None without any
@@ -587,12 +591,17 @@ def dynamics_context(model, topo, outs, syms, column_walk="auto"):
                                profile=l.has_profile, M=b.n_modes, modal_coord=b.modal_coord, modal_speed=b.modal_speed))
     pattern = mass_pattern(model, inward)
     held = held_speeds(model, topo, bodies)
+    inertia_pack = 0
+    for bd in bodies:
+        bd.pack_offset = inertia_pack
+        inertia_pack += len(bd.inertia.reads)
     products = membrane_products(topo, bodies)
     return DynamicsContext(bodies=bodies, inward=inward, ldlt=ldlt.kernel(pattern), gravity=None if model.gravity_zero else list(model.gravity),
                            loads=loads, reduction=reduction(model),
                            mass_pattern=pattern, symmetric_copies=symmetric_copies(model, inward),
                            constant_mass=constant_mass(model, bodies, inward),
                            membrane_products=products, membrane_pack=membrane_pack_size(products),
+                           inertia_pack=inertia_pack,
                            prescribed_rows=prescribed_rows(model, inward), held_speeds=held,
                            held_ldlt=ldlt.kernel(held_pattern(pattern, held)) if held else None,
                            walk_bodies=walk_bodies(topo, outs) if looped else None, uses_opt=any(bd.has_membrane for bd in bodies),
