@@ -30,8 +30,8 @@ bool GeneratedModel::membrane_products(int body, const double* eta, const double
                                        double* etad_G_eta, double* G_eta) const {
   switch (body) {
     case 2: {
-      // The 3 modes' G_j share one pattern: each product is a loop over the modes on their entries packed
-      // mode-innermost (membrane_pack_), which the compiler vectorises; each mode's sums keep the order above.
+      // The 3 modes' G_j share one pattern: the products are a loop over the modes on their entries packed
+      // mode-innermost (membrane_pack_); each mode's sums keep the order of the per-mode code below.
       // eta and eta' are read before the first store into G_eta, which the compiler cannot tell apart from them.
       const double* g = membrane_pack_.data() + 0;
       const double e6 = eta[6];
@@ -58,86 +58,58 @@ bool GeneratedModel::membrane_products(int body, const double* eta, const double
       const double ed15 = etad[15];
       const double ed16 = etad[16];
       const double ed17 = etad[17];
-      std::array<double, 3> ge, q, qd;
+      // One loop over the modes with every row in it, into local arrays (which nothing else can alias, so the
+      // compiler vectorises the loop whole), copied out after: a loop per row was unrolled into 8.7 KB of code
+      // for kane_beam_axial's ten modes.
+      std::array<double, 36> ge_out;
+      std::array<double, 3> q, qd;
       for (int j = 0; j < 3; ++j) {
-        ge[j] = g[0 + j]*e6 + g[3 + j]*e7 + g[6 + j]*e8 + g[9 + j]*e9 + g[12 + j]*e10 + g[15 + j]*e11;
-        G_eta[18 + j] = ge[j];
-        q[j] = ge[j]*e6;
-        qd[j] = ge[j]*ed6;
+        const double ge6 = g[0 + j]*e6 + g[3 + j]*e7 + g[6 + j]*e8 + g[9 + j]*e9 + g[12 + j]*e10 + g[15 + j]*e11;
+        const double ge7 = g[18 + j]*e6 + g[21 + j]*e7 + g[24 + j]*e8 + g[27 + j]*e9 + g[30 + j]*e10 + g[33 + j]*e11;
+        const double ge8 = g[36 + j]*e6 + g[39 + j]*e7 + g[42 + j]*e8 + g[45 + j]*e9 + g[48 + j]*e10 + g[51 + j]*e11;
+        const double ge9 = g[54 + j]*e6 + g[57 + j]*e7 + g[60 + j]*e8 + g[63 + j]*e9 + g[66 + j]*e10 + g[69 + j]*e11;
+        const double ge10 = g[72 + j]*e6 + g[75 + j]*e7 + g[78 + j]*e8 + g[81 + j]*e9 + g[84 + j]*e10 + g[87 + j]*e11;
+        const double ge11 = g[90 + j]*e6 + g[93 + j]*e7 + g[96 + j]*e8 + g[99 + j]*e9 + g[102 + j]*e10 + g[105 + j]*e11;
+        const double ge12 = g[108 + j]*e12 + g[111 + j]*e13 + g[114 + j]*e14 + g[117 + j]*e15 + g[120 + j]*e16 + g[123 + j]*e17;
+        const double ge13 = g[126 + j]*e12 + g[129 + j]*e13 + g[132 + j]*e14 + g[135 + j]*e15 + g[138 + j]*e16 + g[141 + j]*e17;
+        const double ge14 = g[144 + j]*e12 + g[147 + j]*e13 + g[150 + j]*e14 + g[153 + j]*e15 + g[156 + j]*e16 + g[159 + j]*e17;
+        const double ge15 = g[162 + j]*e12 + g[165 + j]*e13 + g[168 + j]*e14 + g[171 + j]*e15 + g[174 + j]*e16 + g[177 + j]*e17;
+        const double ge16 = g[180 + j]*e12 + g[183 + j]*e13 + g[186 + j]*e14 + g[189 + j]*e15 + g[192 + j]*e16 + g[195 + j]*e17;
+        const double ge17 = g[198 + j]*e12 + g[201 + j]*e13 + g[204 + j]*e14 + g[207 + j]*e15 + g[210 + j]*e16 + g[213 + j]*e17;
+        ge_out[0 + j] = ge6;
+        ge_out[3 + j] = ge7;
+        ge_out[6 + j] = ge8;
+        ge_out[9 + j] = ge9;
+        ge_out[12 + j] = ge10;
+        ge_out[15 + j] = ge11;
+        ge_out[18 + j] = ge12;
+        ge_out[21 + j] = ge13;
+        ge_out[24 + j] = ge14;
+        ge_out[27 + j] = ge15;
+        ge_out[30 + j] = ge16;
+        ge_out[33 + j] = ge17;
+        q[j] = ge6*e6 + ge7*e7 + ge8*e8 + ge9*e9 + ge10*e10 + ge11*e11 + ge12*e12 + ge13*e13 + ge14*e14 + ge15*e15 + ge16*e16 + ge17*e17;
+        qd[j] = ge6*ed6 + ge7*ed7 + ge8*ed8 + ge9*ed9 + ge10*ed10 + ge11*ed11 + ge12*ed12 + ge13*ed13 + ge14*ed14 + ge15*ed15 + ge16*ed16 + ge17*ed17;
       }
-      for (int j = 0; j < 3; ++j) {
-        ge[j] = g[18 + j]*e6 + g[21 + j]*e7 + g[24 + j]*e8 + g[27 + j]*e9 + g[30 + j]*e10 + g[33 + j]*e11;
-        G_eta[21 + j] = ge[j];
-        q[j] += ge[j]*e7;
-        qd[j] += ge[j]*ed7;
-      }
-      for (int j = 0; j < 3; ++j) {
-        ge[j] = g[36 + j]*e6 + g[39 + j]*e7 + g[42 + j]*e8 + g[45 + j]*e9 + g[48 + j]*e10 + g[51 + j]*e11;
-        G_eta[24 + j] = ge[j];
-        q[j] += ge[j]*e8;
-        qd[j] += ge[j]*ed8;
-      }
-      for (int j = 0; j < 3; ++j) {
-        ge[j] = g[54 + j]*e6 + g[57 + j]*e7 + g[60 + j]*e8 + g[63 + j]*e9 + g[66 + j]*e10 + g[69 + j]*e11;
-        G_eta[27 + j] = ge[j];
-        q[j] += ge[j]*e9;
-        qd[j] += ge[j]*ed9;
-      }
-      for (int j = 0; j < 3; ++j) {
-        ge[j] = g[72 + j]*e6 + g[75 + j]*e7 + g[78 + j]*e8 + g[81 + j]*e9 + g[84 + j]*e10 + g[87 + j]*e11;
-        G_eta[30 + j] = ge[j];
-        q[j] += ge[j]*e10;
-        qd[j] += ge[j]*ed10;
-      }
-      for (int j = 0; j < 3; ++j) {
-        ge[j] = g[90 + j]*e6 + g[93 + j]*e7 + g[96 + j]*e8 + g[99 + j]*e9 + g[102 + j]*e10 + g[105 + j]*e11;
-        G_eta[33 + j] = ge[j];
-        q[j] += ge[j]*e11;
-        qd[j] += ge[j]*ed11;
-      }
-      for (int j = 0; j < 3; ++j) {
-        ge[j] = g[108 + j]*e12 + g[111 + j]*e13 + g[114 + j]*e14 + g[117 + j]*e15 + g[120 + j]*e16 + g[123 + j]*e17;
-        G_eta[36 + j] = ge[j];
-        q[j] += ge[j]*e12;
-        qd[j] += ge[j]*ed12;
-      }
-      for (int j = 0; j < 3; ++j) {
-        ge[j] = g[126 + j]*e12 + g[129 + j]*e13 + g[132 + j]*e14 + g[135 + j]*e15 + g[138 + j]*e16 + g[141 + j]*e17;
-        G_eta[39 + j] = ge[j];
-        q[j] += ge[j]*e13;
-        qd[j] += ge[j]*ed13;
-      }
-      for (int j = 0; j < 3; ++j) {
-        ge[j] = g[144 + j]*e12 + g[147 + j]*e13 + g[150 + j]*e14 + g[153 + j]*e15 + g[156 + j]*e16 + g[159 + j]*e17;
-        G_eta[42 + j] = ge[j];
-        q[j] += ge[j]*e14;
-        qd[j] += ge[j]*ed14;
-      }
-      for (int j = 0; j < 3; ++j) {
-        ge[j] = g[162 + j]*e12 + g[165 + j]*e13 + g[168 + j]*e14 + g[171 + j]*e15 + g[174 + j]*e16 + g[177 + j]*e17;
-        G_eta[45 + j] = ge[j];
-        q[j] += ge[j]*e15;
-        qd[j] += ge[j]*ed15;
-      }
-      for (int j = 0; j < 3; ++j) {
-        ge[j] = g[180 + j]*e12 + g[183 + j]*e13 + g[186 + j]*e14 + g[189 + j]*e15 + g[192 + j]*e16 + g[195 + j]*e17;
-        G_eta[48 + j] = ge[j];
-        q[j] += ge[j]*e16;
-        qd[j] += ge[j]*ed16;
-      }
-      for (int j = 0; j < 3; ++j) {
-        ge[j] = g[198 + j]*e12 + g[201 + j]*e13 + g[204 + j]*e14 + g[207 + j]*e15 + g[210 + j]*e16 + g[213 + j]*e17;
-        G_eta[51 + j] = ge[j];
-        q[j] += ge[j]*e17;
-        qd[j] += ge[j]*ed17;
-      }
+      std::copy_n(ge_out.data() + 0, 3, G_eta + 18);
+      std::copy_n(ge_out.data() + 3, 3, G_eta + 21);
+      std::copy_n(ge_out.data() + 6, 3, G_eta + 24);
+      std::copy_n(ge_out.data() + 9, 3, G_eta + 27);
+      std::copy_n(ge_out.data() + 12, 3, G_eta + 30);
+      std::copy_n(ge_out.data() + 15, 3, G_eta + 33);
+      std::copy_n(ge_out.data() + 18, 3, G_eta + 36);
+      std::copy_n(ge_out.data() + 21, 3, G_eta + 39);
+      std::copy_n(ge_out.data() + 24, 3, G_eta + 42);
+      std::copy_n(ge_out.data() + 27, 3, G_eta + 45);
+      std::copy_n(ge_out.data() + 30, 3, G_eta + 48);
+      std::copy_n(ge_out.data() + 33, 3, G_eta + 51);
       std::copy(q.begin(), q.end(), eta_G_eta);
       std::copy(qd.begin(), qd.end(), etad_G_eta);
       return true;
     }
     case 3: {
-      // The 2 modes' G_j share one pattern: each product is a loop over the modes on their entries packed
-      // mode-innermost (membrane_pack_), which the compiler vectorises; each mode's sums keep the order above.
+      // The 2 modes' G_j share one pattern: the products are a loop over the modes on their entries packed
+      // mode-innermost (membrane_pack_); each mode's sums keep the order of the per-mode code below.
       // eta and eta' are read before the first store into G_eta, which the compiler cannot tell apart from them.
       const double* g = membrane_pack_.data() + 216;
       const double e4 = eta[4];
@@ -154,49 +126,36 @@ bool GeneratedModel::membrane_products(int body, const double* eta, const double
       const double ed8 = etad[8];
       const double ed9 = etad[9];
       const double ed10 = etad[10];
-      std::array<double, 2> ge, q, qd;
+      // One loop over the modes with every row in it, into local arrays (which nothing else can alias, so the
+      // compiler vectorises the loop whole), copied out after: a loop per row was unrolled into 8.7 KB of code
+      // for kane_beam_axial's ten modes.
+      std::array<double, 14> ge_out;
+      std::array<double, 2> q, qd;
       for (int j = 0; j < 2; ++j) {
-        ge[j] = g[0 + j]*e4 + g[2 + j]*e5 + g[4 + j]*e6;
-        G_eta[8 + j] = ge[j];
-        q[j] = ge[j]*e4;
-        qd[j] = ge[j]*ed4;
+        const double ge4 = g[0 + j]*e4 + g[2 + j]*e5 + g[4 + j]*e6;
+        const double ge5 = g[6 + j]*e4 + g[8 + j]*e5 + g[10 + j]*e6;
+        const double ge6 = g[12 + j]*e4 + g[14 + j]*e5 + g[16 + j]*e6;
+        const double ge7 = g[18 + j]*e7 + g[20 + j]*e8 + g[22 + j]*e9 + g[24 + j]*e10;
+        const double ge8 = g[26 + j]*e7 + g[28 + j]*e8 + g[30 + j]*e9 + g[32 + j]*e10;
+        const double ge9 = g[34 + j]*e7 + g[36 + j]*e8 + g[38 + j]*e9 + g[40 + j]*e10;
+        const double ge10 = g[42 + j]*e7 + g[44 + j]*e8 + g[46 + j]*e9 + g[48 + j]*e10;
+        ge_out[0 + j] = ge4;
+        ge_out[2 + j] = ge5;
+        ge_out[4 + j] = ge6;
+        ge_out[6 + j] = ge7;
+        ge_out[8 + j] = ge8;
+        ge_out[10 + j] = ge9;
+        ge_out[12 + j] = ge10;
+        q[j] = ge4*e4 + ge5*e5 + ge6*e6 + ge7*e7 + ge8*e8 + ge9*e9 + ge10*e10;
+        qd[j] = ge4*ed4 + ge5*ed5 + ge6*ed6 + ge7*ed7 + ge8*ed8 + ge9*ed9 + ge10*ed10;
       }
-      for (int j = 0; j < 2; ++j) {
-        ge[j] = g[6 + j]*e4 + g[8 + j]*e5 + g[10 + j]*e6;
-        G_eta[10 + j] = ge[j];
-        q[j] += ge[j]*e5;
-        qd[j] += ge[j]*ed5;
-      }
-      for (int j = 0; j < 2; ++j) {
-        ge[j] = g[12 + j]*e4 + g[14 + j]*e5 + g[16 + j]*e6;
-        G_eta[12 + j] = ge[j];
-        q[j] += ge[j]*e6;
-        qd[j] += ge[j]*ed6;
-      }
-      for (int j = 0; j < 2; ++j) {
-        ge[j] = g[18 + j]*e7 + g[20 + j]*e8 + g[22 + j]*e9 + g[24 + j]*e10;
-        G_eta[14 + j] = ge[j];
-        q[j] += ge[j]*e7;
-        qd[j] += ge[j]*ed7;
-      }
-      for (int j = 0; j < 2; ++j) {
-        ge[j] = g[26 + j]*e7 + g[28 + j]*e8 + g[30 + j]*e9 + g[32 + j]*e10;
-        G_eta[16 + j] = ge[j];
-        q[j] += ge[j]*e8;
-        qd[j] += ge[j]*ed8;
-      }
-      for (int j = 0; j < 2; ++j) {
-        ge[j] = g[34 + j]*e7 + g[36 + j]*e8 + g[38 + j]*e9 + g[40 + j]*e10;
-        G_eta[18 + j] = ge[j];
-        q[j] += ge[j]*e9;
-        qd[j] += ge[j]*ed9;
-      }
-      for (int j = 0; j < 2; ++j) {
-        ge[j] = g[42 + j]*e7 + g[44 + j]*e8 + g[46 + j]*e9 + g[48 + j]*e10;
-        G_eta[20 + j] = ge[j];
-        q[j] += ge[j]*e10;
-        qd[j] += ge[j]*ed10;
-      }
+      std::copy_n(ge_out.data() + 0, 2, G_eta + 8);
+      std::copy_n(ge_out.data() + 2, 2, G_eta + 10);
+      std::copy_n(ge_out.data() + 4, 2, G_eta + 12);
+      std::copy_n(ge_out.data() + 6, 2, G_eta + 14);
+      std::copy_n(ge_out.data() + 8, 2, G_eta + 16);
+      std::copy_n(ge_out.data() + 10, 2, G_eta + 18);
+      std::copy_n(ge_out.data() + 12, 2, G_eta + 20);
       std::copy(q.begin(), q.end(), eta_G_eta);
       std::copy(qd.begin(), qd.end(), etad_G_eta);
       return true;

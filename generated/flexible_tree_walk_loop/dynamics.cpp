@@ -29,8 +29,8 @@ bool GeneratedModel::membrane_products(int body, const double* eta, const double
                                        double* etad_G_eta, double* G_eta) const {
   switch (body) {
     case 2: {
-      // The 1 modes' G_j share one pattern: each product is a loop over the modes on their entries packed
-      // mode-innermost (membrane_pack_), which the compiler vectorises; each mode's sums keep the order above.
+      // The 1 modes' G_j share one pattern: the products are a loop over the modes on their entries packed
+      // mode-innermost (membrane_pack_); each mode's sums keep the order of the per-mode code below.
       // eta and eta' are read before the first store into G_eta, which the compiler cannot tell apart from them.
       const double* g = membrane_pack_.data() + 0;
       const double e2 = eta[2];
@@ -41,38 +41,34 @@ bool GeneratedModel::membrane_products(int body, const double* eta, const double
       const double ed3 = etad[3];
       const double ed4 = etad[4];
       const double ed5 = etad[5];
-      std::array<double, 1> ge, q, qd;
+      // One loop over the modes with every row in it, into local arrays (which nothing else can alias, so the
+      // compiler vectorises the loop whole), copied out after: a loop per row was unrolled into 8.7 KB of code
+      // for kane_beam_axial's ten modes.
+      std::array<double, 4> ge_out;
+      std::array<double, 1> q, qd;
       for (int j = 0; j < 1; ++j) {
-        ge[j] = g[0 + j]*e2 + g[1 + j]*e3;
-        G_eta[2 + j] = ge[j];
-        q[j] = ge[j]*e2;
-        qd[j] = ge[j]*ed2;
+        const double ge2 = g[0 + j]*e2 + g[1 + j]*e3;
+        const double ge3 = g[2 + j]*e2 + g[3 + j]*e3;
+        const double ge4 = g[4 + j]*e4 + g[5 + j]*e5;
+        const double ge5 = g[6 + j]*e4 + g[7 + j]*e5;
+        ge_out[0 + j] = ge2;
+        ge_out[1 + j] = ge3;
+        ge_out[2 + j] = ge4;
+        ge_out[3 + j] = ge5;
+        q[j] = ge2*e2 + ge3*e3 + ge4*e4 + ge5*e5;
+        qd[j] = ge2*ed2 + ge3*ed3 + ge4*ed4 + ge5*ed5;
       }
-      for (int j = 0; j < 1; ++j) {
-        ge[j] = g[2 + j]*e2 + g[3 + j]*e3;
-        G_eta[3 + j] = ge[j];
-        q[j] += ge[j]*e3;
-        qd[j] += ge[j]*ed3;
-      }
-      for (int j = 0; j < 1; ++j) {
-        ge[j] = g[4 + j]*e4 + g[5 + j]*e5;
-        G_eta[4 + j] = ge[j];
-        q[j] += ge[j]*e4;
-        qd[j] += ge[j]*ed4;
-      }
-      for (int j = 0; j < 1; ++j) {
-        ge[j] = g[6 + j]*e4 + g[7 + j]*e5;
-        G_eta[5 + j] = ge[j];
-        q[j] += ge[j]*e5;
-        qd[j] += ge[j]*ed5;
-      }
+      std::copy_n(ge_out.data() + 0, 1, G_eta + 2);
+      std::copy_n(ge_out.data() + 1, 1, G_eta + 3);
+      std::copy_n(ge_out.data() + 2, 1, G_eta + 4);
+      std::copy_n(ge_out.data() + 3, 1, G_eta + 5);
       std::copy(q.begin(), q.end(), eta_G_eta);
       std::copy(qd.begin(), qd.end(), etad_G_eta);
       return true;
     }
     case 3: {
-      // The 1 modes' G_j share one pattern: each product is a loop over the modes on their entries packed
-      // mode-innermost (membrane_pack_), which the compiler vectorises; each mode's sums keep the order above.
+      // The 1 modes' G_j share one pattern: the products are a loop over the modes on their entries packed
+      // mode-innermost (membrane_pack_); each mode's sums keep the order of the per-mode code below.
       // eta and eta' are read before the first store into G_eta, which the compiler cannot tell apart from them.
       const double* g = membrane_pack_.data() + 8;
       const double e2 = eta[2];
@@ -83,31 +79,27 @@ bool GeneratedModel::membrane_products(int body, const double* eta, const double
       const double ed3 = etad[3];
       const double ed4 = etad[4];
       const double ed5 = etad[5];
-      std::array<double, 1> ge, q, qd;
+      // One loop over the modes with every row in it, into local arrays (which nothing else can alias, so the
+      // compiler vectorises the loop whole), copied out after: a loop per row was unrolled into 8.7 KB of code
+      // for kane_beam_axial's ten modes.
+      std::array<double, 4> ge_out;
+      std::array<double, 1> q, qd;
       for (int j = 0; j < 1; ++j) {
-        ge[j] = g[0 + j]*e2 + g[1 + j]*e3;
-        G_eta[2 + j] = ge[j];
-        q[j] = ge[j]*e2;
-        qd[j] = ge[j]*ed2;
+        const double ge2 = g[0 + j]*e2 + g[1 + j]*e3;
+        const double ge3 = g[2 + j]*e2 + g[3 + j]*e3;
+        const double ge4 = g[4 + j]*e4 + g[5 + j]*e5;
+        const double ge5 = g[6 + j]*e4 + g[7 + j]*e5;
+        ge_out[0 + j] = ge2;
+        ge_out[1 + j] = ge3;
+        ge_out[2 + j] = ge4;
+        ge_out[3 + j] = ge5;
+        q[j] = ge2*e2 + ge3*e3 + ge4*e4 + ge5*e5;
+        qd[j] = ge2*ed2 + ge3*ed3 + ge4*ed4 + ge5*ed5;
       }
-      for (int j = 0; j < 1; ++j) {
-        ge[j] = g[2 + j]*e2 + g[3 + j]*e3;
-        G_eta[3 + j] = ge[j];
-        q[j] += ge[j]*e3;
-        qd[j] += ge[j]*ed3;
-      }
-      for (int j = 0; j < 1; ++j) {
-        ge[j] = g[4 + j]*e4 + g[5 + j]*e5;
-        G_eta[4 + j] = ge[j];
-        q[j] += ge[j]*e4;
-        qd[j] += ge[j]*ed4;
-      }
-      for (int j = 0; j < 1; ++j) {
-        ge[j] = g[6 + j]*e4 + g[7 + j]*e5;
-        G_eta[5 + j] = ge[j];
-        q[j] += ge[j]*e5;
-        qd[j] += ge[j]*ed5;
-      }
+      std::copy_n(ge_out.data() + 0, 1, G_eta + 2);
+      std::copy_n(ge_out.data() + 1, 1, G_eta + 3);
+      std::copy_n(ge_out.data() + 2, 1, G_eta + 4);
+      std::copy_n(ge_out.data() + 3, 1, G_eta + 5);
       std::copy(q.begin(), q.end(), eta_G_eta);
       std::copy(qd.begin(), qd.end(), etad_G_eta);
       return true;

@@ -39,8 +39,8 @@ bool GeneratedModel::membrane_products(int body, const double* eta, const double
                                        double* etad_G_eta, double* G_eta) const {
   switch (body) {
     case 3: {
-      // The 2 modes' G_j share one pattern: each product is a loop over the modes on their entries packed
-      // mode-innermost (membrane_pack_), which the compiler vectorises; each mode's sums keep the order above.
+      // The 2 modes' G_j share one pattern: the products are a loop over the modes on their entries packed
+      // mode-innermost (membrane_pack_); each mode's sums keep the order of the per-mode code below.
       // eta and eta' are read before the first store into G_eta, which the compiler cannot tell apart from them.
       const double* g = membrane_pack_.data() + 0;
       const double e3 = eta[3];
@@ -55,43 +55,33 @@ bool GeneratedModel::membrane_products(int body, const double* eta, const double
       const double ed6 = etad[6];
       const double ed7 = etad[7];
       const double ed8 = etad[8];
-      std::array<double, 2> ge, q, qd;
+      // One loop over the modes with every row in it, into local arrays (which nothing else can alias, so the
+      // compiler vectorises the loop whole), copied out after: a loop per row was unrolled into 8.7 KB of code
+      // for kane_beam_axial's ten modes.
+      std::array<double, 12> ge_out;
+      std::array<double, 2> q, qd;
       for (int j = 0; j < 2; ++j) {
-        ge[j] = g[0 + j]*e3 + g[2 + j]*e4 + g[4 + j]*e5;
-        G_eta[6 + j] = ge[j];
-        q[j] = ge[j]*e3;
-        qd[j] = ge[j]*ed3;
+        const double ge3 = g[0 + j]*e3 + g[2 + j]*e4 + g[4 + j]*e5;
+        const double ge4 = g[6 + j]*e3 + g[8 + j]*e4 + g[10 + j]*e5;
+        const double ge5 = g[12 + j]*e3 + g[14 + j]*e4 + g[16 + j]*e5;
+        const double ge6 = g[18 + j]*e6 + g[20 + j]*e7 + g[22 + j]*e8;
+        const double ge7 = g[24 + j]*e6 + g[26 + j]*e7 + g[28 + j]*e8;
+        const double ge8 = g[30 + j]*e6 + g[32 + j]*e7 + g[34 + j]*e8;
+        ge_out[0 + j] = ge3;
+        ge_out[2 + j] = ge4;
+        ge_out[4 + j] = ge5;
+        ge_out[6 + j] = ge6;
+        ge_out[8 + j] = ge7;
+        ge_out[10 + j] = ge8;
+        q[j] = ge3*e3 + ge4*e4 + ge5*e5 + ge6*e6 + ge7*e7 + ge8*e8;
+        qd[j] = ge3*ed3 + ge4*ed4 + ge5*ed5 + ge6*ed6 + ge7*ed7 + ge8*ed8;
       }
-      for (int j = 0; j < 2; ++j) {
-        ge[j] = g[6 + j]*e3 + g[8 + j]*e4 + g[10 + j]*e5;
-        G_eta[8 + j] = ge[j];
-        q[j] += ge[j]*e4;
-        qd[j] += ge[j]*ed4;
-      }
-      for (int j = 0; j < 2; ++j) {
-        ge[j] = g[12 + j]*e3 + g[14 + j]*e4 + g[16 + j]*e5;
-        G_eta[10 + j] = ge[j];
-        q[j] += ge[j]*e5;
-        qd[j] += ge[j]*ed5;
-      }
-      for (int j = 0; j < 2; ++j) {
-        ge[j] = g[18 + j]*e6 + g[20 + j]*e7 + g[22 + j]*e8;
-        G_eta[12 + j] = ge[j];
-        q[j] += ge[j]*e6;
-        qd[j] += ge[j]*ed6;
-      }
-      for (int j = 0; j < 2; ++j) {
-        ge[j] = g[24 + j]*e6 + g[26 + j]*e7 + g[28 + j]*e8;
-        G_eta[14 + j] = ge[j];
-        q[j] += ge[j]*e7;
-        qd[j] += ge[j]*ed7;
-      }
-      for (int j = 0; j < 2; ++j) {
-        ge[j] = g[30 + j]*e6 + g[32 + j]*e7 + g[34 + j]*e8;
-        G_eta[16 + j] = ge[j];
-        q[j] += ge[j]*e8;
-        qd[j] += ge[j]*ed8;
-      }
+      std::copy_n(ge_out.data() + 0, 2, G_eta + 6);
+      std::copy_n(ge_out.data() + 2, 2, G_eta + 8);
+      std::copy_n(ge_out.data() + 4, 2, G_eta + 10);
+      std::copy_n(ge_out.data() + 6, 2, G_eta + 12);
+      std::copy_n(ge_out.data() + 8, 2, G_eta + 14);
+      std::copy_n(ge_out.data() + 10, 2, G_eta + 16);
       std::copy(q.begin(), q.end(), eta_G_eta);
       std::copy(qd.begin(), qd.end(), etad_G_eta);
       return true;

@@ -24,8 +24,8 @@ bool GeneratedModel::membrane_products(int body, const double* eta, const double
                                        double* etad_G_eta, double* G_eta) const {
   switch (body) {
     case 1: {
-      // The 2 modes' G_j share one pattern: each product is a loop over the modes on their entries packed
-      // mode-innermost (membrane_pack_), which the compiler vectorises; each mode's sums keep the order above.
+      // The 2 modes' G_j share one pattern: the products are a loop over the modes on their entries packed
+      // mode-innermost (membrane_pack_); each mode's sums keep the order of the per-mode code below.
       // eta and eta' are read before the first store into G_eta, which the compiler cannot tell apart from them.
       const double* g = membrane_pack_.data() + 0;
       const double e4 = eta[4];
@@ -44,55 +44,39 @@ bool GeneratedModel::membrane_products(int body, const double* eta, const double
       const double ed9 = etad[9];
       const double ed10 = etad[10];
       const double ed11 = etad[11];
-      std::array<double, 2> ge, q, qd;
+      // One loop over the modes with every row in it, into local arrays (which nothing else can alias, so the
+      // compiler vectorises the loop whole), copied out after: a loop per row was unrolled into 8.7 KB of code
+      // for kane_beam_axial's ten modes.
+      std::array<double, 16> ge_out;
+      std::array<double, 2> q, qd;
       for (int j = 0; j < 2; ++j) {
-        ge[j] = g[0 + j]*e4 + g[2 + j]*e5 + g[4 + j]*e6 + g[6 + j]*e7;
-        G_eta[8 + j] = ge[j];
-        q[j] = ge[j]*e4;
-        qd[j] = ge[j]*ed4;
+        const double ge4 = g[0 + j]*e4 + g[2 + j]*e5 + g[4 + j]*e6 + g[6 + j]*e7;
+        const double ge5 = g[8 + j]*e4 + g[10 + j]*e5 + g[12 + j]*e6 + g[14 + j]*e7;
+        const double ge6 = g[16 + j]*e4 + g[18 + j]*e5 + g[20 + j]*e6 + g[22 + j]*e7;
+        const double ge7 = g[24 + j]*e4 + g[26 + j]*e5 + g[28 + j]*e6 + g[30 + j]*e7;
+        const double ge8 = g[32 + j]*e8 + g[34 + j]*e9 + g[36 + j]*e10 + g[38 + j]*e11;
+        const double ge9 = g[40 + j]*e8 + g[42 + j]*e9 + g[44 + j]*e10 + g[46 + j]*e11;
+        const double ge10 = g[48 + j]*e8 + g[50 + j]*e9 + g[52 + j]*e10 + g[54 + j]*e11;
+        const double ge11 = g[56 + j]*e8 + g[58 + j]*e9 + g[60 + j]*e10 + g[62 + j]*e11;
+        ge_out[0 + j] = ge4;
+        ge_out[2 + j] = ge5;
+        ge_out[4 + j] = ge6;
+        ge_out[6 + j] = ge7;
+        ge_out[8 + j] = ge8;
+        ge_out[10 + j] = ge9;
+        ge_out[12 + j] = ge10;
+        ge_out[14 + j] = ge11;
+        q[j] = ge4*e4 + ge5*e5 + ge6*e6 + ge7*e7 + ge8*e8 + ge9*e9 + ge10*e10 + ge11*e11;
+        qd[j] = ge4*ed4 + ge5*ed5 + ge6*ed6 + ge7*ed7 + ge8*ed8 + ge9*ed9 + ge10*ed10 + ge11*ed11;
       }
-      for (int j = 0; j < 2; ++j) {
-        ge[j] = g[8 + j]*e4 + g[10 + j]*e5 + g[12 + j]*e6 + g[14 + j]*e7;
-        G_eta[10 + j] = ge[j];
-        q[j] += ge[j]*e5;
-        qd[j] += ge[j]*ed5;
-      }
-      for (int j = 0; j < 2; ++j) {
-        ge[j] = g[16 + j]*e4 + g[18 + j]*e5 + g[20 + j]*e6 + g[22 + j]*e7;
-        G_eta[12 + j] = ge[j];
-        q[j] += ge[j]*e6;
-        qd[j] += ge[j]*ed6;
-      }
-      for (int j = 0; j < 2; ++j) {
-        ge[j] = g[24 + j]*e4 + g[26 + j]*e5 + g[28 + j]*e6 + g[30 + j]*e7;
-        G_eta[14 + j] = ge[j];
-        q[j] += ge[j]*e7;
-        qd[j] += ge[j]*ed7;
-      }
-      for (int j = 0; j < 2; ++j) {
-        ge[j] = g[32 + j]*e8 + g[34 + j]*e9 + g[36 + j]*e10 + g[38 + j]*e11;
-        G_eta[16 + j] = ge[j];
-        q[j] += ge[j]*e8;
-        qd[j] += ge[j]*ed8;
-      }
-      for (int j = 0; j < 2; ++j) {
-        ge[j] = g[40 + j]*e8 + g[42 + j]*e9 + g[44 + j]*e10 + g[46 + j]*e11;
-        G_eta[18 + j] = ge[j];
-        q[j] += ge[j]*e9;
-        qd[j] += ge[j]*ed9;
-      }
-      for (int j = 0; j < 2; ++j) {
-        ge[j] = g[48 + j]*e8 + g[50 + j]*e9 + g[52 + j]*e10 + g[54 + j]*e11;
-        G_eta[20 + j] = ge[j];
-        q[j] += ge[j]*e10;
-        qd[j] += ge[j]*ed10;
-      }
-      for (int j = 0; j < 2; ++j) {
-        ge[j] = g[56 + j]*e8 + g[58 + j]*e9 + g[60 + j]*e10 + g[62 + j]*e11;
-        G_eta[22 + j] = ge[j];
-        q[j] += ge[j]*e11;
-        qd[j] += ge[j]*ed11;
-      }
+      std::copy_n(ge_out.data() + 0, 2, G_eta + 8);
+      std::copy_n(ge_out.data() + 2, 2, G_eta + 10);
+      std::copy_n(ge_out.data() + 4, 2, G_eta + 12);
+      std::copy_n(ge_out.data() + 6, 2, G_eta + 14);
+      std::copy_n(ge_out.data() + 8, 2, G_eta + 16);
+      std::copy_n(ge_out.data() + 10, 2, G_eta + 18);
+      std::copy_n(ge_out.data() + 12, 2, G_eta + 20);
+      std::copy_n(ge_out.data() + 14, 2, G_eta + 22);
       std::copy(q.begin(), q.end(), eta_G_eta);
       std::copy(qd.begin(), qd.end(), etad_G_eta);
       return true;
