@@ -186,8 +186,32 @@ class GeneratedEvaluator final : public Evaluator {
   // compares win for the all-axial variants' 67 of 256 and 91 of 361 (73.6 against 72.7 M, 300.0
   // against 297.2 M).
   static constexpr int kLowerPatternLoopLimit = 32;
-  static constexpr bool in_pattern(int i, int j) {
-    return GeneratedModel::kMassPattern[static_cast<size_t>(i)][static_cast<size_t>(j)];
+  static constexpr int lower_pattern_size() {
+    int n = 0;
+    for (int j = 0; j < kNy; ++j)
+      for (int i = j; i < kNy; ++i) n += GeneratedModel::kMassPattern[static_cast<size_t>(i)][static_cast<size_t>(j)] ? 1 : 0;
+    return n;
+  }
+  static constexpr std::array<int, lower_pattern_size()> kLowerPattern = [] {
+    std::array<int, lower_pattern_size()> at{};
+    size_t k = 0;
+    for (int j = 0; j < kNy; ++j)
+      for (int i = j; i < kNy; ++i)
+        if (GeneratedModel::kMassPattern[static_cast<size_t>(i)][static_cast<size_t>(j)]) at[k++] = i + kNy * j;
+    return at;
+  }();
+  bool same_b_factored() const {
+    const double* now = work_->b.data();
+    const double* then = b_factored_->data();
+    if constexpr (kNy == 0) {
+      return true;  // no data to compare (memcmp of null pointers is undefined)
+    } else if constexpr (lower_pattern_size() <= kLowerPatternLoopLimit) {
+      for (const int i : kLowerPattern)
+        if (std::memcmp(now + i, then + i, sizeof(double)) != 0) return false;
+      return true;
+    } else {
+      return std::memcmp(now, then, sizeof(double) * kNy * kNy) == 0;
+    }
   }
   // With every axial speed held on its own kernel (holds_kernel_speeds()), what the factorisation and the held b
   // (the condition estimate's) depend on is the held speeds' diagonal and kMassPattern's lower triangle among the
@@ -203,46 +227,30 @@ class GeneratedEvaluator final : public Evaluator {
     }
   }
   static constexpr bool held_entry_read(int i, int j) {
-    return i == j || (!held_by_kernel(i) && !held_by_kernel(j) && in_pattern(i, j));
+    return i == j || (!held_by_kernel(i) && !held_by_kernel(j) &&
+                      GeneratedModel::kMassPattern[static_cast<size_t>(i)][static_cast<size_t>(j)]);
   }
-  // The entries (i, j), i >= j, of b where Entry holds, as column-major offsets into b.
-  template <bool (*Entry)(int, int)>
-  static constexpr int lower_count() {
+  static constexpr int held_lower_pattern_size() {
     int n = 0;
     for (int j = 0; j < kNy; ++j)
-      for (int i = j; i < kNy; ++i) n += Entry(i, j) ? 1 : 0;
+      for (int i = j; i < kNy; ++i) n += held_entry_read(i, j) ? 1 : 0;
     return n;
   }
-  template <bool (*Entry)(int, int)>
-  static constexpr std::array<int, lower_count<Entry>()> lower_entries() {
-    std::array<int, lower_count<Entry>()> at{};
+  static constexpr std::array<int, held_lower_pattern_size()> kHeldLowerPattern = [] {
+    std::array<int, held_lower_pattern_size()> at{};
     size_t k = 0;
     for (int j = 0; j < kNy; ++j)
       for (int i = j; i < kNy; ++i)
-        if (Entry(i, j)) at[k++] = i + kNy * j;
+        if (held_entry_read(i, j)) at[k++] = i + kNy * j;
     return at;
-  }
-  static constexpr auto kLowerPattern = lower_entries<in_pattern>();
-  static constexpr auto kHeldLowerPattern = lower_entries<held_entry_read>();
-  // b and the one factorised are the same, bit for bit, at these entries.
-  template <size_t N>
-  bool same_at(const std::array<int, N>& entries) const {
+  }();
+  bool same_held_b_factored() const {
     const double* now = work_->b.data();
     const double* then = b_factored_->data();
-    for (const int i : entries)
+    for (const int i : kHeldLowerPattern)
       if (std::memcmp(now + i, then + i, sizeof(double)) != 0) return false;
     return true;
   }
-  bool same_b_factored() const {
-    if constexpr (kNy == 0) {
-      return true;  // no data to compare (memcmp of null pointers is undefined)
-    } else if constexpr (kLowerPattern.size() <= kLowerPatternLoopLimit) {
-      return same_at(kLowerPattern);
-    } else {
-      return std::memcmp(work_->b.data(), b_factored_->data(), sizeof(double) * kNy * kNy) == 0;
-    }
-  }
-  bool same_held_b_factored() const { return same_at(kHeldLowerPattern); }
   void remember_factored(Factored kind, const std::vector<int>& held) {
     if constexpr (GeneratedModel::kConstantMass) {
       factored_ = kind;
