@@ -41,97 +41,121 @@ QuasiStaticAxial::QuasiStaticAxial(const MultibodyModel& model, const std::vecto
         "quasi-static axial coordinates are built on the condensed membrane energy (whose axial force is the "
         "stretch); use membrane: condensed, or axial dynamics 'dynamic'");
   rates_from_membrane_ = stiffening;
-  std::vector<bool> drop_q(model.nq, false), drop_y(model.ny, false);
   for (int k : bodies) {
-    const BodyModel& bm = model.bodies[k - 1];
-    const int a0 = bm.modal->family_offset[static_cast<int>(ModeFamily::Axial)];
-    MembraneBody mbody;
-    mbody.body = k;
-    mbody.first = static_cast<int>(axial_.size());
-    mbody.count = stiffening ? std::min(axial_modes_of(bm), static_cast<int>(bm.modal->G_axial.size())) : 0;
-    mbody.modes = bm.n_modes;
-    mbody.coord0 = bm.modal_coord;
-    for (int c = 0; c < bm.n_modes; ++c) mbody.speeds.push_back(model.speeds[bm.modal_speed + c].index_in_set);
-    bool consecutive = true;
-    for (int c = 1; c < bm.n_modes; ++c) consecutive = consecutive && mbody.speeds[c] == mbody.speeds[0] + c;
-    mbody.speed0 = consecutive && bm.n_modes > 0 ? mbody.speeds[0] : -1;
-    mbody.etad.assign(static_cast<size_t>(bm.n_modes), 0.0);
-    mbody.eta_G_eta.assign(static_cast<size_t>(mbody.count), 0.0);
-    mbody.etad_G_eta.assign(static_cast<size_t>(mbody.count), 0.0);
-    mbody.G_eta.assign(static_cast<size_t>(mbody.count * bm.n_modes), 0.0);
-    mbody.row0 = bm.n_modes;
-    int row_end = 0;
-    for (int j = 0; j < mbody.count; ++j)
-      for (int c = 0; c < bm.n_modes; ++c)
-        if (bm.modal->G_axial[static_cast<size_t>(j)].row(c).cwiseAbs().maxCoeff() > 0.0) {
-          mbody.row0 = std::min(mbody.row0, c);
-          row_end = std::max(row_end, c + 1);
-        }
-    mbody.rows = std::max(0, row_end - mbody.row0);
+    MembraneBody mbody = membrane_body(k, stiffening);
     if (mbody.count > 0) membrane_bodies_.push_back(std::move(mbody));
-    for (int j = 0; j < axial_modes_of(bm); ++j) {
-      AxialMode a;
-      a.body = k;
-      a.eta = a0 + j;
-      a.coord = bm.modal_coord + a.eta;
-      a.speed = model.speeds[bm.modal_speed + a.eta].index_in_set;
-      a.k = bm.modal->K(a.eta, a.eta);
-      a.compliance = 1.0 / a.k;
-      if (stiffening && j < static_cast<int>(bm.modal->G_axial.size())) {
-        // G_a's non-zero rows (the bending blocks), indexed by q and y; the zeros cost as much as
-        // the rest in a dense product at this size.
-        const Eigen::MatrixXd& G = bm.modal->G_axial[j];
-        for (int c = 0; c < bm.n_modes; ++c) {
-          MembraneRow row{bm.modal_coord + c, model.speeds[bm.modal_speed + c].index_in_set, {}};
-          for (int e = 0; e < bm.n_modes; ++e) {
-            if (G(c, e) == 0.0) continue;
-            // The membrane guess and the force's slope take eta_a out of G_a eta.
-            if (bm.modal->modes[c].family == ModeFamily::Axial || bm.modal->modes[e].family == ModeFamily::Axial)
-              throw std::logic_error("quasi-static axial coordinates: G_axial couples an axial mode");
-            row.entries.emplace_back(bm.modal_coord + e, G(c, e));
-          }
-          if (!row.entries.empty()) a.G_rows.push_back(std::move(row));
-        }
-      }
-      drop_q[a.coord] = drop_y[a.speed] = true;
-      axial_.push_back(a);
-    }
+    const BodyModel& bm = model.bodies[k - 1];
+    for (int j = 0; j < axial_modes_of(bm); ++j) axial_.push_back(axial_mode(k, j, stiffening));
   }
-  for (int i = 0; i < model.nq; ++i)
+  lay_out_reduced_state();
+  size_workspaces();
+  find_couplings();
+  int guessed = 0;
+  for (const MembraneBody& m : membrane_bodies_) guessed += m.count;
+  guess_writes_all_ = rates_from_membrane_ && guessed == axial_count();
+}
+
+// Beam k's modes for the membrane guess: their speeds, the workspaces of membrane_products(), and the rows
+// where some G_a is non-zero. count 0 without stiffening.
+QuasiStaticAxial::MembraneBody QuasiStaticAxial::membrane_body(int k, bool stiffening) const {
+  const BodyModel& bm = model_.bodies[k - 1];
+  MembraneBody mbody;
+  mbody.body = k;
+  mbody.first = static_cast<int>(axial_.size());
+  mbody.count = stiffening ? std::min(axial_modes_of(bm), static_cast<int>(bm.modal->G_axial.size())) : 0;
+  mbody.modes = bm.n_modes;
+  mbody.coord0 = bm.modal_coord;
+  for (int c = 0; c < bm.n_modes; ++c) mbody.speeds.push_back(model_.speeds[bm.modal_speed + c].index_in_set);
+  bool consecutive = true;
+  for (int c = 1; c < bm.n_modes; ++c) consecutive = consecutive && mbody.speeds[c] == mbody.speeds[0] + c;
+  mbody.speed0 = consecutive && bm.n_modes > 0 ? mbody.speeds[0] : -1;
+  mbody.etad.assign(static_cast<size_t>(bm.n_modes), 0.0);
+  mbody.eta_G_eta.assign(static_cast<size_t>(mbody.count), 0.0);
+  mbody.etad_G_eta.assign(static_cast<size_t>(mbody.count), 0.0);
+  mbody.G_eta.assign(static_cast<size_t>(mbody.count * bm.n_modes), 0.0);
+  mbody.row0 = bm.n_modes;
+  int row_end = 0;
+  for (int j = 0; j < mbody.count; ++j)
+    for (int c = 0; c < bm.n_modes; ++c)
+      if (bm.modal->G_axial[static_cast<size_t>(j)].row(c).cwiseAbs().maxCoeff() > 0.0) {
+        mbody.row0 = std::min(mbody.row0, c);
+        row_end = std::max(row_end, c + 1);
+      }
+  mbody.rows = std::max(0, row_end - mbody.row0);
+  return mbody;
+}
+
+// Beam k's j-th axial mode: where it is in q and y, its stiffness, and with stiffening G_a's non-zero rows.
+QuasiStaticAxial::AxialMode QuasiStaticAxial::axial_mode(int k, int j, bool stiffening) const {
+  const BodyModel& bm = model_.bodies[k - 1];
+  AxialMode a;
+  a.body = k;
+  a.eta = bm.modal->family_offset[static_cast<int>(ModeFamily::Axial)] + j;
+  a.coord = bm.modal_coord + a.eta;
+  a.speed = model_.speeds[bm.modal_speed + a.eta].index_in_set;
+  a.k = bm.modal->K(a.eta, a.eta);
+  a.compliance = 1.0 / a.k;
+  if (!stiffening || j >= static_cast<int>(bm.modal->G_axial.size())) return a;
+  // G_a's non-zero rows (the bending blocks), indexed by q and y; the zeros cost as much as
+  // the rest in a dense product at this size.
+  const Eigen::MatrixXd& G = bm.modal->G_axial[j];
+  for (int c = 0; c < bm.n_modes; ++c) {
+    MembraneRow row{bm.modal_coord + c, model_.speeds[bm.modal_speed + c].index_in_set, {}};
+    for (int e = 0; e < bm.n_modes; ++e) {
+      if (G(c, e) == 0.0) continue;
+      // The membrane guess and the force's slope take eta_a out of G_a eta.
+      if (bm.modal->modes[c].family == ModeFamily::Axial || bm.modal->modes[e].family == ModeFamily::Axial)
+        throw std::logic_error("quasi-static axial coordinates: G_axial couples an axial mode");
+      row.entries.emplace_back(bm.modal_coord + e, G(c, e));
+    }
+    if (!row.entries.empty()) a.G_rows.push_back(std::move(row));
+  }
+  return a;
+}
+
+// The reduced state's entries (the axial coordinates and speeds dropped) and the runs that copy them.
+void QuasiStaticAxial::lay_out_reduced_state() {
+  std::vector<bool> drop_q(model_.nq, false), drop_y(model_.ny, false);
+  for (const AxialMode& a : axial_) drop_q[a.coord] = drop_y[a.speed] = true;
+  for (int i = 0; i < model_.nq; ++i)
     if (!drop_q[i]) kept_q_.push_back(i);
-  for (int i = 0; i < model.ny; ++i)
+  for (int i = 0; i < model_.ny; ++i)
     if (!drop_y[i]) kept_y_.push_back(i);
   std::vector<int> full_of_reduced(kept_q_);
-  for (int i : kept_y_) full_of_reduced.push_back(model.nq + i);
-  full_of_reduced.push_back(model.nq + model.ny);  // W
+  for (int i : kept_y_) full_of_reduced.push_back(model_.nq + i);
+  full_of_reduced.push_back(model_.nq + model_.ny);  // W
   for (int r = 0; r < static_cast<int>(full_of_reduced.size()); ++r) {
     if (!runs_.empty() && runs_.back().full + runs_.back().length == full_of_reduced[r])
       ++runs_.back().length;
     else
       runs_.push_back(Run{full_of_reduced[r], r, 1});
   }
+}
+
+void QuasiStaticAxial::size_workspaces() {
   const int na = axial_count();
   for (const AxialMode& a : axial_) axial_speeds_.push_back(a.speed);
   lambda_ = Eigen::VectorXd::Zero(na);
   shift_ = Eigen::VectorXd::Zero(na);
   guess_ = Eigen::VectorXd::Zero(na);
-  free_ = Eigen::VectorXd::Zero(model.ny);
-  correction_force_ = Eigen::VectorXd::Zero(model.ny);
-  correction_ = Eigen::VectorXd::Zero(model.ny);
+  free_ = Eigen::VectorXd::Zero(model_.ny);
+  correction_force_ = Eigen::VectorXd::Zero(model_.ny);
+  correction_ = Eigen::VectorXd::Zero(model_.ny);
   delta_ = Eigen::VectorXd::Zero(na);
-  couples_.assign(static_cast<size_t>(na), 1);
+}
+
+// couples_ and none_couples_ from structure_'s b pattern (every axial row coupled without one).
+void QuasiStaticAxial::find_couplings() {
+  couples_.assign(axial_.size(), 1);
   if (structure_)
     for (size_t i = 0; i < axial_.size(); ++i) {
       couples_[i] = 0;
-      for (int o = 0; o < model.ny; ++o)
+      for (int o = 0; o < model_.ny; ++o)
         if (std::find(axial_speeds_.begin(), axial_speeds_.end(), o) == axial_speeds_.end() &&
             structure_->mass_entry_possible(o, axial_[i].speed))
           couples_[i] = 1;
     }
   none_couples_ = structure_ && std::find(couples_.begin(), couples_.end(), 1) == couples_.end();
-  int guessed = 0;
-  for (const MembraneBody& m : membrane_bodies_) guessed += m.count;
-  guess_writes_all_ = rates_from_membrane_ && guessed == na;
 }
 
 void QuasiStaticAxial::reduce(const Eigen::Ref<const Eigen::VectorXd>& x_full,

@@ -120,6 +120,12 @@ class QuasiStaticAxial {
     std::vector<double> eta_G_eta, etad_G_eta, G_eta;  // workspace: count, count, modes x count (row-major)
     int row0 = 0, rows = 0;         // the modes' rows where some G_a is non-zero lie in [row0, row0 + rows)
   };
+  // The constructor's stages.
+  MembraneBody membrane_body(int k, bool stiffening) const;
+  AxialMode axial_mode(int k, int j, bool stiffening) const;
+  void lay_out_reduced_state();
+  void size_workspaces();
+  void find_couplings();
   void set_membrane_guess(const Evaluator& ev, Eigen::Ref<Eigen::VectorXd> x_full);
   // correction_force_ = sum_a delta_a (d f / d eta_a of the membrane force, less k_a e_a) = -sum_a delta_a G_a eta
   // on the bending rows, with G_a eta of the last set_membrane_guess().
